@@ -4,8 +4,13 @@
 #   make book    build the Jupyter Book into _build/html (open _build/html/index.html)
 #   make test    ruff + unit tests + notebook validation (nbval) + book build (-W)
 #                + headless-Chromium check of every built page
+#   make nbval-portable   nbval under three OpenBLAS kernels (a developer's check)
 #   make lock    regenerate requirements.lock from a fresh venv (see the target below)
 #   make lint / make format / make clean / make distclean
+#
+# Programs that are not Python or npm packages (Node.js/npm for MathJax, Chromium for the
+# browser check) are installed by tools/system-deps.sh with apt-get when missing (as root),
+# or named in one line (otherwise).
 #
 # The project venv (.venv) is created from requirements.lock and re-created/updated
 # whenever requirements.lock or pyproject.toml change (stamp: .venv/.stamp).
@@ -27,6 +32,11 @@ MATHJAX_STAMP := $(MATHJAX_DIR)/.stamp
 BUILD_DIR := _build
 HTML_DIR := $(BUILD_DIR)/html
 JB_FLAGS ?= -W -n --keep-going
+# Notebooks as nbval executed and validated them (tools/nbval_executed.py); the book build
+# takes their outputs from here instead of executing every chapter again.
+EXECUTED_DIR := $(BUILD_DIR)/executed
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=300 --nbval-sanitize-with book/sanitize.cfg
 
 # Directories that exist in this checkout (ruff errors on missing paths; git does
 # not keep empty directories).
@@ -35,7 +45,7 @@ NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*
 UNIT_TESTS = $(shell find tests -name 'test_*.py' -o -name '*_test.py' 2>/dev/null)
 
 .PHONY: all .venv venv node_modules mathjax book book-cache-check test lint-check unit \
-        nbval browser lint format lock clean distclean
+        nbval nbval-portable browser sysdeps-test lint format lock clean distclean
 
 all: book
 
@@ -52,6 +62,7 @@ $(VENV_STAMP): requirements.lock pyproject.toml
 # ------------------------------------------------------------------------ MathJax
 # package.json / package-lock.json pin mathjax@3.2.2; `npm ci` installs exactly that.
 $(NODE_STAMP): package.json package-lock.json
+	bash tools/system-deps.sh book
 	npm ci --no-audit --no-fund --loglevel=error
 	@touch $@
 
@@ -73,17 +84,22 @@ mathjax: $(MATHJAX_STAMP)
 # into _build/.inputs.sha256; when the hash differs from the stored one it deletes the
 # execution cache, the doctrees and the HTML, so every notebook is executed afresh.
 INPUTS_HASH_FILE := $(BUILD_DIR)/.inputs.sha256
+inputs_hash = { find auvlib data -type f -not -path '*/__pycache__/*' \
+                  \( -path 'data/*' -o -name '*.py' \) -print0 2>/dev/null \
+                | LC_ALL=C sort -z | xargs -0 -r sha256sum; \
+                sha256sum pyproject.toml requirements.lock; } | sha256sum | cut -d' ' -f1
 
 book-cache-check:
-	@new=$$( { find auvlib data -type f -not -path '*/__pycache__/*' \
-	             \( -path 'data/*' -o -name '*.py' \) -print0 2>/dev/null \
-	           | LC_ALL=C sort -z | xargs -0 -r sha256sum; \
-	           sha256sum pyproject.toml requirements.lock; } | sha256sum | cut -d' ' -f1); \
+	@new=$$($(inputs_hash)); \
 	old=$$(cat $(INPUTS_HASH_FILE) 2>/dev/null || true); \
 	if [ "$$new" != "$$old" ]; then \
 	  echo "auvlib/, data/ or the pinned environment changed: clearing execution cache"; \
 	  rm -rf $(BUILD_DIR)/.jupyter_cache $(BUILD_DIR)/.doctrees $(HTML_DIR); \
 	  mkdir -p $(BUILD_DIR); echo "$$new" > $(INPUTS_HASH_FILE); \
+	fi
+	@if [ -d $(EXECUTED_DIR) ]; then \
+	  $(BIN)/python tools/fill_book_cache.py $(EXECUTED_DIR) $(BUILD_DIR)/.jupyter_cache "$$($(inputs_hash))"; \
+	  rm -rf $(EXECUTED_DIR); \
 	fi
 
 # _build/html is always written afresh (cheap: unchanged pages come from the pickled
@@ -100,7 +116,7 @@ book: $(VENV_STAMP) $(MATHJAX_STAMP) book-cache-check
 # Each step is timed ("== step: N s").
 timed = @t0=$$(date +%s); $(MAKE) --no-print-directory $(1); echo "== $(1): $$(( $$(date +%s) - t0 )) s"
 
-test: $(VENV_STAMP) $(MATHJAX_STAMP)
+test: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
 	$(call timed,lint-check)
 	$(call timed,unit)
 	$(call timed,nbval)
@@ -114,20 +130,40 @@ unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
 	  echo "unit: no test files in tests/ yet -- skipped"; \
 	else \
-	  $(BIN)/pytest tests; \
+	  $(BIN)/pytest -n $(JOBS) tests; \
 	fi
 
+# Each notebook runs in its own kernel on one of $(JOBS) workers; the validated notebooks
+# are kept in $(EXECUTED_DIR) for the book build (stamped with the inputs they ran against).
 nbval: $(VENV_STAMP)
 	@if [ -z "$(strip $(NOTEBOOKS))" ]; then \
 	  echo "nbval: no notebooks in book/ yet -- skipped"; \
 	else \
-	  $(BIN)/pytest -p no:cacheprovider --nbval --nbval-current-env \
-	    --nbval-cell-timeout=300 --nbval-sanitize-with book/sanitize.cfg book/; \
+	  rm -rf $(EXECUTED_DIR); h=$$($(inputs_hash)); \
+	  NBVAL_EXECUTED_DIR=$(EXECUTED_DIR).tmp PYTHONPATH=tools $(BIN)/pytest -p no:cacheprovider \
+	    -p nbval_executed -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/; \
+	  rm -rf $(EXECUTED_DIR); mv $(EXECUTED_DIR).tmp $(EXECUTED_DIR); echo "$$h" > $(EXECUTED_DIR)/.inputs.sha256; \
 	fi
 
+# The stored outputs must hold whatever OpenBLAS kernel a reader's CPU selects. This runs
+# nbval under the native kernel and two others (a developer's command: the OpenBLAS
+# variables must not be changed in tests or CI). Each run names the kernel it used.
+PORTABLE_KERNELS ?= native Haswell Prescott
+nbval-portable: $(VENV_STAMP)
+	@for k in $(PORTABLE_KERNELS); do \
+	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
+	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
+	  echo "== nbval with OpenBLAS kernel: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
+	  "$${env[@]}" $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/ \
+	    || { echo "nbval-portable: stored outputs differ under kernel $$k"; exit 1; }; \
+	done
+
 # Opens every page of the already built book in headless Debian Chromium (/usr/bin/chromium).
-browser: $(VENV_STAMP)
+browser: sysdeps-test $(VENV_STAMP)
 	$(BIN)/pytest -p no:cacheprovider tests_browser
+
+sysdeps-test:
+	@bash tools/system-deps.sh test
 
 # --------------------------------------------------------------------------- lint
 lint: $(VENV_STAMP)
@@ -146,7 +182,7 @@ format: $(VENV_STAMP)
 # jupyter-book is held below 2: Jupyter Book 2 is a different (MyST/Node) tool and does not
 # read this _config.yml/_toc.yml.
 LOCK_TOOLS := 'jupyter-book>=1,<2' nbval papermill playwright pytest hypothesis coverage \
-              ruff ipykernel
+              ruff ipykernel pytest-xdist threadpoolctl
 LOCK_VENV := $(BUILD_DIR)/lock-venv
 LOCK_FILE ?= requirements.lock
 
