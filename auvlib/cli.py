@@ -1,8 +1,38 @@
 """Command-line interface: ``python -m auvlib {design,reproduce,robust}``.
 
-All user input is checked with numpy-only code before python-control, slycot
-or cvxpy are imported, so bad input fails in well under two seconds with exit
-code 2 and one line on stderr naming the argument.
+User input is checked with numpy-only code before python-control, slycot or
+cvxpy are imported, so bad input fails in well under two seconds with exit
+code 2 and one line on stderr naming the argument (the few checks that need a
+design module's own constants, such as the mixed design's pole bound, run
+after that import but still before any solver).  Expressions, numbers, the
+robustness sample count (estimated time and memory, see
+:func:`auvlib.validate.check_robust_budget`) and file paths are all bounded.
+
+Exit codes
+----------
+0
+    Success; for ``design``, the controller was synthesised and verified.
+1
+    ``design``: a controller was synthesised but failed verification on the
+    exact plant (the report says which check failed, ``"verified": false``).
+2
+    Bad input, detected before any solver runs: one line
+    ``error: NAME: what is wrong`` on stderr, NAME as typed on the command line.
+3
+    No controller meets the request (e.g. a mixed H2/H∞ ``--gamma-bound``
+    below what any stabilising controller achieves): the question is valid
+    and this is its answer, one line ``no controller meets the request: ...``
+    on stderr.
+4
+    Internal error (a bug in auvlib): one line ``internal error: ...`` on
+    stderr; set ``AUVLIB_TRACEBACK=1`` in the environment to see the
+    traceback.
+130
+    Interrupted (Ctrl-C): one line ``interrupted`` on stderr.
+141
+    The reader closed standard output early (``... | head -1``): the rest of
+    the output is dropped silently, and the status is 128 + SIGPIPE as for
+    coreutils, so ``set -o pipefail`` scripts see that the output was cut.
 """
 
 from __future__ import annotations
@@ -10,14 +40,51 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 
-from .errors import AuvlibInputError, ParameterError
+from .errors import AuvlibInputError, ParameterError, WeightsFileError
 
 CONVENTION = "u = K e with e = r - z: depth reference minus measured depth (m) in, stern-plane angle (rad) out"
 
+EXIT_OK = 0
+EXIT_NOT_VERIFIED = 1
+EXIT_BAD_INPUT = 2
+EXIT_NO_CONTROLLER = 3
+EXIT_INTERNAL = 4
+EXIT_INTERRUPTED = 130
+EXIT_BROKEN_PIPE = 141
+
+#: Every exit status :func:`main` can return.
+EXIT_CODES = (
+    EXIT_OK,
+    EXIT_NOT_VERIFIED,
+    EXIT_BAD_INPUT,
+    EXIT_NO_CONTROLLER,
+    EXIT_INTERNAL,
+    EXIT_INTERRUPTED,
+    EXIT_BROKEN_PIPE,
+)
+
+EPILOG = """exit codes:
+  0    success (design: synthesised and verified)
+  1    design: synthesised but not verified on the exact plant
+  2    bad input: one line "error: NAME: what is wrong" on stderr, before any solver runs
+  3    no controller meets the request (e.g. --gamma-bound below the achievable level)
+  4    internal error (a bug; AUVLIB_TRACEBACK=1 shows the traceback)
+  130  interrupted (Ctrl-C)
+  141  standard output closed early (e.g. piped into head); the rest is dropped"""
+
+#: Library argument names that the command line spells with a hyphen.
+_OPTION_NAMES = {"hinf_channels": "hinf-channels", "h2_channels": "h2-channels", "gamma_bound": "gamma-bound"}
+
 
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("epilog", EPILOG)
+        kwargs.setdefault("formatter_class", argparse.RawDescriptionHelpFormatter)
+        super().__init__(*args, **kwargs)
+
     def error(self, message):
         raise ParameterError(message.replace("\n", " "))
 
@@ -49,18 +116,20 @@ def build_parser() -> argparse.ArgumentParser:
 
     d = sub.add_parser("design", help="synthesise and verify a depth controller")
     d.add_argument("--method", choices=("hinf", "h2", "mixed"), default="hinf")
-    d.add_argument("--speed", default=None, help="forward speed U in m/s (default 1, eq. 11)")
+    d.add_argument("--speed", default=None, help="forward speed U in m/s, 0 < U <= 20 (default 1, eq. 11)")
     for w in ("W1", "W2", "W3"):
         d.add_argument(f"--{w}", default=None, metavar="EXPR", help=f"{w} as an expression in s (default eq. 18)")
     d.add_argument("--weights", default=None, metavar="FILE", help='JSON file {"W1": "...", "W2": ..., "W3": ...}')
-    d.add_argument("--backoff", default=None, help="gamma = backoff * gamma_opt, >= 1 (H-inf only; default 1.005)")
-    d.add_argument("--shift", default=None, help="jw-axis shift epsilon in rad/s for synthesis (default 1e-4)")
+    d.add_argument("--backoff", default=None, help="gamma = backoff * gamma_opt, 1 to 1e6 (H-inf only; default 1.005)")
+    d.add_argument(
+        "--shift", default=None, help="jw-axis shift epsilon in rad/s for synthesis, 1e-8 to 1 (default 1e-4)"
+    )
     d.add_argument("--hinf-channels", default="z1,z2,z3", help="mixed: outputs of the H-inf channel")
     d.add_argument("--h2-channels", default="z1,z2,z3", help="mixed: outputs of the H2 channel")
     d.add_argument("--objective", choices=("weighted", "min-h2"), default="weighted", help="mixed: objective")
-    d.add_argument("--alpha", default="1", help="mixed, weighted: weight on gamma^2")
-    d.add_argument("--beta", default="1", help="mixed, weighted: weight on nu^2 (H2)")
-    d.add_argument("--gamma-bound", default=None, help="mixed, min-h2: bound on the H-inf channel")
+    d.add_argument("--alpha", default="1", help="mixed, weighted: weight on gamma^2, 0 to 1e3")
+    d.add_argument("--beta", default="1", help="mixed, weighted: weight on nu^2 (H2), 0 to 1e3")
+    d.add_argument("--gamma-bound", default=None, help="mixed, min-h2: bound on the H-inf channel, at most 1e6")
     d.add_argument("--json", action="store_true", help="print one JSON object")
     d.add_argument("--export", default=None, metavar="FILE", help="write the controller as JSON {A, B, C, D}")
 
@@ -71,6 +140,11 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--method", choices=("hinf", "h2", "mixed"), default="hinf")
     b.add_argument("--samples", default="2000", help="number of Monte Carlo samples")
     b.add_argument("--seed", default=None, help="random seed (default from data/model.json)")
+    b.add_argument(
+        "--force",
+        action="store_true",
+        help="run even if the estimated time exceeds 10 min or the memory half the RAM",
+    )
     b.add_argument("--json", action="store_true")
     return p
 
@@ -78,12 +152,12 @@ def build_parser() -> argparse.ArgumentParser:
 def _check_design_args(a):
     """Everything that can be checked without python-control."""
     from .validate import check_backoff, check_shift, check_speed
-    from .weights import _with_defaults, check_weights, load_weights_file
+    from .weights import _with_defaults, check_weights
 
     speed = None if a.speed is None else check_speed(a.speed)
     backoff = None if a.backoff is None else check_backoff(a.backoff)
     shift = None if a.shift is None else check_shift(a.shift)
-    base = load_weights_file(a.weights) if a.weights else {}
+    base = _load_weights(a.weights) if a.weights else {}
     given = {w: getattr(a, w) if getattr(a, w) is not None else base.get(w) for w in ("W1", "W2", "W3")}
     exprs = dict(zip(("W1", "W2", "W3"), _with_defaults(given["W1"], given["W2"], given["W3"]), strict=True))
     check_weights(exprs["W1"], exprs["W2"], exprs["W3"], plant_relative_degree=3)
@@ -92,7 +166,39 @@ def _check_design_args(a):
     mixed = None
     if a.method == "mixed":
         mixed = _check_mixed_args(a)
+    if a.export:
+        _check_export_path(a.export)
     return speed, backoff, shift, exprs, mixed
+
+
+def _load_weights(path) -> dict:
+    """:func:`~auvlib.weights.load_weights_file`, with the I/O and decoder errors it lets through as one line."""
+    from .weights import load_weights_file
+
+    try:
+        return load_weights_file(path)
+    except AuvlibInputError:
+        raise
+    except (OSError, ValueError, RecursionError) as e:
+        # unreadable file, a JSON integer of more than 4300 digits, nesting too deep for the decoder
+        why = " ".join(str(e).split()) or type(e).__name__
+        raise WeightsFileError(f"weights: cannot read {str(path)!r}: {why[:120]}") from None
+
+
+def _check_export_path(path) -> None:
+    """Refuse an export file that cannot be written, before the synthesis rather than after it."""
+    from .validate import _show
+
+    if "\x00" in path:
+        raise ParameterError("export: the file name contains a NUL character")
+    target = os.path.abspath(path)
+    folder = os.path.dirname(target)
+    if os.path.isdir(target):
+        raise ParameterError(f"export: {_show(path)} is a directory, not a file")
+    if not os.path.isdir(folder):
+        raise ParameterError(f"export: folder {_show(folder)} does not exist")
+    if not os.access(folder, os.W_OK) or (os.path.exists(target) and not os.access(target, os.W_OK)):
+        raise ParameterError(f"export: {_show(path)} is not writable")
 
 
 def _check_mixed_args(a):
@@ -113,7 +219,7 @@ def _check_mixed_args(a):
         )
     except ParameterError as e:
         name, _, rest = str(e).partition(":")
-        raise ParameterError(f"{name.replace('_', '-')}:{rest}") from None
+        raise ParameterError(f"{name.replace('_', '-')}:{rest.replace(repr('min_h2'), 'min-h2')}") from None
     return {
         "hinf_channels": hi,
         "h2_channels": h2,
@@ -197,17 +303,60 @@ def _run_design(a) -> int:
     elif a.method == "h2":
         design = h2_design(G, W, shift=eps)
     else:
-        from .mixed import mixed_design
+        from .mixed import DEFAULT_POLE_BOUND, mixed_design
 
+        _check_mixed_pole_bound(exprs["W1"], DEFAULT_POLE_BOUND)
         design = mixed_design(G, W, shift=eps, **mixed)
     summary = design_summary(design, U)
     if a.export:
-        export_controller(design, a.export)
+        try:
+            export_controller(design, a.export)
+        except OSError as e:  # checked before the synthesis, but the file system may have changed since
+            raise ParameterError(f"export: cannot write {a.export!r}: {e.strerror or e}") from None
     if a.json:
         print(json.dumps(_json_safe(summary), indent=1, allow_nan=False))
     else:
         _print_summary(summary)
-    return 0 if summary["verified"] else 1
+    return EXIT_OK if summary["verified"] else EXIT_NOT_VERIFIED
+
+
+def _check_mixed_pole_bound(W1, bound: float) -> None:
+    """Refuse a W1 pole beyond the mixed design's pole disk, naming W1 rather than the library's pole_bound.
+
+    The LMI design keeps the closed-loop poles in |s| <= bound (rad/s); W1's poles stay closed-loop
+    poles, so a faster W1 pole makes the problem infeasible (the command line has no --pole-bound).
+    """
+    import numpy as np
+
+    from .errors import WeightError
+    from .expr import parse_rational
+
+    _, den = parse_rational(W1, "W1")
+    poles = np.roots(den) if den.size > 1 else np.zeros(0)
+    fastest = float(np.max(np.abs(poles))) if poles.size else 0.0
+    if fastest >= bound:
+        raise WeightError(
+            f"W1: has a pole of modulus {fastest:.6g} rad/s, not below {bound:g} rad/s, the bound on the "
+            "closed-loop poles of the mixed design (W1's poles stay closed-loop poles); use a slower W1"
+        )
+
+
+def _fmt(v) -> str:
+    """One value of the human-readable summary: floats to 5 significant digits, None (not finite) as n/a."""
+    if v is None:
+        return "n/a"
+    if isinstance(v, float):
+        return f"{v:.5g}"
+    return str(v)
+
+
+def _sensitivity_row(s: dict) -> str:
+    """‖S‖∞ with its frequency and unit; ∞ for an unstable loop (the summary holds None for both)."""
+    peak, freq = s["sensitivity_peak"], s["sensitivity_peak_frequency"]
+    if peak is None:
+        return "inf (closed loop unstable)"
+    # a stable loop with no finite peak frequency peaks as ω → ∞ (hinf_norm returns ω = inf)
+    return f"{peak:.5g} at {'inf' if freq is None else f'{freq:.5g}'} rad/s"
 
 
 def _print_summary(s: dict) -> None:
@@ -221,13 +370,11 @@ def _print_summary(s: dict) -> None:
         ("closed loop stable (exact plant)", s["closed_loop_stable"]),
         ("measured ||CL||_inf", s["hinf_norm"]),
         ("measured ||CL||_2", s["h2_norm"]),
-        ("||S||_inf at rad/s", f"{s['sensitivity_peak']} at {s['sensitivity_peak_frequency']}"),
+        ("||S||_inf", _sensitivity_row(s)),
         ("verified", s["verified"]),
     ]
     for k, v in rows:
-        if isinstance(v, float):
-            v = f"{v:.5g}"
-        print(f"{k:34s} {v}")
+        print(f"{k:34s} {_fmt(v)}")
 
 
 def _run_reproduce(a) -> int:
@@ -241,23 +388,29 @@ def _run_reproduce(a) -> int:
 
         with pd.option_context("display.max_colwidth", 60, "display.width", 200):
             print(df.drop(columns=["explanation"]).to_string(index=False))
-    return 0
+    return EXIT_OK
 
 
-def _progress(done: int, total: int) -> None:
-    width = 30
-    k = int(width * done / max(total, 1))
-    sys.stderr.write(f"\r[{'#' * k}{'.' * (width - k)}] {done}/{total}")
-    if done >= total:
-        sys.stderr.write("\n")
-    sys.stderr.flush()
+def _progress_bar(total: int):
+    """A tqdm bar on stderr, drawn only when stderr is a terminal (disabled otherwise: logs stay clean)."""
+    from tqdm import tqdm
+
+    # robust_report counts its later stages (vertices, optimisation, margin) in sample-sized shares
+    return tqdm(total=total, file=sys.stderr, unit="sample", disable=not sys.stderr.isatty(), leave=False)
 
 
-def _run_robust(a) -> int:
-    from .validate import check_count
+def _check_robust_args(a):
+    """Sample count, seed and the cost estimate, before any synthesis."""
+    from .validate import check_count, check_robust_budget
 
     n = check_count(a.samples, "samples", 1)
     seed = None if a.seed is None else check_count(a.seed, "seed", 0)
+    check_robust_budget(n, force=a.force)
+    return n, seed
+
+
+def _run_robust(a) -> int:
+    n, seed = _check_robust_args(a)
     from .robust import robust_report
     from .synthesis import h2_design, hinf_design
 
@@ -269,24 +422,87 @@ def _run_robust(a) -> int:
         from .mixed import mixed_design
 
         design = mixed_design()
-    rep = robust_report(design, samples=n, seed=seed, progress=_progress if sys.stderr.isatty() or n > 5000 else None)
+    with _progress_bar(n) as bar:
+
+        def progress(done, total):
+            bar.total = total
+            bar.update(done - bar.n)
+
+        rep = robust_report(design, samples=n, seed=seed, progress=None if bar.disable else progress)
     if a.json:
         print(json.dumps(_json_safe(rep), indent=1, allow_nan=False))
     else:
         for k, v in rep.items():
             print(f"{k:32s} {v}")
-    return 0
+    return EXIT_OK
+
+
+def _one_line(e: BaseException) -> str:
+    """The exception's message on one line, with library argument names spelled as on the command line."""
+    msg = " ".join(str(e).split()) or type(e).__name__
+    name, sep, rest = msg.partition(":")
+    if sep and name in _OPTION_NAMES:
+        msg = _OPTION_NAMES[name] + sep + rest
+    return msg
+
+
+def _no_controller_error(e: BaseException) -> bool:
+    """True for the synthesis modules' "no admissible controller" errors (only if those modules were loaded)."""
+    syn = sys.modules.get("auvlib.synthesis")
+    return syn is not None and isinstance(e, syn.SynthesisError)
+
+
+def _silence_stdout() -> None:
+    """Point the stdout file descriptor at /dev/null so that the interpreter's final flush cannot fail again."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):
+        return  # not a real file (captured in tests): nothing will be flushed to a pipe
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
+def _dispatch(argv) -> int:
+    try:
+        a = build_parser().parse_args(argv)
+    except SystemExit as e:  # --help: argparse has printed it and exits 0
+        return e.code if isinstance(e.code, int) else EXIT_OK
+    if a.command == "design":
+        return _run_design(a)
+    if a.command == "reproduce":
+        return _run_reproduce(a)
+    return _run_robust(a)
 
 
 def main(argv=None) -> int:
-    """Entry point; returns the process exit code (2 for bad input)."""
+    """Entry point; returns the process exit code (see the module docstring and :data:`EXIT_CODES`).
+
+    Every outcome is one of the documented codes with at most one line on
+    stderr: no traceback reaches the user (``AUVLIB_TRACEBACK=1`` re-raises
+    unexpected exceptions, for debugging).
+    """
     try:
-        a = build_parser().parse_args(argv)
-        if a.command == "design":
-            return _run_design(a)
-        if a.command == "reproduce":
-            return _run_reproduce(a)
-        return _run_robust(a)
+        code = _dispatch(argv)
+        sys.stdout.flush()  # here, not at interpreter exit, so that a closed pipe is caught below
+        return code
+    except BrokenPipeError:
+        _silence_stdout()
+        return EXIT_BROKEN_PIPE
     except AuvlibInputError as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
+        print(f"error: {_one_line(e)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("interrupted", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    except (SystemExit, GeneratorExit):
+        raise
+    except BaseException as e:  # BaseException: a Rust panic in a solver arrives as pyo3's PanicException
+        if _no_controller_error(e):
+            print(f"no controller meets the request: {_one_line(e)}", file=sys.stderr)
+            return EXIT_NO_CONTROLLER
+        if os.environ.get("AUVLIB_TRACEBACK"):
+            raise
+        why = f"{type(e).__name__}: {_one_line(e)[:200]}"
+        print(f"internal error: {why} (a bug in auvlib; AUVLIB_TRACEBACK=1 shows where)", file=sys.stderr)
+        return EXIT_INTERNAL

@@ -6,6 +6,12 @@ The grammar is a small recursive-descent parser over rational functions of
 with a non-negative integer exponent, and parentheses.  Anything else
 (function calls, names other than ``s``, non-integer powers) is rejected
 with :class:`~auvlib.errors.ExpressionError`.
+
+Limits, so that no input can exhaust the interpreter's stack or run for long
+(the parser recurses once per parenthesis level and every operation
+multiplies polynomials): at most :data:`MAX_LENGTH` characters, parentheses
+nested at most :data:`MAX_NESTING` deep, and polynomial degrees (of every
+intermediate result, and so of the result) at most :data:`MAX_DEGREE`.
 """
 
 from __future__ import annotations
@@ -21,7 +27,16 @@ _TOKEN = re.compile(
     r"\s*(?:(?P<num>(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?)|(?P<name>[A-Za-z_]\w*)"
     r"|(?P<op>\*\*|[-+*/^()]))"
 )
-_MAX_DEGREE = 20
+#: Largest exponent and largest numerator/denominator degree (also of intermediate results).
+MAX_DEGREE = 20
+
+#: Longest expression accepted (characters); room for :func:`format_tf` of two degree-20
+#: polynomials at 17 significant digits (~1300 characters).
+MAX_LENGTH = 2000
+
+#: Deepest parenthesis nesting accepted.  Each level costs five Python frames, so 100 levels stay
+#: far below the default recursion limit of 1000 even when called from a deep stack (pytest, Jupyter).
+MAX_NESTING = 100
 
 
 class _Rational:
@@ -60,9 +75,12 @@ class _Parser:
         self.text, self.name = text, name
         self.tokens = self._tokenize(text)
         self.pos = 0
+        self.depth = 0
 
     def fail(self, why: str):
-        raise ExpressionError(f"{self.name}: cannot parse {self.text!r}: {why}")
+        # long texts are shortened so that the message stays one readable line
+        shown = self.text if len(self.text) <= 80 else self.text[:60] + "…"
+        raise ExpressionError(f"{self.name}: cannot parse {shown!r}: {why}")
 
     def _tokenize(self, text):
         tokens, i = [], 0
@@ -76,6 +94,13 @@ class _Parser:
             tokens.append((kind, m.group(kind)))
             i = m.end()
         return tokens
+
+    def checked(self, r: _Rational) -> _Rational:
+        """``r`` if its degrees are within :data:`MAX_DEGREE` (bounds the work of later products)."""
+        deg = max(r.num.size, r.den.size) - 1
+        if deg > MAX_DEGREE:
+            self.fail(f"polynomial degree {deg} is larger than {MAX_DEGREE}")
+        return r
 
     def peek(self):
         return self.tokens[self.pos] if self.pos < len(self.tokens) else (None, None)
@@ -98,7 +123,7 @@ class _Parser:
         while self.peek()[1] in ("+", "-"):
             op = self.take()[1]
             rhs = self.term()
-            r = r + rhs if op == "+" else r - rhs
+            r = self.checked(r + rhs if op == "+" else r - rhs)
         return r
 
     def term(self):
@@ -109,17 +134,18 @@ class _Parser:
             if op == "/":
                 if not np.any(rhs.num):
                     self.fail("division by zero")
-                r = r / rhs
+                r = self.checked(r / rhs)
             else:
-                r = r * rhs
+                r = self.checked(r * rhs)
         return r
 
     def unary(self):
-        if self.peek()[1] in ("+", "-"):
-            op = self.take()[1]
-            r = self.unary()
-            return -r if op == "-" else r
-        return self.power()
+        # a loop, not recursion: "-----…s" must not grow the stack
+        negative = False
+        while self.peek()[1] in ("+", "-"):
+            negative ^= self.take()[1] == "-"
+        r = self.power()
+        return -r if negative else r
 
     def power(self):
         base = self.atom()
@@ -129,8 +155,11 @@ class _Parser:
             if kind != "num" or not re.fullmatch(r"\d+", val):
                 self.fail("exponents must be non-negative integers")
             k = int(val)
-            if k > _MAX_DEGREE:
-                self.fail(f"exponent {k} is larger than {_MAX_DEGREE}")
+            if k > MAX_DEGREE:
+                self.fail(f"exponent {k} is larger than {MAX_DEGREE}")
+            deg = max(base.num.size, base.den.size) - 1
+            if k * deg > MAX_DEGREE:  # checked before multiplying: ((s^20)^20)^20 must not run
+                self.fail(f"polynomial degree {k * deg} is larger than {MAX_DEGREE}")
             return base.power(k)
         return base
 
@@ -150,9 +179,13 @@ class _Parser:
                 self.fail(f"function {val}() is not a rational operation")
             self.fail(f"unknown name {val!r} (only the variable s is allowed)")
         if val == "(":
+            self.depth += 1
+            if self.depth > MAX_NESTING:
+                self.fail(f"parentheses nested more than {MAX_NESTING} deep")
             r = self.expr()
             if self.take()[1] != ")":
                 self.fail("missing ')'")
+            self.depth -= 1
             return r
         self.fail(f"unexpected {val!r}")
 
@@ -179,8 +212,9 @@ def parse_rational(text, name: str = "expression"):
     Raises
     ------
     ExpressionError
-        If the text is not a rational function of ``s`` or has non-finite
-        coefficients.
+        If the text is not a rational function of ``s``, has non-finite
+        coefficients, or exceeds :data:`MAX_LENGTH`, :data:`MAX_NESTING` or
+        :data:`MAX_DEGREE`.
 
     Examples
     --------
@@ -188,12 +222,20 @@ def parse_rational(text, name: str = "expression"):
     (array([40.]), array([1., 4., 3.]))
     """
     if isinstance(text, (int, float, np.floating, np.integer)) and not isinstance(text, bool):
-        text = repr(float(text))
+        try:
+            text = repr(float(text))
+        except OverflowError:  # an int beyond the float range
+            raise ExpressionError(f"{name}: the number is too large to be finite as a float") from None
     if not isinstance(text, str):
         raise ExpressionError(f"{name}: expected an expression string or a number, got {type(text).__name__}")
+    if len(text) > MAX_LENGTH:
+        # the text itself is not echoed: it is long
+        raise ExpressionError(f"{name}: expression is {len(text)} characters long, more than {MAX_LENGTH}")
     if text.strip().lower() in ("nan", "inf", "-inf", "+inf", "infinity"):
         raise ExpressionError(f"{name}: cannot parse {text!r}: coefficients must be finite")
-    r = _Parser(text, name).parse()
+    # overflow to inf/nan in intermediate products is reported below as non-finite coefficients
+    with np.errstate(all="ignore"):
+        r = _Parser(text, name).parse()
     if not np.all(np.isfinite(r.num)) or not np.all(np.isfinite(r.den)):
         raise ExpressionError(f"{name}: cannot parse {text!r}: coefficients must be finite")
     lead = r.den[0]

@@ -4,7 +4,9 @@
   Bruinsma–Steinbuch): exact to a relative tolerance, with the peak frequency.
 * :func:`hinf_norm_sweep` — dense frequency sweep; a cross-check only.
 * :func:`h2_norm` — controllability Gramian from a Lyapunov equation (eq. 13).
-* :func:`h2_norm_impulse` — energy of the impulse response; a cross-check only.
+* :func:`h2_norm_impulse` — energy of the impulse response, sampled exactly
+  with a step that doubles as the fast modes die out (stiff loops included);
+  a cross-check only.
 """
 
 from __future__ import annotations
@@ -28,7 +30,13 @@ def is_stable(sys, margin: float = 0.0) -> bool:
 
 
 def freqresp_matrix(sys, omega) -> np.ndarray:
-    """Frequency response ``G(jω)`` as an array of shape (len(ω), p, m)."""
+    """Frequency response ``G(jω)`` as an array of shape (len(ω), p, m).
+
+    At a frequency where jωI − A is exactly singular to working precision (a
+    pole on the jω-axis, or one that rounding puts there) every entry is
+    ``inf``: the response is unbounded, which norm tests must read as "too
+    large", never as "small".
+    """
     A, B, C, D = _abcd(sys)
     n = A.shape[0]
     omega = np.atleast_1d(np.asarray(omega, float))
@@ -38,7 +46,17 @@ def freqresp_matrix(sys, omega) -> np.ndarray:
     H, Q = la.hessenberg(A, calc_q=True)
     Bq, Cq = Q.T @ B, C @ Q
     M = 1j * omega[:, None, None] * np.eye(n)[None] - H[None]
-    return Cq[None] @ np.linalg.solve(M, np.broadcast_to(Bq, (omega.size, *Bq.shape))) + D[None]
+    try:
+        return Cq[None] @ np.linalg.solve(M, np.broadcast_to(Bq, (omega.size, *Bq.shape))) + D[None]
+    except np.linalg.LinAlgError:
+        pass  # some frequency is singular: solve one by one
+    G = np.empty((omega.size, *D.shape), complex)
+    for k in range(omega.size):
+        try:
+            G[k] = Cq @ np.linalg.solve(M[k], Bq) + D
+        except np.linalg.LinAlgError:
+            G[k] = np.inf
+    return G
 
 
 def _on_axis(lam):
@@ -65,9 +83,13 @@ def _probe_grid(A):
 
 
 def sigma_max(sys, omega) -> np.ndarray:
-    """Largest singular value of G(jω) on a frequency grid."""
+    """Largest singular value of G(jω) on a frequency grid; ``inf`` where G(jω) is not finite."""
     G = freqresp_matrix(sys, omega)
-    return np.linalg.svd(G, compute_uv=False)[:, 0]
+    finite = np.all(np.isfinite(G), axis=(1, 2))
+    out = np.full(G.shape[0], np.inf)
+    if np.any(finite):
+        out[finite] = np.linalg.svd(G[finite], compute_uv=False)[:, 0]
+    return out
 
 
 _sigma_max = sigma_max
@@ -130,6 +152,8 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
     s = _sigma_max(sys, cand)
     k = int(np.argmax(s))
     lb, wpk = float(s[k]), float(cand[k])
+    if not np.isfinite(lb):  # a pole on the jω-axis to rounding
+        return float("inf"), wpk
     if dmax >= lb:
         lb, wpk = dmax, float("inf")
     if lb == 0.0:
@@ -148,6 +172,8 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
         if s[k] <= lb * (1.0 + rtol):
             return _refine(sys, lb, wpk)
         lb, wpk = float(s[k]), float(mids[k])
+        if not np.isfinite(lb):
+            return float("inf"), wpk
     return float(lb), wpk
 
 
@@ -194,28 +220,68 @@ def h2_norm(sys) -> float:
     return float(np.sqrt(max(np.trace(C @ Wc @ C.T), 0.0)))
 
 
-def h2_norm_impulse(sys, t_final: float | None = None, n: int = 200001) -> float:
-    """H2 norm as the energy of the impulse response (cross-check of :func:`h2_norm`)."""
-    A, B, C, D = _abcd(sys)
-    if t_final is None:
-        slow = -np.max(np.linalg.eigvals(A).real)
-        t_final = min(40.0 / slow, 1e6)
-    t = np.linspace(0.0, t_final, n)
-    dt = t[1] - t[0]
-    fastest = float(np.max(np.abs(np.linalg.eigvals(A))))
-    if fastest * dt > 0.5:
-        raise ValueError(
-            f"n: a uniform grid of {n} points over {t_final:g} s cannot resolve the fastest mode "
-            f"({fastest:.3g} rad/s); use auvlib.theory.h2_norm_impulse_multirate for stiff systems"
-        )
-    Phi = la.expm(A * dt)
-    x = B.copy()
-    e = np.empty(n)
-    for k in range(n):
-        y = C @ x
-        e[k] = np.sum(y * y)
-        x = Phi @ x
-    return float(np.sqrt(np.trapezoid(e, dx=dt)))
+def h2_norm_impulse(sys, rtol_step: float = 0.05, steps_per_block: int = 1000, decay: float = 40.0) -> float:
+    """H2 norm as the energy of the impulse response g(t) = C e^{At} B (eq. 13); a cross-check of :func:`h2_norm`.
+
+    g is sampled exactly (one matrix exponential per block) and integrated
+    by Simpson's rule on blocks of ``steps_per_block`` equal steps; the step
+    starts at ``rtol_step``/|λ|max and doubles from block to block, until the
+    slowest mode has decayed by e^{-decay}.  A uniform grid cannot resolve a
+    stiff loop (closed-loop poles from ~1e-4 to ~1e3 rad/s here) with any
+    reasonable number of points; this one costs a few tens of thousands of
+    matrix–vector products.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    rtol_step : float
+        First step times the largest pole modulus (resolution of the fastest mode).
+    steps_per_block : int
+        Steps per block of constant step (rounded up to an even number for Simpson's rule).
+    decay : float
+        The integration stops at ``decay``/|Re λ|slowest.
+
+    Returns
+    -------
+    float
+        ‖sys‖₂; ``inf`` for a nonzero D (the impulse response has a delta)
+        or a system that is not asymptotically stable; 0 without states.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = ct.ss(ct.tf([1.0], [1.0, 1.0]))
+    >>> abs(h2_norm_impulse(G) / h2_norm(G) - 1) < 1e-6
+    True
+    """
+    A, B, C, D = (np.atleast_2d(M) for M in _abcd(sys))
+    if D.size and np.any(np.abs(D) > 0):
+        return float("inf")
+    if A.size == 0:
+        return 0.0
+    lam = np.linalg.eigvals(A)
+    if np.max(lam.real) >= 0:
+        return float("inf")
+    dt = rtol_step / float(np.max(np.abs(lam)))
+    t_end = decay / float(-np.max(lam.real))
+    X = B.copy()
+    t, energy = 0.0, 0.0
+    nb = int(steps_per_block) + (int(steps_per_block) % 2)
+    wts = np.ones(nb + 1)
+    wts[1:-1:2], wts[2:-1:2] = 4.0, 2.0
+    while t < t_end:
+        Phi = la.expm(A * dt)
+        e = np.empty(nb + 1)
+        for k in range(nb + 1):
+            y = C @ X
+            e[k] = float(np.sum(y * y))
+            if k < nb:
+                X = Phi @ X
+        energy += dt / 3.0 * float(wts @ e)
+        t += nb * dt
+        dt *= 2.0  # the fast modes have died out over this block
+    return float(np.sqrt(energy))
 
 
 def hinf_norm_below(sys, gamma: float, rtol: float = 1e-2) -> bool:

@@ -85,7 +85,28 @@ def test_h2_matches_paper_and_python_control(h2, paper):
 
 def test_h2_norm_two_ways(h2):
     cl = h2.P.lft(h2.K)
-    assert h2_norm(cl) == pytest.approx(h2_norm_impulse(cl, n=20001, t_final=60.0), rel=2e-3)
+    assert h2_norm(cl) == pytest.approx(h2_norm_impulse(cl), rel=2e-3)
+
+
+def test_h2_norm_impulse_resolves_the_stiff_hinf_loop(hinf):
+    # poles from the regularised integrator (~ε) to the fast controller pole: no uniform grid resolves both
+    cl = hinf.P.lft(hinf.K)
+    mags = np.abs(np.linalg.eigvals(cl.A))
+    assert mags.max() / mags.min() > 1e6
+    assert h2_norm_impulse(cl) == pytest.approx(h2_norm(cl), rel=1e-5)
+
+
+@pytest.mark.parametrize("wn, zeta", [(1.0, 0.1), (30.0, 0.05), (0.01, 0.7)])
+def test_h2_norm_impulse_closed_form(wn, zeta):
+    from auvlib import theory
+
+    assert h2_norm_impulse(theory.second_order(wn, zeta)) == pytest.approx(theory.second_order_h2(wn, zeta), rel=1e-6)
+
+
+def test_h2_norm_impulse_infinite_cases():
+    assert h2_norm_impulse(ct.ss(ct.tf([1.0, 0.0], [1.0, 1.0]))) == np.inf  # D = 1: the impulse response has a delta
+    assert h2_norm_impulse(ct.ss(ct.tf([1.0], [1.0, -1.0]))) == np.inf  # unstable
+    assert h2_norm_impulse(ct.ss(ct.tf([1.0], [1.0, 0.0]))) == np.inf  # integrator: not asymptotically stable
 
 
 @pytest.mark.parametrize("speed", [1.0, 2.0, 4.0])
