@@ -13,7 +13,8 @@ samples.
   s): exact (zero-order-hold, exact for a step) discretisation by a batched
   matrix exponential of ``[[A, B], [0, 0]]·dt`` (:func:`batched_expm`, the
   Padé scaling-and-squaring algorithm of ``scipy.linalg.expm`` vectorised
-  over the stack).  The recursion ``x_{k+1} = Φ x_k + Γ`` is evaluated for all samples
+  over the stack; ``scipy.linalg.expm`` accepts the stack too but loops
+  over it in Python, 1.5–2× slower here).  The recursion ``x_{k+1} = Φ x_k + Γ`` is evaluated for all samples
   at once in blocks of ``m`` steps, ``y_{bm+j} = (C_a P^{bm}) (P^j e)``, where
   both factors are built by doubling; this is the same recursion with
   ~2 log2(m) batched matrix products instead of one per time step.
@@ -327,8 +328,17 @@ def batched_expm(M) -> np.ndarray:
     Scaling and squaring with the degree-13 Padé approximant (Higham 2005;
     scaling chosen from norms of matrix powers as in Al-Mohy & Higham 2009,
     the algorithm behind ``scipy.linalg.expm``), vectorised over the stack; each
-    matrix gets its own scaling, so a result does not depend on the stack.  ``scipy.linalg.expm`` accepts stacks too but
-    loops over them, which is ~50× slower for 9×9 matrices.
+    matrix gets its own scaling, so a result does not depend on the stack.
+
+    Kept instead of ``scipy.linalg.expm`` (scipy 1.17 accepts (..., n, n) but
+    runs its Python loop per matrix) because it is faster on this problem,
+    measured on the 2-core study machine (minimum of 15 interleaved runs;
+    ``benchmarks/bench_montecarlo.py --expm`` repeats it): a 500-sample chunk
+    of 9×9 closed-loop matrices takes 5.1 ms against 9.3 ms (dt = 0.01 s)
+    and 5.1 ms against 7.5 ms (fine grid, dt = 5e-5 s); 10 000 random 8×8
+    matrices 70 ms against 147 ms; :func:`monte_carlo` on 10 000 samples
+    1.30 s against 1.57 s.  The two agree to 4e-13 relative at dt = 0.01 s
+    (``tests/test_robust.py`` checks 1e-9).
     """
     A = np.asarray(M, float)
     n = A.shape[-1]
@@ -517,6 +527,11 @@ def _golden_max(fun, lo, hi, iters=32):
     """Vectorised golden-section maximisation of ``fun`` on ``[lo, hi]`` (elementwise arrays).
 
     Returns the best point seen and its value.
+
+    Kept instead of ``scipy.optimize.minimize_scalar(method="bounded")``, which is scalar: one
+    search per sample and loop function (2 × 500 per chunk) took 2.2 s against 15 ms for this
+    vectorised search (34 evaluations of ``fun`` on all 1000 intervals at once), 150× slower, for
+    the same peaks (to 6e-13 relative, neither method higher throughout).
     """
     a, b = lo.copy(), hi.copy()
     c = b - _GOLD * (b - a)

@@ -9,9 +9,10 @@
   :func:`worst_case_input_gain` — eq. 12 read literally: the ratio of output to
   input energy for the worst sinusoid, computed by exact propagation (no ODE
   solver, no frequency response).
-* :func:`h2_norm_impulse_multirate` — eq. 13 as the energy of the impulse
-  response, sampled exactly with a step that doubles as the fast modes die
-  out, so stiff closed loops (poles from 1e-4 to 1e3 rad/s) are handled.
+* eq. 13 as the energy of the impulse response is
+  :func:`auvlib.norms.h2_norm_impulse` (sampled exactly with a step that
+  doubles as the fast modes die out, so stiff closed loops with poles from
+  1e-4 to 1e3 rad/s are handled).
 
 Nothing here calls the synthesis code.
 """
@@ -228,52 +229,6 @@ def sinusoid_response(sys, omega: float, v, t_final: float, n: int = 2001):
     return {"t": t, "w": X @ Hin.T, "z": X @ Hz.T}
 
 
-# ---------------------------------------------------------------- eq. 13 in the time domain
-
-
-def h2_norm_impulse_multirate(sys, rtol_step: float = 0.05, steps_per_block: int = 1000, decay: float = 40.0):
-    """H2 norm as the energy of the impulse response g(t) = C e^{At} B (eq. 13).
-
-    g is sampled exactly (matrix exponential) and integrated by Simpson's
-    rule on blocks of ``steps_per_block`` equal steps; the step starts at
-    ``rtol_step``/|λ|max and doubles from block to block, until the slowest
-    mode has decayed by e^{-decay}.  A uniform grid cannot resolve a loop
-    whose poles span seven decades; this one costs a few tens of thousands
-    of matrix–vector products.
-
-    Returns
-    -------
-    float
-        ``inf`` for a nonzero D (the impulse response has a delta) or an
-        unstable system.
-    """
-    A, B, C, D = _abcd(sys)
-    if np.any(np.abs(D) > 0):
-        return float("inf")
-    lam = np.linalg.eigvals(A)
-    if np.max(lam.real) >= 0:
-        return float("inf")
-    dt = rtol_step / float(np.max(np.abs(lam)))
-    t_end = decay / float(-np.max(lam.real))
-    X = B.copy()
-    t, energy = 0.0, 0.0
-    nb = steps_per_block + (steps_per_block % 2)
-    wts = np.ones(nb + 1)
-    wts[1:-1:2], wts[2:-1:2] = 4.0, 2.0
-    while t < t_end:
-        Phi = la.expm(A * dt)
-        e = np.empty(nb + 1)
-        for k in range(nb + 1):
-            y = C @ X
-            e[k] = float(np.sum(y * y))
-            if k < nb:
-                X = Phi @ X
-        energy += dt / 3.0 * float(wts @ e)
-        t += nb * dt
-        dt *= 2.0
-    return math.sqrt(energy)
-
-
 # ---------------------------------------------------------------- SLICOT's assumptions on P
 
 
@@ -312,12 +267,17 @@ def decade(x: float) -> str:
     return f"1e{k:+03d} <= x < 1e{k + 1:+03d}"
 
 
-def format_roots(roots, sig: int = 4, atol: float = 1e-9) -> str:
+def format_roots(roots, sig: int = 4, atol: float = 1e-9, far: float | None = None) -> str:
     """Poles or zeros as a short string, fastest last, complex pairs as ``a ± bj``.
 
     Parts smaller than ``atol`` (relative to max(1, |root|)) print as 0, so
     round-off such as −9e-17 does not make the output machine dependent.
+    Roots of modulus above ``far`` (far outside the bandwidth, ill-conditioned)
+    print with the digits of kind ``"fast"`` in :mod:`auvlib.digits`.
     """
+    from .digits import sig as kind_digits
+
+    sig_far = min(sig, kind_digits("fast"))
     r = np.asarray(roots, complex)
     r = r[np.argsort(np.abs(r), kind="stable")]
     out, used = [], np.zeros(r.size, bool)
@@ -326,6 +286,11 @@ def format_roots(roots, sig: int = 4, atol: float = 1e-9) -> str:
             continue
         used[i] = True
         tol = atol * max(1.0, abs(z))
+        if far is not None and abs(z) > far:
+            pair = [k for k in range(i + 1, r.size) if not used[k] and abs(r[k] - np.conj(z)) <= 1e-6 * abs(z)][:1]
+            used[pair] = True
+            out.append(format_roots(r[[i, *pair]], sig=sig_far, atol=atol))
+            continue
         re = 0.0 if abs(z.real) <= tol else z.real
         im = 0.0 if abs(z.imag) <= tol else z.imag
         if im == 0.0:
@@ -353,7 +318,6 @@ __all__ = [
     "sinusoid_energy_gain",
     "worst_case_input_gain",
     "sinusoid_response",
-    "h2_norm_impulse_multirate",
     "output_injection_poles",
     "decade",
 ]

@@ -18,10 +18,14 @@ CASES = [
     ("pure H-inf, all outputs", {"h2_channels": ()}),
     ("pure H2, all outputs", {"hinf_channels": ()}),
     ("weighted, all | all", {}),
-    *[(f"weighted, {'+'.join(hi)} | {'+'.join(h2)}", {"hinf_channels": hi, "h2_channels": h2})
-      for hi, h2 in MATLAB_PARTITIONS[:3]],
-    ("min H2 s.t. gamma <= 1.5, z1 | z2+z3",
-     {"hinf_channels": ("z1",), "h2_channels": ("z2", "z3"), "objective": "min_h2", "gamma_bound": 1.5}),
+    *[
+        (f"weighted, {'+'.join(hi)} | {'+'.join(h2)}", {"hinf_channels": hi, "h2_channels": h2})
+        for hi, h2 in MATLAB_PARTITIONS[:3]
+    ],
+    (
+        "min H2 s.t. gamma <= 1.5, z1 | z2+z3",
+        {"hinf_channels": ("z1",), "h2_channels": ("z2", "z3"), "objective": "min_h2", "gamma_bound": 1.5},
+    ),
 ]
 
 
@@ -40,10 +44,14 @@ def main(repeats: int = 7):
         cold, d = timed(kw)
         ts = [timed(kw)[0] for _ in range(repeats)]
         all_warm += ts
-        print(f"{name:42s} {cold * 1e3:8.1f} {statistics.median(ts) * 1e3:10.1f} {min(ts) * 1e3:8.1f} "
-              f"{len(d.info['passes']):6d}")
-    print(f"median over all warm designs: {statistics.median(all_warm) * 1e3:.1f} ms "
-          f"({len(all_warm)} designs; goal < 500 ms)")
+        print(
+            f"{name:42s} {cold * 1e3:8.1f} {statistics.median(ts) * 1e3:10.1f} {min(ts) * 1e3:8.1f} "
+            f"{len(d.info['passes']):6d}"
+        )
+    print(
+        f"median over all warm designs: {statistics.median(all_warm) * 1e3:.1f} ms "
+        f"({len(all_warm)} designs; goal < 500 ms)"
+    )
 
 
 if __name__ == "__main__":
