@@ -9,6 +9,7 @@ from __future__ import annotations
 import copy
 from functools import cache
 
+from .digits import shown
 from .params import paper_values
 
 #: Relative difference up to which a number counts as reproduced.
@@ -96,7 +97,7 @@ def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
             f"γ_opt = {d.gamma_opt:.5g} (bisection, ε = {d.shift:g}); the paper's γ is "
             f"{(pv['hinf_gamma']['value'] / d.gamma_opt - 1) * 100:.2f} % above it, as a γ-iteration stopped at "
             f"MATLAB's tolerance returns. Reproduced value: γ = {d.backoff:g}·γ_opt, verified ‖CL‖∞ = "
-            f"{v.hinf_norm:.5g} on the exact plant.",
+            f"{shown(v.hinf_norm)} on the exact plant.",
         )
     )
     rows.append(
@@ -105,7 +106,8 @@ def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
             float(r["reduced"].K.nstates),
             "explained",
             f"The central controller has {d.controller_order} states (= order of the generalised plant). "
-            f"Removing its fastest pole ({v.controller_fastest_pole:.4g} rad/s, which runs off to −∞ as γ → γ_opt) by "
+            f"Removing its fastest pole ({shown(v.controller_fastest_pole, 'fast')} rad/s, which runs off to −∞ "
+            "as γ → γ_opt) by "
             f"residualisation leaves {r['reduced'].K.nstates} states with ‖CL‖∞ = {vr.hinf_norm:.4g} "
             f"({'< 1, eq. 16 still met' if vr.hinf_norm < 1 else '≥ 1, eq. 16 violated'}); balanced truncation "
             "to the same order does not keep ‖CL‖∞ < 1 (see the mixed-sensitivity chapter).",
@@ -116,7 +118,7 @@ def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
             "hinf_norm_below_one",
             v.hinf_norm,
             "reproduced" if v.hinf_norm < 1 and v.closed_loop_stable else "not reproduced",
-            f"Measured ‖[W1 S; W2 KS; W3 T]‖∞ = {v.hinf_norm:.5g} < 1 with a stable loop on the exact plant "
+            f"Measured ‖[W1 S; W2 KS; W3 T]‖∞ = {shown(v.hinf_norm)} < 1 with a stable loop on the exact plant "
             "(the paper states only that the norm is below one; the row compares with the bound 1).",
         )
     )
@@ -227,7 +229,8 @@ def _mixed_rows():
             "mixed_step_final_value",
             c["step_30s"],
             "not reproduced",
-            f"30-s step values of all stable searched designs lie in [{lo:.3g}, {hi:.4g}]; none is within "
+            f"30-s step values of all stable searched designs lie in "
+            f"[{'≈ 0' if lo < 1e-3 else shown(lo)}, {shown(hi)}]; none is within "
             "0.05 of the paper's. With unity feedback around an integrating plant every stable loop "
             "settles at exactly 1 m; 1.5 m would need a DC loop gain of −3, i.e. an unstable loop.",
         ),

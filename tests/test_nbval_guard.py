@@ -23,7 +23,12 @@ CASES = [
 
 
 def _tamper(nb, marker):
-    for cell in nb["cells"]:
+    """Edit the first digit after ``marker``; drop the cells after the edited one.
+
+    nbval executes cells in order, so the cells after the edited one cannot affect
+    whether it catches the edit; not running them keeps the test cheap.
+    """
+    for k, cell in enumerate(nb["cells"]):
         for out in cell.get("outputs", []):
             text = "".join(out.get("text", []))
             i = text.find(marker)
@@ -33,6 +38,7 @@ def _tamper(nb, marker):
             digit = text[m.start()]
             text = text[: m.start()] + str((int(digit) + 1) % 10) + text[m.start() + 1 :]
             out["text"] = text
+            del nb["cells"][k + 1 :]
             return True
     return False
 
