@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from auvlib import diagrams, figures, theory
+from auvlib.digits import shown
 from auvlib.norms import h2_norm, h2_norm_impulse, hinf_norm, hinf_norm_sweep
 from auvlib.synthesis import (
     DEFAULT_BACKOFF,
@@ -179,15 +180,18 @@ curves["G0 at ω_peak/2"] = (T_half, theory.sinusoid_energy_gain(G0, w_half, np.
 pd.DataFrame(
     {
         "periods": [3, 10, 30, 100, 300, 1000],
-        "oscillator: gain/‖G0‖∞": [f"{x:.4g}" for x in curves["G0, worst case"][1]],
-        "closed loop: gain/‖CL‖∞": [f"{x:.4g}" for x in curves["closed loop, worst case"][1]],
+        "oscillator: gain/‖G0‖∞": [shown(x) for x in curves["G0, worst case"][1]],
+        "closed loop: gain/‖CL‖∞": [shown(x, "fast") for x in curves["closed loop, worst case"][1]],
     }
 ).set_index("periods")
 
 # %%
 s_max, v, u = theory.worst_case_direction(CL, hinf_norm(CL)[1])
 share = np.abs(u) ** 2
-print("closed loop at its peak: share of the output energy in W1 S, W2 KS, W3 T =", np.round(share, 3))
+print(
+    "closed loop at its peak: share of the output energy in W1 S, W2 KS, W3 T =",
+    ", ".join(shown(x, "fast") for x in share),
+)
 print(f"oscillator at ω_peak/2 after 300 periods: gain/‖G0‖∞ = {curves['G0 at ω_peak/2'][1][-1]:.4g}")
 print(f"|G0(j ω_peak/2)| / ‖G0‖∞ = {theory.sigma_max(G0, [w_half])[0] / n0:.4g}")
 
@@ -211,10 +215,9 @@ fig = figures.worst_case_input_figure(
 # $z$ of a causal system it is $\int_0^\infty z^Tz\,dt$.) The H2 norm of a system is the energy of its impulse
 # response, $\|G\|_2^2 = \int_0^\infty \mathrm{tr}\,g(t)^Tg(t)\,dt$ with $g(t) = Ce^{At}B$, and equals
 # $\mathrm{tr}(CW_cC^T)$ with the controllability Gramian from $AW_c + W_cA^T + BB^T = 0$
-# (`auvlib.norms.h2_norm`). The impulse-response energy is computed by `auvlib.norms.h2_norm_impulse` (one
-# uniform grid) and by `auvlib.theory.h2_norm_impulse_multirate`, which samples $g$ exactly and doubles its
-# step as the fast modes die out: the closed loop has poles from about $10^{-4}$ to $10^{3}$ rad/s, which no
-# single uniform grid of reasonable size resolves.
+# (`auvlib.norms.h2_norm`). The impulse-response energy is computed by `auvlib.norms.h2_norm_impulse`, which
+# samples $g$ exactly and doubles its step as the fast modes die out: the closed loop has poles from about
+# $10^{-4}$ to $10^{3}$ rad/s, which no single uniform grid of reasonable size resolves.
 
 # %%
 h2_rows = [
@@ -222,24 +225,24 @@ h2_rows = [
         "system": "oscillator G0",
         "closed form": f"{theory.second_order_h2(1.0, 0.1):.4g}",
         "Lyapunov": f"{h2_norm(G0):.4g}",
-        "impulse energy (uniform grid)": f"{h2_norm_impulse(G0):.4g}",
-        "impulse energy (multirate)": f"{theory.h2_norm_impulse_multirate(G0):.4g}",
+        "impulse energy": f"{h2_norm_impulse(G0):.4g}",
     },
     {
         "system": "closed loop [W1 S; W2 KS; W3 T]",
         "closed form": "—",
         "Lyapunov": f"{h2_norm(CL):.4g}",
-        "impulse energy (uniform grid)": "—",
-        "impulse energy (multirate)": f"{theory.h2_norm_impulse_multirate(CL):.4g}",
+        "impulse energy": f"{h2_norm_impulse(CL):.4g}",
     },
 ]
 pd.DataFrame(h2_rows).set_index("system").transpose().rename_axis("H2 norm")
 
 # %%
-l2, i2 = h2_norm(CL), theory.h2_norm_impulse_multirate(CL)
+l2, i2 = h2_norm(CL), h2_norm_impulse(CL)
 print(f"closed loop: |Lyapunov − impulse energy| / Lyapunov < 1e-5: {abs(l2 - i2) / l2 < 1e-5}")
 for i, name in enumerate(("W1 S", "W2 KS", "W3 T")):
-    print(f"  H2 norm of the channel r → {name}: {h2_norm(CL[i, 0]):.4g}")
+    # KS carries the controller's fast pole: fewer digits hold there
+    kind = "controller" if name == "W2 KS" else "robust"
+    print(f"  H2 norm of the channel r → {name}: {shown(h2_norm(CL[i, 0]), kind)}")
 
 # %% [markdown]
 # The two H2 computations agree. The H2 norm of the H∞ closed loop is much larger than its H∞ norm, and the
@@ -273,7 +276,7 @@ for r in (0.99, 1.001, DEFAULT_BACKOFF, 1.05, 1.5):
         {
             "γ / γ_opt": r,
             "hinf_controller accepts": accepted,
-            "fastest K pole (rad/s)": f"{v.controller_fastest_pole:.3g}",
+            "fastest K pole (rad/s)": shown(v.controller_fastest_pole, "fast"),
             "loop stable": v.closed_loop_stable,
             "‖CL‖∞ / γ": f"{v.hinf_norm / g:.4f}" if v.closed_loop_stable else "∞",
         }
@@ -312,7 +315,7 @@ pd.DataFrame(
         {
             "shift ε (rad/s)": f"{eps:g}",
             "γ_opt": f"{g:.4g}",
-            "relative change vs ε = 1e-4": f"{(g - g_ref) / g_ref:.1e}" if abs(g - g_ref) >= 1e-5 * g_ref else "< 1e-5",
+            "relative change vs ε = 1e-4": f"{(g - g_ref) / g_ref:.1e}" if abs(g - g_ref) >= 1e-4 * g_ref else "< 1e-4",
         }
         for eps, g in gv
     ]
@@ -329,7 +332,7 @@ K_opt, _ = central_controller(design.P, design.gamma_opt * (1 + 1e-9))
 fast_opt = float(np.max(np.abs(np.linalg.eigvals(K_opt.A))))
 fast_def = float(np.max(np.abs(np.linalg.eigvals(design.K.A))))
 print(f"γ = γ_opt (1 + 1e-9):  fastest controller pole |p| > 1e6 rad/s: {fast_opt > 1e6}")
-print(f"γ = {DEFAULT_BACKOFF:g} γ_opt:         fastest controller pole |p| = {fast_def:.4g} rad/s")
+print(f"γ = {DEFAULT_BACKOFF:g} γ_opt:         fastest controller pole |p| = {shown(fast_def, 'fast')} rad/s")
 print(f"ratio of the two > 1e3: {fast_opt / fast_def > 1e3}")
 
 # %% [markdown]

@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from auvlib import analysis, figures, mixed, params
+from auvlib.digits import bound, shown
 from auvlib.loops import loop_functions
 from auvlib.synthesis import h2_design, hinf_design
 from auvlib.verify import verify_design
@@ -94,7 +95,8 @@ print(f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma
 #
 # Solved exactly as published (`formulation="plain"`), these LMIs stall on the paper's plant. Below: the
 # pure-H∞ and pure-H2 problems posed through the mixed LMIs, against the Riccati optima of the H∞ theory
-# chapter, with the condition number of the Lyapunov variable at the solution.
+# chapter, with the condition number of the Lyapunov variable at the solution (a stalled solve is not repeatable to
+# the digit, so its excess and condition number are printed as their order of magnitude).
 
 # %%
 val = mixed.lmi_validation()
@@ -103,17 +105,17 @@ pd.DataFrame(
     [
         {
             "problem (paper's plant, all three outputs)": "pure H∞: γ",
-            "plain LMI": f"{plain['hinf_lmi']:.4g}",
+            "plain LMI": shown(plain["hinf_lmi"], "fast"),
             "Riccati": f"{val['paper']['hinf_riccati']:.4g}",
-            "relative excess": f"{plain['hinf_rel_err']:.2g}",
-            "cond(Lyapunov)": f"{plain['hinf_cond']:.1e}",
+            "relative excess": bound(plain["hinf_rel_err"]),
+            "cond(Lyapunov)": bound(plain["hinf_cond"]),
         },
         {
             "problem (paper's plant, all three outputs)": "pure H2: ν",
             "plain LMI": f"{plain['h2_lmi']:.4g}",
             "Riccati": f"{val['paper']['h2_riccati']:.4g}",
-            "relative excess": f"{plain['h2_rel_err']:.1e}",
-            "cond(Lyapunov)": f"{plain['h2_cond']:.1e}",
+            "relative excess": bound(plain["h2_rel_err"]),
+            "cond(Lyapunov)": bound(plain["h2_cond"]),
         },
     ]
 ).set_index("problem (paper's plant, all three outputs)")
@@ -169,7 +171,7 @@ for plant, label in (("paper", "paper, eq. 18"), ("textbook", "S&P Ex. 2.11")):
             "problem": "pure H∞: γ_opt",
             "LMI": f"{v['hinf_lmi']:.4g}",
             "Riccati": f"{v['hinf_riccati']:.4g}",
-            "relative difference": f"{v['hinf_rel_err']:.0e}",
+            "relative difference": bound(v["hinf_rel_err"], floor=1e-5),
         }
     )
     rows.append(
@@ -178,7 +180,7 @@ for plant, label in (("paper", "paper, eq. 18"), ("textbook", "S&P Ex. 2.11")):
             "problem": "pure H2: ‖T‖₂ (exact plant)",
             "LMI": f"{v['h2_lmi']:.4g}",
             "Riccati": f"{v['h2_riccati']:.4g}",
-            "relative difference": f"{v['h2_rel_err']:.0e}",
+            "relative difference": bound(v["h2_rel_err"], floor=1e-5),
         }
     )
     if plant == "paper":
@@ -188,7 +190,7 @@ for plant, label in (("paper", "paper, eq. 18"), ("textbook", "S&P Ex. 2.11")):
                 "problem": "pure H2: ‖T‖₂ (regularised plant)",
                 "LMI": f"{v['h2_lmi']:.4g}",
                 "Riccati": f"{v['h2_riccati_regularised']:.4g}",
-                "relative difference": f"{v['h2_rel_err_regularised']:.0e}",
+                "relative difference": bound(v["h2_rel_err_regularised"], floor=1e-5),
             }
         )
 pd.DataFrame(rows).set_index(["plant", "problem"])
@@ -231,8 +233,8 @@ chans = sorted(set(pure_hinf.index) | set(pure_h2.index), key=lambda c: (c.count
 
 
 def fmt_norm(x):
-    """4 significant digits; optima at the solver's accuracy (K → 0 is optimal) as ≈ 0."""
-    return "≈ 0" if x < 1e-3 else f"{x:.4g}"
+    """An optimum: ≈ 0 where K → 0 is optimal, < 0.1 where only the pole disk bounds it."""
+    return "≈ 0" if x < 1e-3 else "< 0.1" if x < 0.1 else shown(x)
 
 
 pd.DataFrame(
@@ -247,7 +249,8 @@ pd.DataFrame(
 # %% [markdown]
 # Any H2 channel containing $z_1$ together with $z_2$ or $z_3$, and in particular the whole stack, has an H2
 # optimum above $\nu_p$: no controller at all has the paper's two norm on those channels. The channels left are
-# $z_1$ alone (whose H2 optimum is small: with no control penalty the loop can be made very fast) and channels
+# $z_1$ alone (whose optima are small: with no control penalty the loop can be made very fast, so only the
+# pole disk and the solver's tolerance set them, and the table prints the bound "< 0.1") and channels
 # without $z_1$, for which $K = 0$ is optimal ("≈ 0": the optimum is zero to the solver's accuracy). The
 # designs closest to the paper's point:
 
@@ -342,7 +345,7 @@ for label, d in designs.items():
             "rise time (s)": f"{m.rise_time:.2g}",
             "z(30 s) (m)": f"{m.final_value:.4g}",
             "peak |δs| (deg)": f"{np.degrees(m.peak_control):.3g}",
-            "fastest closed-loop pole (rad/s)": f"{np.max(np.abs(loop_functions(d.plant, d.K).poles)):.3g}",
+            "fastest closed-loop pole, decade (rad/s)": bound(np.max(np.abs(loop_functions(d.plant, d.K).poles))),
         }
     )
 pd.DataFrame(rows).set_index("controller")
@@ -458,7 +461,7 @@ pd.DataFrame(
             "z(30 s) (m)": f"{mixed.step_value(d):.4g}",
             "regularised T(0)": f"{mixed.dc_gain_regularised(d):.4g}",
             "z(10⁷ s) (m)": f"{mixed.step_value(d, 1e7):.4f}",
-            "slowest closed-loop pole (rad/s)": f"{verify_design(d).slowest_pole:.3g}",
+            "slowest closed-loop pole (rad/s)": shown(verify_design(d).slowest_pole, "fast"),
             "controller stable": verify_design(d).controller_stable,
         }
         for label, d in designs.items()

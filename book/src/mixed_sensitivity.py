@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from auvlib import diagrams, figures, params, theory
+from auvlib.digits import shown, sig
 from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values, reduce_controller
 from auvlib.loops import loop_functions
 from auvlib.model import depth_plant
@@ -127,9 +128,10 @@ print(f"paper's γ lies between γ_opt and γ: {design.gamma_opt < g_paper < des
 K = design.K
 Kpoles = np.linalg.eigvals(np.asarray(K.A))
 print(f"controller order: {design.controller_order}   (paper: {paper['hinf_controller_order']:g})")
-print(f"controller poles: {theory.format_roots(Kpoles)}")
-print(f"controller zeros: {theory.format_roots(K.zeros())}")
-print(f"fastest controller pole: {np.max(np.abs(Kpoles)):.4g} rad/s")
+fast = np.argmax(np.abs(Kpoles))
+print(f"controller poles: {theory.format_roots(np.delete(Kpoles, fast))} and the fastest pole")
+print(f"controller zeros: {theory.format_roots(K.zeros(), sig=sig('controller'))}")
+print(f"fastest controller pole: {shown(abs(Kpoles[fast]), 'fast')} rad/s")
 rc = design.rcond
 print("SLICOT sb10fd reciprocal condition numbers:")
 for label, x in zip(
@@ -160,7 +162,7 @@ print(f"eigenvalues of A − B1 C2 (filter Riccati): {theory.format_roots(theory
 # %%
 v = verify_design(design)
 print(f"closed loop internally stable (exact plant): {v.closed_loop_stable}")
-print(f"slowest closed-loop pole: {v.slowest_pole:.3g} rad/s")
+print(f"slowest closed-loop pole: {shown(v.slowest_pole, 'fast')} rad/s")
 print(f"‖[W1 S; W2 KS; W3 T]‖∞ (exact plant) = {v.hinf_norm:.4g}")
 print(f"‖CL‖∞ ≤ γ (to 0.1 %): {v.norm_within_gamma}")
 print(f"‖CL‖∞ < 1 (eq. 16): {v.hinf_norm < 1}")
@@ -203,9 +205,9 @@ fig = figures.weighted_closed_loop(
 
 # %%
 hsv = hankel_singular_values(K)
-print("Hankel singular values of K:", ", ".join(f"{x:.4g}" for x in hsv))
+print("Hankel singular values of K:", ", ".join(shown(x, "controller") for x in hsv))
 order = int(paper["hinf_controller_order"])
-print(f"balanced-truncation error bound for order {order}: 2 Σ discarded = {2 * hsv[order:].sum():.4g}")
+print(f"balanced-truncation error bound for order {order}: 2 Σ discarded = {shown(2 * hsv[order:].sum(), 'controller')}")
 
 # %% [markdown]
 # Each method in `auvlib.analysis.REDUCTION_METHODS` reduces $K$ to that order; the reduced controller is then
@@ -229,7 +231,7 @@ for method in REDUCTION_METHODS if design.controller_order > order else ():
             "‖CL‖∞": f"{vr.hinf_norm:.4g}",
             "‖CL‖∞ < 1": bool(vr.hinf_norm < 1),
             "‖CL‖∞ ≤ γ": bool(vr.hinf_norm <= design.gamma * (1 + 1e-3)),
-            "fastest pole (rad/s)": f"{vr.controller_fastest_pole:.4g}",
+            "fastest pole (rad/s)": shown(vr.controller_fastest_pole, "fast"),
         }
     )
 pd.DataFrame(rows).set_index("method")
@@ -258,7 +260,7 @@ fig = figures.reduced_controller_figure(
 # %%
 for method, Kr in reduced.items():
     D = float(np.asarray(Kr.D)[0, 0])
-    print(f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros())}")
+    print(f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros(), sig=sig('controller'), far=1e4)}")
 
 # ## Result
 #

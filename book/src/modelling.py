@@ -94,7 +94,8 @@ fig = figures.bode_magnitude(
 # %% [markdown]
 # The speed enters only through the kinematic gain $U$ of eq. 10 (the paper keeps the hydrodynamic
 # coefficients fixed), so the magnitude shifts by $20\log_{10}U$ dB. `auvlib.model.depth_plant(speed=U)`
-# and `python -m auvlib design --speed U` take any $U > 0$; the study uses $U = 1$ m/s as the paper does.
+# and `python -m auvlib design --speed U` take any $0 < U \le 20$ m/s (above that the model, and the
+# numbers, mean nothing for an AUV); the study uses $U = 1$ m/s as the paper does.
 #
 # ## Errata
 #

@@ -11,6 +11,7 @@ import warnings
 import numpy as np
 
 from auvlib import analysis, figures, simulate, uncertainty
+from auvlib.digits import shown
 from auvlib.loops import loop_functions
 from auvlib.params import model_data, paper_values
 from auvlib.reproduce import core_results
@@ -149,7 +150,7 @@ fig = figures.closed_loop_step_figure({"H∞, fin limited": sat}, "H∞ controll
 # %%
 dist = simulate.simulate_loop(hinf.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0)
 print(f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pole "
-      f"{res['hinf_verification'].slowest_pole:.2e} rad/s")
+      f"{shown(res['hinf_verification'].slowest_pole, 'fast')} rad/s")
 
 # %% [markdown]
 # The near-cancellation of the integrator leaves a closed-loop pole at about $-\varepsilon$: $S$ and $T$ do
@@ -180,7 +181,7 @@ fig = figures.closed_loop_step_figure({"study's design": sb, "paper's H∞": ste
 # %%
 db = simulate.simulate_loop(bd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3)
 print(f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest closed-loop pole "
-      f"{vb.slowest_pole:.2e} rad/s")
+      f"{shown(vb.slowest_pole, 'fast')} rad/s")
 
 # %% [markdown]
 # ### A better design, with disturbance rejection
@@ -200,7 +201,7 @@ sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3)
 md = analysis.step_metrics(sd["t"], sd["z"], sd["u"])
 sdl = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, fin_limit=limit)
 dd_dist = simulate.simulate_loop(dd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3)
-print(f"γ = {dd.gamma:.4g}, verified on the exact plant: {vd.ok}, slowest closed-loop pole {vd.slowest_pole:.3g} rad/s")
+print(f"γ = {dd.gamma:.4g}, verified on the exact plant: {vd.ok}, slowest closed-loop pole {shown(vd.slowest_pole, 'fast')} rad/s")
 print(f"prefiltered step: overshoot {md.overshoot:.3g} %, 2 % settling {md.settling_time:.3g} s, "
       f"z(30 s) = {md.final_value:.4g} m, peak fin {np.degrees(md.peak_control):.3g} deg; "
       f"with the fin limit z(30 s) = {sdl['z'][-1]:.4g} m")

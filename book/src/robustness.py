@@ -20,6 +20,7 @@ import warnings
 import pandas as pd
 
 from auvlib import figures, robust
+from auvlib.digits import shown
 from auvlib.mixed import mixed_design
 from auvlib.params import model_data
 from auvlib.reproduce import core_results
@@ -61,7 +62,7 @@ for name, r in reports.items():
     print(f"{name}: optimised ≥ sampled: {ok};  μ margin ≤ destabilising scale: {bracket}")
     print("    worst-case factors:",
           ", ".join(f"{k} × {v:.3g}" for k, v in r["optimised_worst_parameters"].items()))
-    print("    destabilising factors:", ", ".join(f"{k} × {v:.4g}" for k, v in r["destabilising_parameters"].items()))
+    print("    destabilising factors:", ", ".join(f"{k} × {shown(v, 'controller')}" for k, v in r["destabilising_parameters"].items()))
 
 # %% [markdown]
 # ## μ over frequency
