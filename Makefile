@@ -130,7 +130,7 @@ unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
 	  echo "unit: no test files in tests/ yet -- skipped"; \
 	else \
-	  $(BIN)/pytest -n $(JOBS) tests; \
+	  $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 tests; \
 	fi
 
 # Each notebook runs in its own kernel on one of $(JOBS) workers; the validated notebooks
@@ -153,14 +153,14 @@ nbval-portable: $(VENV_STAMP)
 	@for k in $(PORTABLE_KERNELS); do \
 	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
 	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
-	  echo "== nbval with OpenBLAS kernel: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
+	  echo "== nbval, OPENBLAS_CORETYPE=$$k, kernel in use: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
 	  "$${env[@]}" $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/ \
 	    || { echo "nbval-portable: stored outputs differ under kernel $$k"; exit 1; }; \
 	done
 
 # Opens every page of the already built book in headless Debian Chromium (/usr/bin/chromium).
 browser: sysdeps-test $(VENV_STAMP)
-	$(BIN)/pytest -p no:cacheprovider tests_browser
+	$(BIN)/pytest -p no:cacheprovider -n $(JOBS) tests_browser
 
 sysdeps-test:
 	@bash tools/system-deps.sh test

@@ -1,12 +1,26 @@
-"""nbval must catch a stored result that was edited by hand."""
+"""nbval must catch a stored result that was edited by hand.
 
+Every case edits one digit of a stored number and asks nbval's own output comparison
+(``IPyNbCell.compare_outputs``, with ``book/sanitize.cfg``) whether the edited notebook
+still matches what the chapter prints. What the chapter prints is the stored output:
+``make nbval`` checks, in the same ``make test``, that a fresh execution equals it. So
+the two together show that a fresh run would fail on the edit, without executing every
+chapter once more here. One case runs the whole pipeline end to end (nbval in a
+subprocess on the edited notebook), so that the wiring itself is tested too.
+"""
+
+import copy
 import json
 import re
 import subprocess
 import sys
+from collections import OrderedDict
 from pathlib import Path
+from types import SimpleNamespace
 
+import nbformat
 import pytest
+from nbval.plugin import IPyNbCell, coalesce_streams, get_sanitize_patterns, nocolors
 
 BOOK = Path(__file__).resolve().parent.parent / "book"
 
@@ -43,8 +57,35 @@ def _tamper(nb, marker):
     return False
 
 
+def _nbval_comparison():
+    """A stand-in for an nbval cell item: the parts ``compare_outputs`` reads."""
+    skip = ("metadata", "traceback", "prompt_number", "output_type", "name", "execution_count")
+    skip += ("application/vnd.jupyter.widget-view+json", "image/png", "image/jpeg")  # nbval's defaults
+    parent = SimpleNamespace(
+        skip_compare=skip,
+        sanitize_patterns=OrderedDict(get_sanitize_patterns((BOOK / "sanitize.cfg").read_text())),
+    )
+    item = SimpleNamespace(parent=parent, colors=nocolors, config=None)
+    item.ihook = SimpleNamespace(pytest_assertrepr_compare=lambda **kw: [])
+    item.sanitize = lambda text: IPyNbCell.sanitize(item, text)
+    item.format_output_compare = lambda *a: IPyNbCell.format_output_compare(item, *a)
+    return lambda test, ref: IPyNbCell.compare_outputs(item, test, ref)
+
+
 @pytest.mark.parametrize("name, marker", CASES)
-def test_nbval_fails_on_edited_number(tmp_path, name, marker):
+def test_nbval_comparison_fails_on_edited_number(name, marker):
+    nb = nbformat.read(BOOK / name, as_version=4)
+    edited = copy.deepcopy(nb)
+    assert _tamper(edited, marker), f"{marker!r} not found in the stored outputs of {name}"
+    compare = _nbval_comparison()
+    k = len(edited.cells) - 1  # _tamper keeps the cells up to the edited one
+    printed = coalesce_streams(nb.cells[k].outputs)
+    assert compare(printed, coalesce_streams(nb.cells[k].outputs))  # unedited: nbval passes
+    assert not compare(printed, coalesce_streams(edited.cells[k].outputs))  # edited: nbval fails
+
+
+@pytest.mark.parametrize("name, marker", CASES[:1])
+def test_nbval_fails_on_edited_number_end_to_end(tmp_path, name, marker):
     nb = json.loads((BOOK / name).read_text())
     assert _tamper(nb, marker), f"{marker!r} not found in the stored outputs of {name}"
     copy = tmp_path / name
