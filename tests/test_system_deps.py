@@ -3,6 +3,7 @@
 import os
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -11,10 +12,23 @@ SCRIPT = Path(__file__).resolve().parents[1] / "tools" / "system-deps.sh"
 
 
 def run(*args, env=None, user=None):
-    cmd = ["bash", str(SCRIPT), *args]
+    script = SCRIPT
+    if user is not None:
+        # the checkout may sit in a folder only root can read (e.g. made by mktemp -d)
+        folder = tempfile.mkdtemp()
+        os.chmod(folder, 0o755)
+        script = Path(shutil.copy(SCRIPT, folder))
+        script.chmod(0o755)
+    cmd = ["bash", str(script), *args]
     if user is not None:
         cmd = ["setpriv", f"--reuid={user}", f"--regid={user}", "--clear-groups", *cmd]
-    return subprocess.run(cmd, capture_output=True, text=True, env={**os.environ, **(env or {})}, timeout=60)
+    try:
+        return subprocess.run(
+            cmd, capture_output=True, text=True, env={**os.environ, **(env or {})}, timeout=60, cwd="/"
+        )
+    finally:
+        if user is not None:
+            shutil.rmtree(script.parent)
 
 
 def test_nothing_to_do_when_everything_is_there(tmp_path):
