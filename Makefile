@@ -205,3 +205,18 @@ clean:
 
 distclean: clean
 	rm -rf $(VENV) node_modules $(MATHJAX_DIR) *.egg-info
+
+# ------------------------------------------------------------------------- re-run
+# A variant of the book for other parameters (see tools/rerun.py):
+#   make rerun NAME=mine W1='40/(s^2+4*s+3)' W2=0.01 W3='(s^2+5*s+8)/200' SPEED=1.5
+#   make rerun NAME=mine PARAMS=file.json     (keys of data/weights.json)
+# Output: _build/rerun/NAME/html/index.html; the main book is not touched. The variant gets
+# the browser check of the main book.
+rerun_args = $(if $(W1),--W1 '$(W1)') $(if $(W2),--W2 '$(W2)') $(if $(W3),--W3 '$(W3)') \
+             $(if $(SPEED),--speed '$(SPEED)') $(if $(BACKOFF),--backoff '$(BACKOFF)') \
+             $(if $(FIN_LIMIT),--fin-limit '$(FIN_LIMIT)') $(if $(PARAMS),--params '$(PARAMS)')
+
+.PHONY: rerun
+rerun: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
+	@$(BIN)/python tools/rerun.py '$(NAME)' $(rerun_args) --jobs $(JOBS)
+	@BOOK_HTML_DIR=$(BUILD_DIR)/rerun/$(NAME)/html $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) tests_browser

@@ -379,8 +379,9 @@ def _print_summary(s: dict) -> None:
 
 def _run_reproduce(a) -> int:
     from .reproduce import reproduction_table
+    from .study import paper_parameters
 
-    df = reproduction_table()
+    df = reproduction_table(paper_parameters())
     if a.json:
         print(df.to_json(orient="records", indent=1))
     else:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from .params import model_data, table1_params, table1_rows
+from .params import design_speed, model_data, table1_params, table1_rows
 
 
 def erratum_fin_moment() -> dict:
@@ -28,7 +28,7 @@ def erratum_fin_moment() -> dict:
 def erratum_speed() -> dict:
     """Eq. 7 prints A(2,3) = −1.54, i.e. U = 1.54 m/s, while eq. 11 uses U = 1 m/s."""
     a23 = float(model_data()["eq7_printed"]["A"][1][2])
-    return {"A23_eq7": a23, "U_implied_by_eq7": -a23, "U_eq11": float(model_data()["speed_design"])}
+    return {"A23_eq7": a23, "U_implied_by_eq7": -a23, "U_eq11": design_speed()}
 
 
 def erratum_duplicate_labels() -> dict:

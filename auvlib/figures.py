@@ -118,19 +118,19 @@ def closed_loop_step_figure(responses: dict, title: str, show_pitch: bool = Fals
     return fig
 
 
-def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0):
-    """Fig. 5: closed-loop unit depth steps of the uncertain system with controller K."""
+def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0, speed=None):
+    """Fig. 5: closed-loop unit depth steps of the uncertain system with controller K at ``speed``."""
     from .analysis import closed_loop_step
     from .uncertainty import perturbed_state_space
 
     fig, ax = _axes(None)
     for i, f in enumerate(factors):
-        r = closed_loop_step(K, perturbed_state_space(f), t_final=t_final)
+        r = closed_loop_step(K, perturbed_state_space(f, speed=speed), t_final=t_final)
         ax.plot(r["t"], r["z"], color="C0", alpha=0.45, lw=0.9, label="random samples" if i == 0 else None)
     for i, f in enumerate(vertices):
-        r = closed_loop_step(K, perturbed_state_space(f), t_final=t_final)
+        r = closed_loop_step(K, perturbed_state_space(f, speed=speed), t_final=t_final)
         ax.plot(r["t"], r["z"], color="C3", ls="--", lw=0.9, label="vertices of the box" if i == 0 else None)
-    r = closed_loop_step(K, perturbed_state_space(), t_final=t_final)
+    r = closed_loop_step(K, perturbed_state_space(speed=speed), t_final=t_final)
     ax.plot(r["t"], r["z"], color="k", lw=1.6, label="nominal")
     ax.axhline(1.0, color="0.5", ls=":", lw=1)
     ax.set(
@@ -142,8 +142,14 @@ def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0):
     return fig
 
 
-def sensitivity_magnitudes(K, factors, vertices=(), worst=None, omega=None, title: str = "", mark=None):
-    """Figs 6–7: |S(jω)| of the perturbed loops (log-log), optionally the worst case in red."""
+def sensitivity_magnitudes(
+    K, factors, vertices=(), worst=None, omega=None, title: str = "", mark=None, speed=None, compare=None
+):
+    """Figs 6–7: |S(jω)| of the perturbed loops at ``speed`` (log-log), optionally the worst case in red.
+
+    ``compare`` maps labels to other controllers whose nominal |S| is drawn too (a re-run
+    of the study draws the paper's design beside its own).
+    """
     from .analysis import magnitude
     from .loops import loop_functions
     from .uncertainty import perturbed_plant
@@ -153,7 +159,7 @@ def sensitivity_magnitudes(K, factors, vertices=(), worst=None, omega=None, titl
     for i, f in enumerate(factors):
         ax.loglog(
             omega,
-            magnitude(loop_functions(perturbed_plant(f), K).S, omega),
+            magnitude(loop_functions(perturbed_plant(f, speed=speed), K).S, omega),
             color="C0",
             alpha=0.4,
             lw=0.8,
@@ -162,17 +168,22 @@ def sensitivity_magnitudes(K, factors, vertices=(), worst=None, omega=None, titl
     for i, f in enumerate(vertices):
         ax.loglog(
             omega,
-            magnitude(loop_functions(perturbed_plant(f), K).S, omega),
+            magnitude(loop_functions(perturbed_plant(f, speed=speed), K).S, omega),
             color="C2",
             ls="--",
             lw=0.8,
             label="vertices" if i == 0 else None,
         )
-    ax.loglog(omega, magnitude(loop_functions(perturbed_plant(), K).S, omega), color="k", lw=1.5, label="nominal")
+    ax.loglog(
+        omega, magnitude(loop_functions(perturbed_plant(speed=speed), K).S, omega), color="k", lw=1.5, label="nominal"
+    )
+    for i, (label, Kc) in enumerate((compare or {}).items()):
+        S = loop_functions(perturbed_plant(speed=speed), Kc).S
+        ax.loglog(omega, magnitude(S, omega), color=f"C{4 + i}", lw=1.5, ls="-.", label=f"nominal, {label}")
     if worst is not None:
         ax.loglog(
             omega,
-            magnitude(loop_functions(perturbed_plant(worst), K).S, omega),
+            magnitude(loop_functions(perturbed_plant(worst, speed=speed), K).S, omega),
             color="C3",
             lw=1.8,
             label="worst case over the box",

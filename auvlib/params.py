@@ -6,7 +6,8 @@
     Other paper inputs: the corrections applied to Table 1, the design speed,
     eq. 7 and eq. 9 as printed, the uncertainty ranges of Section 6.
 ``data/weights.json``
-    The eq. 18 weights.
+    Defaults of the parameters a reader may change: the eq. 18 weights, the speed,
+    the back-off factor and the fin travel (see :mod:`auvlib.study`).
 ``data/paper_values.json``
     Numbers the paper reports as *results*; read only by the comparison code.
 """
@@ -41,9 +42,14 @@ def model_data() -> dict:
 
 
 @cache
+def study_defaults() -> dict:
+    """Defaults of the study's parameters, ``data/weights.json`` without its comment."""
+    return {k: v for k, v in _read_json("weights.json").items() if not k.startswith("_")}
+
+
 def default_weight_expressions() -> dict:
     """The eq. 18 weights as expression strings ``{"W1": ..., "W2": ..., "W3": ...}``."""
-    w = _read_json("weights.json")
+    w = study_defaults()
     return {k: w[k] for k in ("W1", "W2", "W3")}
 
 
@@ -104,4 +110,4 @@ def table1_params(corrected: bool = True) -> HydroParams:
 
 def design_speed() -> float:
     """Forward speed U (m/s) used by the paper's design (eq. 11)."""
-    return float(model_data()["speed_design"])
+    return float(study_defaults()["speed"])

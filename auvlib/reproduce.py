@@ -11,6 +11,7 @@ from functools import cache
 
 from .digits import shown
 from .params import paper_values
+from .study import StudyParameters
 
 #: Relative difference up to which a number counts as reproduced.
 REPRODUCED_RTOL = 5e-3
@@ -35,17 +36,21 @@ def _row(key, reproduced, status, explanation):
 
 
 @cache
-def core_results() -> dict:
-    """Designs and measured numbers behind the H∞ and H2 rows (computed once per process)."""
+def core_results(study: StudyParameters) -> dict:
+    """Designs and measured numbers behind the H∞ and H2 rows, for the parameters ``study``.
+
+    Computed once per parameter set and process. ``study`` is required: a chapter
+    re-run with other weights must never fall back to the paper's design.
+    """
     from .analysis import magnitude, reduce_controller, sensitivity_peak
     from .loops import loop_functions
     from .norms import hinf_norm
-    from .synthesis import h2_design, hinf_design
+    from .study import h2_design_for, hinf_design_for
     from .verify import verify_design
 
-    d = hinf_design()
+    d = hinf_design_for(study)
     v = verify_design(d)
-    h = h2_design()
+    h = h2_design_for(study)
     vh = verify_design(h)
     reduced = copy.copy(d)
     reduced.K = reduce_controller(d.K, d.controller_order - 1, "modal-residualisation")
@@ -73,8 +78,14 @@ def _status(rel):
     return "reproduced" if rel <= REPRODUCED_RTOL else "not reproduced"
 
 
-def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
+def reproduction_table(study: StudyParameters, include_mixed: bool = True, include_robust: bool = True):
     """Build the table ``quantity | paper | reproduced | rel. difference | status | explanation``.
+
+    Parameters
+    ----------
+    study : auvlib.study.StudyParameters
+        The parameters of the design that is compared with the paper's values (the
+        paper's own, :func:`auvlib.study.paper_parameters`, in the main book).
 
     Returns
     -------
@@ -83,7 +94,7 @@ def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
     """
     import pandas as pd
 
-    r = core_results()
+    r = core_results(study)
     d, v, vh, vr = r["hinf"], r["hinf_verification"], r["h2_verification"], r["reduced_verification"]
     pv = paper_values()
     rows = []
@@ -146,28 +157,28 @@ def reproduction_table(include_mixed: bool = True, include_robust: bool = True):
         )
     )
     if include_robust:
-        rows.extend(_robust_rows())
+        rows.extend(_robust_rows(study))
     if include_mixed:
-        rows.extend(_mixed_rows())
+        rows.extend(_mixed_rows(study))
     return pd.DataFrame(rows)
 
 
 @cache
-def robust_results() -> dict:
-    """Uncertainty analysis of the paper's H∞ controller (2000 samples, vertices, optimised worst case)."""
+def robust_results(study: StudyParameters) -> dict:
+    """Uncertainty analysis of the H∞ controller of ``study`` (2000 samples, vertices, optimised worst case)."""
     from .params import model_data
     from .robust import optimise_worst_sensitivity, sample_analysis, summarise, vertex_analysis
 
-    K = core_results()["hinf"].K
+    K = core_results(study)["hinf"].K
     samples = summarise(sample_analysis(K, samples=2000, seed=model_data()["seed"]))
     vertices = summarise(vertex_analysis(K))
     worst = optimise_worst_sensitivity(K)
     return {"samples": samples, "vertices": vertices, "worst": worst}
 
 
-def _robust_rows():
+def _robust_rows(study):
     """Rows of the uncertainty claims of Section 6 (Figs 5 and 7)."""
-    r = robust_results()
+    r = robust_results(study)
     s, w = r["samples"], r["worst"]
     rows = [
         _row(
@@ -194,16 +205,16 @@ def _robust_rows():
 
 
 @cache
-def mixed_results() -> dict:
+def mixed_results(study: StudyParameters) -> dict:
     """The systematic search for the paper's mixed H2/H∞ design (:func:`auvlib.mixed.paper_mixed_search`)."""
     from .mixed import paper_mixed_search, summarise_paper_search
 
-    return summarise_paper_search(paper_mixed_search())
+    return summarise_paper_search(paper_mixed_search(study.plant(), study.weights()))
 
 
-def _mixed_rows():
+def _mixed_rows(study):
     """Rows of the mixed H2/H∞ design (Section 6, Fig. 10)."""
-    m = mixed_results()
+    m = mixed_results(study)
     c = m["closest_measured"]
     chans = f"H∞ channel {c['hinf_channels']}, H2 channel {c['h2_channels']}, objective {c['objective']}"
     unreachable = ", ".join(m["unreachable_h2_channels"])

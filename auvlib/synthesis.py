@@ -20,18 +20,19 @@ import slycot
 
 from .errors import PlantError, WeightError
 from .norms import h2_norm, hinf_norm_below
+from .params import study_defaults
 from .plant import DEFAULT_SHIFT, check_plant, mixed_sensitivity_plant, regularise, relative_degree
 from .validate import check_backoff, check_shift
 from .weights import Weights, make_weights
 
-#: Default back-off factor γ = 1.005 γ_opt.  At γ_opt the central controller
+#: Default back-off factor γ = 1.005 γ_opt (``data/weights.json``).  At γ_opt the central controller
 #: has a pole that runs off to −∞ (about −3e7 rad/s at 1 + 1e-7) and its
 #: closed loop is numerically unstable; 0.5 % above the optimum the fastest
 #: controller pole is about −900 rad/s and the loop is well conditioned.  0.5 %
 #: is also the accuracy of a γ-iteration with MATLAB's default tolerance
 #: (hinfsyn stops within 1 % and reports the last feasible γ), which is why the
 #: paper's γ is about this much above γ_opt (see the reproduction chapter).
-DEFAULT_BACKOFF = 1.005
+DEFAULT_BACKOFF = float(study_defaults()["backoff"])
 
 
 class SynthesisError(RuntimeError):

@@ -87,3 +87,48 @@ def test_rerun_changes_gamma(rerun):
 def test_rerun_matches_cli(rerun, cli_gamma):
     printed = _printed_gamma(rerun)
     assert printed == f"{cli_gamma:.{_digits(printed)}g}"
+
+
+RESULTS = BOOK / "results.ipynb"
+
+
+def _stdout(nb) -> str:
+    return "".join(
+        o["text"]
+        for c in nb.cells
+        if c.cell_type == "code"
+        for o in c.get("outputs", [])
+        if o.get("output_type") == "stream" and o.get("name") == "stdout"
+    )
+
+
+@pytest.fixture(scope="module")
+def results_rerun(tmp_path_factory):
+    out = tmp_path_factory.mktemp("papermill") / "results.ipynb"
+    papermill.execute_notebook(
+        str(RESULTS), str(out), parameters={"W2": W2}, kernel_name="python3", cwd=str(BOOK), progress_bar=False
+    )
+    return _stdout(nbformat.read(out, as_version=4))
+
+
+@pytest.fixture(scope="module")
+def cli_design():
+    res = subprocess.run(
+        [sys.executable, "-m", "auvlib", "design", "--W2", str(W2), "--json"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert res.returncode == 0, res.stderr
+    return json.loads(res.stdout)
+
+
+def test_results_chapter_follows_the_parameters(results_rerun, cli_design):
+    gamma_opt = re.search(r"^γ_opt = (\S+)$", results_rerun, re.MULTILINE).group(1)
+    overshoot = re.search(r"^overshoot (\S+) %", results_rerun, re.MULTILINE).group(1)
+    assert gamma_opt == f"{cli_design['gamma_opt']:.4g}"
+    assert overshoot == f"{cli_design['step']['overshoot']:.3g}"
+    # and they are not the stored (paper's) values
+    stored = _stdout(nbformat.read(RESULTS, as_version=4))
+    assert re.search(r"^γ_opt = (\S+)$", stored, re.MULTILINE).group(1) != gamma_opt

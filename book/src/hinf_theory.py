@@ -30,8 +30,8 @@ from auvlib.synthesis import (
     central_controller,
     gamma_versus_shift,
     hinf_controller,
-    hinf_design,
 )
+from auvlib.study import hinf_design_for, paper_parameters
 from auvlib.verify import verify_design
 
 fig = diagrams.lft_diagram()
@@ -44,12 +44,12 @@ fig = diagrams.lft_diagram()
 #   $\|G_0\|_\infty = 1/(2\zeta\sqrt{1-\zeta^2})$ at $\omega = \omega_n\sqrt{1-2\zeta^2}$ and
 #   $\|G_0\|_2 = \sqrt{\omega_n/(4\zeta)}$.
 # * **The paper's nominal closed loop** $G_{zw} = [W_1 S;\ W_2 KS;\ W_3 T]$ (eq. 17) with the eq. 18 weights and
-#   the H∞ controller of `auvlib.synthesis.hinf_design()`, closed around the *exact* depth plant (with its
+#   the H∞ controller of `auvlib.synthesis.hinf_design` with the paper's parameters, closed around the *exact* depth plant (with its
 #   integrator). It has one input (the depth reference $r$) and three outputs.
 
 # %%
 G0 = theory.second_order(wn=1.0, zeta=0.1)
-design = hinf_design()
+design = hinf_design_for(paper_parameters())
 CL = design.P_exact.lft(design.K, 1, 1)
 systems = {"oscillator G0": G0, "closed loop [W1 S; W2 KS; W3 T]": CL}
 print(f"closed loop: {CL.nstates} states, {CL.ninputs} input, {CL.noutputs} outputs")

@@ -21,9 +21,24 @@ import pandas as pd
 from auvlib import analysis, figures, mixed, params
 from auvlib.digits import bound, shown
 from auvlib.loops import loop_functions
-from auvlib.synthesis import h2_design, hinf_design
+from auvlib.model import depth_plane_ss
+from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
 from auvlib.verify import verify_design
 
+# %% tags=parameters
+W1 = PAPER.W1
+W2 = PAPER.W2
+W3 = PAPER.W3
+speed = PAPER.speed
+backoff = PAPER.backoff
+fin_limit_deg = PAPER.fin_limit_deg
+
+# %%
+study = StudyParameters.from_values(
+    W1=W1, W2=W2, W3=W3,
+    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+)
+G, W = study.plant(), study.weights()
 pv = params.paper_values()
 nu_p, gamma_p, step_p = (pv[k]["value"] for k in ("mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value"))
 print(f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma_p:g}, step settles at {step_p:g} m")
@@ -225,7 +240,7 @@ print(f"pure-H2 optimum of all three outputs / paper's ν_p = {val['paper']['h2_
 # First, the single-objective optima of every channel: exact lower bounds for *any* controller.
 
 # %%
-search = mixed.paper_mixed_search()
+search = mixed.paper_mixed_search(G, W)
 summary = mixed.summarise_paper_search(search)
 pure_hinf = search[search["kind"] == "pure_hinf"].set_index("hinf_channels")["gamma_bound"]
 pure_h2 = search[search["kind"] == "pure_h2"].set_index("h2_channels")["h2_bound"]
@@ -312,6 +327,8 @@ print(f"designs whose z(30 s) is within 0.05 m of the paper's {step_p:g} m: {sum
 
 # %%
 design = mixed.mixed_design(
+    G,
+    W,
     hinf_channels=tuple(best["hinf_channels"].split("+")),
     h2_channels=tuple(best["h2_channels"].split("+")),
     objective=best["objective"],
@@ -321,10 +338,10 @@ design = mixed.mixed_design(
 )
 designs = {
     f"mixed: H∞ {best['hinf_channels']} | H2 {best['h2_channels']}": design,
-    "H∞ (Fig. 4)": hinf_design(),
-    "H2 / LQG (Fig. 9)": h2_design(),
+    "H∞ (Fig. 4)": hinf_design_for(study),
+    "H2 / LQG (Fig. 9)": h2_design_for(study),
 }
-steps = {label: analysis.closed_loop_step(d.K) for label, d in designs.items()}
+steps = {label: analysis.closed_loop_step(d.K, depth_plane_ss(speed=study.speed)) for label, d in designs.items()}
 print(f"recomputed mixed design: ‖T∞‖∞ = {design.info['hinf_norm']:.4g}, ‖T2‖₂ = {design.info['h2_norm']:.4g}")
 fig = figures.mixed_step_figure(
     steps,
@@ -379,7 +396,7 @@ fronts = {}
 for hi_c, h2_c in pairs:
     hname, h2name = "+".join(hi_c), "+".join(h2_c)
     g0 = max(0.5, 1.1 * pure_hinf[hname])
-    front = mixed.pareto_front(hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10))
+    front = mixed.pareto_front(hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10), G=G, weights=W)
     fronts[f"H∞ {hname} | H2 {h2name}"] = {
         "front": front,
         "gamma_floor": pure_hinf[hname] if pure_hinf[hname] > xlim[0] else None,

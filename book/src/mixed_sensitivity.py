@@ -29,12 +29,9 @@ from auvlib import diagrams, figures, params, theory
 from auvlib.digits import shown, sig
 from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values, reduce_controller
 from auvlib.loops import loop_functions
-from auvlib.model import depth_plant
 from auvlib.norms import hinf_norm
-from auvlib.plant import relative_degree
-from auvlib.synthesis import DEFAULT_BACKOFF, hinf_design
+from auvlib.study import PAPER, StudyParameters, hinf_design_for
 from auvlib.verify import verify_design
-from auvlib.weights import make_weights
 
 fig = diagrams.one_dof_loop_diagram()
 
@@ -64,21 +61,26 @@ fig = diagrams.one_dof_loop_diagram()
 #
 # ## Parameters
 #
-# The weights of eq. 18 (expression strings in $s$, or numbers), the forward speed $U$ in m/s (eq. 11) and
-# the back-off factor $\gamma/\gamma_\mathrm{opt}$ (`None` selects `auvlib.synthesis.DEFAULT_BACKOFF`; see the
-# H∞ theory chapter for why the optimum itself is not used):
+# The weights of eq. 18 (expression strings in $s$, or numbers), the forward speed $U$ in m/s (eq. 11), the
+# back-off factor $\gamma/\gamma_\mathrm{opt}$ (see the H∞ theory chapter for why the optimum itself is not
+# used) and the fin travel of the plots. The defaults are the paper's, from `data/weights.json`; every chapter
+# that depends on the design has the same cell:
 
 # %% tags=parameters
-W1 = "40/(s^2+4*s+3)"
-W2 = 0.001
-W3 = "(s^2+5*s+8)/200"
-speed = 1.0
-backoff = None
+W1 = PAPER.W1
+W2 = PAPER.W2
+W3 = PAPER.W3
+speed = PAPER.speed
+backoff = PAPER.backoff
+fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
-G = depth_plant(speed=speed)
-weights = make_weights(W1, W2, W3, plant_relative_degree=relative_degree(G))
-design = hinf_design(G, weights, backoff=DEFAULT_BACKOFF if backoff is None else backoff)
+study = StudyParameters.from_values(
+    W1=W1, W2=W2, W3=W3,
+    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+)
+G, weights = study.plant(), study.weights()
+design = hinf_design_for(study)
 paper = {k: v["value"] for k, v in params.paper_values().items()}
 
 for name, expr in weights.expressions().items():

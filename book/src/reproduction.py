@@ -12,11 +12,31 @@ import warnings
 
 import pandas as pd
 
+from IPython.display import Markdown
+
 from auvlib import errata
 from auvlib.reproduce import reproduction_table
+from auvlib.study import PAPER, StudyParameters
 
 warnings.simplefilter("ignore")
-table = reproduction_table()
+
+# %% tags=parameters
+W1 = PAPER.W1
+W2 = PAPER.W2
+W3 = PAPER.W3
+speed = PAPER.speed
+backoff = PAPER.backoff
+fin_limit_deg = PAPER.fin_limit_deg
+
+# %%
+study = StudyParameters.from_values(
+    W1=W1, W2=W2, W3=W3,
+    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+)
+Markdown(study.variant_note())
+
+# %%
+table = reproduction_table(study)
 pd.set_option("display.max_colwidth", None)
 table[["quantity", "paper", "reproduced", "rel_difference", "status"]].style.set_uuid("repro").format(
     {"paper": "{:.5g}", "reproduced": "{:.4g}", "rel_difference": "{:.2%}"}, na_rep="—")

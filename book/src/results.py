@@ -13,16 +13,38 @@ import numpy as np
 from auvlib import analysis, figures, simulate, uncertainty
 from auvlib.digits import shown
 from auvlib.loops import loop_functions
+from auvlib.model import depth_plane_ss
 from auvlib.params import model_data, paper_values
 from auvlib.reproduce import core_results
+from auvlib.study import PAPER, StudyParameters
 from auvlib.verify import verify_design
 
 warnings.simplefilter("ignore")
-res = core_results()
+
+# %% [markdown]
+# The parameters of the design (the same in every chapter that depends on it; re-run the chapter with
+# other values with papermill, or the whole book with `make rerun`):
+
+# %% tags=parameters
+W1 = PAPER.W1
+W2 = PAPER.W2
+W3 = PAPER.W3
+speed = PAPER.speed
+backoff = PAPER.backoff
+fin_limit_deg = PAPER.fin_limit_deg
+
+# %%
+study = StudyParameters.from_values(
+    W1=W1, W2=W2, W3=W3,
+    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+)
+plant = depth_plane_ss(speed=study.speed)
+res = core_results(study)
 hinf, h2 = res["hinf"], res["h2"]
 paper = {k: v["value"] for k, v in paper_values().items()}
 samples = uncertainty.sample_factors(model_data()["random_samples"], seed=model_data()["seed"])
 vertices = uncertainty.vertex_factors()
+print(f"γ_opt = {hinf.gamma_opt:.4g}")
 print(f"H∞ controller: γ = {hinf.gamma:.4g}, order {hinf.controller_order};  H2 controller: order {h2.controller_order}")
 print(f"{len(samples)} random samples (seed {model_data()['seed']}) and {len(vertices)} vertices of the uncertainty box")
 
@@ -31,7 +53,7 @@ print(f"{len(samples)} random samples (seed {model_data()['seed']}) and {len(ver
 # *Paper:* "very good set point tracking". The reproduction:
 
 # %%
-step = analysis.closed_loop_step(hinf.K)
+step = analysis.closed_loop_step(hinf.K, plant)
 m = analysis.step_metrics(step["t"], step["z"], step["u"])
 print(f"overshoot {m.overshoot:.3g} %, rise time {m.rise_time:.3g} s, z(30 s) = {m.final_value:.4g} m, "
       f"peak fin command {np.degrees(m.peak_control):.4g} deg")
@@ -48,19 +70,20 @@ fig = figures.closed_loop_step_figure({"H∞ (γ = backoff·γ_opt)": step}, "Fi
 # *Paper:* the system is stable and tracks well for all uncertain samples.
 
 # %%
-fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices)
+fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study.speed)
 
 # %% [markdown]
 # ## Fig. 6 — sensitivity of the uncertain loops
 # *Paper:* "a peak occurs near $10^2$ rad/s, indicating a singularity at that frequency".
 
 # %%
-peaks = [analysis.sensitivity_peak(uncertainty.perturbed_plant(f), hinf.K) for f in samples]
+peaks = [analysis.sensitivity_peak(uncertainty.perturbed_plant(f, speed=study.speed), hinf.K) for f in samples]
 worst_sample = int(np.argmax([p for p, _ in peaks]))
 print(f"nominal ‖S‖∞ = {res['sensitivity_peak']:.4g} at {res['sensitivity_peak_frequency']:.4g} rad/s")
 print(f"largest sampled ‖S‖∞ = {peaks[worst_sample][0]:.4g} at {peaks[worst_sample][1]:.4g} rad/s")
 print(f"|S| at the paper's {paper['sensitivity_peak_frequency']:g} rad/s (nominal): {res['S_at_paper_frequency']:.4g}")
 fig = figures.sensitivity_magnitudes(hinf.K, samples, vertices, mark=paper["sensitivity_peak_frequency"],
+                                     speed=study.speed,
                                      title="Fig. 6 — |S(jω)| for the uncertain samples")
 
 # %% [markdown]
@@ -75,14 +98,14 @@ fig = figures.sensitivity_magnitudes(hinf.K, samples, vertices, mark=paper["sens
 # %%
 from auvlib import robust  # noqa: E402
 
-mc = robust.sample_analysis(hinf.K, samples=2000, seed=model_data()["seed"])
+mc = robust.sample_analysis(hinf.K, samples=2000, seed=model_data()["seed"], speed=study.speed)
 mc_summary = robust.summarise(mc)
-wc = robust.optimise_worst_sensitivity(hinf.K)
+wc = robust.optimise_worst_sensitivity(hinf.K, speed=study.speed)
 print(f"2000 samples: largest ‖S‖∞ = {mc_summary['worst_sensitivity_peak']:.4g} at "
       f"{mc_summary['worst_sensitivity_frequency']:.4g} rad/s")
 print(f"worst case over the box (optimised): ‖S‖∞ = {wc['peak']:.4g} at {wc['frequency']:.4g} rad/s")
 print("reached at factors:", ", ".join(f"{k} × {v:.4g}" for k, v in wc["factors"].items()))
-fig = figures.sensitivity_magnitudes(hinf.K, [], vertices, worst=list(wc["factors"].values()),
+fig = figures.sensitivity_magnitudes(hinf.K, [], vertices, worst=list(wc["factors"].values()), speed=study.speed,
                                      mark=paper["sensitivity_peak_frequency"],
                                      title="Fig. 7 — worst-case |S(jω)| over the uncertainty box")
 
@@ -111,7 +134,7 @@ fig = figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 vh = res["h2_verification"]
 print(f"closed-loop H2 norm: {vh.h2_norm:.5g} (paper {paper['h2_norm']:g}, "
       f"difference {abs(vh.h2_norm / paper['h2_norm'] - 1) * 100:.2g} %)")
-step2 = analysis.closed_loop_step(h2.K)
+step2 = analysis.closed_loop_step(h2.K, plant)
 m2 = analysis.step_metrics(step2["t"], step2["z"], step2["u"])
 print(f"H2: overshoot {m2.overshoot:.3g} % (H∞: {m.overshoot:.3g} %), z(30 s) = {m2.final_value:.4g} m")
 fig = figures.closed_loop_step_figure({"H2 / LQG": step2, "H∞": step}, "Fig. 9 — nominal plant, H2 controller")
@@ -134,13 +157,14 @@ print(f"largest pitch excursion: {np.degrees(np.max(np.abs(step['theta']))):.4g}
 #
 # ## Beyond the paper
 # ### Fin limits
-# A stern plane saturates at about ±25°. The same H∞ controller with the fin limited:
+# A stern plane saturates at about ±25° (the parameter `fin_limit_deg`). The same H∞ controller with the fin
+# limited:
 
 # %%
-limit = np.radians(model_data()["fin_limit_deg"])
-sat = simulate.simulate_loop(hinf.K, fin_limit=limit)
+limit = np.radians(study.fin_limit_deg)
+sat = simulate.simulate_loop(hinf.K, fin_limit=limit, plant_ss=plant)
 print(f"with a ±{np.degrees(limit):.3g}° fin: z(30 s) = {sat['z'][-1]:.4g} m (unlimited: {m.final_value:.4g} m)")
-fig = figures.closed_loop_step_figure({"H∞, fin limited": sat}, "H∞ controller with a ±25° stern plane",
+fig = figures.closed_loop_step_figure({"H∞, fin limited": sat}, f"H∞ controller with a ±{study.fin_limit_deg:g}° stern plane",
                                       fin_limit=limit)
 
 # %% [markdown]
@@ -148,7 +172,8 @@ fig = figures.closed_loop_step_figure({"H∞, fin limited": sat}, "H∞ controll
 # A constant fin trim error of 1° (a fin bias, or a pitching moment of the same size):
 
 # %%
-dist = simulate.simulate_loop(hinf.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0)
+dist = simulate.simulate_loop(hinf.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0,
+                              plant_ss=plant)
 print(f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pole "
       f"{shown(res['hinf_verification'].slowest_pole, 'fast')} rad/s")
 
@@ -163,11 +188,11 @@ print(f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pol
 # %%
 from auvlib.better import better_design  # noqa: E402
 
-bd = better_design()
+bd = better_design(speed=study.speed)
 vb = verify_design(bd)
-sb = analysis.closed_loop_step(bd.K)
+sb = analysis.closed_loop_step(bd.K, plant)
 mb = analysis.step_metrics(sb["t"], sb["z"], sb["u"])
-satb = simulate.simulate_loop(bd.K, fin_limit=limit)
+satb = simulate.simulate_loop(bd.K, fin_limit=limit, plant_ss=plant)
 print(f"γ = {bd.gamma:.4g}, verified on the exact plant: {vb.ok}")
 print(f"overshoot {mb.overshoot:.3g} %, 2 % settling {mb.settling_time:.3g} s, z(30 s) = {mb.final_value:.4g} m, "
       f"peak fin {np.degrees(mb.peak_control):.3g} deg;  with the fin limit z(30 s) = {satb['z'][-1]:.4g} m")
@@ -179,7 +204,8 @@ fig = figures.closed_loop_step_figure({"study's design": sb, "paper's H∞": ste
 # integrator, so a fin bias is still rejected only over hours:
 
 # %%
-db = simulate.simulate_loop(bd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3)
+db = simulate.simulate_loop(bd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3,
+                           plant_ss=plant)
 print(f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest closed-loop pole "
       f"{shown(vb.slowest_pole, 'fast')} rad/s")
 
@@ -194,13 +220,14 @@ print(f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest clo
 # %%
 from auvlib.better import disturbance_design, prefiltered_step  # noqa: E402
 
-dd = disturbance_design()
+dd = disturbance_design(speed=study.speed)
 vd = verify_design(dd)
 ramp = prefiltered_step()
-sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3)
+sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
 md = analysis.step_metrics(sd["t"], sd["z"], sd["u"])
-sdl = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, fin_limit=limit)
-dd_dist = simulate.simulate_loop(dd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3)
+sdl = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant)
+dd_dist = simulate.simulate_loop(dd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3,
+                                plant_ss=plant)
 print(f"γ = {dd.gamma:.4g}, verified on the exact plant: {vd.ok}, slowest closed-loop pole {shown(vd.slowest_pole, 'fast')} rad/s")
 print(f"prefiltered step: overshoot {md.overshoot:.3g} %, 2 % settling {md.settling_time:.3g} s, "
       f"z(30 s) = {md.final_value:.4g} m, peak fin {np.degrees(md.peak_control):.3g} deg; "

@@ -21,17 +21,33 @@ import pandas as pd
 
 from auvlib import figures, robust
 from auvlib.digits import shown
-from auvlib.mixed import mixed_design
 from auvlib.params import model_data
-from auvlib.reproduce import core_results
+from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for, mixed_design_for
 
 warnings.simplefilter("ignore")
+
+# %% tags=parameters
+W1 = PAPER.W1
+W2 = PAPER.W2
+W3 = PAPER.W3
+speed = PAPER.speed
+backoff = PAPER.backoff
+fin_limit_deg = PAPER.fin_limit_deg
+
+# %%
+study = StudyParameters.from_values(
+    W1=W1, W2=W2, W3=W3,
+    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+)
 designs = {
-    "H∞ (paper's weights)": core_results()["hinf"].K,
-    "H2 / LQG": core_results()["h2"].K,
-    "mixed H2/H∞ (all | all, α = β = 1)": mixed_design().K,
+    "H∞ (mixed sensitivity)": hinf_design_for(study).K,
+    "H2 / LQG": h2_design_for(study).K,
+    "mixed H2/H∞ (all | all, α = β = 1)": mixed_design_for(study).K,
 }
-reports = {name: robust.robust_report(K, samples=2000, seed=model_data()["seed"]) for name, K in designs.items()}
+seed = model_data()["seed"]
+reports = {
+    name: robust.robust_report(K, samples=2000, seed=seed, speed=study.speed) for name, K in designs.items()
+}
 
 # %%
 rows = []
@@ -68,7 +84,7 @@ for name, r in reports.items():
 # ## μ over frequency
 
 # %%
-mus = {name: robust.mu_analysis(K) for name, K in designs.items()}
+mus = {name: robust.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
 fig = figures.mu_figure(mus)
 
 # %% [markdown]

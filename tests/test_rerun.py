@@ -1,0 +1,110 @@
+"""make rerun: a whole variant of the book for other parameters (tools/rerun.py).
+
+One full re-run with W2 = 0.01 (as ``make rerun NAME=w2 W2=0.01``, into a temporary
+folder): the banner on every page, the comparison page, a results figure that differs
+from the main book's, and the browser check of the main book on the variant.
+"""
+
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import nbformat
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+RERUN = [sys.executable, str(ROOT / "tools" / "rerun.py")]
+
+
+def _images(nb):
+    return [
+        o["data"]["image/png"]
+        for c in nb.cells
+        if c.cell_type == "code"
+        for o in c.outputs
+        if "image/png" in o.get("data", {})
+    ]
+
+
+@pytest.mark.parametrize(
+    "args, name",
+    [
+        (["--W2", "0"], "W2"),
+        (["--W1", "((s"], "W1"),
+        (["--speed", "0"], "speed"),
+        (["--fin-limit", "-3"], "fin_limit_deg"),
+    ],
+)
+def test_bad_parameters_exit_2_and_write_nothing(tmp_path, args, name):
+    out = tmp_path / "bad"
+    p = subprocess.run([*RERUN, "bad", *args, "--out", str(out)], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith(f"error: {name}:"), p.stderr
+    assert not out.exists() and p.stdout == ""
+
+
+def test_bad_name(tmp_path):
+    p = subprocess.run([*RERUN, "../x", "--out", str(tmp_path / "x")], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2 and p.stderr.startswith("error: NAME:")
+
+
+@pytest.fixture(scope="module")
+def variant(tmp_path_factory):
+    out = tmp_path_factory.mktemp("rerun") / "w2"
+    p = subprocess.run([*RERUN, "w2", "--W2", "0.01", "--out", str(out)], capture_output=True, text=True, timeout=900)
+    assert p.returncode == 0, p.stderr[-3000:]
+    return out, p.stdout
+
+
+def test_progress_line_per_chapter(variant):
+    _, stdout = variant
+    for chapter in ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "reproduction", "comparison"):
+        assert re.search(rf"^rerun: {chapter}\s+\d+\.\d s$", stdout, re.MULTILINE), stdout
+
+
+def test_every_page_has_the_banner(variant):
+    out, _ = variant
+    pages = [p for p in (out / "html").rglob("*.html") if p.relative_to(out / "html").parts[0] not in ("_static",)]
+    assert len(pages) >= 10
+    for page in pages:
+        text = page.read_text(encoding="utf-8")
+        if 'http-equiv="refresh"' in text:
+            continue
+        assert "not the paper&#39;s design" in text or "not the paper's design" in text, page
+        assert "W2 = 0.01 (paper: 0.001)" in text, page
+
+
+def test_comparison_page(variant):
+    out, _ = variant
+    text = (out / "html" / "book" / "comparison.html").read_text(encoding="utf-8")
+    for quantity in ("γ_opt", "overshoot", "µ margin", "worst ‖S‖∞, 2000 samples"):
+        assert quantity in text
+
+
+def test_results_figures_differ_from_the_main_book(variant):
+    out, _ = variant
+    main = _images(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))
+    rerun = _images(nbformat.read(out / "book" / "results.ipynb", as_version=4))
+    assert len(main) == len(rerun) > 0
+    assert main[0] != rerun[0]  # Fig. 4, the nominal step
+
+
+def test_unchanged_chapters_are_copied(variant):
+    out, _ = variant
+    assert (out / "book" / "modelling.ipynb").read_bytes() == (ROOT / "book" / "modelling.ipynb").read_bytes()
+
+
+def test_variant_passes_the_browser_check(variant):
+    out, _ = variant
+    env = {**os.environ, "BOOK_HTML_DIR": str(out / "html")}
+    p = subprocess.run(
+        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(ROOT / "tests_browser")],
+        capture_output=True,
+        text=True,
+        env=env,
+        timeout=600,
+    )
+    assert p.returncode == 0, p.stdout[-3000:]

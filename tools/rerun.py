@@ -1,0 +1,143 @@
+"""Build a variant of the book for other parameters: ``make rerun NAME=mine W2=0.01 ...``.
+
+Usage: python tools/rerun.py NAME [--W1 EXPR] [--W2 EXPR] [--W3 EXPR] [--speed U] [--backoff B]
+                                  [--fin-limit DEG] [--params FILE.json] [--jobs N]
+
+1. The parameters are checked first, with the checks and messages of ``python -m auvlib
+   design`` (``auvlib.study.StudyParameters.from_values``): bad input exits 2 with one line
+   naming the parameter, and nothing is written.
+2. The chapters whose content depends on the design (``DESIGN_CHAPTERS``) and the
+   comparison page are executed with papermill into ``_build/rerun/NAME/book/``, in
+   parallel, one progress line per chapter with its time; the other chapters are copied
+   with their stored outputs.
+3. A second Jupyter Book is built from there into ``_build/rerun/NAME/html/`` (``-W``, with
+   execution off), every page carrying a banner that names the parameters that differ.
+
+The main book in ``_build/html`` is not touched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import html
+import re
+import shutil
+import subprocess
+import sys
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+BUILD = ROOT / "_build" / "rerun"
+#: Chapters with a ``parameters`` cell, re-executed for the variant; the rest are copied.
+DESIGN_CHAPTERS = ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "reproduction")
+COMPARISON = "comparison"
+
+
+def _parse(argv):
+    p = argparse.ArgumentParser(prog="make rerun", description=__doc__.splitlines()[0])
+    p.add_argument("name")
+    for w in ("W1", "W2", "W3"):
+        p.add_argument(f"--{w}", default=None)
+    p.add_argument("--speed", default=None)
+    p.add_argument("--backoff", default=None)
+    p.add_argument("--fin-limit", dest="fin_limit_deg", default=None)
+    p.add_argument("--params", default=None, help="JSON file with keys of data/weights.json")
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--out", default=None, help="output folder (default _build/rerun/NAME)")
+    return p.parse_args(argv)
+
+
+def check(a):
+    """The parameters as a StudyParameters, or one line on stderr and exit 2."""
+    from auvlib.errors import AuvlibInputError
+    from auvlib.study import StudyParameters, load_parameters_file
+
+    try:
+        if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}", a.name or ""):
+            raise ValueError(f"NAME: letters, digits, '_', '-', '.' only (at most 64), not {a.name!r}")
+        given = load_parameters_file(a.params) if a.params else {}
+        for k in ("W1", "W2", "W3", "speed", "backoff", "fin_limit_deg"):
+            if getattr(a, k) not in (None, ""):
+                given[k] = getattr(a, k)
+        return StudyParameters.from_values(**given)
+    except (AuvlibInputError, ValueError) as e:
+        print(f"error: {e}", file=sys.stderr)
+        raise SystemExit(2) from None
+
+
+def _execute(name: str, src: Path, out: Path, parameters: dict) -> float:
+    import papermill
+
+    t0 = time.perf_counter()
+    papermill.execute_notebook(
+        str(src),
+        str(out),
+        parameters=parameters,
+        kernel_name="python3",
+        cwd=str(ROOT / "book"),
+        progress_bar=False,
+        log_output=False,
+    )
+    dt = time.perf_counter() - t0
+    print(f"rerun: {name:18s} {dt:6.1f} s", flush=True)
+    return dt
+
+
+def _banner(study, name: str) -> str:
+    return (
+        f'<b>Re-run "{html.escape(name)}":</b> not the paper\'s design. '
+        + html.escape(study.describe_differences())
+        + ". The paper's values are compared with this design."
+    )
+
+
+def _write_book(out: Path, study, name: str) -> None:
+    cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
+    cfg["title"] = f"{cfg['title']} — re-run “{name}”"
+    cfg["execute"]["execute_notebooks"] = "off"
+    cfg["html"]["announcement"] = _banner(study, name)
+    (out / "_config.yml").write_text(yaml.safe_dump(cfg, allow_unicode=True, sort_keys=False))
+    toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
+    toc["chapters"].append({"file": f"book/{COMPARISON}"})
+    (out / "_toc.yml").write_text(yaml.safe_dump(toc, allow_unicode=True, sort_keys=False))
+    shutil.copytree(ROOT / "_ext", out / "_ext", ignore=shutil.ignore_patterns("__pycache__"))
+    shutil.copytree(ROOT / "_static", out / "_static", ignore=shutil.ignore_patterns(".stamp"))
+
+
+def main(argv=None) -> int:
+    a = _parse(argv)
+    study = check(a)
+    out = Path(a.out) if a.out else BUILD / a.name
+    t_start = time.perf_counter()
+    if out.exists():
+        shutil.rmtree(out)
+    (out / "book").mkdir(parents=True)
+    print(f"rerun: {a.name}: {study.describe_differences() or 'the paper’s parameters'}", flush=True)
+    for p in (ROOT / "book").iterdir():
+        if p.suffix in (".md", ".ipynb") and p.stem not in DESIGN_CHAPTERS + (COMPARISON,):
+            shutil.copy(p, out / "book" / p.name)
+    parameters = study.as_dict()
+    jobs = [(n, ROOT / "book" / f"{n}.ipynb", out / "book" / f"{n}.ipynb") for n in (*DESIGN_CHAPTERS, COMPARISON)]
+    # the longest chapters first, so that the workers finish together
+    jobs.sort(key=lambda j: j[0] not in ("mixed_h2hinf", "robustness", "results"))
+    with ProcessPoolExecutor(max(1, a.jobs)) as pool:
+        list(pool.map(_execute, *zip(*jobs, strict=True), [parameters] * len(jobs)))
+    _write_book(out, study, a.name)
+    t0 = time.perf_counter()
+    subprocess.run(
+        [str(Path(sys.executable).parent / "jupyter-book"), "build", str(out), "-W", "-n", "--keep-going", "-q"],
+        check=True,
+    )
+    shutil.move(str(out / "_build" / "html"), str(out / "html"))
+    shutil.rmtree(out / "_build")
+    print(f"rerun: {'book build':18s} {time.perf_counter() - t0:6.1f} s")
+    print(f"rerun: {a.name} in {time.perf_counter() - t_start:.0f} s: {out / 'html' / 'index.html'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
