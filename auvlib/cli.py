@@ -1,4 +1,4 @@
-"""Command-line interface: ``python -m auvlib {design,reproduce,robust}``.
+"""Command-line interface: ``python -m auvlib {design,reproduce,robust,sweep}``.
 
 User input is checked with numpy-only code before python-control, slycot or
 cvxpy are imported, so bad input fails in well under two seconds with exit
@@ -146,6 +146,17 @@ def build_parser() -> argparse.ArgumentParser:
         help="run even if the estimated time exceeds 10 min or the memory half the RAM",
     )
     b.add_argument("--json", action="store_true")
+
+    w = sub.add_parser("sweep", help="many verified H-inf designs over a grid of weights (the design space)")
+    w.add_argument("--W1-scale", dest="W1_scale", default="1", metavar="LO:HI:N[:log]", help="factor on W1")
+    w.add_argument("--W2", default=None, metavar="LO:HI:N[:log]", help="the constant W2 (default: eq. 18's)")
+    w.add_argument("--W3-scale", dest="W3_scale", default="1", metavar="LO:HI:N[:log]", help="factor on W3")
+    w.add_argument("--speed", default=None, metavar="LO:HI:N[:log]", help="forward speed U in m/s (default 1)")
+    w.add_argument("--weights", default=None, metavar="FILE", help="W1 and W3 to scale, as for design --weights")
+    w.add_argument("--workers", default=None, help="local processes (default: the machine's cores)")
+    w.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on a Dask cluster (tcp://host:port)")
+    w.add_argument("--out", default=None, metavar="FILE.csv", help="write the table as CSV")
+    w.add_argument("--json", action="store_true", help="print the rows as a JSON list of objects")
     return p
 
 
@@ -185,20 +196,20 @@ def _load_weights(path) -> dict:
         raise WeightsFileError(f"weights: cannot read {str(path)!r}: {why[:120]}") from None
 
 
-def _check_export_path(path) -> None:
+def _check_export_path(path, option: str = "export") -> None:
     """Refuse an export file that cannot be written, before the synthesis rather than after it."""
     from .validate import _show
 
     if "\x00" in path:
-        raise ParameterError("export: the file name contains a NUL character")
+        raise ParameterError(f"{option}: the file name contains a NUL character")
     target = os.path.abspath(path)
     folder = os.path.dirname(target)
     if os.path.isdir(target):
-        raise ParameterError(f"export: {_show(path)} is a directory, not a file")
+        raise ParameterError(f"{option}: {_show(path)} is a directory, not a file")
     if not os.path.isdir(folder):
-        raise ParameterError(f"export: folder {_show(folder)} does not exist")
+        raise ParameterError(f"{option}: folder {_show(folder)} does not exist")
     if not os.access(folder, os.W_OK) or (os.path.exists(target) and not os.access(target, os.W_OK)):
-        raise ParameterError(f"export: {_show(path)} is not writable")
+        raise ParameterError(f"{option}: {_show(path)} is not writable")
 
 
 def _check_mixed_args(a):
@@ -464,6 +475,54 @@ def _silence_stdout() -> None:
     os.close(devnull)
 
 
+def _check_sweep_args(a):
+    """The grid, the base weights and the execution options, before any synthesis."""
+    from .params import default_weight_expressions
+    from .sweep import grid, parse_axis
+    from .validate import check_count, check_speed
+    from .weights import check_weights
+
+    base = dict(default_weight_expressions())
+    if a.weights:
+        base.update({k: v for k, v in _load_weights(a.weights).items() if k in ("W1", "W3") and v is not None})
+    W2 = parse_axis(a.W2 if a.W2 is not None else base["W2"], "W2")
+    speeds = parse_axis(a.speed, "speed") if a.speed is not None else [1.0]
+    for U in (speeds[0], speeds[-1]):
+        check_speed(U)
+    points = grid(parse_axis(a.W1_scale, "W1-scale"), W2, parse_axis(a.W3_scale, "W3-scale"), speeds)
+    for p in (points[0], points[-1]):
+        check_weights(**p.expressions(base), plant_relative_degree=3)
+    workers = None if a.workers is None else check_count(a.workers, "workers", 1)
+    if workers is not None and workers > 64:
+        raise ParameterError(f"workers: at most 64, got {workers}")
+    if a.scheduler is not None and not a.scheduler.strip():
+        raise ParameterError("scheduler: empty address")
+    if a.out:
+        _check_export_path(a.out, "out")
+    return points, base, workers
+
+
+def _run_sweep(a) -> int:
+    points, base, workers = _check_sweep_args(a)
+    from tqdm import tqdm
+
+    from .sweep import run_sweep
+
+    with tqdm(total=len(points), file=sys.stderr, unit="design", disable=not sys.stderr.isatty(), leave=False) as bar:
+        df = run_sweep(
+            points, base, workers=workers, scheduler=a.scheduler, progress=lambda d, t: bar.update(d - bar.n)
+        )
+    if a.out:
+        df.to_csv(a.out, index=False)
+    if a.json:
+        print(json.dumps(_json_safe(df.to_dict(orient="records")), indent=1, allow_nan=False))
+    elif not a.out:
+        print(df.drop(columns=["W1"]).to_string(index=False))
+    ok = int(df["verified"].sum())
+    print(f"{ok} of {len(df)} designs verified", file=sys.stderr)
+    return EXIT_OK
+
+
 def _dispatch(argv) -> int:
     try:
         a = build_parser().parse_args(argv)
@@ -473,6 +532,8 @@ def _dispatch(argv) -> int:
         return _run_design(a)
     if a.command == "reproduce":
         return _run_reproduce(a)
+    if a.command == "sweep":
+        return _run_sweep(a)
     return _run_robust(a)
 
 

@@ -505,11 +505,17 @@ def _affine_terms(Km: ControllerModel, U: float, w):
     1 + G K = 0  ⇔  jω((1 + c δ2)(jω)² + a1 jω + a0 (1 + r3 δ3)) − U b (1 + r1 δ1) K(jω) = 0
     with the printed coefficients b, a1, a0 (see :mod:`auvlib.uncertainty`).
     """
+    return _affine_terms_batch(Km.freqresp(w), U, w)
+
+
+def _affine_terms_batch(Kj, U: float, w):
+    """:func:`_affine_terms` from the controller's response ``Kj`` at ``w`` (any leading axes)."""
     b, a1, a0 = _printed()
     r1, _, r3 = uncertainty_box().ranges
     c = plant_lft(U).c
     s = 1j * np.asarray(w, float)
-    Kj = Km.freqresp(w)
+    Kj = np.asarray(Kj, complex)
+    s = np.broadcast_to(s, Kj.shape)
     q0 = s * (s * s + a1 * s + a0) - U * b * Kj
     q1 = -U * b * r1 * Kj
     q2 = c * s**3

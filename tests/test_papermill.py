@@ -79,13 +79,11 @@ def test_parameter_cell_is_tagged():
     assert re.search(r"^W2\s*=", tagged[0].source, re.MULTILINE)
 
 
-def test_rerun_changes_gamma(rerun):
+def test_rerun_changes_gamma_and_matches_cli(rerun, cli_gamma):
+    # one test for the one papermill run: xdist may put two tests of a module on two workers
     default = _printed_gamma(nbformat.read(CHAPTER, as_version=4))
-    assert _printed_gamma(rerun) != default
-
-
-def test_rerun_matches_cli(rerun, cli_gamma):
     printed = _printed_gamma(rerun)
+    assert printed != default
     assert printed == f"{cli_gamma:.{_digits(printed)}g}"
 
 

@@ -1,8 +1,11 @@
-"""make rerun: a whole variant of the book for other parameters (tools/rerun.py).
+"""make rerun: a variant of the book for other parameters (tools/rerun.py).
 
-One full re-run with W2 = 0.01 (as ``make rerun NAME=w2 W2=0.01``, into a temporary
-folder): the banner on every page, the comparison page, a results figure that differs
-from the main book's, and the browser check of the main book on the variant.
+A re-run with W2 = 0.01 (as ``make rerun NAME=w2 W2=0.01``, into a temporary folder) of
+the results chapter and the comparison page (``--chapters results``, so that the test
+stays cheap; the other design chapters go through the same papermill call): the banner on
+every page, the comparison page, a results figure that differs from the main book's, the
+chapters not re-run copied, and the browser check of the main book on the variant. One
+test, so that the variant is built once whatever worker runs it.
 """
 
 import os
@@ -51,60 +54,48 @@ def test_bad_name(tmp_path):
     assert p.returncode == 2 and p.stderr.startswith("error: NAME:")
 
 
-@pytest.fixture(scope="module")
-def variant(tmp_path_factory):
-    out = tmp_path_factory.mktemp("rerun") / "w2"
-    p = subprocess.run([*RERUN, "w2", "--W2", "0.01", "--out", str(out)], capture_output=True, text=True, timeout=900)
+def test_rerun_variant(tmp_path):
+    out = tmp_path / "w2"
+    p = subprocess.run(
+        [*RERUN, "w2", "--W2", "0.01", "--out", str(out), "--chapters", "results"],
+        capture_output=True,
+        text=True,
+        timeout=900,
+    )
     assert p.returncode == 0, p.stderr[-3000:]
-    return out, p.stdout
+    # one progress line per executed chapter, with its time
+    for chapter in ("results", "comparison"):
+        assert re.search(rf"^rerun: {chapter}\s+\d+\.\d s$", p.stdout, re.MULTILINE), p.stdout
 
-
-def test_progress_line_per_chapter(variant):
-    _, stdout = variant
-    for chapter in ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "reproduction", "comparison"):
-        assert re.search(rf"^rerun: {chapter}\s+\d+\.\d s$", stdout, re.MULTILINE), stdout
-
-
-def test_every_page_has_the_banner(variant):
-    out, _ = variant
-    pages = [p for p in (out / "html").rglob("*.html") if p.relative_to(out / "html").parts[0] not in ("_static",)]
+    # the banner on every page (the root index.html only redirects)
+    pages = [q for q in (out / "html").rglob("*.html") if q.relative_to(out / "html").parts[0] != "_static"]
     assert len(pages) >= 10
     for page in pages:
         text = page.read_text(encoding="utf-8")
-        if 'http-equiv="refresh"' in text:
+        if 'http-equiv="refresh"' in text.lower():
             continue
         assert "not the paper&#39;s design" in text or "not the paper's design" in text, page
         assert "W2 = 0.01 (paper: 0.001)" in text, page
 
-
-def test_comparison_page(variant):
-    out, _ = variant
+    # the comparison page
     text = (out / "html" / "book" / "comparison.html").read_text(encoding="utf-8")
     for quantity in ("γ_opt", "overshoot", "µ margin", "worst ‖S‖∞, 2000 samples"):
         assert quantity in text
 
-
-def test_results_figures_differ_from_the_main_book(variant):
-    out, _ = variant
+    # a results figure differs from the main book's; a chapter not re-run is a copy
     main = _images(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))
     rerun = _images(nbformat.read(out / "book" / "results.ipynb", as_version=4))
     assert len(main) == len(rerun) > 0
     assert main[0] != rerun[0]  # Fig. 4, the nominal step
-
-
-def test_unchanged_chapters_are_copied(variant):
-    out, _ = variant
     assert (out / "book" / "modelling.ipynb").read_bytes() == (ROOT / "book" / "modelling.ipynb").read_bytes()
 
-
-def test_variant_passes_the_browser_check(variant):
-    out, _ = variant
+    # the browser check of the main book
     env = {**os.environ, "BOOK_HTML_DIR": str(out / "html")}
-    p = subprocess.run(
+    b = subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(ROOT / "tests_browser")],
         capture_output=True,
         text=True,
         env=env,
         timeout=600,
     )
-    assert p.returncode == 0, p.stdout[-3000:]
+    assert b.returncode == 0, b.stdout[-3000:]

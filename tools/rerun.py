@@ -48,6 +48,11 @@ def _parse(argv):
     p.add_argument("--params", default=None, help="JSON file with keys of data/weights.json")
     p.add_argument("--jobs", type=int, default=2)
     p.add_argument("--out", default=None, help="output folder (default _build/rerun/NAME)")
+    p.add_argument(
+        "--chapters",
+        default=",".join(DESIGN_CHAPTERS),
+        help="design chapters to re-execute (default all; the others keep the paper's outputs)",
+    )
     return p.parse_args(argv)
 
 
@@ -111,6 +116,10 @@ def _write_book(out: Path, study, name: str) -> None:
 def main(argv=None) -> int:
     a = _parse(argv)
     study = check(a)
+    chapters = tuple(c.strip() for c in a.chapters.split(",") if c.strip())
+    if not set(chapters) <= set(DESIGN_CHAPTERS):
+        print(f"error: chapters: one or more of {', '.join(DESIGN_CHAPTERS)}", file=sys.stderr)
+        return 2
     out = Path(a.out) if a.out else BUILD / a.name
     t_start = time.perf_counter()
     if out.exists():
@@ -118,10 +127,10 @@ def main(argv=None) -> int:
     (out / "book").mkdir(parents=True)
     print(f"rerun: {a.name}: {study.describe_differences() or 'the paper’s parameters'}", flush=True)
     for p in (ROOT / "book").iterdir():
-        if p.suffix in (".md", ".ipynb") and p.stem not in DESIGN_CHAPTERS + (COMPARISON,):
+        if p.suffix in (".md", ".ipynb") and p.stem not in chapters + (COMPARISON,):
             shutil.copy(p, out / "book" / p.name)
     parameters = study.as_dict()
-    jobs = [(n, ROOT / "book" / f"{n}.ipynb", out / "book" / f"{n}.ipynb") for n in (*DESIGN_CHAPTERS, COMPARISON)]
+    jobs = [(n, ROOT / "book" / f"{n}.ipynb", out / "book" / f"{n}.ipynb") for n in (*chapters, COMPARISON)]
     # the longest chapters first, so that the workers finish together
     jobs.sort(key=lambda j: j[0] not in ("mixed_h2hinf", "robustness", "results"))
     with ProcessPoolExecutor(max(1, a.jobs)) as pool:

@@ -49,7 +49,7 @@ Markdown(study.variant_note())
 
 # %%
 table = comparison_table({"paper's design": paper, "this design": study})
-table.style.hide(axis="index")
+table.style.hide(axis="index").set_uuid("comparison")
 
 # %% [markdown]
 # ## Fig. 4, both designs

@@ -1,0 +1,123 @@
+"""python -m auvlib sweep: many verified designs, analysed in batches, locally or on Dask."""
+
+import json
+
+import numpy as np
+import pytest
+
+from auvlib import cli
+from auvlib.errors import AuvlibInputError
+from auvlib.sweep import COLUMNS, grid, parse_axis, run_sweep
+
+REQUIRED = (
+    "W1_scale",
+    "W2",
+    "gamma_opt",
+    "gamma",
+    "verified",
+    "closed_loop_stable",
+    "overshoot",
+    "settling_time",
+    "final_value",
+    "peak_fin_deg",
+    "sensitivity_peak",
+    "robust_margin",
+    "error",
+)
+
+
+def in_process(capsys, *argv):
+    capsys.readouterr()
+    code = cli.main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_axes():
+    assert parse_axis("1:3:3", "x").tolist() == [1.0, 2.0, 3.0]
+    assert parse_axis("0.001:0.1:3:log", "x") == pytest.approx([0.001, 0.01, 0.1])
+    assert parse_axis("0.5", "x").tolist() == [0.5]
+    for bad in ("0:1:3", "1:2", "2:1:3", "1:2:0", "1:2:3:lin", "a:b:c", "1:1:3", "inf:inf:1", "1:2:20000"):
+        with pytest.raises(AuvlibInputError, match="^x: "):
+            parse_axis(bad, "x")
+
+
+@pytest.mark.parametrize(
+    "args, name",
+    [
+        (["--W1-scale", "0:1:3"], "W1-scale"),
+        (["--W2", "1:2:x"], "W2"),
+        (["--W3-scale", "3:1:2"], "W3-scale"),
+        (["--speed", "10:30:2"], "speed"),
+        (["--workers", "0"], "workers"),
+        (["--out", "/nonexistent-folder/x.csv"], "out"),
+    ],
+)
+def test_bad_ranges_exit_2(capsys, args, name):
+    code, out, err = in_process(capsys, "sweep", *args)
+    assert code == 2 and out == ""
+    assert err.strip().startswith(f"error: {name}:") and len(err.strip().splitlines()) == 1
+
+
+@pytest.fixture(scope="module")
+def small():
+    return run_sweep(grid(parse_axis("0.5:2:2", "W1-scale"), parse_axis("0.001:0.01:2", "W2")), workers=1)
+
+
+def test_two_by_two_matches_design_command(small, capsys):
+    assert list(small.columns) == list(COLUMNS) and len(small) == 4
+    for _, row in small.iterrows():
+        code, out, _ = in_process(capsys, "design", "--W1", row["W1"], "--W2", repr(float(row["W2"])), "--json")
+        assert code == 0
+        d = json.loads(out)
+        assert row["gamma_opt"] == pytest.approx(d["gamma_opt"], rel=1e-12)
+        assert row["verified"] is True and row["error"] is None
+        # the batched analysis agrees with the design command's own (one design at a time)
+        assert row["overshoot"] == pytest.approx(d["step"]["overshoot"], rel=1e-3, abs=1e-6)
+        assert row["final_value"] == pytest.approx(d["step"]["final_value"], rel=1e-4)
+        assert row["sensitivity_peak"] == pytest.approx(d["sensitivity_peak"], rel=1e-6)
+
+
+def test_margin_matches_zero_exclusion(small):
+    from auvlib.model import depth_plant
+    from auvlib.robust import zero_exclusion_margin
+    from auvlib.synthesis import hinf_design
+    from auvlib.weights import make_weights
+
+    row = small.iloc[3]
+    d = hinf_design(depth_plant(), make_weights(row["W1"], repr(float(row["W2"]))))
+    exact = zero_exclusion_margin(d.K)["scale"]
+    # the same minimisation of α(ω), batched: the same margin to the refinement's tolerance
+    assert row["robust_margin"] == pytest.approx(exact, rel=1e-6)
+
+
+def test_failures_are_rows(capsys):
+    code, out, err = in_process(capsys, "sweep", "--W1-scale", "1e6", "--json")
+    assert code == 0
+    rows = json.loads(out)
+    assert len(rows) == 1 and set(REQUIRED) <= set(rows[0])
+    assert rows[0]["verified"] is False and rows[0]["error"]
+    assert "0 of 1 designs verified" in err
+
+
+def test_csv_and_json(capsys, tmp_path):
+    out_csv = tmp_path / "s.csv"
+    code, out, _ = in_process(capsys, "sweep", "--W2", "0.001:0.002:2", "--out", str(out_csv), "--json")
+    assert code == 0
+    rows = json.loads(out)
+    import pandas as pd
+
+    df = pd.read_csv(out_csv)
+    assert len(rows) == len(df) == 2
+    assert np.allclose(df["gamma_opt"], [r["gamma_opt"] for r in rows], rtol=1e-12)
+
+
+def test_dask_cluster_gives_the_local_result(small):
+    import distributed
+
+    with distributed.LocalCluster(n_workers=1, threads_per_worker=1, processes=False, dashboard_address=None) as c:
+        remote = run_sweep(
+            grid(parse_axis("0.5:2:2", "W1-scale"), parse_axis("0.001:0.01:2", "W2")), scheduler=c.scheduler_address
+        )
+    cols = ["gamma_opt", "overshoot", "sensitivity_peak", "robust_margin"]
+    assert np.allclose(remote[cols].to_numpy(float), small[cols].to_numpy(float), rtol=1e-12)
