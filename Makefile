@@ -36,6 +36,11 @@ JB_FLAGS ?= -W -n --keep-going
 # takes their outputs from here instead of executing every chapter again.
 EXECUTED_DIR := $(BUILD_DIR)/executed
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
+# One BLAS thread per test process: the study's matrices are small, and with two pytest
+# workers (or two notebook kernels) each spinning a pool of OpenBLAS threads on two cores,
+# the suite ran markedly slower (the reproduce --json test 23 s against 12 s). This sets the
+# thread count only; the kernel OpenBLAS selects (OPENBLAS_CORETYPE) is left alone.
+TEST_ENV := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=300 --nbval-sanitize-with book/sanitize.cfg
 
 # Directories that exist in this checkout (ruff errors on missing paths; git does
@@ -130,7 +135,7 @@ unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
 	  echo "unit: no test files in tests/ yet -- skipped"; \
 	else \
-	  $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 tests; \
+	  $(TEST_ENV) $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 tests; \
 	fi
 
 # Each notebook runs in its own kernel on one of $(JOBS) workers; the validated notebooks
@@ -140,7 +145,7 @@ nbval: $(VENV_STAMP)
 	  echo "nbval: no notebooks in book/ yet -- skipped"; \
 	else \
 	  rm -rf $(EXECUTED_DIR); h=$$($(inputs_hash)); \
-	  NBVAL_EXECUTED_DIR=$(EXECUTED_DIR).tmp PYTHONPATH=tools $(BIN)/pytest -p no:cacheprovider \
+	  $(TEST_ENV) NBVAL_EXECUTED_DIR=$(EXECUTED_DIR).tmp PYTHONPATH=tools $(BIN)/pytest -p no:cacheprovider \
 	    -p nbval_executed -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/; \
 	  rm -rf $(EXECUTED_DIR); mv $(EXECUTED_DIR).tmp $(EXECUTED_DIR); echo "$$h" > $(EXECUTED_DIR)/.inputs.sha256; \
 	fi

@@ -8,6 +8,7 @@ chapters not re-run copied, and the browser check of the main book on the varian
 test, so that the variant is built once whatever worker runs it.
 """
 
+import json
 import os
 import re
 import subprocess
@@ -19,6 +20,16 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
 RERUN = [sys.executable, str(ROOT / "tools" / "rerun.py")]
+
+
+def _stdout(nb) -> str:
+    return "".join(
+        o["text"]
+        for c in nb.cells
+        if c.cell_type == "code"
+        for o in c.get("outputs", [])
+        if o.get("output_type") == "stream" and o.get("name") == "stdout"
+    )
 
 
 def _images(nb):
@@ -82,9 +93,25 @@ def test_rerun_variant(tmp_path):
     for quantity in ("γ_opt", "overshoot", "µ margin", "worst ‖S‖∞, 2000 samples"):
         assert quantity in text
 
+    # the results chapter, run by papermill with W2 = 0.01, prints the γ_opt and the nominal step
+    # overshoot of `python -m auvlib design --W2 0.01` (and not the paper's)
+    results = nbformat.read(out / "book" / "results.ipynb", as_version=4)
+    stdout, stored = _stdout(results), _stdout(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))
+    cli = subprocess.run(
+        [sys.executable, "-m", "auvlib", "design", "--W2", "0.01", "--json"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    d = json.loads(cli.stdout)
+    gamma_opt = re.search(r"^γ_opt = (\S+)$", stdout, re.MULTILINE).group(1)
+    assert gamma_opt == f"{d['gamma_opt']:.4g}"
+    assert re.search(r"^overshoot (\S+) %", stdout, re.MULTILINE).group(1) == f"{d['step']['overshoot']:.3g}"
+    assert re.search(r"^γ_opt = (\S+)$", stored, re.MULTILINE).group(1) != gamma_opt
+
     # a results figure differs from the main book's; a chapter not re-run is a copy
     main = _images(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))
-    rerun = _images(nbformat.read(out / "book" / "results.ipynb", as_version=4))
+    rerun = _images(results)
     assert len(main) == len(rerun) > 0
     assert main[0] != rerun[0]  # Fig. 4, the nominal step
     assert (out / "book" / "modelling.ipynb").read_bytes() == (ROOT / "book" / "modelling.ipynb").read_bytes()
