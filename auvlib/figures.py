@@ -495,3 +495,55 @@ def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
     )
     ax.legend()
     return fig
+
+
+def design_space_figure(df, mark=None, mark_label: str = "this design", title: str = ""):
+    """Contour maps of γ_opt, step overshoot and peak fin angle over a sweep's (W1 scale, W2) grid.
+
+    ``df`` is a :func:`auvlib.sweep.run_sweep` table with one speed and one W3 scale; designs that
+    failed or are unstable leave holes. ``mark`` = (W1 scale, W2) is drawn as a star.
+    """
+    from matplotlib.colors import LogNorm
+
+    a = np.unique(df["W1_scale"].to_numpy(float))
+    b = np.unique(df["W2"].to_numpy(float))
+
+    def surface(col):
+        Z = np.full((b.size, a.size), np.nan)
+        for _, r in df.iterrows():
+            if r[col] is not None and np.isfinite(float(r[col])) and r["closed_loop_stable"]:
+                Z[np.searchsorted(b, r["W2"]), np.searchsorted(a, r["W1_scale"])] = float(r[col])
+        return Z
+
+    fig, axes = plt.subplots(1, 3, figsize=(11.0, 3.6), layout="constrained", sharey=True)
+    panels = (
+        ("gamma_opt", "γ_opt", None),
+        ("overshoot", "overshoot of a 1 m step (%)", None),
+        ("peak_fin_deg", "peak fin angle, 1 m step (deg)", "log"),
+    )
+    from matplotlib.ticker import FixedLocator, NullLocator, ScalarFormatter
+
+    for ax, (col, label, scale) in zip(axes, panels, strict=True):
+        Z = surface(col)
+        if scale == "log":
+            levels = np.geomspace(np.nanmin(Z), np.nanmax(Z), 13)
+            cs = ax.contourf(a, b, Z, levels=levels, norm=LogNorm(levels[0], levels[-1]), cmap="viridis")
+        else:
+            cs = ax.contourf(a, b, Z, levels=12, cmap="viridis")
+        fig.colorbar(cs, ax=ax, label=label, shrink=0.9, format="%.3g")
+        if col == "gamma_opt" and np.nanmin(Z) < 1.0 < np.nanmax(Z):
+            ax.contour(a, b, Z, levels=[1.0], colors="w", linewidths=1.6)
+            ax.plot([], [], color="w", lw=1.6, label="γ_opt = 1")
+        if mark is not None:
+            ax.plot(*mark, marker="*", ms=13, color="C3", mec="k", ls="none", label=mark_label)
+        ax.set(xscale="log", yscale="log", xlabel="scale on W1")
+        ticks = [x for x in (0.125, 0.25, 0.5, 1.0, 2.0, 4.0, 8.0) if a[0] <= x <= a[-1]]
+        ax.xaxis.set_major_locator(FixedLocator(ticks))
+        ax.xaxis.set_major_formatter(ScalarFormatter())
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.grid(False)
+    axes[0].set_ylabel("W2 (constant)")
+    axes[0].legend(loc="lower right", framealpha=0.8)
+    if title:
+        fig.suptitle(title)
+    return fig

@@ -31,6 +31,7 @@ from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values, reduce_co
 from auvlib.loops import loop_functions
 from auvlib.norms import hinf_norm
 from auvlib.study import PAPER, StudyParameters, hinf_design_for
+from auvlib.sweep import grid, parse_axis, run_sweep
 from auvlib.verify import verify_design
 
 fig = diagrams.one_dof_loop_diagram()
@@ -264,10 +265,43 @@ for method, Kr in reduced.items():
     D = float(np.asarray(Kr.D)[0, 0])
     print(f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros(), sig=sig('controller'), far=1e4)}")
 
+# %% [markdown]
+# ## The design space: trading W1 against W2
+#
+# The same design, verified on the exact plant, for a grid of weights around this chapter's: $W_1$ multiplied
+# by a factor from 1/4 to 4 and the constant $W_2$ from a tenth to ten times its value (`auvlib.sweep`, also on
+# the command line as `python -m auvlib sweep`). The steps, $\|S\|_\infty$ and robust margins of all the
+# designs are analysed together.
+
+# %%
+W2_value = float(weights.W2.dcgain())
+space = run_sweep(
+    grid(
+        parse_axis("0.25:4:9:log", "W1-scale"),
+        parse_axis(f"{W2_value / 10}:{W2_value * 10}:7:log", "W2"),
+        speed=[study.speed],
+    ),
+    base={"W1": study.W1, "W3": study.W3},
+)
+print(f"{int(space['verified'].sum())} of {len(space)} designs verified; "
+      f"γ_opt < 1 for {int((space['gamma_opt'] < 1).sum())} of them")
+fig = figures.design_space_figure(
+    space,
+    mark=(1.0, W2_value),
+    mark_label="paper's design" if study.is_paper else "this design",
+    title="Mixed-sensitivity designs over (W1 scale, W2)",
+)
+
+# %% [markdown]
+# Raising $W_1$ asks for a smaller $|S|$ up to a higher frequency and raising $W_2$ penalises the fin: both
+# raise $\gamma_\mathrm{opt}$, and eq. 16 ($\gamma < 1$) holds only on the side of the white line where $W_1$
+# is weak enough or $W_2$ small enough. The fin angle of a 1 m step falls as $W_2$ grows, by almost the
+# factor by which $W_2$ grows, while the overshoot changes much less: with this $W_1$, no design of the grid
+# both commands a realistic fin (tens of degrees) and meets eq. 16.
+# %% [markdown]
 # ## Result
 #
-# The line below is read by `tests/test_papermill.py`, which reruns this chapter with other weights and checks
-# it against `python -m auvlib design --json`:
+# The design's γ, as `python -m auvlib design --json` reports it for the same parameters:
 
 # %%
 print(f"gamma = {design.gamma:.4g}")
