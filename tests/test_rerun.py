@@ -116,8 +116,10 @@ def test_rerun_variant(tmp_path):
     assert main[0] != rerun[0]  # Fig. 4, the nominal step
     assert (out / "book" / "modelling.ipynb").read_bytes() == (ROOT / "book" / "modelling.ipynb").read_bytes()
 
-    # the browser check of the main book
-    env = {**os.environ, "BOOK_HTML_DIR": str(out / "html")}
+    # the browser check of the main book, on the pages the re-run made (the others are the main
+    # book's pages with the banner; `make rerun` checks every page)
+    pages = "index.html,book/intro.html,book/results.html,book/comparison.html"
+    env = {**os.environ, "BOOK_HTML_DIR": str(out / "html"), "BOOK_PAGES": pages}
     b = subprocess.run(
         [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(ROOT / "tests_browser")],
         capture_output=True,
@@ -126,3 +128,4 @@ def test_rerun_variant(tmp_path):
         timeout=600,
     )
     assert b.returncode == 0, b.stdout[-3000:]
+    assert re.search(r"\b5 passed\b", b.stdout), b.stdout[-500:]  # the 4 pages and the build check

@@ -4,7 +4,8 @@ Run after `make book` (``make browser`` / ``make test`` do both)::
 
     .venv/bin/pytest tests_browser
 
-The book in ``_build/html`` (or ``$BOOK_HTML_DIR``) is served by ``python -m http.server``
+The book in ``_build/html`` (or ``$BOOK_HTML_DIR``; ``$BOOK_PAGES`` limits the check to a
+comma-separated list of pages) is served by ``python -m http.server``
 on 127.0.0.1 and a random free port. Every request a page makes is recorded; requests to
 any other host are blocked (never sent) and reported. For every ``.html`` page:
 
@@ -111,6 +112,8 @@ def _pages() -> list[str]:
 
 
 PAGES = _pages()
+if os.environ.get("BOOK_PAGES"):  # a comma-separated subset, e.g. the pages a re-run changed
+    PAGES = [p for p in PAGES if p in os.environ["BOOK_PAGES"].split(",")]
 
 
 def test_book_was_built():

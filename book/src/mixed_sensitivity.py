@@ -277,8 +277,8 @@ for method, Kr in reduced.items():
 W2_value = float(weights.W2.dcgain())
 space = run_sweep(
     grid(
-        parse_axis("0.25:4:9:log", "W1-scale"),
-        parse_axis(f"{W2_value / 10}:{W2_value * 10}:7:log", "W2"),
+        parse_axis("0.25:4:7:log", "W1-scale"),
+        parse_axis(f"{W2_value / 10}:{W2_value * 10}:5:log", "W2"),
         speed=[study.speed],
     ),
     base={"W1": study.W1, "W3": study.W3},
