@@ -251,3 +251,14 @@ def test_input_disturbance_channel():
     d = disturbance_design()
     v = verify_design(d)
     assert v.ok and v.slowest_pole < -0.1
+
+
+def test_linear_simulation_path_matches_the_saturating_loop(hinf):
+    """Without a fin limit simulate_loop takes a one-matrix recursion; it must equal the general loop."""
+    from auvlib.simulate import simulate_loop
+
+    kw = {"reference": 1.0, "input_disturbance": 0.01, "t_final": 10.0}
+    fast = simulate_loop(hinf.K, **kw)
+    loop = simulate_loop(hinf.K, fin_limit=1e300, **kw)  # a limit that never acts: the general loop
+    for k in ("z", "theta", "u", "u_command"):
+        assert np.allclose(fast[k], loop[k], rtol=1e-7, atol=1e-9 * np.max(np.abs(loop[k])))
