@@ -47,6 +47,9 @@ NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=300 --nbval-sani
 # not keep empty directories).
 LINT_DIRS := $(wildcard auvlib tests benchmarks tests_browser _ext tools)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' 2>/dev/null)
+# The longest notebooks first, so that the nbval workers finish together; then the rest.
+NBVAL_LONGEST := book/mixed_h2hinf.ipynb book/reproduction.ipynb book/results.ipynb book/robustness.ipynb
+NBVAL_ORDER = $(wildcard $(NBVAL_LONGEST)) $(filter-out $(NBVAL_LONGEST),$(sort $(NOTEBOOKS)))
 UNIT_TESTS = $(shell find tests -name 'test_*.py' -o -name '*_test.py' 2>/dev/null)
 
 .PHONY: all .venv venv node_modules mathjax book book-cache-check test lint-check unit \
@@ -115,18 +118,24 @@ book: $(VENV_STAMP) $(MATHJAX_STAMP) book-cache-check
 	@echo "HTML: $(HTML_DIR)/index.html"
 
 # --------------------------------------------------------------------------- test
-# Steps run in order and stop at the first failure. pytest exits 5 when it collects
-# nothing; a step is skipped (with a message) only when there are no test files or
-# notebooks at all, so once they exist they must run and pass.
-# Each step is timed ("== step: N s").
+# Steps stop at the first failure: lint, nbval, book, then the unit tests and the browser
+# check side by side (the browser check leaves most of a core idle while pages load; its
+# output is printed when it ends). pytest exits 5 when it collects nothing; a step is
+# skipped (with a message) only when there are no test files or notebooks at all, so once
+# they exist they must run and pass. Each step is timed ("== step: N s").
 timed = @t0=$$(date +%s); $(MAKE) --no-print-directory $(1); echo "== $(1): $$(( $$(date +%s) - t0 )) s"
 
 test: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
 	$(call timed,lint-check)
-	$(call timed,unit)
 	$(call timed,nbval)
 	$(call timed,book)
-	$(call timed,browser)
+	@mkdir -p $(BUILD_DIR); log=$(BUILD_DIR)/browser.log; \
+	( t0=$$(date +%s); rc=0; $(MAKE) --no-print-directory browser > $$log 2>&1 || rc=$$?; \
+	  echo "== browser: $$(( $$(date +%s) - t0 )) s" >> $$log; exit $$rc ) & bpid=$$!; \
+	t0=$$(date +%s); urc=0; $(MAKE) --no-print-directory unit || urc=$$?; \
+	echo "== unit: $$(( $$(date +%s) - t0 )) s"; \
+	brc=0; wait $$bpid || brc=$$?; cat $$log; \
+	if [ $$urc -ne 0 ] || [ $$brc -ne 0 ]; then echo "test: unit exit $$urc, browser exit $$brc"; exit 1; fi
 
 lint-check: $(VENV_STAMP)
 	$(BIN)/ruff check $(LINT_DIRS)
@@ -146,7 +155,7 @@ nbval: $(VENV_STAMP)
 	else \
 	  rm -rf $(EXECUTED_DIR); h=$$($(inputs_hash)); \
 	  $(TEST_ENV) NBVAL_EXECUTED_DIR=$(EXECUTED_DIR).tmp PYTHONPATH=tools $(BIN)/pytest -p no:cacheprovider \
-	    -p nbval_executed -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/; \
+	    -p nbval_executed -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER); \
 	  rm -rf $(EXECUTED_DIR); mv $(EXECUTED_DIR).tmp $(EXECUTED_DIR); echo "$$h" > $(EXECUTED_DIR)/.inputs.sha256; \
 	fi
 
