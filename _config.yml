@@ -85,6 +85,10 @@ repository:
 latex:
   latex_engine: pdflatex
 
+# Bibliography: sphinxcontrib-bibtex (pinned in requirements.lock); cited with {cite}`key`.
+bibtex_bibfiles:
+  - book/references.bib
+
 sphinx:
   local_extensions:
     offline_assets: _ext
@@ -94,3 +98,4 @@ sphinx:
     html_static_path: ["_static"]
     nb_ipywidgets_js: {}
     nb_merge_streams: true
+    bibtex_reference_style: author_year

@@ -2,11 +2,13 @@
 format: jb-book
 root: book/intro
 chapters:
+  - file: book/notation
   - file: book/modelling
   - file: book/uncertainty
   - file: book/hinf_theory
   - file: book/mixed_sensitivity
   - file: book/results
-  - file: book/robustness
   - file: book/mixed_h2hinf
+  - file: book/robustness
   - file: book/reproduction
+  - file: book/references

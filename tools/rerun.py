@@ -107,7 +107,9 @@ def _write_book(out: Path, study, name: str) -> None:
     cfg["html"]["announcement"] = _banner(study, name)
     (out / "_config.yml").write_text(yaml.safe_dump(cfg, allow_unicode=True, sort_keys=False))
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    toc["chapters"].append({"file": f"book/{COMPARISON}"})
+    chapters = toc["chapters"]
+    at = next((i for i, c in enumerate(chapters) if c.get("file") == "book/references"), len(chapters))
+    chapters.insert(at, {"file": f"book/{COMPARISON}"})
     (out / "_toc.yml").write_text(yaml.safe_dump(toc, allow_unicode=True, sort_keys=False))
     shutil.copytree(ROOT / "_ext", out / "_ext", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copytree(ROOT / "_static", out / "_static", ignore=shutil.ignore_patterns(".stamp"))

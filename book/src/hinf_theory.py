@@ -5,7 +5,9 @@
 # gain (eq. 12), the signal 2-norm it is measured in (eq. 13) and the bound $\gamma$ that makes the synthesis
 # problem tractable (eq. 14). This chapter computes each of them for two systems, each quantity in two
 # independent ways, and then shows why the paper's depth plant needs care before any of it can be applied:
-# its integrator sits on the $j\omega$-axis.
+# its integrator sits on the $j\omega$-axis. The state-space theory is that of Doyle, Glover, Khargonekar and
+# Francis {cite}`doyle_glover_khargonekar_francis_1989`, as presented by Zhou, Doyle and Glover
+# {cite}`zhou_doyle_glover_1996`.
 #
 # ## The interconnection (Fig. 1)
 #

@@ -69,7 +69,7 @@ print(f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma
 # The first is what MATLAB's `h2hinfsyn` (formerly `hinfmix`) minimises; the second traces the
 # **Pareto front** of the two norms as $\gamma$ varies.
 #
-# **LMIs (Scherer, Gahinet & Chilali 1997, *IEEE TAC* 42(7)).** Both norm bounds are Lyapunov inequalities
+# **LMIs (Scherer, Gahinet & Chilali {cite}`scherer_gahinet_chilali_1997`).** Both norm bounds are Lyapunov inequalities
 # for the closed loop. They are bilinear in the controller and the Lyapunov matrix, but become linear after
 # the change of variables of that paper: with one Lyapunov matrix for both channels, written through
 # $\mathcal X = \begin{bmatrix} Y & I \\ I & X \end{bmatrix} \succ 0$, and new variables
@@ -141,7 +141,7 @@ pd.DataFrame(
 #
 # 1. **Disturbance feedforward.** The measurement is $y = r - Gu$: $D_{yw} = 1$ is invertible and
 #    $A - B_w D_{yw}^{-1} C_y$ has the (stable) poles of the regularised plant and of $W_1$. This is the
-#    *disturbance-feedforward* special problem (Zhou, Doyle & Glover 1996): $w$ can be reconstructed exactly
+#    *disturbance-feedforward* special problem (Zhou, Doyle & Glover {cite}`zhou_doyle_glover_1996`): $w$ can be reconstructed exactly
 #    from $y$ and the controller's own state, so the output-feedback optimum equals the full-information one.
 #    In the LMIs that optimum is reached only as $X \to \infty$, and because the plant's near-integrator mode
 #    at $-\varepsilon = -10^{-4}$ rad/s is one of the observer-error modes, a finite $X$ costs about
@@ -154,7 +154,7 @@ pd.DataFrame(
 #    large number appears anywhere.
 # 2. **An infinite-gain optimum.** At $\gamma_\mathrm{opt}$ the optimal state feedback has unbounded gain
 #    (the central controller's pole runs off to $-\infty$, H∞ theory chapter), so $Y$ becomes singular. The
-#    closed-loop poles are therefore confined to a disk $|s| \le \rho$, an LMI region of Chilali & Gahinet
+#    closed-loop poles are therefore confined to a disk $|s| \le \rho$, an LMI region of Chilali & Gahinet {cite}`chilali_gahinet_1996`
 #    (1996): $\begin{bmatrix} -\mathcal X & \mathcal A/\rho \\ \mathcal A^T/\rho & -\mathcal X
 #    \end{bmatrix} \preceq 0$. This bounds the bandwidth, makes the optimum regular and, for the $\rho$ used,
 #    changes neither optimum measurably (next table).
@@ -171,7 +171,7 @@ print(f"pole disk radius ρ = {mixed.DEFAULT_POLE_BOUND:g} rad/s")
 #
 # Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed.mixed_design`, against the
 # SLICOT Riccati routines (`sb10fd` bisection for $\gamma_\mathrm{opt}$, `sb10hd` for the H2 optimum), on the
-# paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad & Postlethwaite (2005,
+# paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad & Postlethwaite ({cite}`skogestad_postlethwaite_2005`,
 # Example 2.11; its $W_P$ is biproper, so for the H2 check its strictly proper part is used). The paper's
 # H2 row is compared twice: with the Riccati controller's norm on the exact plant and on the regularised plant
 # (integrator at $-\varepsilon$) that both syntheses use.

@@ -1,7 +1,8 @@
 # %% [markdown]
 # # Mixed-sensitivity H∞ design
 #
-# Section 5 of the paper shapes the depth loop with three weights, one on each of the sensitivity $S$, the
+# Section 5 of the paper shapes the depth loop (the method of Skogestad & Postlethwaite
+# {cite}`skogestad_postlethwaite_2005`, ch. 2–3) with three weights, one on each of the sensitivity $S$, the
 # control sensitivity $KS$ and the complementary sensitivity $T$ (eq. 15–18), and Section 6 reports the
 # resulting $\gamma$ and controller. This chapter builds that design from the weights down: the generalised
 # plant, $\gamma_\mathrm{opt}$ and the level actually used, the controller and its numerical condition, an

@@ -1,7 +1,8 @@
 # %% [markdown]
 # # Modelling the depth plane
 #
-# This chapter follows Section 2 of the paper: from the six-degree-of-freedom equations of motion to the
+# This chapter follows Section 2 of the paper {cite}`nag_hinf_depth`: from the six-degree-of-freedom equations
+# of motion (in the notation of Fossen's handbook {cite}`fossen_2011`) to the
 # reduced depth-plane model the controllers are designed on, with Table 1, eq. 7, 9 and 11 recomputed from
 # `data/` and the paper's errata shown with their evidence.
 #
@@ -25,7 +26,9 @@
 #
 # ## Table 1
 #
-# The hydrodynamic parameters as printed, with the study's notes on them (from `data/table1.csv`):
+# The hydrodynamic parameters as printed, with the study's notes on them (from `data/table1.csv`). The paper
+# takes them from its reference [3]; the inertia $I_{yy} = 3.45$ kg m² is that of the REMUS 100 vehicle
+# modelled by Prestero {cite}`prestero_2001`.
 
 # %%
 import numpy as np

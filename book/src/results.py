@@ -1,7 +1,8 @@
 # %% [markdown]
 # # Results
 #
-# This chapter regenerates the figures of the paper's Section 6 with the controllers of the mixed-sensitivity
+# This chapter regenerates the figures of the paper's Section 6 {cite}`nag_hinf_depth` with the controllers of
+# the mixed-sensitivity
 # chapter, and for each says what the paper claims and what the reproduction shows. Loop convention:
 # $e = r - z$, $\delta_s = K e$; all steps are 1 m depth steps.
 

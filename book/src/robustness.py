@@ -13,6 +13,9 @@
 #   which stability is guaranteed;
 # * a **destabilising perturbation** just beyond $k_m$, found on the closed-loop eigenvalues, which brackets
 #   the margin from above.
+#
+# The structured singular value and the zero-exclusion test are those of Zhou, Doyle & Glover
+# {cite}`zhou_doyle_glover_1996` and Skogestad & Postlethwaite {cite}`skogestad_postlethwaite_2005`.
 
 # %%
 import warnings

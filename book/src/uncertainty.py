@@ -1,7 +1,7 @@
 # %% [markdown]
 # # Model uncertainty
 #
-# Section 3 of the paper motivates robust control by the imperfect knowledge of the hydrodynamic
+# Section 3 of the paper {cite}`nag_hinf_depth` motivates robust control by the imperfect knowledge of the hydrodynamic
 # coefficients; Section 6 fixes the uncertainty: the fin-lift moment $M_{\delta s}$ within ±20 % of its
 # nominal value, the added inertia $M_{\dot q}$ and the hydrostatic moment $M_\theta$ within ±25 %.
 #
