@@ -7,8 +7,6 @@
 # main book both columns are the paper's design.
 
 # %%
-import warnings
-
 from IPython.display import Markdown
 
 from auvlib import figures, uncertainty
@@ -22,7 +20,6 @@ from auvlib.study import (
     paper_parameters,
 )
 
-warnings.simplefilter("ignore")
 
 # %% tags=parameters
 W1 = PAPER.W1

@@ -8,8 +8,6 @@
 
 # %%
 import textwrap
-import warnings
-
 import pandas as pd
 
 from IPython.display import Markdown
@@ -18,7 +16,6 @@ from auvlib import errata
 from auvlib.reproduce import reproduction_table
 from auvlib.study import PAPER, StudyParameters
 
-warnings.simplefilter("ignore")
 
 # %% tags=parameters
 W1 = PAPER.W1

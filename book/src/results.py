@@ -7,11 +7,10 @@
 # $e = r - z$, $\delta_s = K e$; all steps are 1 m depth steps.
 
 # %%
-import warnings
-
 import numpy as np
 
-from auvlib import analysis, figures, simulate, uncertainty
+from auvlib import analysis, figures, robust, simulate, uncertainty
+from auvlib.better import better_design, disturbance_design, prefiltered_step
 from auvlib.digits import shown
 from auvlib.loops import loop_functions
 from auvlib.model import depth_plane_ss
@@ -20,7 +19,6 @@ from auvlib.reproduce import core_results
 from auvlib.study import PAPER, StudyParameters
 from auvlib.verify import verify_design
 
-warnings.simplefilter("ignore")
 
 # %% [markdown]
 # The parameters of the design (the same in every chapter that depends on it; re-run the chapter with
@@ -97,8 +95,6 @@ fig = figures.sensitivity_magnitudes(hinf.K, samples, vertices, mark=paper["sens
 # *Paper:* the worst-case $|S|$ has the same peak near $10^2$ rad/s.
 
 # %%
-from auvlib import robust  # noqa: E402
-
 mc = robust.sample_analysis(hinf.K, samples=2000, seed=model_data()["seed"], speed=study.speed)
 mc_summary = robust.summarise(mc)
 wc = robust.optimise_worst_sensitivity(hinf.K, speed=study.speed)
@@ -187,8 +183,6 @@ print(f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pol
 # $|S|$, $W_2 = 2$ to price fin motion.
 
 # %%
-from auvlib.better import better_design  # noqa: E402
-
 bd = better_design(speed=study.speed)
 vb = verify_design(bd)
 sb = analysis.closed_loop_step(bd.K, plant)
@@ -219,8 +213,6 @@ print(f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest clo
 # $\tau$ are in `data/better_weights.json`.
 
 # %%
-from auvlib.better import disturbance_design, prefiltered_step  # noqa: E402
-
 dd = disturbance_design(speed=study.speed)
 vd = verify_design(dd)
 ramp = prefiltered_step()

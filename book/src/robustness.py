@@ -18,8 +18,6 @@
 # {cite}`zhou_doyle_glover_1996` and Skogestad & Postlethwaite {cite}`skogestad_postlethwaite_2005`.
 
 # %%
-import warnings
-
 import pandas as pd
 
 from auvlib import figures, robust
@@ -27,7 +25,6 @@ from auvlib.digits import shown
 from auvlib.params import model_data
 from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for, mixed_design_for
 
-warnings.simplefilter("ignore")
 
 # %% tags=parameters
 W1 = PAPER.W1

@@ -13,7 +13,7 @@
 # %%
 import pandas as pd
 
-from auvlib import figures, uncertainty
+from auvlib import diagrams, figures, uncertainty
 from auvlib.params import model_data
 
 box = uncertainty.uncertainty_box()
@@ -32,8 +32,6 @@ pd.DataFrame(
 # \delta_3, \dots)$ with $|\delta_i| \le 1$ the paper's box:
 
 # %%
-from auvlib import diagrams  # noqa: E402
-
 fig = diagrams.lft_diagram()
 
 # %% [markdown]
