@@ -253,18 +253,17 @@ def output_injection_poles(P, ncon: int = 1, nmeas: int = 1) -> np.ndarray:
 
 
 def decade(x: float) -> str:
-    """The decade of a positive number as a string, e.g. ``"1e+07 <= x < 1e+08"``; ``"0"`` for zero.
+    """An upper bound of a positive number by its decade, e.g. ``"< 1e-07"``; ``"0"`` for zero.
 
-    For quantities (SLICOT condition estimates, poles of a nearly singular
-    controller) whose digits are not reproducible from machine to machine.
+    For quantities (SLICOT condition estimates) whose digits are not reproducible from
+    machine to machine: only the decade is, so only that is printed.
     """
     x = float(x)
     if x == 0.0:
         return "0"
     if not math.isfinite(x) or x < 0:
         return repr(x)
-    k = math.floor(math.log10(x))
-    return f"1e{k:+03d} <= x < 1e{k + 1:+03d}"
+    return f"< 1e{math.floor(math.log10(x)) + 1:+03d}"
 
 
 def format_roots(roots, sig: int = 4, atol: float = 1e-9, far: float | None = None) -> str:

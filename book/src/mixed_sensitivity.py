@@ -136,13 +136,15 @@ fast = np.argmax(np.abs(Kpoles))
 print(f"controller poles: {theory.format_roots(np.delete(Kpoles, fast))} and the fastest pole")
 print(f"controller zeros: {theory.format_roots(K.zeros(), sig=sig('controller'))}")
 print(f"fastest controller pole: {shown(abs(Kpoles[fast]), 'fast')} rad/s")
-rc = design.rcond
-print("SLICOT sb10fd reciprocal condition numbers:")
-for label, x in zip(
-    ("control transformation", "measurement transformation", "X-Riccati", "Y-Riccati"), rc, strict=True
-):
-    print(f"  {label:27s} {f'{x:.4g}' if x > 1e-3 else theory.decade(x)}")
-print(f"eigenvalues of A − B1 C2 (filter Riccati): {theory.format_roots(theory.output_injection_poles(design.P))}")
+poles_filter = theory.format_roots(theory.output_injection_poles(design.P))
+print(f"eigenvalues of A − B1 C2 (filter Riccati): {poles_filter}")
+pd.DataFrame(
+    {
+        "SLICOT sb10fd estimate": ["control transformation", "measurement transformation",
+                                   "X-Riccati", "Y-Riccati"],
+        "reciprocal condition": [shown(x) if x > 1e-3 else theory.decade(x) for x in design.rcond],
+    }
+).style.hide(axis="index").set_uuid("rcond")
 
 # %% [markdown]
 # The controller has the order of the generalised plant. Its zeros include the plant's pitch poles and
@@ -151,11 +153,11 @@ print(f"eigenvalues of A − B1 C2 (filter Riccati): {theory.format_roots(theory
 # $\gamma_\mathrm{opt}$ (see the H∞ theory chapter).
 #
 # On the condition numbers: the two transformations are perfectly conditioned (reciprocal condition 1). The
-# Y (filter) Riccati estimate is printed as a decade or 0. Here the disturbance $w = r$ reaches the loop only
+# Y (filter) Riccati estimate is printed as a decade bound or 0. Here the disturbance $w = r$ reaches the loop only
 # through the measurement ($D_{21} = 1$), so the filter Riccati equation is solved by $Y = 0$, and that is its
 # stabilising solution when all eigenvalues of $A - B_1 D_{21}^{-1} C_2$ (printed above) are in the left half
 # plane; a zero solution has no meaningful condition number. The X (control) Riccati estimate is small; its
-# digits are not reproducible from machine to machine, so only its decade is shown.
+# digits are not reproducible from machine to machine, so only its decade is shown ("< 1e-07").
 #
 # ## Verification on the exact plant
 #
