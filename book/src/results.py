@@ -149,8 +149,13 @@ fig = figures.closed_loop_step_figure({"H∞": step}, "Fig. 11 — pitch angle, 
 print(f"largest pitch excursion: {np.degrees(np.max(np.abs(step['theta']))):.4g} deg")
 
 # %% [markdown]
-# The vehicle pitches nose-down to start the dive and back; with this controller the pitch excursion is far
-# beyond what the linear model (small angles) can describe, again because the fin is unbounded.
+# The vehicle pitches nose-down to start the dive and back. The largest excursion printed above is several
+# hundred degrees, reached within a fraction of a second: more than a full turn. That is the linear model's
+# answer, not a vehicle's. Eq. 5 holds only for small angles ($\sin\theta \approx \theta$, $\cos\theta
+# \approx 1$), and behind the excursion is a fin command of tens of thousands of degrees (Fig. 4). A real
+# stern plane saturates at 15–25°, and the hydrostatic restoring moment (in $\sin\theta$) then keeps the
+# pitch within tens of degrees. A 1 m depth change needs far less: at 1 m/s, 10° of pitch held for about 6 s
+# ($1/\sin 10°$). The fin-limited loop below shows what the same controller does with a bounded fin.
 #
 # ## Beyond the paper
 # ### Fin limits
