@@ -129,7 +129,7 @@ def main(argv=None) -> int:
     (out / "book").mkdir(parents=True)
     print(f"rerun: {a.name}: {study.describe_differences() or 'the paper’s parameters'}", flush=True)
     for p in (ROOT / "book").iterdir():
-        if p.suffix in (".md", ".ipynb") and p.stem not in chapters + (COMPARISON,):
+        if p.suffix in (".md", ".ipynb", ".bib") and p.stem not in chapters + (COMPARISON,):
             shutil.copy(p, out / "book" / p.name)
     parameters = study.as_dict()
     jobs = [(n, ROOT / "book" / f"{n}.ipynb", out / "book" / f"{n}.ipynb") for n in (*chapters, COMPARISON)]
@@ -139,10 +139,15 @@ def main(argv=None) -> int:
         list(pool.map(_execute, *zip(*jobs, strict=True), [parameters] * len(jobs)))
     _write_book(out, study, a.name)
     t0 = time.perf_counter()
-    subprocess.run(
-        [str(Path(sys.executable).parent / "jupyter-book"), "build", str(out), "-W", "-n", "--keep-going", "-q"],
-        check=True,
+    build = subprocess.run(
+        [str(Path(sys.executable).parent / "jupyter-book"), "build", str(out), "-W", "-n", "--keep-going", "-q"]
     )
+    if build.returncode != 0:
+        print(
+            f"error: the book build of the variant failed (exit {build.returncode}; its warnings are above)",
+            file=sys.stderr,
+        )
+        return 1
     shutil.move(str(out / "_build" / "html"), str(out / "html"))
     shutil.rmtree(out / "_build")
     print(f"rerun: {'book build':18s} {time.perf_counter() - t0:6.1f} s")
