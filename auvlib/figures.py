@@ -196,16 +196,17 @@ def sensitivity_magnitudes(
 
 
 def singular_value_plot(loops: dict, omega=None, title: str = "Fig. 8 — singular values of S and T"):
-    """Fig. 8: σ(S(jω)) and σ(T(jω)) in dB for ``{label: system}``."""
+    """Fig. 8: σ(S(jω)) and σ(T(jω)) for ``{label: system}``, log-log like Figs 6–7."""
     from .analysis import singular_values
 
     omega = np.logspace(-3, 3, 1200) if omega is None else omega
     fig, ax = _axes(None)
     for label, sys in loops.items():
         sv = singular_values(sys, omega)
-        ax.semilogx(omega, 20 * np.log10(sv[:, 0]), label=label)
-    ax.set(xlabel="frequency ω (rad/s)", ylabel="singular value (dB)", title=title)
-    ax.legend()
+        ax.loglog(omega, sv[:, 0], label=label)
+    ax.axhline(1.0, color="0.5", ls=":", lw=1)
+    ax.set(xlabel="frequency ω (rad/s)", ylabel="singular value", title=title)
+    ax.legend(loc="lower left")
     return fig
 
 
