@@ -246,3 +246,32 @@ def _mixed_rows(study):
             "settles at exactly 1 m; 1.5 m would need a DC loop gain of −3, i.e. an unstable loop.",
         ),
     ]
+
+
+def headline_table(study: StudyParameters):
+    """The intro's short version of the reproduction table: the core numbers of Section 6.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``quantity``, ``paper``, ``this study``, ``status`` (strings, digits from
+        :mod:`auvlib.digits`), with γ_opt as its own row (the paper reports one γ).
+    """
+    import pandas as pd
+
+    t = reproduction_table(study, include_mixed=False, include_robust=False)
+    r = core_results(study)
+    rows = [
+        {"quantity": "optimal H∞ level γ_opt", "paper": "—", "this study": shown(r["hinf"].gamma_opt), "status": "—"}
+    ]
+    for _, row in t.iterrows():
+        integer = row["key"] == "hinf_controller_order"
+        rows.append(
+            {
+                "quantity": row["quantity"],
+                "paper": f"{row['paper']:g}",
+                "this study": f"{row['reproduced']:.0f}" if integer else shown(row["reproduced"]),
+                "status": row["status"],
+            }
+        )
+    return pd.DataFrame(rows)

@@ -1,0 +1,47 @@
+# %% [markdown]
+# # Robust H∞ depth control of an AUV — a reproducible study
+#
+# This book is a reproducible study of the paper {cite}`nag_hinf_depth`
+#
+# > A. Nag, S. S. Patel, K. Kishore and S. A. Akbar,
+# > *A Robust H-infinity Based Depth Control of an Autonomous Underwater Vehicle*.
+#
+# The paper derives a reduced-order model of the depth-plane (heave–pitch) dynamics of an
+# autonomous underwater vehicle, designs an H∞ controller by the mixed-sensitivity approach
+# under uncertainty in the hydrodynamic coefficients, and compares it with an LQG and a mixed
+# H2/H∞ controller in simulation.
+#
+# Every figure and number in the chapters is computed when the book is built, from the model
+# data in `data/` and the code in `auvlib/`; the paper's reported values live in
+# `data/paper_values.json` and are only compared against.
+#
+# ## The numbers, in short
+#
+# The paper's Section 6 against this study, computed when this page is built (the whole comparison and the
+# errata are in the {doc}`reproduction report <reproduction>`):
+
+# %% tags=hide-input
+from auvlib.reproduce import headline_table
+from auvlib.study import paper_parameters
+
+headline_table(paper_parameters()).style.hide(axis="index").set_uuid("headline").set_table_styles(
+    [{"selector": "td, th", "props": "padding: 0.1em 0.8em"}]
+)
+
+# %% [markdown]
+# ## What the study finds, in short
+#
+# * The H∞ design is on the fin-to-depth plant $G(s) = 4.16\,U/(s(s^2+0.82s+0.69))$ at
+#   $U = 1$ m/s with the weights of eq. 18. Its integrator sits on the $j\omega$-axis, which the
+#   Riccati solvers reject; the study shifts it to $-\varepsilon$ for synthesis and verifies every
+#   controller on the exact plant.
+# * The optimum $\gamma_\mathrm{opt}$ is slightly below the paper's γ; the paper's value is what a γ-iteration
+#   returns when it stops at a tolerance of about half a percent. The H2 (LQG) two norm reproduces.
+# * The paper's sensitivity peak "near 10² rad/s" does not reproduce: |S| peaks near 10 rad/s.
+# * With $W_2 = 0.001$ the paper's controller commands fin angles far beyond any stern plane, and
+#   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
+#
+# See the {doc}`reproduction report <reproduction>` for the number-by-number comparison and the
+# errata, the {doc}`notation` page for the symbols (the paper's $C$ is the book's $K$; depth is
+# positive down), and the {doc}`mixed-sensitivity chapter <mixed_sensitivity>` for the
+# `parameters` with which every design chapter can be re-run.
