@@ -285,6 +285,7 @@ space = run_sweep(
         speed=[study.speed],
     ),
     base={"W1": study.W1, "W3": study.W3},
+    workers=1,  # 35 designs: about 3 s, less than starting worker processes beside other work
 )
 print(f"{int(space['verified'].sum())} of {len(space)} designs verified; "
       f"γ_opt < 1 for {int((space['gamma_opt'] < 1).sum())} of them")
