@@ -33,3 +33,12 @@ def h2():
     from auvlib.synthesis import h2_design
 
     return h2_design()
+
+
+#: The longest tests start first, so that the workers of `pytest -n` finish together
+#: (with --dist worksteal the others are taken over by whichever worker is free).
+SLOW_FIRST = ("test_rerun.py::test_rerun_variant", "test_cli.py::test_reproduce_json", "test_papermill.py::")
+
+
+def pytest_collection_modifyitems(items):
+    items.sort(key=lambda item: not any(s in item.nodeid for s in SLOW_FIRST))
