@@ -31,8 +31,12 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 paper = paper_parameters()
 Markdown(study.variant_note())
@@ -67,7 +71,9 @@ fig = figures.closed_loop_step_figure(
 # the paper's design for comparison.
 
 # %%
-samples = uncertainty.sample_factors(model_data()["random_samples"], seed=model_data()["seed"])
+samples = uncertainty.sample_factors(
+    model_data()["random_samples"], seed=model_data()["seed"]
+)
 fig = figures.sensitivity_magnitudes(
     hinf_design_for(study).K,
     samples,

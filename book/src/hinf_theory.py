@@ -84,10 +84,16 @@ pd.DataFrame(rows).set_index("system")
 # %%
 peak0, w_peak0 = theory.second_order_peak(wn=1.0, zeta=0.1)
 n0, w0 = hinf_norm(G0)
-print(f"oscillator: closed form ‖G0‖∞ = {peak0:.4g} at ω = {w_peak0:.4g} rad/s; Hamiltonian at ω = {w0:.4g} rad/s")
-print(f"oscillator: |Hamiltonian − closed form| / closed form < 1e-9: {abs(n0 - peak0) / peak0 < 1e-9}")
+print(
+    f"oscillator: closed form ‖G0‖∞ = {peak0:.4g} at ω = {w_peak0:.4g} rad/s; Hamiltonian at ω = {w0:.4g} rad/s"
+)
+print(
+    f"oscillator: |Hamiltonian − closed form| / closed form < 1e-9: {abs(n0 - peak0) / peak0 < 1e-9}"
+)
 band = theory.flat_band(CL, rel=1e-3)
-print(f"closed loop: σ_max is within 0.1 % of its peak from {band[0]:.2g} to {band[1]:.2g} rad/s")
+print(
+    f"closed loop: σ_max is within 0.1 % of its peak from {band[0]:.2g} to {band[1]:.2g} rad/s"
+)
 
 # %% [markdown]
 # The two methods agree for both systems. For the oscillator the peak is sharp and the Hamiltonian result
@@ -116,10 +122,17 @@ print(f"closed loop: σ_max is within 0.1 % of its peak from {band[0]:.2g} to {b
 # %%
 levels0 = {"γ = 0.9 ‖G0‖∞": 0.9 * n0, "γ = 1.05 ‖G0‖∞": 1.05 * n0}
 n_cl, _ = hinf_norm(CL)
-levels_cl = {f"γ = {DEFAULT_BACKOFF:g} γ_opt": design.gamma, "γ = γ_opt": design.gamma_opt}
+levels_cl = {
+    f"γ = {DEFAULT_BACKOFF:g} γ_opt": design.gamma,
+    "γ = γ_opt": design.gamma_opt,
+}
 fig = figures.sigma_level_sets(
     {
-        "oscillator G0": {"sys": G0, "levels": levels0, "omega": np.logspace(-1, 1, 1500)},
+        "oscillator G0": {
+            "sys": G0,
+            "levels": levels0,
+            "omega": np.logspace(-1, 1, 1500),
+        },
         "paper's closed loop (eq. 17)": {
             "sys": CL,
             "levels": levels_cl,
@@ -152,7 +165,13 @@ for level, g in levels0.items():
 rows = []
 for r in (0.9, 0.99, 0.999, 1.001, 1.01, 1.1):
     has_jw = theory.imaginary_axis_crossings(CL, r * n_cl).size > 0
-    rows.append({"γ / ‖CL‖∞": r, "H(γ) has jω eigenvalues": has_jw, "‖CL‖∞ < γ": bool(n_cl < r * n_cl)})
+    rows.append(
+        {
+            "γ / ‖CL‖∞": r,
+            "H(γ) has jω eigenvalues": has_jw,
+            "‖CL‖∞ < γ": bool(n_cl < r * n_cl),
+        }
+    )
 pd.DataFrame(rows).set_index("γ / ‖CL‖∞")
 
 # %% [markdown]
@@ -173,17 +192,25 @@ for name, sys in systems.items():
     g, w = hinf_norm(sys)
     period = 2 * np.pi / w
     T = period * np.array([3, 10, 30, 100, 300, 1000])
-    curves[f"{short[name]}, worst case"] = (T, theory.worst_case_input_gain(sys, w, T) / g)
+    curves[f"{short[name]}, worst case"] = (
+        T,
+        theory.worst_case_input_gain(sys, w, T) / g,
+    )
 # a sinusoid at half the oscillator's peak frequency, for contrast
 w_half = w0 / 2
 T_half = 2 * np.pi / w_half * np.array([3, 10, 30, 100, 300])
-curves["G0 at ω_peak/2"] = (T_half, theory.sinusoid_energy_gain(G0, w_half, np.array([1.0]), T_half) / n0)
+curves["G0 at ω_peak/2"] = (
+    T_half,
+    theory.sinusoid_energy_gain(G0, w_half, np.array([1.0]), T_half) / n0,
+)
 
 pd.DataFrame(
     {
         "periods": [3, 10, 30, 100, 300, 1000],
         "oscillator: gain/‖G0‖∞": [shown(x) for x in curves["G0, worst case"][1]],
-        "closed loop: gain/‖CL‖∞": [shown(x, "fast") for x in curves["closed loop, worst case"][1]],
+        "closed loop: gain/‖CL‖∞": [
+            shown(x, "fast") for x in curves["closed loop, worst case"][1]
+        ],
     }
 ).set_index("periods")
 
@@ -194,13 +221,17 @@ print(
     "closed loop at its peak: share of the output energy in W1 S, W2 KS, W3 T =",
     ", ".join(shown(x, "fast") for x in share),
 )
-print(f"oscillator at ω_peak/2 after 300 periods: gain/‖G0‖∞ = {curves['G0 at ω_peak/2'][1][-1]:.4g}")
+print(
+    f"oscillator at ω_peak/2 after 300 periods: gain/‖G0‖∞ = {curves['G0 at ω_peak/2'][1][-1]:.4g}"
+)
 print(f"|G0(j ω_peak/2)| / ‖G0‖∞ = {theory.sigma_max(G0, [w_half])[0] / n0:.4g}")
 
 # %%
 resp = theory.sinusoid_response(G0, w0, np.array([1.0]), t_final=60.0, n=3001)
 fig = figures.worst_case_input_figure(
-    resp, curves, title="Eq. 12: the energy gain of a sinusoid at the peak frequency tends to ‖G‖∞"
+    resp,
+    curves,
+    title="Eq. 12: the energy gain of a sinusoid at the peak frequency tends to ‖G‖∞",
 )
 
 # %% [markdown]
@@ -240,7 +271,9 @@ pd.DataFrame(h2_rows).set_index("system").transpose().rename_axis("H2 norm")
 
 # %%
 l2, i2 = h2_norm(CL), h2_norm_impulse(CL)
-print(f"closed loop: |Lyapunov − impulse energy| / Lyapunov < 1e-5: {abs(l2 - i2) / l2 < 1e-5}")
+print(
+    f"closed loop: |Lyapunov − impulse energy| / Lyapunov < 1e-5: {abs(l2 - i2) / l2 < 1e-5}"
+)
 for i, name in enumerate(("W1 S", "W2 KS", "W3 T")):
     # KS carries the controller's fast pole: fewer digits hold there
     kind = "controller" if name == "W2 KS" else "robust"
@@ -263,7 +296,9 @@ for i, name in enumerate(("W1 S", "W2 KS", "W3 T")):
 # controller around the *exact* plant for levels around $\gamma_\mathrm{opt}$.
 
 # %%
-print(f"γ_opt = {design.gamma_opt:.4g};  default back-off γ = {DEFAULT_BACKOFF:g} γ_opt = {design.gamma:.4g}")
+print(
+    f"γ_opt = {design.gamma_opt:.4g};  default back-off γ = {DEFAULT_BACKOFF:g} γ_opt = {design.gamma:.4g}"
+)
 rows = []
 for r in (0.99, 1.001, DEFAULT_BACKOFF, 1.05, 1.5):
     g = r * design.gamma_opt
@@ -300,8 +335,13 @@ pd.DataFrame(rows).set_index("γ / γ_opt")
 # the poles of the plant and of $W_1$:
 
 # %%
-for label, P in (("exact generalised plant", design.P_exact), ("regularised plant (ε = 1e-4)", design.P)):
-    print(f"eigenvalues of A − B1 C2, {label}: {theory.format_roots(theory.output_injection_poles(P))}")
+for label, P in (
+    ("exact generalised plant", design.P_exact),
+    ("regularised plant (ε = 1e-4)", design.P),
+):
+    print(
+        f"eigenvalues of A − B1 C2, {label}: {theory.format_roots(theory.output_injection_poles(P))}"
+    )
 
 # %% [markdown]
 # `auvlib.plant.regularise` therefore moves the integrator to $s = -\varepsilon$ for synthesis, and every
@@ -317,7 +357,9 @@ pd.DataFrame(
         {
             "shift ε (rad/s)": f"{eps:g}",
             "γ_opt": f"{g:.4g}",
-            "relative change vs ε = 1e-4": f"{(g - g_ref) / g_ref:.1e}" if abs(g - g_ref) >= 1e-4 * g_ref else "< 1e-4",
+            "relative change vs ε = 1e-4": f"{(g - g_ref) / g_ref:.1e}"
+            if abs(g - g_ref) >= 1e-4 * g_ref
+            else "< 1e-4",
         }
         for eps, g in gv
     ]
@@ -333,8 +375,12 @@ pd.DataFrame(
 K_opt, _ = central_controller(design.P, design.gamma_opt * (1 + 1e-9))
 fast_opt = float(np.max(np.abs(np.linalg.eigvals(K_opt.A))))
 fast_def = float(np.max(np.abs(np.linalg.eigvals(design.K.A))))
-print(f"γ = γ_opt (1 + 1e-9):  fastest controller pole |p| > 1e6 rad/s: {fast_opt > 1e6}")
-print(f"γ = {DEFAULT_BACKOFF:g} γ_opt:         fastest controller pole |p| = {shown(fast_def, 'fast')} rad/s")
+print(
+    f"γ = γ_opt (1 + 1e-9):  fastest controller pole |p| > 1e6 rad/s: {fast_opt > 1e6}"
+)
+print(
+    f"γ = {DEFAULT_BACKOFF:g} γ_opt:         fastest controller pole |p| = {shown(fast_def, 'fast')} rad/s"
+)
 print(f"ratio of the two > 1e3: {fast_opt / fast_def > 1e3}")
 
 # %% [markdown]

@@ -24,9 +24,9 @@
 from auvlib.reproduce import headline_table
 from auvlib.study import paper_parameters
 
-headline_table(paper_parameters()).style.hide(axis="index").set_uuid("headline").set_table_styles(
-    [{"selector": "td, th", "props": "padding: 0.1em 0.8em"}]
-)
+headline_table(paper_parameters()).style.hide(axis="index").set_uuid(
+    "headline"
+).set_table_styles([{"selector": "td, th", "props": "padding: 0.1em 0.8em"}])
 
 # %% [markdown]
 # ## What the study finds, in short

@@ -35,13 +35,22 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 G, W = study.plant(), study.weights()
 pv = params.paper_values()
-nu_p, gamma_p, step_p = (pv[k]["value"] for k in ("mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value"))
-print(f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma_p:g}, step settles at {step_p:g} m")
+nu_p, gamma_p, step_p = (
+    pv[k]["value"]
+    for k in ("mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value")
+)
+print(
+    f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma_p:g}, step settles at {step_p:g} m"
+)
 
 # %% [markdown]
 # ## The multi-objective problem
@@ -213,10 +222,16 @@ pd.DataFrame(rows).set_index(["plant", "problem"])
 # %%
 tb = val["textbook"]
 print(f"textbook γ_opt: LMI {tb['hinf_lmi']:.3g}, published {tb['hinf_published']:g}")
-print(f"all four LMI controllers stabilise the exact plants: {val['paper']['exact_stable'] and tb['exact_stable']}")
-errs = [val[p][k] for p in ("paper", "textbook") for k in ("hinf_rel_err", "h2_rel_err")]
+print(
+    f"all four LMI controllers stabilise the exact plants: {val['paper']['exact_stable'] and tb['exact_stable']}"
+)
+errs = [
+    val[p][k] for p in ("paper", "textbook") for k in ("hinf_rel_err", "h2_rel_err")
+]
 print(f"largest relative difference LMI vs Riccati: below 1e-4: {max(errs) < 1e-4}")
-print(f"pure-H2 optimum of all three outputs / paper's ν_p = {val['paper']['h2_lmi'] / nu_p:.4g}")
+print(
+    f"pure-H2 optimum of all three outputs / paper's ν_p = {val['paper']['h2_lmi'] / nu_p:.4g}"
+)
 
 # %% [markdown]
 # The LMI optima agree with the Riccati optima on both plants (the textbook value also matches the two digits
@@ -242,9 +257,13 @@ print(f"pure-H2 optimum of all three outputs / paper's ν_p = {val['paper']['h2_
 # %%
 search = mixed.paper_mixed_search(G, W)
 summary = mixed.summarise_paper_search(search)
-pure_hinf = search[search["kind"] == "pure_hinf"].set_index("hinf_channels")["gamma_bound"]
+pure_hinf = search[search["kind"] == "pure_hinf"].set_index("hinf_channels")[
+    "gamma_bound"
+]
 pure_h2 = search[search["kind"] == "pure_h2"].set_index("h2_channels")["h2_bound"]
-chans = sorted(set(pure_hinf.index) | set(pure_h2.index), key=lambda c: (c.count("+"), c))
+chans = sorted(
+    set(pure_hinf.index) | set(pure_h2.index), key=lambda c: (c.count("+"), c)
+)
 
 
 def fmt_norm(x):
@@ -255,9 +274,15 @@ def fmt_norm(x):
 pd.DataFrame(
     {
         "channel": chans,
-        "min ‖T‖∞ (pure H∞)": [fmt_norm(pure_hinf[c]) if c in pure_hinf else "—" for c in chans],
-        "min ‖T‖₂ (pure H2)": [fmt_norm(pure_h2[c]) if c in pure_h2 else "—" for c in chans],
-        "H2 channel can reach ν_p": ["no" if c in summary["unreachable_h2_channels"] else "yes" for c in chans],
+        "min ‖T‖∞ (pure H∞)": [
+            fmt_norm(pure_hinf[c]) if c in pure_hinf else "—" for c in chans
+        ],
+        "min ‖T‖₂ (pure H2)": [
+            fmt_norm(pure_h2[c]) if c in pure_h2 else "—" for c in chans
+        ],
+        "H2 channel can reach ν_p": [
+            "no" if c in summary["unreachable_h2_channels"] else "yes" for c in chans
+        ],
     }
 ).set_index("channel")
 
@@ -276,7 +301,9 @@ mixed_rows = search[~search["kind"].isin(["pure_hinf", "pure_h2"])]
 def objective_text(r):
     if r["objective"] == "weighted":
         return f"min {r['alpha']:g}·γ² + {r['beta']:g}·ν²"
-    return f"min ν, γ ≤ {r['gamma_limit']:.4g}" + (" (γ_p)" if r["kind"] == "min_h2@paper" else "")
+    return f"min ν, γ ≤ {r['gamma_limit']:.4g}" + (
+        " (γ_p)" if r["kind"] == "min_h2@paper" else ""
+    )
 
 
 closest = mixed_rows.head(8)
@@ -305,11 +332,17 @@ print(
     f"{best['dist_measured']:.3g}"
 )
 print(f"channel pairs (H∞ | H2) tried at γ ≤ γ_p: {len(at_paper)}")
-print(f"  ν_p below the H2 channel's optimum (paper's pair unreachable): {int(unreachable.sum())}")
-print(f"  LMI front at γ_p below ν_p (paper's pair achievable, not optimal): {int(dominated.sum())}")
+print(
+    f"  ν_p below the H2 channel's optimum (paper's pair unreachable): {int(unreachable.sum())}"
+)
+print(
+    f"  LMI front at γ_p below ν_p (paper's pair achievable, not optimal): {int(dominated.sum())}"
+)
 print(f"  neither (LMIs inconclusive): {int((~unreachable & ~dominated).sum())}")
 print(f"z(30 s) over all designs with a stable loop: {fmt_norm(lo)} … {hi:.4g} m")
-print(f"designs whose z(30 s) is within 0.05 m of the paper's {step_p:g} m: {summary['n_step_near_paper']}")
+print(
+    f"designs whose z(30 s) is within 0.05 m of the paper's {step_p:g} m: {summary['n_step_near_paper']}"
+)
 
 # %% [markdown]
 # No reading reproduces the paper's pair. The nearest design (distance printed above) is *better* than the
@@ -341,8 +374,13 @@ designs = {
     "H∞ (Fig. 4)": hinf_design_for(study),
     "H2 / LQG (Fig. 9)": h2_design_for(study),
 }
-steps = {label: analysis.closed_loop_step(d.K, depth_plane_ss(speed=study.speed)) for label, d in designs.items()}
-print(f"recomputed mixed design: ‖T∞‖∞ = {design.info['hinf_norm']:.4g}, ‖T2‖₂ = {design.info['h2_norm']:.4g}")
+steps = {
+    label: analysis.closed_loop_step(d.K, depth_plane_ss(speed=study.speed))
+    for label, d in designs.items()
+}
+print(
+    f"recomputed mixed design: ‖T∞‖∞ = {design.info['hinf_norm']:.4g}, ‖T2‖₂ = {design.info['h2_norm']:.4g}"
+)
 fig = figures.mixed_step_figure(
     steps,
     claimed=step_p,
@@ -362,7 +400,9 @@ for label, d in designs.items():
             "rise time (s)": f"{m.rise_time:.2g}",
             "z(30 s) (m)": f"{m.final_value:.4g}",
             "peak |δs| (deg)": f"{np.degrees(m.peak_control):.3g}",
-            "fastest closed-loop pole, decade (rad/s)": bound(np.max(np.abs(loop_functions(d.plant, d.K).poles))),
+            "fastest closed-loop pole, decade (rad/s)": bound(
+                np.max(np.abs(loop_functions(d.plant, d.K).poles))
+            ),
         }
     )
 pd.DataFrame(rows).set_index("controller")
@@ -396,7 +436,9 @@ fronts = {}
 for hi_c, h2_c in pairs:
     hname, h2name = "+".join(hi_c), "+".join(h2_c)
     g0 = max(0.5, 1.1 * pure_hinf[hname])
-    front = mixed.pareto_front(hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10), G=G, weights=W)
+    front = mixed.pareto_front(
+        hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10), G=G, weights=W
+    )
     fronts[f"H∞ {hname} | H2 {h2name}"] = {
         "front": front,
         "gamma_floor": pure_hinf[hname] if pure_hinf[hname] > xlim[0] else None,
@@ -465,9 +507,14 @@ pd.DataFrame(rows).set_index("H∞ channel | H2 channel")
 
 # %%
 t_long = np.geomspace(0.01, 1e7, 300)
-curves = {label: (t_long, np.array([mixed.step_value(d, t) for t in t_long])) for label, d in designs.items()}
+curves = {
+    label: (t_long, np.array([mixed.step_value(d, t) for t in t_long]))
+    for label, d in designs.items()
+}
 fig = figures.long_time_step_figure(
-    curves, claimed=step_p, title="Fig. 10 continued: unit depth step on a long time scale (exact plant)"
+    curves,
+    claimed=step_p,
+    title="Fig. 10 continued: unit depth step on a long time scale (exact plant)",
 )
 
 # %%
@@ -478,7 +525,9 @@ pd.DataFrame(
             "z(30 s) (m)": f"{mixed.step_value(d):.4g}",
             "regularised T(0)": f"{mixed.dc_gain_regularised(d):.4g}",
             "z(10⁷ s) (m)": f"{mixed.step_value(d, 1e7):.4f}",
-            "slowest closed-loop pole (rad/s)": shown(verify_design(d).slowest_pole, "fast"),
+            "slowest closed-loop pole (rad/s)": shown(
+                verify_design(d).slowest_pole, "fast"
+            ),
             "controller stable": verify_design(d).controller_stable,
         }
         for label, d in designs.items()

@@ -78,8 +78,12 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 G, weights = study.plant(), study.weights()
 design = hinf_design_for(study)
@@ -87,7 +91,10 @@ paper = {k: v["value"] for k, v in params.paper_values().items()}
 
 for name, expr in weights.expressions().items():
     W = getattr(weights, name)
-    poles, zeros = theory.format_roots(W.poles()) or "—", theory.format_roots(W.zeros()) or "—"
+    poles, zeros = (
+        theory.format_roots(W.poles()) or "—",
+        theory.format_roots(W.zeros()) or "—",
+    )
     print(f"{name} = {expr:20s} poles: {poles:14s} zeros: {zeros}")
 print(f"plant U = {speed:g} m/s, poles: {theory.format_roots(G.poles())}")
 
@@ -105,8 +112,12 @@ print(
     f"generalised plant P: {design.P.nstates} states, inputs {design.P.input_labels}, outputs {design.P.output_labels}"
 )
 parts = {"G": G, "W1": weights.W1, "W2": weights.W2, "W3": weights.W3}
-print("orders of the parts:", ", ".join(f"{k} {v.poles().size}" for k, v in parts.items()))
-print(f"synthesis on G with the integrator moved to s = -{design.shift:g} rad/s; verification on the exact G")
+print(
+    "orders of the parts:", ", ".join(f"{k} {v.poles().size}" for k, v in parts.items())
+)
+print(
+    f"synthesis on G with the integrator moved to s = -{design.shift:g} rad/s; verification on the exact G"
+)
 
 # %% [markdown]
 # ## γ: optimum, level used, and the paper's value
@@ -116,9 +127,15 @@ g_paper = paper["hinf_gamma"]
 print(f"γ_opt (bisection on SLICOT sb10fd)   = {design.gamma_opt:.4g}")
 print(f"γ used = {design.backoff:g} × γ_opt        = {design.gamma:.4g}")
 print(f"paper's γ (Section 6)               = {g_paper:.4g}")
-print(f"relative difference, γ_opt vs paper  = {(design.gamma_opt - g_paper) / g_paper:+.2%}")
-print(f"relative difference, γ vs paper      = {(design.gamma - g_paper) / g_paper:+.2%}")
-print(f"paper's γ lies between γ_opt and γ: {design.gamma_opt < g_paper < design.gamma}")
+print(
+    f"relative difference, γ_opt vs paper  = {(design.gamma_opt - g_paper) / g_paper:+.2%}"
+)
+print(
+    f"relative difference, γ vs paper      = {(design.gamma - g_paper) / g_paper:+.2%}"
+)
+print(
+    f"paper's γ lies between γ_opt and γ: {design.gamma_opt < g_paper < design.gamma}"
+)
 
 # %% [markdown]
 # With the eq. 18 weights at $U = 1$ m/s the paper's $\gamma$ is slightly above the computed optimum and close
@@ -131,18 +148,28 @@ print(f"paper's γ lies between γ_opt and γ: {design.gamma_opt < g_paper < des
 # %%
 K = design.K
 Kpoles = np.linalg.eigvals(np.asarray(K.A))
-print(f"controller order: {design.controller_order}   (paper: {paper['hinf_controller_order']:g})")
+print(
+    f"controller order: {design.controller_order}   (paper: {paper['hinf_controller_order']:g})"
+)
 fast = np.argmax(np.abs(Kpoles))
-print(f"controller poles: {theory.format_roots(np.delete(Kpoles, fast))} and the fastest pole")
+print(
+    f"controller poles: {theory.format_roots(np.delete(Kpoles, fast))} and the fastest pole"
+)
 print(f"controller zeros: {theory.format_roots(K.zeros(), sig=sig('controller'))}")
 print(f"fastest controller pole: {shown(abs(Kpoles[fast]), 'fast')} rad/s")
 poles_filter = theory.format_roots(theory.output_injection_poles(design.P))
 print(f"eigenvalues of A − B1 C2 (filter Riccati): {poles_filter}")
 pd.DataFrame(
     {
-        "SLICOT sb10fd estimate": ["control transformation", "measurement transformation",
-                                   "X-Riccati", "Y-Riccati"],
-        "reciprocal condition": [shown(x) if x > 1e-3 else theory.decade(x) for x in design.rcond],
+        "SLICOT sb10fd estimate": [
+            "control transformation",
+            "measurement transformation",
+            "X-Riccati",
+            "Y-Riccati",
+        ],
+        "reciprocal condition": [
+            shown(x) if x > 1e-3 else theory.decade(x) for x in design.rcond
+        ],
     }
 ).style.hide(axis="index").set_uuid("rcond")
 
@@ -187,7 +214,9 @@ for name, unit in (("S", ""), ("T", ""), ("KS", " rad/m")):
 
 # %%
 fig = figures.weights_versus_loops(
-    loops, weights, title="Eq. 16–18: closed-loop |S|, |KS|, |T| against the inverse weights"
+    loops,
+    weights,
+    title="Eq. 16–18: closed-loop |S|, |KS|, |T| against the inverse weights",
 )
 
 # %%
@@ -213,7 +242,9 @@ fig = figures.weighted_closed_loop(
 hsv = hankel_singular_values(K)
 print("Hankel singular values of K:", ", ".join(shown(x, "controller") for x in hsv))
 order = int(paper["hinf_controller_order"])
-print(f"balanced-truncation error bound for order {order}: 2 Σ discarded = {shown(2 * hsv[order:].sum(), 'controller')}")
+print(
+    f"balanced-truncation error bound for order {order}: 2 Σ discarded = {shown(2 * hsv[order:].sum(), 'controller')}"
+)
 
 # %% [markdown]
 # Each method in `auvlib.analysis.REDUCTION_METHODS` reduces $K$ to that order; the reduced controller is then
@@ -244,7 +275,11 @@ pd.DataFrame(rows).set_index("method")
 
 # %%
 fig = figures.reduced_controller_figure(
-    K, reduced, closed, design.gamma, title=f"Controller reduction to order {order}: controllers and weighted loops"
+    K,
+    reduced,
+    closed,
+    design.gamma,
+    title=f"Controller reduction to order {order}: controllers and weighted loops",
 )
 
 # %% [markdown]
@@ -266,7 +301,9 @@ fig = figures.reduced_controller_figure(
 # %%
 for method, Kr in reduced.items():
     D = float(np.asarray(Kr.D)[0, 0])
-    print(f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros(), sig=sig('controller'), far=1e4)}")
+    print(
+        f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros(), sig=sig('controller'), far=1e4)}"
+    )
 
 # %% [markdown]
 # ## The design space: trading W1 against W2
@@ -287,8 +324,10 @@ space = run_sweep(
     base={"W1": study.W1, "W3": study.W3},
     workers=1,  # 35 designs: about 3 s, less than starting worker processes beside other work
 )
-print(f"{int(space['verified'].sum())} of {len(space)} designs verified; "
-      f"γ_opt < 1 for {int((space['gamma_opt'] < 1).sum())} of them")
+print(
+    f"{int(space['verified'].sum())} of {len(space)} designs verified; "
+    f"γ_opt < 1 for {int((space['gamma_opt'] < 1).sum())} of them"
+)
 fig = figures.design_space_figure(
     space,
     mark=(1.0, W2_value),

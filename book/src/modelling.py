@@ -49,9 +49,19 @@ pd.DataFrame(params.table1_rows()).fillna("")
 # %%
 ss_table1 = model.depth_plane_ss(params.table1_params(), speed=1.0)
 ss_eq7 = model.eq7_printed_ss()
-print("A from Table 1 (U = 1 m/s):\n", np.array2string(ss_table1.A, precision=4, suppress_small=True))
-print("A printed in eq. 7:\n", np.array2string(ss_eq7.A, precision=4, suppress_small=True))
-print("B from Table 1:", np.array2string(ss_table1.B.ravel(), precision=4), " B in eq. 7:", ss_eq7.B.ravel())
+print(
+    "A from Table 1 (U = 1 m/s):\n",
+    np.array2string(ss_table1.A, precision=4, suppress_small=True),
+)
+print(
+    "A printed in eq. 7:\n", np.array2string(ss_eq7.A, precision=4, suppress_small=True)
+)
+print(
+    "B from Table 1:",
+    np.array2string(ss_table1.B.ravel(), precision=4),
+    " B in eq. 7:",
+    ss_eq7.B.ravel(),
+)
 
 # %% [markdown]
 # The first rows agree to the two decimals printed. The second row differs: eq. 7 has $A_{23} = -1.54$,
@@ -72,8 +82,13 @@ wn = float(np.abs(poles[0]))
 zeta = float(-poles[0].real / wn)
 print("pitch  θ/δs =", format_tf(G_pitch, digits=4))
 print("depth  z/δs =", format_tf(G, digits=4))
-print(f"pitch poles: {poles[0]:.4f}, {poles[1]:.4f};  natural frequency {wn:.4g} rad/s, damping ratio {zeta:.4g}")
-print("depth plant poles:", ", ".join(f"{p.real:.4g}{p.imag:+.4g}j" for p in np.roots(G.den[0][0]) + 0.0))
+print(
+    f"pitch poles: {poles[0]:.4f}, {poles[1]:.4f};  natural frequency {wn:.4g} rad/s, damping ratio {zeta:.4g}"
+)
+print(
+    "depth plant poles:",
+    ", ".join(f"{p.real:.4g}{p.imag:+.4g}j" for p in np.roots(G.den[0][0]) + 0.0),
+)
 
 # %% [markdown]
 # The pitch dynamics are a lightly damped oscillator; the depth plant adds a pole at the origin (eq. 10). That
@@ -109,7 +124,9 @@ fig = figures.bode_magnitude(
 e = errata.erratum_fin_moment()
 print(f"B1 from the printed Table 1:  {e['B_from_table1']:.4g}")
 print(f"B1 printed in eq. 7:          {e['B_eq7']:.4g}")
-print(f"M_δs implied by eq. 7:        {e['Mdelta_implied_by_eq7']:.4g}  (ratio to printed: {e['ratio']:.4g})")
+print(
+    f"M_δs implied by eq. 7:        {e['Mdelta_implied_by_eq7']:.4g}  (ratio to printed: {e['ratio']:.4g})"
+)
 print(f"M_δs used in this study:      {e['Mdelta_used']:.4g}")
 
 # %% [markdown]
@@ -120,7 +137,9 @@ print(f"M_δs used in this study:      {e['Mdelta_used']:.4g}")
 
 # %%
 e = errata.erratum_speed()
-print(f"A23 in eq. 7 = {e['A23_eq7']:.4g}  ->  U = {e['U_implied_by_eq7']:.4g} m/s;  eq. 11 uses U = {e['U_eq11']:.4g} m/s")
+print(
+    f"A23 in eq. 7 = {e['A23_eq7']:.4g}  ->  U = {e['U_implied_by_eq7']:.4g} m/s;  eq. 11 uses U = {e['U_eq11']:.4g} m/s"
+)
 
 # %% [markdown]
 # Eq. 10 gives $A_{23} = -U$, so eq. 7 was evaluated at 1.54 m/s while eq. 11 and the design use 1 m/s. The

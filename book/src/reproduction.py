@@ -27,16 +27,23 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 Markdown(study.variant_note())
 
 # %%
 table = reproduction_table(study)
 pd.set_option("display.max_colwidth", None)
-table[["quantity", "paper", "reproduced", "rel_difference", "status"]].style.set_uuid("repro").format(
-    {"paper": "{:.5g}", "reproduced": "{:.4g}", "rel_difference": "{:.2%}"}, na_rep="—")
+table[["quantity", "paper", "reproduced", "rel_difference", "status"]].style.set_uuid(
+    "repro"
+).format(
+    {"paper": "{:.5g}", "reproduced": "{:.4g}", "rel_difference": "{:.2%}"}, na_rep="—"
+)
 
 # %% [markdown]
 # ## Why each row is what it is
@@ -44,7 +51,15 @@ table[["quantity", "paper", "reproduced", "rel_difference", "status"]].style.set
 # %%
 for _, row in table.iterrows():
     print(f"[{row['status']}] {row['quantity']} ({row['where']}):")
-    print(textwrap.fill(row["explanation"], width=88, initial_indent="    ", subsequent_indent="    "), "\n")
+    print(
+        textwrap.fill(
+            row["explanation"],
+            width=88,
+            initial_indent="    ",
+            subsequent_indent="    ",
+        ),
+        "\n",
+    )
 
 # %% [markdown]
 # ## Errata
@@ -52,16 +67,25 @@ for _, row in table.iterrows():
 
 # %%
 e = errata.erratum_fin_moment()
-print(f"1. Table 1 M_δs = {e['Mdelta_printed']:.4g} gives B1 = {e['B_from_table1']:.4g}; eq. 7 prints "
-      f"{e['B_eq7']:.4g}, which needs M_δs = {e['Mdelta_implied_by_eq7']:.4g} (×{e['ratio']:.4g}).")
+print(
+    f"1. Table 1 M_δs = {e['Mdelta_printed']:.4g} gives B1 = {e['B_from_table1']:.4g}; eq. 7 prints "
+    f"{e['B_eq7']:.4g}, which needs M_δs = {e['Mdelta_implied_by_eq7']:.4g} (×{e['ratio']:.4g})."
+)
 e = errata.erratum_speed()
-print(f"2. Eq. 7 A23 = {e['A23_eq7']:.4g} means U = {e['U_implied_by_eq7']:.4g} m/s; eq. 11 and the design "
-      f"use U = {e['U_eq11']:.4g} m/s.")
+print(
+    f"2. Eq. 7 A23 = {e['A23_eq7']:.4g} means U = {e['U_implied_by_eq7']:.4g} m/s; eq. 11 and the design "
+    f"use U = {e['U_eq11']:.4g} m/s."
+)
 e = errata.erratum_duplicate_labels()
-print(f"3. Table 1 labels two rows {e['duplicated_labels'][0]!r}: " + "; ".join(f"{r[0]} = {r[1]} {r[2]}" for r in e["rows"]))
+print(
+    f"3. Table 1 labels two rows {e['duplicated_labels'][0]!r}: "
+    + "; ".join(f"{r[0]} = {r[1]} {r[2]}" for r in e["rows"])
+)
 e = errata.erratum_eq7_vs_table1()
-print(f"4. Eq. 7 first row rounds Table 1: A11 {e['A11_table1']:.4g} -> {e['A11_eq7']:.4g}, "
-      f"A13 {e['A13_table1']:.4g} -> {e['A13_eq7']:.4g}.")
+print(
+    f"4. Eq. 7 first row rounds Table 1: A11 {e['A11_table1']:.4g} -> {e['A11_eq7']:.4g}, "
+    f"A13 {e['A13_table1']:.4g} -> {e['A13_eq7']:.4g}."
+)
 
 # %% [markdown]
 # 5. The velocity vector is printed as $[u\,v\,w\,\dot p\,\dot q\,\dot r]$; it is $[u\,v\,w\,p\,q\,r]$.

@@ -34,18 +34,28 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 plant = depth_plane_ss(speed=study.speed)
 res = core_results(study)
 hinf, h2 = res["hinf"], res["h2"]
 paper = {k: v["value"] for k, v in paper_values().items()}
-samples = uncertainty.sample_factors(model_data()["random_samples"], seed=model_data()["seed"])
+samples = uncertainty.sample_factors(
+    model_data()["random_samples"], seed=model_data()["seed"]
+)
 vertices = uncertainty.vertex_factors()
 print(f"γ_opt = {hinf.gamma_opt:.4g}")
-print(f"H∞ controller: γ = {hinf.gamma:.4g}, order {hinf.controller_order};  H2 controller: order {h2.controller_order}")
-print(f"{len(samples)} random samples (seed {model_data()['seed']}) and {len(vertices)} vertices of the uncertainty box")
+print(
+    f"H∞ controller: γ = {hinf.gamma:.4g}, order {hinf.controller_order};  H2 controller: order {h2.controller_order}"
+)
+print(
+    f"{len(samples)} random samples (seed {model_data()['seed']}) and {len(vertices)} vertices of the uncertainty box"
+)
 
 # %% [markdown]
 # ## Fig. 4 — nominal closed loop with the H∞ controller
@@ -54,9 +64,13 @@ print(f"{len(samples)} random samples (seed {model_data()['seed']}) and {len(ver
 # %%
 step = analysis.closed_loop_step(hinf.K, plant)
 m = analysis.step_metrics(step["t"], step["z"], step["u"])
-print(f"overshoot {m.overshoot:.3g} %, rise time {m.rise_time:.3g} s, z(30 s) = {m.final_value:.4g} m, "
-      f"peak fin command {np.degrees(m.peak_control):.4g} deg")
-fig = figures.closed_loop_step_figure({"H∞ (γ = backoff·γ_opt)": step}, "Fig. 4 — nominal plant, H∞ controller")
+print(
+    f"overshoot {m.overshoot:.3g} %, rise time {m.rise_time:.3g} s, z(30 s) = {m.final_value:.4g} m, "
+    f"peak fin command {np.degrees(m.peak_control):.4g} deg"
+)
+fig = figures.closed_loop_step_figure(
+    {"H∞ (γ = backoff·γ_opt)": step}, "Fig. 4 — nominal plant, H∞ controller"
+)
 
 # %% [markdown]
 # The depth reaches the set point quickly, with an overshoot, but it does **not** settle at 1 m within 30 s:
@@ -76,14 +90,28 @@ fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study
 # *Paper:* "a peak occurs near $10^2$ rad/s, indicating a singularity at that frequency".
 
 # %%
-peaks = [analysis.sensitivity_peak(uncertainty.perturbed_plant(f, speed=study.speed), hinf.K) for f in samples]
+peaks = [
+    analysis.sensitivity_peak(uncertainty.perturbed_plant(f, speed=study.speed), hinf.K)
+    for f in samples
+]
 worst_sample = int(np.argmax([p for p, _ in peaks]))
-print(f"nominal ‖S‖∞ = {res['sensitivity_peak']:.4g} at {res['sensitivity_peak_frequency']:.4g} rad/s")
-print(f"largest sampled ‖S‖∞ = {peaks[worst_sample][0]:.4g} at {peaks[worst_sample][1]:.4g} rad/s")
-print(f"|S| at the paper's {paper['sensitivity_peak_frequency']:g} rad/s (nominal): {res['S_at_paper_frequency']:.4g}")
-fig = figures.sensitivity_magnitudes(hinf.K, samples, vertices, mark=paper["sensitivity_peak_frequency"],
-                                     speed=study.speed,
-                                     title="Fig. 6 — |S(jω)| for the uncertain samples")
+print(
+    f"nominal ‖S‖∞ = {res['sensitivity_peak']:.4g} at {res['sensitivity_peak_frequency']:.4g} rad/s"
+)
+print(
+    f"largest sampled ‖S‖∞ = {peaks[worst_sample][0]:.4g} at {peaks[worst_sample][1]:.4g} rad/s"
+)
+print(
+    f"|S| at the paper's {paper['sensitivity_peak_frequency']:g} rad/s (nominal): {res['S_at_paper_frequency']:.4g}"
+)
+fig = figures.sensitivity_magnitudes(
+    hinf.K,
+    samples,
+    vertices,
+    mark=paper["sensitivity_peak_frequency"],
+    speed=study.speed,
+    title="Fig. 6 — |S(jω)| for the uncertain samples",
+)
 
 # %% [markdown]
 # The peak of $|S|$ is near 10 rad/s for every sample, not near $10^2$ rad/s, and it is a modest resonance
@@ -95,16 +123,30 @@ fig = figures.sensitivity_magnitudes(hinf.K, samples, vertices, mark=paper["sens
 # *Paper:* the worst-case $|S|$ has the same peak near $10^2$ rad/s.
 
 # %%
-mc = robust.sample_analysis(hinf.K, samples=2000, seed=model_data()["seed"], speed=study.speed)
+mc = robust.sample_analysis(
+    hinf.K, samples=2000, seed=model_data()["seed"], speed=study.speed
+)
 mc_summary = robust.summarise(mc)
 wc = robust.optimise_worst_sensitivity(hinf.K, speed=study.speed)
-print(f"2000 samples: largest ‖S‖∞ = {mc_summary['worst_sensitivity_peak']:.4g} at "
-      f"{mc_summary['worst_sensitivity_frequency']:.4g} rad/s")
-print(f"worst case over the box (optimised): ‖S‖∞ = {wc['peak']:.4g} at {wc['frequency']:.4g} rad/s")
-print("reached at factors:", ", ".join(f"{k} × {v:.4g}" for k, v in wc["factors"].items()))
-fig = figures.sensitivity_magnitudes(hinf.K, [], vertices, worst=list(wc["factors"].values()), speed=study.speed,
-                                     mark=paper["sensitivity_peak_frequency"],
-                                     title="Fig. 7 — worst-case |S(jω)| over the uncertainty box")
+print(
+    f"2000 samples: largest ‖S‖∞ = {mc_summary['worst_sensitivity_peak']:.4g} at "
+    f"{mc_summary['worst_sensitivity_frequency']:.4g} rad/s"
+)
+print(
+    f"worst case over the box (optimised): ‖S‖∞ = {wc['peak']:.4g} at {wc['frequency']:.4g} rad/s"
+)
+print(
+    "reached at factors:", ", ".join(f"{k} × {v:.4g}" for k, v in wc["factors"].items())
+)
+fig = figures.sensitivity_magnitudes(
+    hinf.K,
+    [],
+    vertices,
+    worst=list(wc["factors"].values()),
+    speed=study.speed,
+    mark=paper["sensitivity_peak_frequency"],
+    title="Fig. 7 — worst-case |S(jω)| over the uncertainty box",
+)
 
 # %% [markdown]
 # The worst case found by optimisation is at least the largest of 2000 samples (the factors it reaches are
@@ -129,12 +171,18 @@ fig = figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 
 # %%
 vh = res["h2_verification"]
-print(f"closed-loop H2 norm: {vh.h2_norm:.5g} (paper {paper['h2_norm']:g}, "
-      f"difference {abs(vh.h2_norm / paper['h2_norm'] - 1) * 100:.2g} %)")
+print(
+    f"closed-loop H2 norm: {vh.h2_norm:.5g} (paper {paper['h2_norm']:g}, "
+    f"difference {abs(vh.h2_norm / paper['h2_norm'] - 1) * 100:.2g} %)"
+)
 step2 = analysis.closed_loop_step(h2.K, plant)
 m2 = analysis.step_metrics(step2["t"], step2["z"], step2["u"])
-print(f"H2: overshoot {m2.overshoot:.3g} % (H∞: {m.overshoot:.3g} %), z(30 s) = {m2.final_value:.4g} m")
-fig = figures.closed_loop_step_figure({"H2 / LQG": step2, "H∞": step}, "Fig. 9 — nominal plant, H2 controller")
+print(
+    f"H2: overshoot {m2.overshoot:.3g} % (H∞: {m.overshoot:.3g} %), z(30 s) = {m2.final_value:.4g} m"
+)
+fig = figures.closed_loop_step_figure(
+    {"H2 / LQG": step2, "H∞": step}, "Fig. 9 — nominal plant, H2 controller"
+)
 
 # %% [markdown]
 # ## Fig. 10 — the mixed H2/H∞ controller
@@ -145,7 +193,9 @@ fig = figures.closed_loop_step_figure({"H2 / LQG": step2, "H∞": step}, "Fig. 9
 # *Paper:* the pitch response to a unit step with the H∞ controller.
 
 # %%
-fig = figures.closed_loop_step_figure({"H∞": step}, "Fig. 11 — pitch angle, H∞ controller", show_pitch=True)
+fig = figures.closed_loop_step_figure(
+    {"H∞": step}, "Fig. 11 — pitch angle, H∞ controller", show_pitch=True
+)
 print(f"largest pitch excursion: {np.degrees(np.max(np.abs(step['theta']))):.4g} deg")
 
 # %% [markdown]
@@ -165,19 +215,31 @@ print(f"largest pitch excursion: {np.degrees(np.max(np.abs(step['theta']))):.4g}
 # %%
 limit = np.radians(study.fin_limit_deg)
 sat = simulate.simulate_loop(hinf.K, fin_limit=limit, plant_ss=plant)
-print(f"with a ±{np.degrees(limit):.3g}° fin: z(30 s) = {sat['z'][-1]:.4g} m (unlimited: {m.final_value:.4g} m)")
-fig = figures.closed_loop_step_figure({"H∞, fin limited": sat}, f"H∞ controller with a ±{study.fin_limit_deg:g}° stern plane",
-                                      fin_limit=limit)
+print(
+    f"with a ±{np.degrees(limit):.3g}° fin: z(30 s) = {sat['z'][-1]:.4g} m (unlimited: {m.final_value:.4g} m)"
+)
+fig = figures.closed_loop_step_figure(
+    {"H∞, fin limited": sat},
+    f"H∞ controller with a ±{study.fin_limit_deg:g}° stern plane",
+    fin_limit=limit,
+)
 
 # %% [markdown]
 # ### Input disturbance
 # A constant fin trim error of 1° (a fin bias, or a pitching moment of the same size):
 
 # %%
-dist = simulate.simulate_loop(hinf.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0,
-                              plant_ss=plant)
-print(f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pole "
-      f"{shown(res['hinf_verification'].slowest_pole, 'fast')} rad/s")
+dist = simulate.simulate_loop(
+    hinf.K,
+    reference=0.0,
+    input_disturbance=np.radians(1.0),
+    t_final=100.0,
+    plant_ss=plant,
+)
+print(
+    f"depth error after 100 s: {dist['z'][-1]:.4g} m;  slowest closed-loop pole "
+    f"{shown(res['hinf_verification'].slowest_pole, 'fast')} rad/s"
+)
 
 # %% [markdown]
 # The near-cancellation of the integrator leaves a closed-loop pole at about $-\varepsilon$: $S$ and $T$ do
@@ -194,20 +256,33 @@ sb = analysis.closed_loop_step(bd.K, plant)
 mb = analysis.step_metrics(sb["t"], sb["z"], sb["u"])
 satb = simulate.simulate_loop(bd.K, fin_limit=limit, plant_ss=plant)
 print(f"γ = {bd.gamma:.4g}, verified on the exact plant: {vb.ok}")
-print(f"overshoot {mb.overshoot:.3g} %, 2 % settling {mb.settling_time:.3g} s, z(30 s) = {mb.final_value:.4g} m, "
-      f"peak fin {np.degrees(mb.peak_control):.3g} deg;  with the fin limit z(30 s) = {satb['z'][-1]:.4g} m")
-fig = figures.closed_loop_step_figure({"study's design": sb, "paper's H∞": step},
-                                      "A fin-aware design against the paper's", fin_limit=limit)
+print(
+    f"overshoot {mb.overshoot:.3g} %, 2 % settling {mb.settling_time:.3g} s, z(30 s) = {mb.final_value:.4g} m, "
+    f"peak fin {np.degrees(mb.peak_control):.3g} deg;  with the fin limit z(30 s) = {satb['z'][-1]:.4g} m"
+)
+fig = figures.closed_loop_step_figure(
+    {"study's design": sb, "paper's H∞": step},
+    "A fin-aware design against the paper's",
+    fin_limit=limit,
+)
 
 # %% [markdown]
 # The fin now stays inside its limit and the step settles at 1 m. But the controller still cancels the
 # integrator, so a fin bias is still rejected only over hours:
 
 # %%
-db = simulate.simulate_loop(bd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3,
-                           plant_ss=plant)
-print(f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest closed-loop pole "
-      f"{shown(vb.slowest_pole, 'fast')} rad/s")
+db = simulate.simulate_loop(
+    bd.K,
+    reference=0.0,
+    input_disturbance=np.radians(1.0),
+    t_final=100.0,
+    dt=1e-3,
+    plant_ss=plant,
+)
+print(
+    f"1° fin bias, depth error after 100 s: {db['z'][-1]:.3g} m;  slowest closed-loop pole "
+    f"{shown(vb.slowest_pole, 'fast')} rad/s"
+)
 
 # %% [markdown]
 # ### A better design, with disturbance rejection
@@ -223,17 +298,36 @@ vd = verify_design(dd)
 ramp = prefiltered_step()
 sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
 md = analysis.step_metrics(sd["t"], sd["z"], sd["u"])
-sdl = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant)
-dd_dist = simulate.simulate_loop(dd.K, reference=0.0, input_disturbance=np.radians(1.0), t_final=100.0, dt=1e-3,
-                                plant_ss=plant)
-print(f"γ = {dd.gamma:.4g}, verified on the exact plant: {vd.ok}, slowest closed-loop pole {shown(vd.slowest_pole, 'fast')} rad/s")
-print(f"prefiltered step: overshoot {md.overshoot:.3g} %, 2 % settling {md.settling_time:.3g} s, "
-      f"z(30 s) = {md.final_value:.4g} m, peak fin {np.degrees(md.peak_control):.3g} deg; "
-      f"with the fin limit z(30 s) = {sdl['z'][-1]:.4g} m")
-print(f"1° fin bias, depth error after 100 s: {dd_dist['z'][-1]:.2e} m (peak {np.max(np.abs(dd_dist['z'])):.3g} m)")
-fig = figures.closed_loop_step_figure({"with disturbance channel + prefilter": sd, "fin-aware (1-DOF)": sb},
-                                      "The study's designs, unit depth step", fin_limit=limit)
+sdl = simulate.simulate_loop(
+    dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant
+)
+dd_dist = simulate.simulate_loop(
+    dd.K,
+    reference=0.0,
+    input_disturbance=np.radians(1.0),
+    t_final=100.0,
+    dt=1e-3,
+    plant_ss=plant,
+)
+print(
+    f"γ = {dd.gamma:.4g}, verified on the exact plant: {vd.ok}, slowest closed-loop pole {shown(vd.slowest_pole, 'fast')} rad/s"
+)
+print(
+    f"prefiltered step: overshoot {md.overshoot:.3g} %, 2 % settling {md.settling_time:.3g} s, "
+    f"z(30 s) = {md.final_value:.4g} m, peak fin {np.degrees(md.peak_control):.3g} deg; "
+    f"with the fin limit z(30 s) = {sdl['z'][-1]:.4g} m"
+)
+print(
+    f"1° fin bias, depth error after 100 s: {dd_dist['z'][-1]:.2e} m (peak {np.max(np.abs(dd_dist['z'])):.3g} m)"
+)
+fig = figures.closed_loop_step_figure(
+    {"with disturbance channel + prefilter": sd, "fin-aware (1-DOF)": sb},
+    "The study's designs, unit depth step",
+    fin_limit=limit,
+)
 
 # %%
-fig = figures.disturbance_figure({"paper's H∞": dist, "fin-aware (1-DOF)": db,
-                                  "with disturbance channel": dd_dist}, fin_bias_deg=1.0)
+fig = figures.disturbance_figure(
+    {"paper's H∞": dist, "fin-aware (1-DOF)": db, "with disturbance channel": dd_dist},
+    fin_bias_deg=1.0,
+)

@@ -23,7 +23,13 @@ import pandas as pd
 from auvlib import figures, robust
 from auvlib.digits import shown
 from auvlib.params import model_data
-from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for, mixed_design_for
+from auvlib.study import (
+    PAPER,
+    StudyParameters,
+    h2_design_for,
+    hinf_design_for,
+    mixed_design_for,
+)
 
 
 # %% tags=parameters
@@ -36,8 +42,12 @@ fin_limit_deg = PAPER.fin_limit_deg
 
 # %%
 study = StudyParameters.from_values(
-    W1=W1, W2=W2, W3=W3,
-    speed=speed, backoff=backoff, fin_limit_deg=fin_limit_deg,
+    W1=W1,
+    W2=W2,
+    W3=W3,
+    speed=speed,
+    backoff=backoff,
+    fin_limit_deg=fin_limit_deg,
 )
 designs = {
     "H∞ (mixed sensitivity)": hinf_design_for(study).K,
@@ -46,23 +56,26 @@ designs = {
 }
 seed = model_data()["seed"]
 reports = {
-    name: robust.robust_report(K, samples=2000, seed=seed, speed=study.speed) for name, K in designs.items()
+    name: robust.robust_report(K, samples=2000, seed=seed, speed=study.speed)
+    for name, K in designs.items()
 }
 
 # %%
 rows = []
 for name, r in reports.items():
-    rows.append({
-        "controller": name,
-        "stable fraction (2000 samples)": f"{r['stable_fraction']:.4g}",
-        "vertices stable": r["vertices_stable"],
-        "sampled worst ‖S‖∞": f"{r['worst_sensitivity_peak']:.4g}",
-        "optimised worst ‖S‖∞": f"{r['optimised_worst_sensitivity_peak']:.4g}",
-        "at ω (rad/s)": f"{r['optimised_worst_sensitivity_frequency']:.3g}",
-        "μ margin k_m": f"{r['robust_stability_margin']:.4g}",
-        "exact margin": f"{r['exact_stability_margin']:.4g}",
-        "destabilising scale": f"{r['destabilising_scale']:.4g}",
-    })
+    rows.append(
+        {
+            "controller": name,
+            "stable fraction (2000 samples)": f"{r['stable_fraction']:.4g}",
+            "vertices stable": r["vertices_stable"],
+            "sampled worst ‖S‖∞": f"{r['worst_sensitivity_peak']:.4g}",
+            "optimised worst ‖S‖∞": f"{r['optimised_worst_sensitivity_peak']:.4g}",
+            "at ω (rad/s)": f"{r['optimised_worst_sensitivity_frequency']:.3g}",
+            "μ margin k_m": f"{r['robust_stability_margin']:.4g}",
+            "exact margin": f"{r['exact_stability_margin']:.4g}",
+            "destabilising scale": f"{r['destabilising_scale']:.4g}",
+        }
+    )
 pd.DataFrame(rows).set_index("controller").transpose()
 
 # %% [markdown]
@@ -73,12 +86,24 @@ pd.DataFrame(rows).set_index("controller").transpose()
 
 # %%
 for name, r in reports.items():
-    ok = r["optimised_worst_sensitivity_peak"] >= r["worst_sensitivity_peak"] * (1 - 1e-9)
+    ok = r["optimised_worst_sensitivity_peak"] >= r["worst_sensitivity_peak"] * (
+        1 - 1e-9
+    )
     bracket = r["robust_stability_margin"] <= r["destabilising_scale"] * (1 + 1e-6)
-    print(f"{name}: optimised ≥ sampled: {ok};  μ margin ≤ destabilising scale: {bracket}")
-    print("    worst-case factors:",
-          ", ".join(f"{k} × {v:.3g}" for k, v in r["optimised_worst_parameters"].items()))
-    print("    destabilising factors:", ", ".join(f"{k} × {shown(v, 'controller')}" for k, v in r["destabilising_parameters"].items()))
+    print(
+        f"{name}: optimised ≥ sampled: {ok};  μ margin ≤ destabilising scale: {bracket}"
+    )
+    print(
+        "    worst-case factors:",
+        ", ".join(f"{k} × {v:.3g}" for k, v in r["optimised_worst_parameters"].items()),
+    )
+    print(
+        "    destabilising factors:",
+        ", ".join(
+            f"{k} × {shown(v, 'controller')}"
+            for k, v in r["destabilising_parameters"].items()
+        ),
+    )
 
 # %% [markdown]
 # ## μ over frequency

@@ -18,9 +18,17 @@ from auvlib.params import model_data
 
 box = uncertainty.uncertainty_box()
 pd.DataFrame(
-    [{"parameter": p.name, "nominal": p.nominal, "range (factor)": f"{lo:.3g} … {hi:.3g}",
-      "range (value)": f"{p.value_range[0]:.4g} … {p.value_range[1]:.4g}"}
-     for p, lo, hi in zip(uncertainty.uncertain_parameters(), box.lower, box.upper, strict=True)]
+    [
+        {
+            "parameter": p.name,
+            "nominal": p.nominal,
+            "range (factor)": f"{lo:.3g} … {hi:.3g}",
+            "range (value)": f"{p.value_range[0]:.4g} … {p.value_range[1]:.4g}",
+        }
+        for p, lo, hi in zip(
+            uncertainty.uncertain_parameters(), box.lower, box.upper, strict=True
+        )
+    ]
 )
 
 # %% [markdown]
@@ -39,13 +47,17 @@ fig = diagrams.lft_diagram()
 # Twenty random samples with a fixed seed (as many as the paper shows) and the eight vertices of the box:
 
 # %%
-samples = uncertainty.sample_factors(model_data()["random_samples"], seed=model_data()["seed"])
+samples = uncertainty.sample_factors(
+    model_data()["random_samples"], seed=model_data()["seed"]
+)
 vertices = uncertainty.vertex_factors()
 pd.DataFrame(vertices, columns=box.names).round(3)
 
 # %%
-print(f"{len(samples)} samples, seed {model_data()['seed']}; first sample factors:",
-      ", ".join(f"{x:.4f}" for x in samples[0]))
+print(
+    f"{len(samples)} samples, seed {model_data()['seed']}; first sample factors:",
+    ", ".join(f"{x:.4f}" for x in samples[0]),
+)
 
 # %% [markdown]
 # ## Fig. 3 — step responses of the uncertain depth system
