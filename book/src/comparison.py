@@ -61,7 +61,7 @@ fig = figures.closed_loop_step_figure(
         "paper's design": design_figures_of_merit(paper)["step"],
         "this design": design_figures_of_merit(study)["step"],
     },
-    "Fig. 4 — nominal plant, unit depth step, paper's design and this one",
+    "Fig. 4 — unit depth step, both designs",
 )
 
 # %% [markdown]
