@@ -98,4 +98,7 @@ sphinx:
     html_static_path: ["_static"]
     nb_ipywidgets_js: {}
     nb_merge_streams: true
+    # Markdown outputs (Markdown(...) in a cell) are MyST, so {ref} and {numref} work in them.
+    nb_render_markdown_format: myst
+    numfig: true
     bibtex_reference_style: author_year

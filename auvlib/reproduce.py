@@ -105,7 +105,7 @@ def reproduction_table(study: StudyParameters, include_mixed: bool = True, inclu
             "hinf_gamma",
             d.gamma,
             _status(rel),
-            f"γ_opt = {d.gamma_opt:.5g} (bisection, ε = {d.shift:g}); the paper's γ is "
+            f"γ_opt = {shown(d.gamma_opt)} (bisection, ε = {d.shift:g}); the paper's γ is "
             f"{(pv['hinf_gamma']['value'] / d.gamma_opt - 1) * 100:.2f} % above it, as a γ-iteration stopped at "
             f"MATLAB's tolerance returns. Reproduced value: γ = {d.backoff:g}·γ_opt, verified ‖CL‖∞ = "
             f"{shown(v.hinf_norm)} on the exact plant.",
@@ -249,29 +249,396 @@ def _mixed_rows(study):
 
 
 def headline_table(study: StudyParameters):
-    """The intro's short version of the reproduction table: the core numbers of Section 6.
+    """The intro's short version of the reproduction report: the core numbers of Section 6.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``quantity``, ``paper``, ``this study``, ``status`` (strings, digits from
-        :mod:`auvlib.digits`), with γ_opt as its own row (the paper reports one γ).
+        The columns of :func:`report_table` without ``Reading`` and ``Where``, for
+        γ_opt, γ, the controller order, the H2 norm and the frequency of the |S| peak
+        (the rows that need neither the uncertainty analysis nor the mixed search).
     """
     import pandas as pd
 
     t = reproduction_table(study, include_mixed=False, include_robust=False)
+    rows = {r["key"]: r for r in t.to_dict("records")}
+    rows["hinf_gamma_opt"] = _gamma_opt_row(study)
+    keys = ("hinf_gamma_opt", "hinf_gamma", "hinf_controller_order", "h2_norm", "sensitivity_peak_frequency")
+    return pd.DataFrame([_display_row(study, {**rows[k], "reading": "", "section": SECTIONS[k]}) for k in keys]).drop(
+        columns=["Reading", "Where"]
+    )
+
+
+# --------------------------------------------------------------------------- the report
+#: Where the book computes each row: (chapter, MyST label of the section).
+SECTIONS = {
+    "hinf_gamma_opt": ("mixed_sensitivity", "sec-gamma"),
+    "hinf_gamma": ("mixed_sensitivity", "sec-gamma"),
+    "hinf_controller_order": ("mixed_sensitivity", "sec-reduction"),
+    "hinf_norm_below_one": ("mixed_sensitivity", "sec-verification"),
+    "disturbance_rejection": ("mixed_sensitivity", "sec-verification"),
+    "input_disturbance": ("results", "sec-input-disturbance"),
+    "set_point_tracking": ("results", "sec-fig4"),
+    "uncertain_loops_stable": ("robustness", "sec-robust-stability"),
+    "sensitivity_peak_frequency": ("results", "sec-fig6"),
+    "worst_sensitivity_peak_frequency": ("results", "sec-fig7"),
+    "fig8_hump": ("results", "sec-fig8"),
+    "h2_norm": ("results", "sec-fig9"),
+    "h2_overshoot": ("results", "sec-fig9"),
+    "h2_oscillation": ("results", "sec-fig9"),
+    "fig11_pitch": ("results", "sec-fig11"),
+    "mixed_h2_norm": ("mixed_h2hinf", "sec-search"),
+    "mixed_hinf_norm": ("mixed_h2hinf", "sec-search"),
+    "mixed_step_final_value": ("mixed_h2hinf", "sec-fig10"),
+    "mixed_no_oscillation": ("mixed_h2hinf", "sec-fig10"),
+}
+
+#: Order of the report's rows: Section 6 as the paper reads, claim by claim.
+ROW_ORDER = tuple(SECTIONS)
+
+#: Status → symbol of the report's badge.
+STATUS_SYMBOL = {"reproduced": "✔", "explained": "≈", "not reproduced": "✘"}
+
+
+def claims() -> dict:
+    """The qualitative claims of Section 6 with their readings (``data/claims.json``)."""
+    from .params import _read_json
+
+    return {k: v for k, v in _read_json("claims.json").items() if not k.startswith("_")}
+
+
+def direction_reversals(y, swing: float) -> list[float]:
+    """Values at which ``y`` turns round, counting only swings larger than ``swing``.
+
+    A response that creeps to its final value reverses zero times; one overshoot and
+    return is one reversal; an oscillation before settling is two or more.
+    """
+    turns, extreme, direction = [], float(y[0]), 0
+    for v in map(float, y):
+        if direction >= 0 and v < extreme - swing:
+            if direction > 0:
+                turns.append(extreme)
+            direction, extreme = -1, v
+        elif direction <= 0 and v > extreme + swing:
+            if direction < 0:
+                turns.append(extreme)
+            direction, extreme = 1, v
+        elif (direction >= 0 and v > extreme) or (direction <= 0 and v < extreme):
+            extreme = v
+    return turns
+
+
+def local_maxima(omega, mag, low: float, high: float) -> list[float]:
+    """Frequencies in [low, high] at which ``mag`` has a strict local maximum."""
+    import numpy as np
+
+    w, m = np.asarray(omega, float), np.asarray(mag, float)
+    i = np.nonzero((m[1:-1] > m[:-2]) & (m[1:-1] > m[2:]))[0] + 1
+    return [float(w[k]) for k in i if low <= w[k] <= high]
+
+
+def closest_mixed_design(study: StudyParameters):
+    """Recompute the searched mixed H2/H∞ design closest to the paper's norms (Fig. 10)."""
+    import math
+
+    from .mixed import mixed_design
+
+    best = mixed_results(study)["closest_measured"]
+    limit = best["gamma_limit"]
+    return mixed_design(
+        study.plant(),
+        study.weights(),
+        hinf_channels=tuple(best["hinf_channels"].split("+")),
+        h2_channels=tuple(best["h2_channels"].split("+")),
+        objective=best["objective"],
+        alpha=best["alpha"],
+        beta=best["beta"],
+        gamma_bound=None if limit is None or math.isnan(limit) else limit,
+    )
+
+
+@cache
+def qualitative_results(study: StudyParameters) -> dict:
+    """The measurements behind the qualitative rows (nominal steps, W1 S, fin bias, σ(S), pitch)."""
+    import control as ct
+    import numpy as np
+
+    from .analysis import closed_loop_step, magnitude, step_metrics
+    from .loops import loop_functions
+    from .norms import hinf_norm
+    from .simulate import simulate_loop
+
+    c = claims()
     r = core_results(study)
-    rows = [
-        {"quantity": "optimal H∞ level γ_opt", "paper": "—", "this study": shown(r["hinf"].gamma_opt), "status": "—"}
-    ]
-    for _, row in t.iterrows():
-        integer = row["key"] == "hinf_controller_order"
-        rows.append(
-            {
-                "quantity": row["quantity"],
-                "paper": f"{row['paper']:g}",
-                "this study": f"{row['reproduced']:.0f}" if integer else shown(row["reproduced"]),
-                "status": row["status"],
-            }
+    plant = study.plant_ss()
+    hinf, h2 = r["hinf"], r["h2"]
+    steps = {
+        "hinf": closed_loop_step(hinf.K, plant, t_final=c["set_point_tracking"]["horizon_s"]),
+        "h2": closed_loop_step(h2.K, plant, t_final=c["h2_oscillation"]["horizon_s"]),
+        "mixed": closed_loop_step(closest_mixed_design(study).K, plant, t_final=c["mixed_no_oscillation"]["horizon_s"]),
+    }
+    metrics = {k: step_metrics(s["t"], s["z"], s["u"]) for k, s in steps.items()}
+    reversals = {
+        "hinf": direction_reversals(steps["hinf"]["z"], c["h2_oscillation"]["swing_pct"] / 100),
+        "h2": direction_reversals(steps["h2"]["z"], c["h2_oscillation"]["swing_pct"] / 100),
+        "mixed": direction_reversals(steps["mixed"]["z"], c["mixed_no_oscillation"]["swing_pct"] / 100),
+    }
+    L = loop_functions(hinf.plant, hinf.K)
+    w1s, w1s_freq = hinf_norm(ct.ss(study.weights().W1) * L.S)
+    bias = c["input_disturbance"]
+    dist = simulate_loop(
+        hinf.K,
+        reference=0.0,
+        input_disturbance=np.radians(bias["bias_deg"]),
+        t_final=bias["horizon_s"],
+        plant_ss=plant,
+    )
+    hump = c["fig8_hump"]
+    omega = np.logspace(np.log10(hump["low_rad_s"]) - 1, np.log10(hump["high_rad_s"]) + 1, 2001)
+    humps = local_maxima(omega, magnitude(L.S, omega), hump["low_rad_s"], hump["high_rad_s"])
+    theta = np.degrees(steps["hinf"]["theta"])
+    return {
+        "steps": steps,
+        "metrics": metrics,
+        "reversals": reversals,
+        "w1s_norm": w1s,
+        "w1s_frequency": w1s_freq,
+        "closed_loop_stable": r["hinf_verification"].closed_loop_stable,
+        "bias_error": float(abs(dist["z"][-1])),
+        "humps": humps,
+        "S_at_paper_frequency": r["S_at_paper_frequency"],
+        "max_pitch_deg": float(np.max(np.abs(theta))),
+        "final_pitch_deg": float(abs(theta[-1])),
+    }
+
+
+def _claim_row(key, reproduced, passed, text, explanation, status=None):
+    c = claims()[key]
+    reading = c["reading"].format(**{k: v for k, v in c.items() if not isinstance(v, str)})
+    return {
+        "key": key,
+        "quantity": f"“{c['quote']}”",
+        "where": c["where"],
+        "paper": float("nan"),
+        "reproduced": reproduced,
+        "rel_difference": float("nan"),
+        "status": status or ("reproduced" if passed else "not reproduced"),
+        "explanation": explanation,
+        "unit": "",
+        "reading": reading,
+        "reproduced_text": text,
+    }
+
+
+def _claim_rows(study):
+    """One row per qualitative claim of Section 6, each with its measurable reading."""
+    q = qualitative_results(study)
+    c = claims()
+    m, rev = q["metrics"], q["reversals"]
+    track = c["set_point_tracking"]
+    ok_track = (
+        m["hinf"].overshoot <= track["max_overshoot_pct"] and abs(m["hinf"].final_value - 1) <= track["band_pct"] / 100
+    )
+    bias = c["input_disturbance"]
+    hump = c["fig8_hump"]
+    pitch = c["fig11_pitch"]
+    levels = pitch["final_deg"] >= q["final_pitch_deg"]
+    small = q["max_pitch_deg"] <= pitch["max_deg"]
+    return {
+        "set_point_tracking": _claim_row(
+            "set_point_tracking",
+            m["hinf"].final_value,
+            ok_track,
+            f"overshoot {shown(m['hinf'].overshoot)} %, z({track['horizon_s']:g} s) = {shown(m['hinf'].final_value)} m",
+            "The depth rises fast and overshoots, then creeps: the controller's zero near −ε "
+            "cancels the integrator, so the loop acts like a type-0 loop whose residual error "
+            "decays with the time constant 1/ε. At the end of the paper's plot the depth is "
+            f"still {shown(abs(1 - m['hinf'].final_value) * 100)} % short of the set point.",
+        ),
+        "disturbance_rejection": _claim_row(
+            "disturbance_rejection",
+            q["w1s_norm"],
+            q["w1s_norm"] < 1 and q["closed_loop_stable"],
+            f"‖W1 S‖∞ = {shown(q['w1s_norm'])}, loop stable",
+            "The design requirement holds: |W1 S| stays below one at every frequency and all "
+            "four loop transfer functions are stable. It is the only disturbance requirement "
+            "the paper states.",
+        ),
+        "input_disturbance": _claim_row(
+            "input_disturbance",
+            q["bias_error"],
+            q["bias_error"] < bias["tolerance_m"],
+            f"{shown(q['bias_error'])} m after {bias['horizon_s']:g} s",
+            "A disturbance entering with the fin is not rejected: the near-cancelled integrator "
+            "leaves a closed-loop pole at about −ε that S and T do not see but GS does, so a "
+            "constant fin bias is removed only over hours.",
+        ),
+        "h2_overshoot": _claim_row(
+            "h2_overshoot",
+            m["h2"].overshoot,
+            m["h2"].overshoot > m["hinf"].overshoot,
+            f"H2 {shown(m['h2'].overshoot)} %, H∞ {shown(m['hinf'].overshoot)} %",
+            "The H2 (LQG) loop overshoots more than the H∞ loop, as the paper says.",
+        ),
+        "h2_oscillation": _claim_row(
+            "h2_oscillation",
+            float(len(rev["h2"])),
+            len(rev["h2"]) > len(rev["hinf"]),
+            f"H2 {len(rev['h2'])} reversals, H∞ {len(rev['hinf'])}",
+            "The H2 step swings back and forth before it creeps towards 1 m; the H∞ step "
+            "overshoots and returns once. Both creep afterwards (the cancelled integrator).",
+        ),
+        "fig8_hump": _claim_row(
+            "fig8_hump",
+            float(len(q["humps"])),
+            bool(q["humps"]),
+            f"{len(q['humps'])} local maxima of σ(S) in [{hump['low_rad_s']:g}, {hump['high_rad_s']:g}] rad/s",
+            "σ(S) has its one hump near 10 rad/s (the |S| peak of Figs 6–7); between "
+            f"{hump['low_rad_s']:g} and {hump['high_rad_s']:g} rad/s it tends monotonically to "
+            f"one (|S| = {shown(q['S_at_paper_frequency'])} at 10² rad/s).",
+        ),
+        "fig11_pitch": _claim_row(
+            "fig11_pitch",
+            q["max_pitch_deg"],
+            levels and small,
+            f"max |θ| = {shown(q['max_pitch_deg'])}°, |θ({pitch['horizon_s']:g} s)| "
+            f"{'<' if levels else '≥'} {pitch['final_deg']:g}°",
+            "The pitch returns to level, as a depth change needs. Its excursion on the way is "
+            "far outside the small-angle range of the linear model: it is driven by a fin "
+            "command of hundreds of degrees. What a real vehicle with a ±15° stern plane does "
+            "is the subject of the chapter Beyond the paper.",
+            status="explained" if levels and not small else None,
+        ),
+        "mixed_no_oscillation": _claim_row(
+            "mixed_no_oscillation",
+            float(len(rev["mixed"])),
+            not rev["mixed"],
+            f"{len(rev['mixed'])} reversal(s), overshoot {shown(m['mixed'].overshoot)} %",
+            "The closest searched mixed design overshoots and returns, like the H∞ design. "
+            "The paper's mixed design is not reproduced (rows above), so this reading is of "
+            "the closest design found.",
+        ),
+    }
+
+
+def _gamma_opt_row(study):
+    d = core_results(study)["hinf"]
+    row = _row(
+        "hinf_gamma_opt",
+        d.gamma_opt,
+        "explained",
+        f"Bisection on the Riccati conditions (ε = {d.shift:g}) gives γ_opt = "
+        f"{shown(d.gamma_opt)}. The paper reports a single γ and calls it optimal; it lies "
+        "above γ_opt, where a γ-iteration stopped by a tolerance ends.",
+    )
+    row["paper"] = float("nan")
+    return row
+
+
+def report_rows(study: StudyParameters):
+    """All rows of the reproduction report, numbered and qualitative, in Section 6's order.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The columns of :func:`reproduction_table`, plus ``unit``, ``reading`` (the
+        measurable reading of a qualitative claim), ``reproduced_text`` and
+        ``section`` (chapter and label of the section that computes the row).
+    """
+    import pandas as pd
+
+    numbered = {r["key"]: r for r in reproduction_table(study).to_dict("records")}
+    numbered["hinf_gamma_opt"] = _gamma_opt_row(study)
+    rows = {**numbered, **_claim_rows(study)}
+    out = []
+    for key in ROW_ORDER:
+        row = dict(rows[key])
+        pv = paper_values().get(key, {})
+        row["unit"] = pv.get("unit", row.get("unit", ""))
+        row.setdefault("reading", "")
+        row.setdefault("reproduced_text", "")
+        row["section"] = SECTIONS[key]
+        out.append(row)
+    return pd.DataFrame(out)
+
+
+def _number(key, value):
+    import math
+
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "—"
+    if key == "hinf_controller_order":
+        return f"{value:.0f}"
+    if key == "uncertain_loops_stable":
+        return f"{value:.0%}"
+    return shown(value)
+
+
+def _display_row(study, r):
+    import math
+
+    qualitative = bool(r["reading"])
+    if r["key"] == "hinf_controller_order":
+        order = core_results(study)["hinf"].controller_order
+        ours = f"{order} (central), {_number(r['key'], r['reproduced'])} reduced"
+    else:
+        ours = r.get("reproduced_text") or _number(r["key"], r["reproduced"])
+    rel = r["rel_difference"]
+    label = r["quantity"] if qualitative else paper_values()[r["key"]]["label"]
+    return {
+        "Claim": label[0].upper() + label[1:] if label[0].islower() else label,
+        "Reading": r["reading"] or "the number as printed",
+        "Paper": "—" if qualitative else _number(r["key"], r["paper"]),
+        "This study": ours,
+        "Unit": r.get("unit") or paper_values().get(r["key"], {}).get("unit") or "—",
+        "Difference": "—" if math.isnan(rel) or r["status"] == "explained" else f"{rel:.2%}",
+        "Status": f"{STATUS_SYMBOL[r['status']]} {r['status']}",
+        "Where": r["where"],
+        "Computed in": r["section"],
+    }
+
+
+def report_table(study: StudyParameters):
+    """The reproduction report as a reader sees it: one row per claim of Section 6.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Display strings: ``Claim``, ``Paper``, ``This study``, ``Unit``,
+        ``Difference``, ``Status`` (symbol and word), ``Where`` (the paper's
+        section or figure), ``Computed in`` (chapter and section label), in the
+        order of Section 6. Styled for the book by :func:`styled_report`.
+    """
+    import pandas as pd
+
+    return pd.DataFrame([_display_row(study, r) for r in report_rows(study).to_dict("records")])
+
+
+def styled_report(table):
+    """Style :func:`report_table` for HTML: no index, status badges, links to the sections."""
+    from .tables import styled
+
+    colours = {"✔": "#d4edda", "≈": "#fff3cd", "✘": "#f8d7da"}
+    shown_table = table.assign(
+        **{
+            "Computed in": [
+                f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]
+            ]
+        }
+    )
+    return styled(shown_table, wrap=("Claim", "Reading", "This study", "Where")).map(
+        lambda s: f"background-color: {colours[s[0]]}", subset=["Status"]
+    )
+
+
+def report_explanations(study: StudyParameters) -> str:
+    """The report's explanations as Markdown prose: one paragraph per row, in the table's order."""
+    paragraphs = []
+    for r in report_rows(study).to_dict("records"):
+        page, label = r["section"]
+        name = r["quantity"] if r["reading"] else paper_values()[r["key"]]["label"]
+        paragraphs.append(
+            f"**{STATUS_SYMBOL[r['status']]} {name}** ({r['where']}; computed in "
+            f"[{page.replace('_', ' ')}]({page}.md#{label})). {r['explanation']}"
         )
-    return pd.DataFrame(rows)
+    return "\n\n".join(paragraphs)

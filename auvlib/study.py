@@ -157,6 +157,12 @@ class StudyParameters:
 
         return depth_plant(speed=self.speed)
 
+    def plant_ss(self):
+        """The depth-plane state-space model at this speed, outputs ``[z, θ]`` (eq. 6–7)."""
+        from .model import depth_plane_ss
+
+        return depth_plane_ss(speed=self.speed)
+
 
 def load_parameters_file(path) -> dict:
     """Parameters from a JSON file with (some of) the keys of ``data/weights.json``.

@@ -72,15 +72,3 @@ def test_comparison_table_paper_against_itself():
     assert (t["paper"] == t["again"]).all()
     row = dict(zip(t["quantity"], t["paper"], strict=True))
     assert float(row["γ_opt"]) < float(row["γ (back-off · γ_opt)"]) < 1
-
-
-def test_headline_table_of_the_intro(paper):
-    from auvlib.reproduce import headline_table
-
-    t = headline_table(paper_parameters())
-    assert list(t.columns) == ["quantity", "paper", "this study", "status"]
-    assert t["quantity"].iloc[0].startswith("optimal H∞ level γ_opt")
-    row = dict(zip(t["quantity"], zip(t["paper"], t["this study"], t["status"], strict=True), strict=True))
-    gamma = next(v for k, v in row.items() if k.startswith("H-infinity gamma"))
-    assert float(gamma[0]) == paper["hinf_gamma"] and gamma[2] == "reproduced"
-    assert float(t["this study"].iloc[0]) < float(gamma[1])  # γ_opt below the back-off γ

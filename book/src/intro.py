@@ -17,16 +17,14 @@
 #
 # ## The numbers, in short
 #
-# The paper's Section 6 against this study, computed when this page is built (the whole comparison and the
-# errata are in the {doc}`reproduction report <reproduction>`):
+# The paper's Section 6 against this study, computed when this page is built. The whole comparison,
+# with a row for every claim of Section 6 and the errata, is the {doc}`reproduction report <reproduction>`:
 
 # %% tags=hide-input
-from auvlib.reproduce import headline_table
+from auvlib.reproduce import headline_table, styled_report
 from auvlib.study import paper_parameters
 
-headline_table(paper_parameters()).style.hide(axis="index").set_uuid(
-    "headline"
-).set_table_styles([{"selector": "td, th", "props": "padding: 0.1em 0.8em"}])
+styled_report(headline_table(paper_parameters()))
 
 # %% [markdown]
 # ## What the study finds, in short

@@ -240,6 +240,7 @@ print(
 # well above the paper's mixed two norm $\nu_p$ (printed below), a first hint that the paper's two norm is not
 # that of all three outputs.
 #
+# (sec-search)=
 # ## Which mixed design did the paper compute? A systematic search
 #
 # `mixed.paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
@@ -351,6 +352,7 @@ print(
 # front is itself an upper bound on the best achievable trade-off. The paper calls its pair "optimal"; on none
 # of these readings is it.
 #
+# (sec-fig10)=
 # ## Fig. 10 — nominal step with the mixed H2/H∞ controller
 #
 # The closest design of the search is recomputed and its nominal unit depth step drawn next to those of the

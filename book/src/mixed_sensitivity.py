@@ -61,6 +61,7 @@ fig = diagrams.one_dof_loop_diagram()
 # the exogenous input is $w = r$, the weighted errors are $z = [W_1 e;\ W_2 u;\ W_3 y]$ and the controller
 # sees $e$.
 #
+# (sec-parameters)=
 # ## Parameters
 #
 # The weights of eq. 18 (expression strings in $s$, or numbers), the forward speed $U$ in m/s (eq. 11), the
@@ -120,6 +121,7 @@ print(
 )
 
 # %% [markdown]
+# (sec-gamma)=
 # ## γ: optimum, level used, and the paper's value
 
 # %%
@@ -186,6 +188,7 @@ pd.DataFrame(
 # plane; a zero solution has no meaningful condition number. The X (control) Riccati estimate is small; its
 # digits are not reproducible from machine to machine, so only its decade is shown ("< 1e-07").
 #
+# (sec-verification)=
 # ## Verification on the exact plant
 #
 # `auvlib.verify.verify_design` closes the controller around the *exact* plant (integrator at $s = 0$),
@@ -232,6 +235,7 @@ fig = figures.weighted_closed_loop(
 # The stacked $\sigma_{\max}$ is flat at $\gamma$ over a wide band: the near-optimal design uses the whole
 # budget of eq. 16 wherever one of the weighted channels can reach it.
 #
+# (sec-reduction)=
 # ## Reduction to the paper's fourth order
 #
 # The paper reports a fourth-order controller, one state fewer than the generalised plant. The Hankel

@@ -1,20 +1,23 @@
 # %% [markdown]
 # # Reproduction report
 #
-# Every number of the paper's Section 6 against what this study computes when this page is built. The paper's
-# values come from `data/paper_values.json`; nothing in the table is typed in. *Status*: **reproduced** — within
-# 0.5 %; **explained** — differs, and the difference is understood and shown; **not reproduced** — the claim
-# does not hold for the paper's own design.
+# Every claim of the paper's Section 6 {cite}`nag_hinf_depth`, numbered or in words, against what this
+# study computes when this page is built. The paper's numbers come from `data/paper_values.json`; its
+# qualitative claims, quoted, and the measurable reading applied to each, from `data/claims.json`.
+# Nothing in the table is typed in.
+#
+# *Status*: ✔ **reproduced**: within 0.5 %, or the reading of the claim holds; ≈ **explained**:
+# differs, and the difference is understood and shown; ✘ **not reproduced**: the claim does not hold
+# for the paper's own design. The last column links to the section that computes the row. Symbols are
+# those of the {doc}`notation` page.
 
-# %%
-import textwrap
-import pandas as pd
-
+# %% tags=hide-input
 from IPython.display import Markdown
 
 from auvlib import errata
-from auvlib.reproduce import reproduction_table
+from auvlib.reproduce import report_explanations, report_table, styled_report
 from auvlib.study import PAPER, StudyParameters
+from auvlib.tables import styled
 
 
 # %% tags=parameters
@@ -36,61 +39,33 @@ study = StudyParameters.from_values(
 )
 Markdown(study.variant_note())
 
+# %% [markdown]
+# (sec-report-table)=
+# ## The claims of Section 6
+
 # %%
-table = reproduction_table(study)
-pd.set_option("display.max_colwidth", None)
-table[["quantity", "paper", "reproduced", "rel_difference", "status"]].style.set_uuid(
-    "repro"
-).format(
-    {"paper": "{:.5g}", "reproduced": "{:.4g}", "rel_difference": "{:.2%}"}, na_rep="—"
-)
+table = report_table(study)
+styled_report(table.drop(columns=["Reading"]))
 
 # %% [markdown]
+# Each qualitative claim is read as a measurable statement:
+
+# %%
+styled(table[["Claim", "Reading"]][table["Reading"] != "the number as printed"], wrap=("Claim", "Reading"))
+
+# %% [markdown]
+# (sec-report-why)=
 # ## Why each row is what it is
 
 # %%
-for _, row in table.iterrows():
-    print(f"[{row['status']}] {row['quantity']} ({row['where']}):")
-    print(
-        textwrap.fill(
-            row["explanation"],
-            width=88,
-            initial_indent="    ",
-            subsequent_indent="    ",
-        ),
-        "\n",
-    )
+Markdown(report_explanations(study))
 
 # %% [markdown]
+# (sec-errata)=
 # ## Errata
-# Each with its evidence, computed from `data/`:
+#
+# The slips found in the paper, each with its evidence; the numbers are computed from `data/`. The
+# {doc}`modelling` chapter discusses the first four.
 
 # %%
-e = errata.erratum_fin_moment()
-print(
-    f"1. Table 1 M_δs = {e['Mdelta_printed']:.4g} gives B1 = {e['B_from_table1']:.4g}; eq. 7 prints "
-    f"{e['B_eq7']:.4g}, which needs M_δs = {e['Mdelta_implied_by_eq7']:.4g} (×{e['ratio']:.4g})."
-)
-e = errata.erratum_speed()
-print(
-    f"2. Eq. 7 A23 = {e['A23_eq7']:.4g} means U = {e['U_implied_by_eq7']:.4g} m/s; eq. 11 and the design "
-    f"use U = {e['U_eq11']:.4g} m/s."
-)
-e = errata.erratum_duplicate_labels()
-print(
-    f"3. Table 1 labels two rows {e['duplicated_labels'][0]!r}: "
-    + "; ".join(f"{r[0]} = {r[1]} {r[2]}" for r in e["rows"])
-)
-e = errata.erratum_eq7_vs_table1()
-print(
-    f"4. Eq. 7 first row rounds Table 1: A11 {e['A11_table1']:.4g} -> {e['A11_eq7']:.4g}, "
-    f"A13 {e['A13_table1']:.4g} -> {e['A13_eq7']:.4g}."
-)
-
-# %% [markdown]
-# 5. The velocity vector is printed as $[u\,v\,w\,\dot p\,\dot q\,\dot r]$; it is $[u\,v\,w\,p\,q\,r]$.
-# 6. Eq. 13 defines $\|z\|_2$ with $e^T e$ inside the integral.
-# 7. Section 4 calls the output-feedback problem solved here the "full information" problem.
-# 8. "Transverse sensitivity" is the complementary sensitivity $T$.
-# 9. The reported γ is called "optimal"; it lies above the optimum γ_opt (row 1), at the level where
-#    a γ-iteration stopped.
+styled(errata.errata_table(), wrap=("Printed", "Should read", "Evidence"))

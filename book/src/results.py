@@ -58,6 +58,7 @@ print(
 )
 
 # %% [markdown]
+# (sec-fig4)=
 # ## Fig. 4 — nominal closed loop with the H∞ controller
 # *Paper:* "very good set point tracking". The reproduction:
 
@@ -79,6 +80,7 @@ fig = figures.closed_loop_step_figure(
 # command peaks at thousands of degrees: with $W_2 = 0.001$ the design puts essentially no price on control,
 # which a real stern plane (±25° or so) cannot deliver — see *Beyond the paper* below.
 #
+# (sec-fig5)=
 # ## Fig. 5 — uncertain closed loop with the H∞ controller
 # *Paper:* the system is stable and tracks well for all uncertain samples.
 
@@ -86,6 +88,7 @@ fig = figures.closed_loop_step_figure(
 fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study.speed)
 
 # %% [markdown]
+# (sec-fig6)=
 # ## Fig. 6 — sensitivity of the uncertain loops
 # *Paper:* "a peak occurs near $10^2$ rad/s, indicating a singularity at that frequency".
 
@@ -119,6 +122,7 @@ fig = figures.sensitivity_magnitudes(
 # $10^2$ rad/s is the control sensitivity $KS$ (printed in the reproduction report): the paper's plots were
 # possibly of $KS$ or of the weighted closed loop.
 #
+# (sec-fig7)=
 # ## Fig. 7 — worst-case sensitivity over the uncertainty box
 # *Paper:* the worst-case $|S|$ has the same peak near $10^2$ rad/s.
 
@@ -155,6 +159,7 @@ fig = figures.sensitivity_magnitudes(
 # has integral action only below about $10^{-4}$ rad/s.
 #
 # %% [markdown]
+# (sec-fig8)=
 # ## Fig. 8 — singular values of S and T
 # *Paper:* "a hump in the singular value plot of the sensitivity function at the same frequency" (10² rad/s).
 
@@ -166,6 +171,7 @@ fig = figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 # For a single-input single-output loop the singular values are the magnitudes; the hump of $\sigma(S)$ is the
 # same one as in Fig. 6, near 10 rad/s, where $\sigma(T)$ rolls off.
 #
+# (sec-fig9)=
 # ## Fig. 9 — the LQG (H2) controller
 # *Paper:* the two norm is the value printed below; the H2 design overshoots more and oscillates slightly before settling.
 
@@ -185,10 +191,12 @@ fig = figures.closed_loop_step_figure(
 )
 
 # %% [markdown]
+# (sec-fig10-results)=
 # ## Fig. 10 — the mixed H2/H∞ controller
 # The mixed design needs its own LMI machinery and a search over the paper's unstated channel choices; Fig. 10
 # and that search are in the chapter *Mixed H2/H∞ design*, and its rows in the reproduction report.
 #
+# (sec-fig11)=
 # ## Fig. 11 — pitch angle
 # *Paper:* the pitch response to a unit step with the H∞ controller.
 
@@ -225,6 +233,7 @@ fig = figures.closed_loop_step_figure(
 )
 
 # %% [markdown]
+# (sec-input-disturbance)=
 # ### Input disturbance
 # A constant fin trim error of 1° (a fin bias, or a pitching moment of the same size):
 
