@@ -10,5 +10,6 @@ chapters:
   - file: book/results
   - file: book/mixed_h2hinf
   - file: book/robustness
+  - file: book/beyond
   - file: book/reproduction
   - file: book/references

@@ -182,3 +182,81 @@ def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-trun
 def hankel_singular_values(K: ct.StateSpace) -> np.ndarray:
     """Hankel singular values of a stable system, largest first."""
     return np.asarray(ct.hsvd(K), float)
+
+
+def step_table(steps: dict, reference: float = 1.0):
+    """Step metrics of several loops as the book shows them (Figs 4, 9, 10 and the designs).
+
+    Parameters
+    ----------
+    steps : dict
+        Label → response as returned by :func:`closed_loop_step` or
+        :func:`auvlib.simulate.simulate_loop` (keys ``t``, ``z``, ``u``).
+    reference : float
+        Step size (m).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``Overshoot (%)``, ``2 % settling (s)`` ("not settled" when the
+        response leaves the band at the end), ``z at the end (m)``, ``Peak |δs| (°)``;
+        digits from :func:`auvlib.digits.shown`.
+    """
+    import pandas as pd
+
+    from .digits import shown
+
+    rows = []
+    for label, s in steps.items():
+        m = step_metrics(s["t"], s["z"], s["u"], reference=reference)
+        rows.append(
+            {
+                "Controller": label,
+                "Overshoot (%)": shown(m.overshoot),
+                "2 % settling (s)": "not settled" if np.isinf(m.settling_time) else shown(m.settling_time),
+                "z at the end (m)": shown(m.final_value),
+                "Peak |δs| (°)": shown(np.degrees(m.peak_control)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def worst_sensitivity_table(sampled: dict, worst: dict):
+    """The worst |S| peak over the uncertainty box, sampled and optimised (Fig. 7).
+
+    Parameters
+    ----------
+    sampled : dict
+        :func:`auvlib.robust.summarise` of a Monte Carlo run.
+    worst : dict
+        :func:`auvlib.robust.optimise_worst_sensitivity` (``peak``, ``frequency``,
+        ``factors``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Search``, ``$\\|S\\|_\\infty$``, ``at ω (rad/s)`` and the factors on
+        $M_{\\delta_s}$, $M_q$, $M_\\theta$ where the optimum is reached.
+    """
+    import pandas as pd
+
+    from .digits import shown
+
+    symbols = {"Mdelta": "$M_{\\delta_s}$", "Mqdot": "$M_{\\dot q}$", "Mtheta": "$M_\\theta$"}
+    factors = {f"factor on {symbols.get(k, k)}": shown(v, "controller") for k, v in worst["factors"].items()}
+    return pd.DataFrame(
+        [
+            {
+                "Search": f"largest of {sampled['samples']} samples",
+                "$\\|S\\|_\\infty$": shown(sampled["worst_sensitivity_peak"]),
+                "at ω (rad/s)": shown(sampled["worst_sensitivity_frequency"]),
+                **{k: "—" for k in factors},
+            },
+            {
+                "Search": "optimised over the box",
+                "$\\|S\\|_\\infty$": shown(worst["peak"]),
+                "at ω (rad/s)": shown(worst["frequency"]),
+                **factors,
+            },
+        ]
+    )

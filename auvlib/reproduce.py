@@ -277,7 +277,7 @@ SECTIONS = {
     "hinf_controller_order": ("mixed_sensitivity", "sec-reduction"),
     "hinf_norm_below_one": ("mixed_sensitivity", "sec-verification"),
     "disturbance_rejection": ("mixed_sensitivity", "sec-verification"),
-    "input_disturbance": ("results", "sec-input-disturbance"),
+    "input_disturbance": ("beyond", "sec-input-disturbance"),
     "set_point_tracking": ("results", "sec-fig4"),
     "uncertain_loops_stable": ("robustness", "sec-robust-stability"),
     "sensitivity_peak_frequency": ("results", "sec-fig6"),

@@ -29,9 +29,10 @@ CASES = [
     ("modelling.ipynb", "natural frequency "),
     ("modelling.ipynb", "M_δs implied by eq. 7:"),
     ("reproduction.ipynb", "γ_opt = "),
-    ("mixed_sensitivity.ipynb", "gamma = "),
-    ("results.ipynb", "closed-loop H2 norm: "),
-    ("results.ipynb", "worst case over the box (optimised): ‖S‖∞ = "),
+    ("mixed_sensitivity.ipynb", "Against the paper"),
+    ("results.ipynb", "The closed-loop H2 norm is "),
+    ("results.ipynb", "optimised over the box"),
+    ("beyond.ipynb", "After 100 s the depth error is still "),
     ("robustness.ipynb", "optimised ≥ sampled"),
 ]
 
@@ -44,16 +45,19 @@ def _tamper(nb, marker):
     """
     for k, cell in enumerate(nb["cells"]):
         for out in cell.get("outputs", []):
-            text = "".join(out.get("text", []))
-            i = text.find(marker)
-            if i < 0:
-                continue
-            m = re.compile(r"\d").search(text, i + len(marker))
-            digit = text[m.start()]
-            text = text[: m.start()] + str((int(digit) + 1) % 10) + text[m.start() + 1 :]
-            out["text"] = text
-            del nb["cells"][k + 1 :]
-            return True
+            # printed text, or a Markdown sentence / HTML table a cell displays
+            fields = [(out, "text")] if "text" in out else []
+            fields += [(out["data"], key) for key in ("text/markdown", "text/html") if key in out.get("data", {})]
+            for holder, key in fields:
+                text = "".join(holder[key])
+                i = text.find(marker)
+                if i < 0:
+                    continue
+                m = re.compile(r"\d").search(text, i + len(marker))
+                digit = text[m.start()]
+                holder[key] = text[: m.start()] + str((int(digit) + 1) % 10) + text[m.start() + 1 :]
+                del nb["cells"][k + 1 :]
+                return True
     return False
 
 

@@ -1,8 +1,8 @@
 """The mixed-sensitivity chapter is parameterised: rerunning it with other weights changes its γ.
 
 Runs ``papermill book/mixed_sensitivity.ipynb <tmp>/out.ipynb -p W2 0.01`` (kernel python3, cwd book/)
-and checks the ``gamma = ...`` line it prints against the stored default run and against
-``python -m auvlib design --W2 0.01 --json``.
+and checks the γ it shows (the "γ used" row of its γ table) against the stored default run and
+against ``python -m auvlib design --W2 0.01 --json``.
 """
 
 from __future__ import annotations
@@ -19,27 +19,29 @@ import pytest
 ROOT = Path(__file__).resolve().parent.parent
 BOOK = ROOT / "book"
 CHAPTER = BOOK / "mixed_sensitivity.ipynb"
-GAMMA_LINE = re.compile(r"^gamma = (\S+)$", re.MULTILINE)
+# the second row of the γ table (design_tables.gamma_table): "γ used = backoff γ_opt"
+GAMMA_ROW = re.compile(r'class="data row1 col1" >([^<]+)</td>')
 W2 = 0.01
 
 papermill = pytest.importorskip("papermill")
 
 
 def _printed_gamma(nb) -> str:
-    """The value on the chapter's ``gamma = ...`` line (exactly one such line)."""
+    """The γ used, as the chapter's γ table shows it (exactly one such table)."""
     found = []
     for cell in nb.cells:
         if cell.cell_type != "code":
             continue
         for out in cell.get("outputs", []):
-            if out.get("output_type") == "stream" and out.get("name") == "stdout":
-                found += GAMMA_LINE.findall(out["text"])
-    assert len(found) == 1, f"expected one 'gamma = ...' line, found {found}"
+            html = out.get("data", {}).get("text/html", "")
+            if "Against the paper" in html:
+                found += GAMMA_ROW.findall(html)
+    assert len(found) == 1, f"expected one γ table, found {found}"
     return found[0]
 
 
 def _digits(printed: str) -> int:
-    """Significant digits of a number printed with ``:.Ng`` (e.g. '0.8855' -> 4, '1.592' -> 4)."""
+    """Significant digits of a printed number (e.g. '0.8855' -> 4, '1.592' -> 4)."""
     mantissa = printed.lower().split("e")[0].lstrip("+-").replace(".", "").lstrip("0")
     return max(len(mantissa), 1)
 

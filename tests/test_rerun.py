@@ -18,18 +18,22 @@ from pathlib import Path
 import nbformat
 import pytest
 
+from auvlib.digits import shown
+
 ROOT = Path(__file__).resolve().parents[1]
 RERUN = [sys.executable, str(ROOT / "tools" / "rerun.py")]
 
 
 def _stdout(nb) -> str:
-    return "".join(
-        o["text"]
-        for c in nb.cells
-        if c.cell_type == "code"
-        for o in c.get("outputs", [])
-        if o.get("output_type") == "stream" and o.get("name") == "stdout"
-    )
+    """What the chapter shows as text: printed output, Markdown sentences and HTML tables."""
+    parts = []
+    for c in nb.cells:
+        for o in c.get("outputs", []) if c.cell_type == "code" else []:
+            if o.get("output_type") == "stream" and o.get("name") == "stdout":
+                parts.append(o["text"])
+            data = o.get("data", {})
+            parts.append(data.get("text/markdown", "") or data.get("text/html", ""))
+    return "\n".join(parts)
 
 
 def _images(nb):
@@ -104,10 +108,13 @@ def test_rerun_variant(tmp_path):
         timeout=120,
     )
     d = json.loads(cli.stdout)
-    gamma_opt = re.search(r"^γ_opt = (\S+)$", stdout, re.MULTILINE).group(1)
-    assert gamma_opt == f"{d['gamma_opt']:.4g}"
-    assert re.search(r"^overshoot (\S+) %", stdout, re.MULTILINE).group(1) == f"{d['step']['overshoot']:.3g}"
-    assert re.search(r"^γ_opt = (\S+)$", stored, re.MULTILINE).group(1) != gamma_opt
+    opt = re.compile(r"\\gamma_\{\\mathrm\{opt\}\} = ([^$]+)\$")
+    gamma_opt = opt.search(stdout).group(1)
+    assert gamma_opt == shown(d["gamma_opt"])
+    # the first step table of the chapter is Fig. 4's: controller, overshoot, ...
+    overshoot = re.search(r'class="data row0 col1" >([^<]+)<', stdout).group(1)
+    assert overshoot == shown(d["step"]["overshoot"])
+    assert opt.search(stored).group(1) != gamma_opt
 
     # a results figure differs from the main book's; a chapter not re-run is a copy
     main = _images(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))

@@ -20,21 +20,22 @@
 # noise. (The paper's figure also has gains $k_p$, $k_b$ and an input disturbance $n_i$; they are 1 and 0
 # here.)
 
-# %%
-import dataclasses
+# %% tags=hide-input
+from IPython.display import Markdown
 
-import numpy as np
-import pandas as pd
-
-from auvlib import diagrams, figures, params, theory
-from auvlib.digits import shown, sig
-from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values, reduce_controller
+from auvlib import design_tables, diagrams, figures, params
+from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values
+from auvlib.digits import shown
 from auvlib.loops import loop_functions
-from auvlib.norms import hinf_norm
 from auvlib.study import PAPER, StudyParameters, hinf_design_for
 from auvlib.sweep import grid, parse_axis, run_sweep
+from auvlib.tables import styled
 from auvlib.verify import verify_design
 
+# %%
+#| name: fig-loop
+#| caption: The one-degree-of-freedom depth loop of the paper's Fig. 2, with the disturbances
+#|   and the noise, as the study writes it ($K$ is the paper's $C$).
 fig = diagrams.one_dof_loop_diagram()
 
 # %% [markdown]
@@ -89,15 +90,7 @@ study = StudyParameters.from_values(
 G, weights = study.plant(), study.weights()
 design = hinf_design_for(study)
 paper = {k: v["value"] for k, v in params.paper_values().items()}
-
-for name, expr in weights.expressions().items():
-    W = getattr(weights, name)
-    poles, zeros = (
-        theory.format_roots(W.poles()) or "—",
-        theory.format_roots(W.zeros()) or "—",
-    )
-    print(f"{name} = {expr:20s} poles: {poles:14s} zeros: {zeros}")
-print(f"plant U = {speed:g} m/s, poles: {theory.format_roots(G.poles())}")
+styled(design_tables.weights_table(weights, G, study.speed))
 
 # %% [markdown]
 # $W_1$ is a second-order low-pass filter on $S$ (large weight, i.e. small allowed $|S|$, at low frequency),
@@ -109,15 +102,13 @@ print(f"plant U = {speed:g} m/s, poles: {theory.format_roots(G.poles())}")
 # ## The generalised plant
 
 # %%
-print(
-    f"generalised plant P: {design.P.nstates} states, inputs {design.P.input_labels}, outputs {design.P.output_labels}"
-)
-parts = {"G": G, "W1": weights.W1, "W2": weights.W2, "W3": weights.W3}
-print(
-    "orders of the parts:", ", ".join(f"{k} {v.poles().size}" for k, v in parts.items())
-)
-print(
-    f"synthesis on G with the integrator moved to s = -{design.shift:g} rad/s; verification on the exact G"
+parts = {"G": G, "W_1": weights.W1, "W_2": weights.W2, "W_3": weights.W3}
+Markdown(
+    f"The generalised plant $P$ has {design.P.nstates} states (orders of the parts: "
+    + ", ".join(f"${k}$ {v.poles().size}" for k, v in parts.items())
+    + f"), inputs {', '.join(design.P.input_labels)} and outputs "
+    f"{', '.join(design.P.output_labels)}. The synthesis uses $G$ with the integrator "
+    f"moved to $s = -{design.shift:g}$ rad/s; the verification uses the exact $G$."
 )
 
 # %% [markdown]
@@ -126,18 +117,7 @@ print(
 
 # %%
 g_paper = paper["hinf_gamma"]
-print(f"γ_opt (bisection on SLICOT sb10fd)   = {design.gamma_opt:.4g}")
-print(f"γ used = {design.backoff:g} × γ_opt        = {design.gamma:.4g}")
-print(f"paper's γ (Section 6)               = {g_paper:.4g}")
-print(
-    f"relative difference, γ_opt vs paper  = {(design.gamma_opt - g_paper) / g_paper:+.2%}"
-)
-print(
-    f"relative difference, γ vs paper      = {(design.gamma - g_paper) / g_paper:+.2%}"
-)
-print(
-    f"paper's γ lies between γ_opt and γ: {design.gamma_opt < g_paper < design.gamma}"
-)
+styled(design_tables.gamma_table(design, g_paper))
 
 # %% [markdown]
 # With the eq. 18 weights at $U = 1$ m/s the paper's $\gamma$ is slightly above the computed optimum and close
@@ -149,31 +129,10 @@ print(
 
 # %%
 K = design.K
-Kpoles = np.linalg.eigvals(np.asarray(K.A))
-print(
-    f"controller order: {design.controller_order}   (paper: {paper['hinf_controller_order']:g})"
-)
-fast = np.argmax(np.abs(Kpoles))
-print(
-    f"controller poles: {theory.format_roots(np.delete(Kpoles, fast))} and the fastest pole"
-)
-print(f"controller zeros: {theory.format_roots(K.zeros(), sig=sig('controller'))}")
-print(f"fastest controller pole: {shown(abs(Kpoles[fast]), 'fast')} rad/s")
-poles_filter = theory.format_roots(theory.output_injection_poles(design.P))
-print(f"eigenvalues of A − B1 C2 (filter Riccati): {poles_filter}")
-pd.DataFrame(
-    {
-        "SLICOT sb10fd estimate": [
-            "control transformation",
-            "measurement transformation",
-            "X-Riccati",
-            "Y-Riccati",
-        ],
-        "reciprocal condition": [
-            shown(x) if x > 1e-3 else theory.decade(x) for x in design.rcond
-        ],
-    }
-).style.hide(axis="index").set_uuid("rcond")
+styled(design_tables.controller_table(design), wrap=("Value",))
+
+# %%
+styled(design_tables.condition_table(design))
 
 # %% [markdown]
 # The controller has the order of the generalised plant. Its zeros include the plant's pitch poles and
@@ -197,14 +156,8 @@ pd.DataFrame(
 
 # %%
 v = verify_design(design)
-print(f"closed loop internally stable (exact plant): {v.closed_loop_stable}")
-print(f"slowest closed-loop pole: {shown(v.slowest_pole, 'fast')} rad/s")
-print(f"‖[W1 S; W2 KS; W3 T]‖∞ (exact plant) = {v.hinf_norm:.4g}")
-print(f"‖CL‖∞ ≤ γ (to 0.1 %): {v.norm_within_gamma}")
-print(f"‖CL‖∞ < 1 (eq. 16): {v.hinf_norm < 1}")
 loops = loop_functions(design.plant, K)
-for name, unit in (("S", ""), ("T", ""), ("KS", " rad/m")):
-    print(f"‖{name}‖∞ = {hinf_norm(getattr(loops, name))[0]:.4g}{unit}")
+styled(design_tables.verification_table(design, v, loops))
 
 # %% [markdown]
 # The slowest closed-loop pole is the exact plant's integrator, moved only slightly into the left half plane
@@ -216,6 +169,9 @@ for name, unit in (("S", ""), ("T", ""), ("KS", " rad/m")):
 # $|KS|$ approaches $1/|W_2|$ between crossover and the fastest controller pole.
 
 # %%
+#| name: fig-weights-loops
+#| caption: Closed-loop $|S|$, $|KS|$ and $|T|$ against the inverse weights $1/|W_i|$
+#|   (eq. 16–18), on the exact plant.
 fig = figures.weights_versus_loops(
     loops,
     weights,
@@ -223,6 +179,9 @@ fig = figures.weights_versus_loops(
 )
 
 # %%
+#| name: fig-weighted-loop
+#| caption: Largest singular value of the weighted closed loop of eq. 17 on the exact plant,
+#|   against $\gamma$, $\gamma_{\mathrm{opt}}$ and the paper's $\gamma$.
 CL = design.P_exact.lft(K, 1, 1)
 fig = figures.weighted_closed_loop(
     CL,
@@ -244,10 +203,12 @@ fig = figures.weighted_closed_loop(
 
 # %%
 hsv = hankel_singular_values(K)
-print("Hankel singular values of K:", ", ".join(shown(x, "controller") for x in hsv))
 order = int(paper["hinf_controller_order"])
-print(
-    f"balanced-truncation error bound for order {order}: 2 Σ discarded = {shown(2 * hsv[order:].sum(), 'controller')}"
+Markdown(
+    "The Hankel singular values of $K$ are "
+    + ", ".join(shown(x, "controller") for x in hsv)
+    + f". The balanced-truncation error bound for order {order} is "
+    f"$2\sum_{{i > {order}}} \sigma_i = {shown(2 * hsv[order:].sum(), 'controller')}$."
 )
 
 # %% [markdown]
@@ -255,29 +216,13 @@ print(
 # closed around the exact plant and the weighted norm of eq. 17 recomputed.
 
 # %%
-reduced, closed, rows = {}, {"full": CL}, []
-nK, _ = hinf_norm(K)
-for method in REDUCTION_METHODS if design.controller_order > order else ():
-    Kr = reduce_controller(K, order, method)
-    vr = verify_design(dataclasses.replace(design, K=Kr))
-    reduced[method] = Kr
-    if vr.closed_loop_stable:
-        closed[method] = design.P_exact.lft(Kr, 1, 1)
-    rows.append(
-        {
-            "method": method,
-            "order": Kr.nstates,
-            "‖K − Kr‖∞ / ‖K‖∞": f"{hinf_norm(K - Kr)[0] / nK:.4g}",
-            "loop stable": vr.closed_loop_stable,
-            "‖CL‖∞": f"{vr.hinf_norm:.4g}",
-            "‖CL‖∞ < 1": bool(vr.hinf_norm < 1),
-            "‖CL‖∞ ≤ γ": bool(vr.hinf_norm <= design.gamma * (1 + 1e-3)),
-            "fastest pole (rad/s)": shown(vr.controller_fastest_pole, "fast"),
-        }
-    )
-pd.DataFrame(rows).set_index("method")
+table, reduced, closed = design_tables.reduction_study(design, order, REDUCTION_METHODS)
+styled(table.drop(columns=["$D_K$ (rad/m)", "Zeros (rad/s)"]))
 
 # %%
+#| name: fig-reduction
+#| caption: The controller reduced to the paper's order by three methods: the controllers'
+#|   magnitudes (left) and the weighted closed loops on the exact plant (right).
 fig = figures.reduced_controller_figure(
     K,
     reduced,
@@ -303,11 +248,7 @@ fig = figures.reduced_controller_figure(
 # balanced truncation of this controller.
 
 # %%
-for method, Kr in reduced.items():
-    D = float(np.asarray(Kr.D)[0, 0])
-    print(
-        f"{method:25s} feedthrough D = {D:.4g} rad/m;  zeros: {theory.format_roots(Kr.zeros(), sig=sig('controller'), far=1e4)}"
-    )
+styled(table[["Method", "$D_K$ (rad/m)", "Zeros (rad/s)"]], wrap=("Zeros (rad/s)",))
 
 # %% [markdown]
 # ## The design space: trading W1 against W2
@@ -326,17 +267,24 @@ space = run_sweep(
         speed=[study.speed],
     ),
     base={"W1": study.W1, "W3": study.W3},
-    workers=1,  # 35 designs: about 3 s, less than starting worker processes beside other work
+    workers=1,  # 35 designs take about 3 s: less than starting worker processes
 )
-print(
-    f"{int(space['verified'].sum())} of {len(space)} designs verified; "
-    f"γ_opt < 1 for {int((space['gamma_opt'] < 1).sum())} of them"
-)
+
+# %%
+#| name: fig-design-space
+#| caption: The mixed-sensitivity designs over a grid of ($W_1$ scale, $W_2$): $\gamma_{\mathrm{opt}}$,
+#|   overshoot and fin angle of a 1 m step; the white line is $\gamma_{\mathrm{opt}} = 1$.
 fig = figures.design_space_figure(
     space,
     mark=(1.0, W2_value),
     mark_label="paper's design" if study.is_paper else "this design",
     title="Mixed-sensitivity designs over (W1 scale, W2)",
+)
+
+# %%
+Markdown(
+    f"{int(space['verified'].sum())} of the {len(space)} designs are verified on the exact "
+    f"plant; $\\gamma_{{\\mathrm{{opt}}}} < 1$ for {int((space['gamma_opt'] < 1).sum())} of them."
 )
 
 # %% [markdown]
@@ -345,10 +293,3 @@ fig = figures.design_space_figure(
 # is weak enough or $W_2$ small enough. The fin angle of a 1 m step falls as $W_2$ grows, by almost the
 # factor by which $W_2$ grows, while the overshoot changes much less: with this $W_1$, no design of the grid
 # both commands a realistic fin (tens of degrees) and meets eq. 16.
-# %% [markdown]
-# ## Result
-#
-# The design's γ, as `python -m auvlib design --json` reports it for the same parameters:
-
-# %%
-print(f"gamma = {design.gamma:.4g}")
