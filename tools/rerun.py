@@ -33,7 +33,7 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 BUILD = ROOT / "_build" / "rerun"
 #: Chapters with a ``parameters`` cell, re-executed for the variant; the rest are copied.
-DESIGN_CHAPTERS = ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "reproduction")
+DESIGN_CHAPTERS = ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "beyond", "reproduction")
 COMPARISON = "comparison"
 
 

@@ -1,0 +1,129 @@
+"""Tables of the chapter Beyond the paper: the REMUS 100 model against the paper's plant.
+
+Each function returns a :class:`pandas.DataFrame` of display strings (digits from
+:mod:`auvlib.digits`) for :func:`auvlib.tables.styled`; the numbers come from
+:mod:`auvlib.remus` and ``data/remus100.json``.
+"""
+
+from __future__ import annotations
+
+import re
+
+import pandas as pd
+
+from .digits import shown
+
+_TEX = {
+    "Iyy": "I_{yy}",
+    "zG": "z_G",
+    "Zwdot": "Z_{\\dot w}",
+    "Zqdot": "Z_{\\dot q}",
+    "Mwdot": "M_{\\dot w}",
+    "Mqdot": "M_{\\dot q}",
+    "Xudot": "X_{\\dot u}",
+    "Zuw": "Z_{uw}",
+    "Zuq": "Z_{uq}",
+    "Muw": "M_{uw}",
+    "Muq": "M_{uq}",
+    "Zww": "Z_{w|w|}",
+    "Zqq": "Z_{q|q|}",
+    "Mww": "M_{w|w|}",
+    "Mqq": "M_{q|q|}",
+    "Zuuds": "Z_{uu\\delta_s}",
+    "Muuds": "M_{uu\\delta_s}",
+    "Muwa": "M_{uwa}",
+}
+
+
+def _unit(text: str) -> str:
+    return re.sub(r"\^2", "²", text)
+
+
+def coefficient_table():
+    """The REMUS 100 coefficients of ``data/remus100.json``: symbol, value, unit, meaning, source.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Symbol`` (TeX), ``Value``, ``Unit``, ``Meaning``, ``Source``.
+    """
+    from .remus import remus_data
+
+    rows = []
+    for key, c in remus_data()["coefficients"].items():
+        if key in ("g",):
+            continue
+        rows.append(
+            {
+                "Symbol": f"${_TEX.get(key, c['symbol'])}$",
+                "Value": f"{c['value']:g}",
+                "Unit": _unit(c["unit"]),
+                "Meaning": c["description"],
+                "Source": c["source"],
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def actuator_table():
+    """Stern-plane limit, rate limit and servo lag of the model, with where each comes from."""
+    from .remus import remus_data
+
+    names = {
+        "fin_limit_deg": "angle limit",
+        "fin_rate_deg_s": "rate limit",
+        "servo_tau": "servo time constant",
+    }
+    units = {"deg": "°", "deg/s": "°/s", "s": "s"}
+    return pd.DataFrame(
+        [
+            {
+                "Actuator": names.get(k, k),
+                "Value": f"{v['value']:g}",
+                "Unit": units.get(v["unit"], v["unit"]),
+                "Source": v["source"],
+            }
+            for k, v in remus_data()["actuator"].items()
+        ]
+    )
+
+
+def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 15.0):
+    """The paper's plant (eq. 7/9) against the REMUS 100 linearisation at each speed.
+
+    Returns
+    -------
+    gains : pandas.DataFrame
+        Fin effectiveness q̇/δs, static pitch per fin, dive rate per degree of fin,
+        the steady pitch a ``fin_limit_deg`` fin holds, and the hard-over bound.
+    roots : pandas.DataFrame
+        Poles and zeros of z/δs of both models.
+    """
+    from .remus import compare_with_paper_plant
+
+    df = compare_with_paper_plant(speeds, fin_limit_deg=fin_limit_deg)
+
+    def num(x):
+        return "none < 90°" if pd.isna(x) else shown(x)
+
+    gains = pd.DataFrame(
+        {
+            "U (m/s)": [f"{u:g}" for u in df["U (m/s)"]],
+            "$\\dot q/\\delta_s$ REMUS (1/s²)": [shown(x) for x in df.iloc[:, 1]],
+            "$\\dot q/\\delta_s$ paper (1/s²)": [shown(x) for x in df.iloc[:, 2]],
+            "dive rate REMUS (m/s per °)": [shown(x) for x in df.iloc[:, 5]],
+            "dive rate paper (m/s per °)": [shown(x) for x in df.iloc[:, 6]],
+            f"steady θ, {fin_limit_deg:g}° fin, REMUS (°)": [num(x) for x in df.iloc[:, 7]],
+            f"hard-over bound, {10:g} m (s)": [shown(x) for x in df.iloc[:, -1]],
+        }
+    )
+    roots = pd.DataFrame(
+        {
+            "U (m/s)": [f"{u:g}" for u in df["U (m/s)"]],
+            "poles of $z/\\delta_s$, REMUS": df.iloc[:, 9],
+            "zeros, REMUS": df.iloc[:, 10],
+            "poles, paper": df.iloc[:, 11],
+            "zeros, paper": df.iloc[:, 12],
+        }
+    )
+    return gains, roots

@@ -1,0 +1,21 @@
+"""Tables of the chapter Beyond the paper (auvlib.vehicle_tables)."""
+
+from auvlib import vehicle_tables
+from auvlib.remus import remus_data
+
+
+def test_coefficient_table_is_the_data_file():
+    t = vehicle_tables.coefficient_table()
+    data = remus_data()["coefficients"]
+    assert len(t) == len(data) - 1  # g is not a vehicle coefficient
+    row = t.set_index("Symbol").loc["$M_{uu\\delta_s}$"]
+    assert row["Value"] == f"{data['Muuds']['value']:g}" and "Prestero" in row["Source"]
+    assert not t["Unit"].str.contains(r"\^").any()
+
+
+def test_plant_comparison_has_the_four_speeds():
+    gains, roots = vehicle_tables.plant_comparison_tables()
+    assert list(gains["U (m/s)"]) == ["1", "1.5", "2", "2.5"] == list(roots["U (m/s)"])
+    remus = [float(x) for x in gains["$\\dot q/\\delta_s$ REMUS (1/s²)"]]
+    assert remus[2] / remus[0] > 3.9  # fin lift ∝ U² (with a little heave coupling)
+    assert all(float(x) > 0 for x in gains["hard-over bound, 10 m (s)"])
