@@ -96,6 +96,8 @@ sphinx:
     # Served from _build/html/_static/mathjax/ (relative paths are resolved against _static/).
     mathjax_path: mathjax/tex-chtml.js
     html_static_path: ["_static"]
+    # _static/study.css: code at 88 columns and tables that fit the content column.
+    html_css_files: ["study.css"]
     nb_ipywidgets_js: {}
     nb_merge_streams: true
     # Markdown outputs (Markdown(...) in a cell) are MyST, so {ref} and {numref} work in them.

@@ -24,7 +24,7 @@ def math_html(text):
     return _INLINE_MATH.sub(lambda m: f'<span class="math notranslate nohighlight">\\({m.group(1)}\\)</span>', text)
 
 
-def styled(table, formats: dict | None = None, wrap: tuple = ()):
+def styled(table, formats: dict | None = None, wrap: tuple | None = None):
     """Present ``table`` for the book: no index, deterministic HTML id, no truncation.
 
     Parameters
@@ -33,8 +33,9 @@ def styled(table, formats: dict | None = None, wrap: tuple = ()):
         The table, with display-ready headers.
     formats : dict, optional
         Column → format string or callable, as for :meth:`pandas.io.formats.style.Styler.format`.
-    wrap : tuple of str
-        Columns whose long text may wrap (all others stay on one line).
+    wrap : tuple of str, optional
+        Columns whose long text may wrap; all others stay on one line. By default
+        every column may wrap, so that the table fits the page.
 
     Returns
     -------
@@ -54,11 +55,11 @@ def styled(table, formats: dict | None = None, wrap: tuple = ()):
     renamed = {c: math_html(c) for c in table.columns}
     table = table.map(math_html).rename(columns=renamed)
     formats = {renamed[c]: f for c, f in (formats or {}).items()}
-    wrap = tuple(renamed.get(c, c) for c in wrap)
+    wrap = None if wrap is None else tuple(renamed.get(c, c) for c in wrap)
     style = table.style.hide(axis="index").set_uuid(uuid)
     if formats:
         style = style.format(formats, na_rep="—")
-    nowrap = [c for c in table.columns if c not in wrap]
+    nowrap = [] if wrap is None else [c for c in table.columns if c not in wrap]
     if nowrap:
         style = style.set_properties(subset=nowrap, **{"white-space": "nowrap"})
     return style.set_table_attributes('class="study-table"')
