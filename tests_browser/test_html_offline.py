@@ -16,7 +16,12 @@ any other host are blocked (never sent) and reported. For every ``.html`` page:
 * on pages with math, MathJax has rendered every ``.math`` element into an
   ``mjx-container`` without ``mjx-merror``, and no raw TeX (``$$``, ``\\begin{``,
   ``\\(``, ``\\[`` or ``$...\\cmd...$``) is visible in ``document.body.innerText``
-  (code blocks excluded).
+  (code blocks excluded);
+* at a 1280 px wide viewport (the desktop sphinx-book-theme layout), the checks of
+  ``checks.py`` on the same page load: no code cell, cell output or display equation
+  scrolls horizontally; every image of the article is a numbered, captioned figure
+  ("Fig. N" in its ``<figcaption>``); no "Traceback", "Warning:", ``...Warning`` or
+  ``noqa`` is visible (code included); every internal link and ``#fragment`` resolves.
 
 Chromium is the Debian package (/usr/bin/chromium or $CHROMIUM); ``playwright install``
 is never used.
@@ -26,26 +31,14 @@ from __future__ import annotations
 
 import os
 import re
-import subprocess
-import sys
 from pathlib import Path
 from urllib.parse import urljoin, urlsplit
 
 import pytest
-from playwright.sync_api import sync_playwright
+from checks import CHROMIUM, chromium, content_problems, format_problems, new_context, serve
 
 ROOT = Path(__file__).resolve().parents[1]
 HTML_DIR = Path(os.environ.get("BOOK_HTML_DIR", ROOT / "_build" / "html")).resolve()
-CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
-CHROMIUM_ARGS = [
-    "--no-sandbox",
-    "--disable-gpu",
-    "--disable-background-networking",
-    "--disable-component-update",
-    "--disable-sync",
-    "--no-first-run",
-    "--disable-quic",
-]
 LOCAL_HOSTS = {"127.0.0.1"}
 NETWORK_SCHEMES = {"http", "https", "ws", "wss", "ftp"}
 TIMEOUT_MS = 60_000
@@ -123,33 +116,14 @@ def test_book_was_built():
 
 @pytest.fixture(scope="session")
 def base_url(tmp_path_factory):
-    log = (tmp_path_factory.mktemp("http") / "server.log").open("w")
-    proc = subprocess.Popen(
-        [sys.executable, "-u", "-m", "http.server", "0", "--bind", "127.0.0.1"],
-        cwd=HTML_DIR,
-        stdout=subprocess.PIPE,
-        stderr=log,
-        text=True,
-    )
-    try:
-        # "Serving HTTP on 127.0.0.1 port 41234 (http://127.0.0.1:41234/) ..."
-        line = proc.stdout.readline()
-        match = re.search(r"port (\d+)", line)
-        assert match, f"http.server did not start: {line!r}"
-        yield f"http://127.0.0.1:{match.group(1)}/"
-    finally:
-        proc.terminate()
-        proc.wait(timeout=10)
-        log.close()
+    with serve(HTML_DIR, tmp_path_factory.mktemp("http") / "server.log") as url:
+        yield url
 
 
 @pytest.fixture(scope="session")
 def browser():
-    assert Path(CHROMIUM).exists(), f"{CHROMIUM} missing: apt-get install -y chromium"
-    with sync_playwright() as pw:
-        chromium = pw.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
-        yield chromium
-        chromium.close()
+    with chromium(CHROMIUM) as chromium_browser:
+        yield chromium_browser
 
 
 class PageRecorder:
@@ -194,7 +168,7 @@ class PageRecorder:
 def test_page_offline(browser, base_url, page_path):
     html = (HTML_DIR / page_path).read_text(encoding="utf-8", errors="replace")
     url = urljoin(base_url, page_path)
-    context = browser.new_context(service_workers="block")
+    context = new_context(browser)
     try:
         page = context.new_page()
         page.set_default_timeout(TIMEOUT_MS)
@@ -238,11 +212,13 @@ def test_page_offline(browser, base_url, page_path):
             if not img["complete"] or img["width"] <= 0:
                 problems.append(f"image not loaded: {img['src']} ({img['url']})")
 
+        problems += content_problems(page)  # after the image and MathJax waits: final layout
+
         problems += [f"request to another host: {u}" for u in dict.fromkeys(rec.external)]
         problems += [f"failed request: {u}" for u in rec.failed]
         problems += [f"HTTP error: {u}" for u in rec.bad_status]
         problems += [f"JavaScript error: {e}" for e in rec.js_errors]
         assert rec.requests, "page made no request at all"
-        assert not problems, f"{page_path}:\n  " + "\n  ".join(problems)
+        assert not problems, format_problems(page_path, problems)
     finally:
         context.close()
