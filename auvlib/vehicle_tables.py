@@ -127,3 +127,29 @@ def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 
         }
     )
     return gains, roots
+
+
+def mdelta_table(evidence: dict):
+    """The M_δs evidence of :func:`auvlib.remus.mdelta_evidence` as a table.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Quantity``, ``Value``, ``Unit``.
+    """
+    e = evidence
+    rows = [
+        ("Table 1's $M_{\\delta_s}$", shown(e["Mdelta_table1"]), "N m/rad"),
+        ("$M_{\\delta_s}$ that eq. 7's $B$ needs", shown(e["Mdelta_eq7"]), "N m/rad"),
+        ("REMUS 100 $M_{uu\\delta_s} U^2$ at 1 m/s", shown(e["Mdelta_remus_1ms"]), "N m/rad"),
+        ("REMUS $B$ at 1 m/s (with heave coupling)", shown(e["B_remus_1ms_coupled"]), "1/s²"),
+        ("eq. 7's fin over the REMUS fin at 1 m/s", shown(e["ratio_eq7_to_remus"]), "—"),
+        ("speed at which the REMUS fin gives Table 1's value", shown(e["U_for_table1"]), "m/s"),
+        ("speed at which the REMUS fin gives eq. 7's value", shown(e["U_for_eq7"]), "m/s"),
+        ("$U$ implied by eq. 7's $A_{23}$", shown(e["U_eq7_A23"]), "m/s"),
+        ("$M_{uu\\delta_s} U^4$ at that $U$ (the $U^2$ applied twice)", shown(e["Muuds_U4_at_U_eq7"]), "N m/rad"),
+        ("REMUS Munk coefficient $M_{uwa}$", shown(e["Muwa"]), "kg"),
+        ("steady pitch, 15° fin, Table 1's values", shown(e["theta_max_table1_deg"]), "°"),
+        ("steady pitch, 15° fin, REMUS at 1 m/s", shown(e["theta_max_remus_deg"]), "°"),
+    ]
+    return pd.DataFrame(rows, columns=["Quantity", "Value", "Unit"])

@@ -27,13 +27,13 @@ BOOK = Path(__file__).resolve().parent.parent / "book"
 # (notebook, text that precedes the number to tamper with)
 CASES = [
     ("modelling.ipynb", "natural frequency "),
-    ("modelling.ipynb", "M_δs implied by eq. 7:"),
+    ("modelling.ipynb", "which needs $M_{\\delta_s} = "),
     ("reproduction.ipynb", "γ_opt = "),
     ("mixed_sensitivity.ipynb", "Against the paper"),
     ("results.ipynb", "The closed-loop H2 norm is "),
     ("results.ipynb", "optimised over the box"),
     ("beyond.ipynb", "After 100 s the depth error is still "),
-    ("robustness.ipynb", "optimised ≥ sampled"),
+    ("robustness.ipynb", "With every controller all "),
 ]
 
 
@@ -53,9 +53,11 @@ def _tamper(nb, marker):
                 i = text.find(marker)
                 if i < 0:
                     continue
-                m = re.compile(r"\d").search(text, i + len(marker))
-                digit = text[m.start()]
-                holder[key] = text[: m.start()] + str((int(digit) + 1) % 10) + text[m.start() + 1 :]
+                # in HTML, the first digit of the text after the marker, not of a tag's id
+                pattern = r">[^<\d]*(\d)" if key == "text/html" else r"(\d)"
+                m = re.compile(pattern).search(text, i + len(marker))
+                at = m.start(1)
+                holder[key] = text[:at] + str((int(text[at]) + 1) % 10) + text[at + 1 :]
                 del nb["cells"][k + 1 :]
                 return True
     return False

@@ -19,3 +19,13 @@ def test_plant_comparison_has_the_four_speeds():
     remus = [float(x) for x in gains["$\\dot q/\\delta_s$ REMUS (1/s²)"]]
     assert remus[2] / remus[0] > 3.9  # fin lift ∝ U² (with a little heave coupling)
     assert all(float(x) > 0 for x in gains["hard-over bound, 10 m (s)"])
+
+
+def test_mdelta_table_reads_the_evidence():
+    from auvlib.digits import shown
+    from auvlib.remus import mdelta_evidence
+
+    e = mdelta_evidence()
+    t = vehicle_tables.mdelta_table(e)
+    assert t.loc[0, "Value"] == shown(e["Mdelta_table1"]) and t.loc[1, "Value"] == shown(e["Mdelta_eq7"])
+    assert abs(e["Mdelta_eq7"] / e["Mdelta_table1"] - 10) < 0.1  # the factor of ten of the erratum

@@ -1,27 +1,31 @@
 # %% [markdown]
 # # Robustness under the parametric uncertainty
 #
-# The paper checks robustness with twenty random parameter sets (Figs 5–7). This chapter goes further for the
-# three controllers of the study — the paper's H∞ design, the H2 (LQG) design and a mixed H2/H∞ design:
+# The paper checks robustness with twenty random parameter sets (Figs 5–7, in the
+# {doc}`results chapter <results>`). This chapter goes further for the three controllers
+# of the study — the paper's H∞ design, the H2 (LQG) design and a mixed H2/H∞
+# design:
 #
-# * **exact vertices** of the uncertainty box and **Monte Carlo** over 2000 samples (batched: every sample's
-#   closed loop, step response and sensitivity peak computed together, `auvlib.montecarlo`);
+# * **exact vertices** of the uncertainty box and **Monte Carlo** over 2000 samples
+#   (batched: every sample's closed loop, step response and sensitivity peak computed
+#   together, `auvlib.montecarlo`);
 # * the **worst case by optimisation** over the box, not only by sampling;
-# * a **guaranteed robust-stability margin** from the structured singular value: the uncertain loop is written
-#   as an LFT $M$–$\Delta$ with $\Delta = \mathrm{diag}(\delta_1, \delta_2, \delta_3)$ real, $|\delta_i| \le 1$
-#   the paper's box, and $k_m = 1/\max_\omega \mu_\Delta(M(j\omega))$ is the largest scaling of the box for
-#   which stability is guaranteed;
-# * a **destabilising perturbation** just beyond $k_m$, found on the closed-loop eigenvalues, which brackets
-#   the margin from above.
+# * a **guaranteed robust-stability margin** from the structured singular value: the
+#   uncertain loop is written as an LFT $M$–$\Delta$ with
+#   $\Delta = \mathrm{diag}(\delta_1, \delta_2, \delta_3)$ real, $|\delta_i| \le 1$
+#   the paper's box, and $k_m = 1/\max_\omega \mu_\Delta(M(j\omega))$ is the largest
+#   scaling of the box for which stability is guaranteed;
+# * a **destabilising perturbation** just beyond $k_m$, found on the closed-loop
+#   eigenvalues, which brackets the margin from above.
 #
-# The structured singular value and the zero-exclusion test are those of Zhou, Doyle & Glover
-# {cite}`zhou_doyle_glover_1996` and Skogestad & Postlethwaite {cite}`skogestad_postlethwaite_2005`.
+# The structured singular value and the zero-exclusion test are those of Zhou, Doyle &
+# Glover {cite}`zhou_doyle_glover_1996` and Skogestad & Postlethwaite
+# {cite}`skogestad_postlethwaite_2005`.
 
-# %%
-import pandas as pd
+# %% tags=hide-input
+from IPython.display import Markdown
 
-from auvlib import figures, robust
-from auvlib.digits import shown
+from auvlib import chapter_tables, figures, robust
 from auvlib.params import model_data
 from auvlib.study import (
     PAPER,
@@ -30,6 +34,7 @@ from auvlib.study import (
     hinf_design_for,
     mixed_design_for,
 )
+from auvlib.tables import styled
 
 
 # %% tags=parameters
@@ -60,62 +65,88 @@ reports = {
     for name, K in designs.items()
 }
 
-# %%
-rows = []
-for name, r in reports.items():
-    rows.append(
-        {
-            "controller": name,
-            "stable fraction (2000 samples)": f"{r['stable_fraction']:.4g}",
-            "vertices stable": r["vertices_stable"],
-            "sampled worst ‖S‖∞": f"{r['worst_sensitivity_peak']:.4g}",
-            "optimised worst ‖S‖∞": f"{r['optimised_worst_sensitivity_peak']:.4g}",
-            "at ω (rad/s)": f"{r['optimised_worst_sensitivity_frequency']:.3g}",
-            "μ margin k_m": f"{r['robust_stability_margin']:.4g}",
-            "exact margin": f"{r['exact_stability_margin']:.4g}",
-            "destabilising scale": f"{r['destabilising_scale']:.4g}",
-        }
-    )
-pd.DataFrame(rows).set_index("controller").transpose()
-
 # %% [markdown]
-# Every controller is stable over the whole box and far beyond it: the guaranteed margin is the scaling of the
-# box (±20 %, ±25 %, ±25 %) that can be tolerated. The µ bound, the exact margin (zero exclusion: each parameter
-# enters the closed-loop characteristic polynomial affinely) and the destabilising sample agree, so the bound is
-# tight. The optimised worst case is never below the sampled one:
+# (sec-robust-stability)=
+# ## Stability over the uncertainty box
+#
+# Each controller closed around the 2000 random plants and the eight vertices of the
+# box of the {ref}`uncertainty chapter <sec-uncertain-parameters>`, with the peak of the
+# sensitivity $|S|$ at the nominal plant and the largest at a vertex:
 
 # %%
-for name, r in reports.items():
-    ok = r["optimised_worst_sensitivity_peak"] >= r["worst_sensitivity_peak"] * (
-        1 - 1e-9
-    )
-    bracket = r["robust_stability_margin"] <= r["destabilising_scale"] * (1 + 1e-6)
-    print(
-        f"{name}: optimised ≥ sampled: {ok};  μ margin ≤ destabilising scale: {bracket}"
-    )
-    print(
-        "    worst-case factors:",
-        ", ".join(f"{k} × {v:.3g}" for k, v in r["optimised_worst_parameters"].items()),
-    )
-    print(
-        "    destabilising factors:",
-        ", ".join(
-            f"{k} × {shown(v, 'controller')}"
-            for k, v in r["destabilising_parameters"].items()
-        ),
-    )
+styled(chapter_tables.stability_table(reports))
+
+# %% tags=hide-input
+checks = chapter_tables.robustness_checks(reports)
+Markdown(
+    f"With every controller all {checks['samples']} samples and all "
+    f"{checks['vertices']} vertices of the box are stable."
+    if checks["all_stable"]
+    else "Not every plant of the box is stabilised by every controller (table above)."
+)
 
 # %% [markdown]
+# The closed-loop step responses of the paper's twenty samples are Fig. 5 of the
+# {doc}`results chapter <results>` ({ref}`sec-fig5`).
+#
+# (sec-worst-sensitivity)=
+# ## Worst-case sensitivity
+#
+# The largest $\|S\|_\infty$ of the 2000 samples, and the worst case found by
+# optimisation over the box (started from the worst samples and vertices), with the
+# factors on the three parameters where it occurs:
+
+# %%
+styled(chapter_tables.worst_sensitivity_table(reports))
+
+# %% [markdown]
+# (sec-margins)=
+# ## Robust-stability margins
+#
+# The guaranteed margin is the scaling of the box (±20 %, ±25 %, ±25 %) that can be
+# tolerated: the μ bound $k_m$, the exact margin (zero exclusion: each parameter enters
+# the closed-loop characteristic polynomial affinely) and the scaling of a
+# destabilising perturbation found on the closed-loop eigenvalues, with the factors of
+# that perturbation:
+
+# %%
+styled(chapter_tables.margin_table(reports))
+
+# %% tags=hide-input
+Markdown(
+    "For every controller the optimised worst case is "
+    + ("never below" if checks["optimised_not_below_sampled"] else "not always above")
+    + " the sampled one, and the μ margin is "
+    + ("at most" if checks["margin_bracketed"] else "not always below")
+    + " the destabilising scale."
+)
+
+# %% [markdown]
+# Every controller is stable over the whole box and far beyond it. The μ bound, the
+# exact margin and the destabilising sample agree, so the bound is tight. A negative
+# factor means that the destabilising perturbation reverses the sign of that
+# parameter: it lies far outside any plausible hydrodynamic uncertainty.
+#
+# (sec-mu)=
 # ## μ over frequency
+#
+# {numref}`fig-mu` shows the upper bound of μ over frequency for the three loops; its
+# peak is $1/k_m$.
 
 # %%
+#| name: fig-mu
+#| caption: Upper bound of the structured singular value μΔ(M(jω)) of the uncertain
+#|   loop, Δ = diag(δ1, δ2, δ3) the paper's box, for the three controllers; the box
+#|   can be scaled by 1/max μ before stability is lost.
 mus = {name: robust.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
 fig = figures.mu_figure(mus)
 
 # %% [markdown]
-# The µ peaks lie near the crossover (tens of rad/s), where the fin-moment and inertia uncertainties change the
-# loop gain and phase most. Destabilising any of the three loops needs a scaling of the paper's box well above
-# one (the margins printed above), with parameter values far outside any plausible hydrodynamic uncertainty
-# (the destabilising factors are printed above): the paper's uncertainty is no threat to stability. The H∞
-# design has the largest margin and the smallest worst-case sensitivity. Performance is another matter: see
-# the fin-limit and disturbance sections of the results chapter.
+# The μ peaks lie near the crossover (tens of rad/s), where the fin-moment and inertia
+# uncertainties change the loop gain and phase most. Destabilising any of the three
+# loops needs a scaling of the paper's box well above one (the margins of
+# {ref}`sec-margins`), with parameter values far outside any plausible hydrodynamic
+# uncertainty: the paper's uncertainty is no threat to stability. The H∞ design has
+# the largest margin and the smallest worst-case sensitivity. Performance is another
+# matter: see {ref}`sec-fin-limits` and {ref}`sec-input-disturbance` in the chapter
+# {doc}`beyond`.

@@ -1,68 +1,83 @@
 # %% [markdown]
 # # Model uncertainty
 #
-# Section 3 of the paper {cite}`nag_hinf_depth` motivates robust control by the imperfect knowledge of the hydrodynamic
-# coefficients; Section 6 fixes the uncertainty: the fin-lift moment $M_{\delta s}$ within ±20 % of its
-# nominal value, the added inertia $M_{\dot q}$ and the hydrostatic moment $M_\theta$ within ±25 %.
+# Section 3 of the paper {cite}`nag_hinf_depth` motivates robust control by the
+# imperfect knowledge of the hydrodynamic coefficients; Section 6 fixes the uncertainty:
+# the fin-lift moment $M_{\delta_s}$ within ±20 % of its nominal value, the added
+# inertia $M_{\dot q}$ and the hydrostatic moment $M_\theta$ within ±25 %. The nominal
+# values are those of Table 1 in the {doc}`modelling chapter <modelling>`.
 #
+# (sec-uncertain-parameters)=
 # ## The uncertain parameters
-# Each parameter is a multiplicative factor on its nominal value, uniform within its range (`data/model.json`).
-# The perturbed plant keeps the paper's printed coefficients (eq. 7/9) at the nominal point and scales them by
-# the ratio of the Table 1 expressions, so that the nominal sample *is* the design plant.
+# Each parameter is a multiplicative factor on its nominal value, uniform within its
+# range (`data/model.json`). The perturbed plant keeps the paper's printed coefficients
+# (eq. 7/9) at the nominal point and scales them by the ratio of the Table 1
+# expressions, so that the nominal sample *is* the design plant.
 
-# %%
-import pandas as pd
+# %% tags=hide-input
+from IPython.display import Markdown
 
-from auvlib import diagrams, figures, uncertainty
+from auvlib import chapter_tables, diagrams, figures, uncertainty
+from auvlib.digits import shown
 from auvlib.params import model_data
+from auvlib.tables import styled
 
-box = uncertainty.uncertainty_box()
-pd.DataFrame(
-    [
-        {
-            "parameter": p.name,
-            "nominal": p.nominal,
-            "range (factor)": f"{lo:.3g} … {hi:.3g}",
-            "range (value)": f"{p.value_range[0]:.4g} … {p.value_range[1]:.4g}",
-        }
-        for p, lo, hi in zip(
-            uncertainty.uncertain_parameters(), box.lower, box.upper, strict=True
-        )
-    ]
-)
+styled(chapter_tables.uncertainty_table())
 
 # %% [markdown]
 # ## How the parameters enter the plant
 # With $m = I_{yy} - M_{\dot q}$ the pitch dynamics of eq. 8 are
-# $\theta/\delta_s = (M_{\delta s}/m)/(s^2 - (M_q/m)\,s - M_\theta/m)$: $M_{\delta s}$ and $M_\theta$ enter
-# linearly, $M_{\dot q}$ through $1/m$, so every coefficient changes when the added mass does. The linear
-# fractional model of Fig. 1 pulls these real scalars out into $\Delta = \mathrm{diag}(\delta_1, \delta_2,
-# \delta_3, \dots)$ with $|\delta_i| \le 1$ the paper's box:
+#
+# $$
+# \frac{\theta}{\delta_s} = \frac{M_{\delta_s}/m}{s^2 - (M_q/m)\,s - M_\theta/m},
+# $$
+#
+# $M_{\delta_s}$ and $M_\theta$ enter linearly, $M_{\dot q}$ through $1/m$, so every
+# coefficient changes when the added mass does. The linear fractional model of the
+# paper's Fig. 1 ({numref}`fig-lft-uncertainty`) pulls these real scalars out into
+# $\Delta = \mathrm{diag}(\delta_1, \delta_2, \delta_3, \dots)$ with $|\delta_i| \le 1$
+# the paper's box.
 
 # %%
+#| name: fig-lft-uncertainty
+#| caption: The linear fractional model of an uncertain system (the paper's Fig. 1):
+#|   the generalised plant P, the controller K and the structured uncertainty Δ.
 fig = diagrams.lft_diagram()
 
 # %% [markdown]
+# The {ref}`robustness chapter <sec-robust-stability>` closes this loop with each
+# controller and asks how far the box can grow before it goes unstable.
+#
 # ## Samples and vertices
-# Twenty random samples with a fixed seed (as many as the paper shows) and the eight vertices of the box:
+# Twenty random samples with a fixed seed (as many as the paper shows) and the eight
+# vertices of the box, as the parameter values they give:
 
 # %%
 samples = uncertainty.sample_factors(
     model_data()["random_samples"], seed=model_data()["seed"]
 )
 vertices = uncertainty.vertex_factors()
-pd.DataFrame(vertices, columns=box.names).round(3)
+styled(chapter_tables.factor_table(vertices))
 
-# %%
-print(
-    f"{len(samples)} samples, seed {model_data()['seed']}; first sample factors:",
-    ", ".join(f"{x:.4f}" for x in samples[0]),
+# %% tags=hide-input
+names = [chapter_tables.SYMBOLS[n] for n in uncertainty.PARAMETER_NAMES]
+first = ", ".join(
+    f"{n} by {shown(x)}" for n, x in zip(names, samples[0], strict=True)
+)
+Markdown(
+    f"The {len(samples)} samples are drawn with seed {model_data()['seed']}; "
+    f"the first scales {first}."
 )
 
 # %% [markdown]
-# ## Fig. 3 — step responses of the uncertain depth system
-# Open loop the depth plant integrates, so a fin step gives a depth ramp whose slope varies with the
-# parameters — the spread the controller must cope with:
+# ## Fig. 3: step responses of the uncertain depth system
+# Open loop the depth plant integrates, so a fin step gives a depth ramp whose slope
+# varies with the parameters ({numref}`fig-uncertain-open-loop`): the spread the
+# controller must cope with. The closed-loop counterparts are Figs 5–7 of the
+# {doc}`results chapter <results>` ({ref}`sec-fig5`).
 
 # %%
+#| name: fig-uncertain-open-loop
+#| caption: Open-loop depth response of the uncertain plant to a 1° stern-plane step,
+#|   for the twenty samples and the eight vertices of the box (the paper's Fig. 3).
 fig = figures.uncertain_open_loop_steps(samples, vertices)
