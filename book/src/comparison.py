@@ -4,9 +4,10 @@
 # A re-run of the study (`make rerun`) replaces the paper's parameters by the reader's in every chapter that
 # depends on the design. This page puts the two designs side by side: the H∞ design of the mixed-sensitivity
 # chapter with the paper's parameters (eq. 18, $U = 1$ m/s) and with the parameters of this re-run. In the
-# main book both columns are the paper's design.
+# main book both columns are the paper's design. The design itself is in {doc}`mixed_sensitivity`, the
+# paper's figures in {doc}`results`, the claim-by-claim verdicts in {doc}`reproduction`.
 
-# %%
+# %% tags=hide-input
 from IPython.display import Markdown
 
 from auvlib import figures, uncertainty
@@ -19,7 +20,7 @@ from auvlib.study import (
     hinf_design_for,
     paper_parameters,
 )
-
+from auvlib.tables import styled
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -46,16 +47,21 @@ Markdown(study.variant_note())
 #
 # Step metrics are for a 1 m depth step on the exact plant over 30 s (settling "∞": not within 2 % by then);
 # the worst cases are over the uncertainty box of Section 6; $k_m$ is the largest scaling of that box for
-# which robust stability is guaranteed (robustness chapter).
+# which robust stability is guaranteed ({doc}`robustness chapter <robustness>`).
 
 # %%
 table = comparison_table({"paper's design": paper, "this design": study})
-table.style.hide(axis="index").set_uuid("comparison")
+styled(table.rename(columns={"quantity": "Quantity", "unit": "Unit"}))
 
 # %% [markdown]
 # ## Fig. 4, both designs
+#
+# The nominal unit depth step of both designs, {numref}`fig-comparison-step`.
 
 # %%
+#| name: fig-comparison-step
+#| caption: Unit depth step of the nominal loop with the paper's H∞ design and with the
+#|   design of this re-run (the paper's Fig. 4): depth and fin angle.
 fig = figures.closed_loop_step_figure(
     {
         "paper's design": design_figures_of_merit(paper)["step"],
@@ -68,9 +74,13 @@ fig = figures.closed_loop_step_figure(
 # ## Fig. 6, both designs
 #
 # $|S(j\omega)|$ of this design for the uncertain samples and vertices of the box, with the nominal $|S|$ of
-# the paper's design for comparison.
+# the paper's design for comparison ({numref}`fig-comparison-sensitivity`).
 
 # %%
+#| name: fig-comparison-sensitivity
+#| caption: Magnitude of the sensitivity $|S(j\omega)|$ of this design for the random
+#|   samples and the vertices of the uncertainty box, with the nominal $|S|$ of the
+#|   paper's design (the paper's Fig. 6).
 samples = uncertainty.sample_factors(
     model_data()["random_samples"], seed=model_data()["seed"]
 )

@@ -14,16 +14,16 @@
 # paper's norms are not a Pareto-optimal pair for any reading, and its 1.5 m settling value is impossible for
 # any stabilising controller in the paper's loop.
 
-# %%
+# %% tags=hide-input
 import numpy as np
 import pandas as pd
+from IPython.display import Markdown
 
-from auvlib import analysis, figures, mixed, params
-from auvlib.digits import bound, shown
-from auvlib.loops import loop_functions
+from auvlib import analysis, figures, mixed, mixed_tables, params
+from auvlib.digits import shown
 from auvlib.model import depth_plane_ss
 from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
-from auvlib.verify import verify_design
+from auvlib.tables import styled
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -48,16 +48,18 @@ nu_p, gamma_p, step_p = (
     pv[k]["value"]
     for k in ("mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value")
 )
-print(
-    f"paper (Section 6): two norm ν_p = {nu_p:g}, infinity norm γ_p = {gamma_p:g}, step settles at {step_p:g} m"
+Markdown(
+    f"The paper's numbers (Section 6): two norm $\\nu_p = {nu_p:g}$, infinity norm "
+    f"$\\gamma_p = {gamma_p:g}$, and a step that settles at {step_p:g} m."
 )
 
 # %% [markdown]
 # ## The multi-objective problem
 #
-# The generalised plant of the mixed-sensitivity chapter has the depth reference as its exogenous input
-# $w = r$, the weighted errors $z = [z_1;\ z_2;\ z_3] = [W_1 e;\ W_2 u;\ W_3 y]$ as outputs and the tracking
-# error $y = e = r - G u$ as measurement:
+# The generalised plant of the {doc}`mixed-sensitivity chapter <mixed_sensitivity>` has the depth
+# reference as its exogenous input $w = r$, the weighted errors
+# $z = [z_1;\ z_2;\ z_3] = [W_1 e;\ W_2 u;\ W_3 y]$ as outputs and the tracking error
+# $y = e = r - G u$ as measurement (symbols as in {doc}`notation`):
 #
 # $$
 # \dot x = A x + B_w w + B_u u, \qquad z = C_z x + D_{zw} w + D_{zu} u, \qquad y = C_y x + D_{yw} w .
@@ -78,17 +80,20 @@ print(
 # The first is what MATLAB's `h2hinfsyn` (formerly `hinfmix`) minimises; the second traces the
 # **Pareto front** of the two norms as $\gamma$ varies.
 #
-# **LMIs (Scherer, Gahinet & Chilali {cite}`scherer_gahinet_chilali_1997`).** Both norm bounds are Lyapunov inequalities
-# for the closed loop. They are bilinear in the controller and the Lyapunov matrix, but become linear after
-# the change of variables of that paper: with one Lyapunov matrix for both channels, written through
-# $\mathcal X = \begin{bmatrix} Y & I \\ I & X \end{bmatrix} \succ 0$, and new variables
-# $(\hat K, \hat L, \hat M, N = D_K)$,
+# **LMIs (Scherer, Gahinet & Chilali {cite}`scherer_gahinet_chilali_1997`).** Both norm bounds are
+# Lyapunov inequalities for the closed loop. They are bilinear in the controller and the Lyapunov
+# matrix, but become linear after the change of variables of that paper: with one Lyapunov matrix for
+# both channels, written through $\mathcal X = \begin{bmatrix} Y & I \\ I & X \end{bmatrix} \succ 0$,
+# and new variables $(\hat K, \hat L, \hat M, N = D_K)$,
 #
 # $$
-# \mathcal A = \begin{bmatrix} AY + B_u\hat M & A + B_u N C_y \\ \hat K & XA + \hat L C_y \end{bmatrix}, \quad
-# \mathcal B = \begin{bmatrix} B_w + B_u N D_{yw} \\ X B_w + \hat L D_{yw} \end{bmatrix}, \quad
-# \mathcal C_j = \begin{bmatrix} C_j Y + D_{ju}\hat M & C_j + D_{ju} N C_y \end{bmatrix}, \quad
-# \mathcal D_j = D_{jw} + D_{ju} N D_{yw} .
+# \begin{aligned}
+# \mathcal A &= \begin{bmatrix} AY + B_u\hat M & A + B_u N C_y \\
+#   \hat K & XA + \hat L C_y \end{bmatrix}, &
+# \mathcal B &= \begin{bmatrix} B_w + B_u N D_{yw} \\ X B_w + \hat L D_{yw} \end{bmatrix}, \\
+# \mathcal C_j &= \begin{bmatrix} C_j Y + D_{ju}\hat M & C_j + D_{ju} N C_y \end{bmatrix}, &
+# \mathcal D_j &= D_{jw} + D_{ju} N D_{yw} .
+# \end{aligned}
 # $$
 #
 # With $g = \gamma^2$ and $q = \nu^2$,
@@ -101,11 +106,14 @@ print(
 # $$
 #
 # $$
-# \text{H2:}\ \begin{bmatrix} \mathcal A + \mathcal A^T & \mathcal B \\ \mathcal B^T & -I \end{bmatrix}
+# \begin{aligned}
+# \text{H2:}\ &
+# \begin{bmatrix} \mathcal A + \mathcal A^T & \mathcal B \\ \mathcal B^T & -I \end{bmatrix}
 # \preceq 0, \quad
-# \begin{bmatrix} \mathcal X & \mathcal C_2^T \\ \mathcal C_2 & Q \end{bmatrix} \succeq 0, \quad
-# \operatorname{tr} Q = q, \quad \mathcal D_2 = 0
+# \begin{bmatrix} \mathcal X & \mathcal C_2^T \\ \mathcal C_2 & Q \end{bmatrix} \succeq 0, \\
+# & \operatorname{tr} Q = q, \quad \mathcal D_2 = 0
 # \ \Rightarrow\ \|T_{z_2 w}\|_2 \le \nu .
+# \end{aligned}
 # $$
 #
 # Both objectives are linear in $(g, q)$, so each design is one semidefinite program (solved here with
@@ -118,31 +126,14 @@ print(
 # ## What the implementation does differently, and why
 #
 # Solved exactly as published (`formulation="plain"`), these LMIs stall on the paper's plant. Below: the
-# pure-H∞ and pure-H2 problems posed through the mixed LMIs, against the Riccati optima of the H∞ theory
-# chapter, with the condition number of the Lyapunov variable at the solution (a stalled solve is not repeatable to
-# the digit, so its excess and condition number are printed as their order of magnitude).
+# pure-H∞ and pure-H2 problems posed through the mixed LMIs, against the Riccati optima of the
+# {doc}`H∞ theory chapter <hinf_theory>`, with the condition number of the Lyapunov variable at the
+# solution (a stalled solve is not repeatable to the digit, so its optimum is shown at two digits and
+# its excess and condition number as their order of magnitude).
 
 # %%
 val = mixed.lmi_validation()
-plain = val["plain"]
-pd.DataFrame(
-    [
-        {
-            "problem (paper's plant, all three outputs)": "pure H∞: γ",
-            "plain LMI": shown(plain["hinf_lmi"], "fast"),
-            "Riccati": f"{val['paper']['hinf_riccati']:.4g}",
-            "relative excess": bound(plain["hinf_rel_err"]),
-            "cond(Lyapunov)": bound(plain["hinf_cond"]),
-        },
-        {
-            "problem (paper's plant, all three outputs)": "pure H2: ν",
-            "plain LMI": f"{plain['h2_lmi']:.4g}",
-            "Riccati": f"{val['paper']['h2_riccati']:.4g}",
-            "relative excess": bound(plain["h2_rel_err"]),
-            "cond(Lyapunov)": bound(plain["h2_cond"]),
-        },
-    ]
-).set_index("problem (paper's plant, all three outputs)")
+styled(mixed_tables.plain_lmi_table(val))
 
 # %% [markdown]
 # Two properties of this plant cause the stall, and each has a remedy (details in the docstring of
@@ -150,8 +141,9 @@ pd.DataFrame(
 #
 # 1. **Disturbance feedforward.** The measurement is $y = r - Gu$: $D_{yw} = 1$ is invertible and
 #    $A - B_w D_{yw}^{-1} C_y$ has the (stable) poles of the regularised plant and of $W_1$. This is the
-#    *disturbance-feedforward* special problem (Zhou, Doyle & Glover {cite}`zhou_doyle_glover_1996`): $w$ can be reconstructed exactly
-#    from $y$ and the controller's own state, so the output-feedback optimum equals the full-information one.
+#    *disturbance-feedforward* special problem (Zhou, Doyle & Glover {cite}`zhou_doyle_glover_1996`):
+#    $w$ can be reconstructed exactly from $y$ and the controller's own state, so the output-feedback
+#    optimum equals the full-information one.
 #    In the LMIs that optimum is reached only as $X \to \infty$, and because the plant's near-integrator mode
 #    at $-\varepsilon = -10^{-4}$ rad/s is one of the observer-error modes, a finite $X$ costs about
 #    $1/(\varepsilon X)$: hence the ill-conditioned, stalled solution above. The implementation eliminates
@@ -162,9 +154,10 @@ pd.DataFrame(
 #    $u = \hat M Y^{-1}\hat x + F_w \hat w$. Its closed loop from $w$ equals the full-information one, so no
 #    large number appears anywhere.
 # 2. **An infinite-gain optimum.** At $\gamma_\mathrm{opt}$ the optimal state feedback has unbounded gain
-#    (the central controller's pole runs off to $-\infty$, H∞ theory chapter), so $Y$ becomes singular. The
-#    closed-loop poles are therefore confined to a disk $|s| \le \rho$, an LMI region of Chilali & Gahinet {cite}`chilali_gahinet_1996`
-#    (1996): $\begin{bmatrix} -\mathcal X & \mathcal A/\rho \\ \mathcal A^T/\rho & -\mathcal X
+#    (the central controller's pole runs off to $-\infty$, {doc}`hinf_theory`), so $Y$ becomes singular.
+#    The closed-loop poles are therefore confined to a disk $|s| \le \rho$, an LMI region of Chilali &
+#    Gahinet {cite}`chilali_gahinet_1996`:
+#    $\begin{bmatrix} -\mathcal X & \mathcal A/\rho \\ \mathcal A^T/\rho & -\mathcal X
 #    \end{bmatrix} \preceq 0$. This bounds the bandwidth, makes the optimum regular and, for the $\rho$ used,
 #    changes neither optimum measurably (next table).
 #
@@ -173,72 +166,43 @@ pd.DataFrame(
 # recomputed independently (`auvlib.norms`) and found within the LMI bounds with a stable loop.
 
 # %%
-print(f"pole disk radius ρ = {mixed.DEFAULT_POLE_BOUND:g} rad/s")
+Markdown(f"The pole disk has the radius $\\rho = {mixed.DEFAULT_POLE_BOUND:g}$ rad/s.")
 
 # %% [markdown]
 # ## Validation against the Riccati solutions
 #
-# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed.mixed_design`, against the
-# SLICOT Riccati routines (`sb10fd` bisection for $\gamma_\mathrm{opt}$, `sb10hd` for the H2 optimum), on the
-# paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad & Postlethwaite ({cite}`skogestad_postlethwaite_2005`,
-# Example 2.11; its $W_P$ is biproper, so for the H2 check its strictly proper part is used). The paper's
-# H2 row is compared twice: with the Riccati controller's norm on the exact plant and on the regularised plant
-# (integrator at $-\varepsilon$) that both syntheses use.
+# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed.mixed_design`, against
+# the SLICOT Riccati routines (`sb10fd` bisection for $\gamma_\mathrm{opt}$, `sb10hd` for the H2
+# optimum), on the paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad &
+# Postlethwaite ({cite}`skogestad_postlethwaite_2005`, Example 2.11; its $W_P$ is biproper, so for the
+# H2 check its strictly proper part is used). The paper's H2 row is compared twice: with the Riccati
+# controller's norm on the exact plant and on the regularised plant (integrator at $-\varepsilon$) that
+# both syntheses use.
 
 # %%
-rows = []
-for plant, label in (("paper", "paper, eq. 18"), ("textbook", "S&P Ex. 2.11")):
-    v = val[plant]
-    rows.append(
-        {
-            "plant": label,
-            "problem": "pure H∞: γ_opt",
-            "LMI": f"{v['hinf_lmi']:.4g}",
-            "Riccati": f"{v['hinf_riccati']:.4g}",
-            "relative difference": bound(v["hinf_rel_err"], floor=1e-5),
-        }
-    )
-    rows.append(
-        {
-            "plant": label,
-            "problem": "pure H2: ‖T‖₂ (exact plant)",
-            "LMI": f"{v['h2_lmi']:.4g}",
-            "Riccati": f"{v['h2_riccati']:.4g}",
-            "relative difference": bound(v["h2_rel_err"], floor=1e-5),
-        }
-    )
-    if plant == "paper":
-        rows.append(
-            {
-                "plant": label,
-                "problem": "pure H2: ‖T‖₂ (regularised plant)",
-                "LMI": f"{v['h2_lmi']:.4g}",
-                "Riccati": f"{v['h2_riccati_regularised']:.4g}",
-                "relative difference": bound(v["h2_rel_err_regularised"], floor=1e-5),
-            }
-        )
-pd.DataFrame(rows).set_index(["plant", "problem"])
+styled(mixed_tables.validation_table(val))
 
 # %%
-tb = val["textbook"]
-print(f"textbook γ_opt: LMI {tb['hinf_lmi']:.3g}, published {tb['hinf_published']:g}")
-print(
-    f"all four LMI controllers stabilise the exact plants: {val['paper']['exact_stable'] and tb['exact_stable']}"
-)
+tb, pp = val["textbook"], val["paper"]
 errs = [
     val[p][k] for p in ("paper", "textbook") for k in ("hinf_rel_err", "h2_rel_err")
 ]
-print(f"largest relative difference LMI vs Riccati: below 1e-4: {max(errs) < 1e-4}")
-print(
-    f"pure-H2 optimum of all three outputs / paper's ν_p = {val['paper']['h2_lmi'] / nu_p:.4g}"
+stable = pp["exact_stable"] and tb["exact_stable"]
+Markdown(
+    f"On the textbook plant the LMI gives $\\gamma_\\mathrm{{opt}} = "
+    f"{shown(tb['hinf_lmi'])}$, which Skogestad & Postlethwaite print as "
+    f"{tb['hinf_published']:g}. The four LMI controllers "
+    f"{'all' if stable else 'do not all'} stabilise the exact plants, and the largest "
+    f"relative difference between LMI and Riccati optima is "
+    f"{'below' if max(errs) < 1e-4 else 'above'} $10^{{-4}}$. The pure-H2 optimum of "
+    f"all three outputs is {shown(pp['h2_lmi'] / nu_p)} times the paper's $\\nu_p$."
 )
 
 # %% [markdown]
-# The LMI optima agree with the Riccati optima on both plants (the textbook value also matches the two digits
-# Skogestad & Postlethwaite print). On the paper's plant the remaining H2 difference is that between the
-# regularised and the exact plant, not an error of the LMI. Note also that the H2 optimum of the full stack is
-# well above the paper's mixed two norm $\nu_p$ (printed below), a first hint that the paper's two norm is not
-# that of all three outputs.
+# The LMI optima agree with the Riccati optima on both plants. On the paper's plant the remaining H2
+# difference is that between the regularised and the exact plant, not an error of the LMI. Note also that
+# the H2 optimum of the full stack is well above the paper's mixed two norm $\nu_p$, a first hint that the
+# paper's two norm is not that of all three outputs.
 #
 # (sec-search)=
 # ## Which mixed design did the paper compute? A systematic search
@@ -251,41 +215,20 @@ print(
 # write (the last outputs of `augw` form the H2 channel, plus "all | all"), other weights $\alpha, \beta$ and a
 # grid of $\gamma$ bounds. Each candidate's norms are *recomputed* for its controller and compared with the
 # paper's point by the relative distance
-# $d = \sqrt{((\|T_2\|_2 - \nu_p)/\nu_p)^2 + ((\|T_\infty\|_\infty - \gamma_p)/\gamma_p)^2}$.
+#
+# $$
+# d = \sqrt{\left(\frac{\|T_2\|_2 - \nu_p}{\nu_p}\right)^2
+#   + \left(\frac{\|T_\infty\|_\infty - \gamma_p}{\gamma_p}\right)^2} .
+# $$
 #
 # First, the single-objective optima of every channel: exact lower bounds for *any* controller.
 
 # %%
 search = mixed.paper_mixed_search(G, W)
 summary = mixed.summarise_paper_search(search)
-pure_hinf = search[search["kind"] == "pure_hinf"].set_index("hinf_channels")[
-    "gamma_bound"
-]
-pure_h2 = search[search["kind"] == "pure_h2"].set_index("h2_channels")["h2_bound"]
-chans = sorted(
-    set(pure_hinf.index) | set(pure_h2.index), key=lambda c: (c.count("+"), c)
-)
-
-
-def fmt_norm(x):
-    """An optimum: ≈ 0 where K → 0 is optimal, < 0.1 where only the pole disk bounds it."""
-    return "≈ 0" if x < 1e-3 else "< 0.1" if x < 0.1 else shown(x)
-
-
-pd.DataFrame(
-    {
-        "channel": chans,
-        "min ‖T‖∞ (pure H∞)": [
-            fmt_norm(pure_hinf[c]) if c in pure_hinf else "—" for c in chans
-        ],
-        "min ‖T‖₂ (pure H2)": [
-            fmt_norm(pure_h2[c]) if c in pure_h2 else "—" for c in chans
-        ],
-        "H2 channel can reach ν_p": [
-            "no" if c in summary["unreachable_h2_channels"] else "yes" for c in chans
-        ],
-    }
-).set_index("channel")
+unreachable = summary["unreachable_h2_channels"]
+pure_hinf, pure_h2 = mixed_tables.pure_optima(search)
+styled(mixed_tables.channel_optima_table(search, unreachable))
 
 # %% [markdown]
 # Any H2 channel containing $z_1$ together with $z_2$ or $z_3$, and in particular the whole stack, has an H2
@@ -296,69 +239,46 @@ pd.DataFrame(
 # designs closest to the paper's point:
 
 # %%
-mixed_rows = search[~search["kind"].isin(["pure_hinf", "pure_h2"])]
-
-
-def objective_text(r):
-    if r["objective"] == "weighted":
-        return f"min {r['alpha']:g}·γ² + {r['beta']:g}·ν²"
-    return f"min ν, γ ≤ {r['gamma_limit']:.4g}" + (
-        " (γ_p)" if r["kind"] == "min_h2@paper" else ""
-    )
-
-
-closest = mixed_rows.head(8)
-pd.DataFrame(
-    {
-        "H∞ channel": closest["hinf_channels"],
-        "H2 channel": closest["h2_channels"],
-        "objective": closest.apply(objective_text, axis=1),
-        "‖T∞‖∞": closest["hinf_norm"].map("{:.4g}".format),
-        "‖T2‖₂": closest["h2_norm"].map("{:.4g}".format),
-        "z(30 s) (m)": closest["step_30s"].map("{:.4g}".format),
-        "distance d": closest["dist_measured"].map("{:.3g}".format),
-    }
-).reset_index(drop=True)
+styled(mixed_tables.closest_designs_table(search))
 
 # %%
 best = summary["closest_measured"]
-at_paper = search[search["kind"] == "min_h2@paper"]
-unreachable = at_paper["h2_channels"].isin(summary["unreachable_h2_channels"])
-dominated = ~unreachable & (at_paper["h2_bound"] < nu_p)
+counts = mixed_tables.search_counts(search, unreachable, nu_p)
 lo, hi = summary["step_range"]
-print(f"{len(search)} designs, {len(mixed_rows)} of them mixed")
-print(
-    f"closest to the paper: H∞ channel {best['hinf_channels']}, H2 channel {best['h2_channels']}, "
-    f"{objective_text(best)}: ‖T∞‖∞ = {best['hinf_norm']:.4g}, ‖T2‖₂ = {best['h2_norm']:.4g}, d = "
-    f"{best['dist_measured']:.3g}"
-)
-print(f"channel pairs (H∞ | H2) tried at γ ≤ γ_p: {len(at_paper)}")
-print(
-    f"  ν_p below the H2 channel's optimum (paper's pair unreachable): {int(unreachable.sum())}"
-)
-print(
-    f"  LMI front at γ_p below ν_p (paper's pair achievable, not optimal): {int(dominated.sum())}"
-)
-print(f"  neither (LMIs inconclusive): {int((~unreachable & ~dominated).sum())}")
-print(f"z(30 s) over all designs with a stable loop: {fmt_norm(lo)} … {hi:.4g} m")
-print(
-    f"designs whose z(30 s) is within 0.05 m of the paper's {step_p:g} m: {summary['n_step_near_paper']}"
+near = summary["n_step_near_paper"]
+Markdown(
+    f"The search made {counts['designs']} designs, {counts['mixed']} of them mixed. "
+    f"The closest to the paper has the H∞ channel {best['hinf_channels']} and the H2 "
+    f"channel {best['h2_channels']}, objective "
+    f"{mixed_tables.objective_text(best)}: "
+    f"$\\|T_\\infty\\|_\\infty = {shown(best['hinf_norm'], 'controller')}$, "
+    f"$\\|T_2\\|_2 = {shown(best['h2_norm'], 'controller')}$, "
+    f"$d = {shown(best['dist_measured'], 'controller')}$. Of the {counts['pairs']} "
+    f"channel pairs (H∞ | H2) tried at $\\gamma \\le \\gamma_p$, "
+    f"{counts['unreachable']} have $\\nu_p$ below the H2 channel's optimum (the "
+    f"paper's pair is unreachable), for {counts['dominated']} the LMI front at "
+    f"$\\gamma_p$ is below $\\nu_p$ (the paper's pair is achievable, not optimal) and "
+    f"{counts['inconclusive']} are neither (the LMIs inconclusive). Over all designs "
+    f"with a stable loop $z$(30 s) lies between {mixed_tables.optimum_text(lo)} and "
+    f"{shown(hi)} m; {near if near else 'no'} design{'' if near == 1 else 's'} "
+    f"come{'s' if near == 1 else ''} within 0.05 m of the paper's {step_p:g} m."
 )
 
 # %% [markdown]
-# No reading reproduces the paper's pair. The nearest design (distance printed above) is *better* than the
-# paper's on both norms. For every channel pair, either the paper's two norm is below the H2 optimum of the H2
-# channel (no controller has it), or the LMI optimum at $\gamma \le \gamma_p$ is below $\nu_p$, and the LMI
-# front is itself an upper bound on the best achievable trade-off. The paper calls its pair "optimal"; on none
-# of these readings is it.
+# No reading reproduces the paper's pair. The nearest design is *better* than the paper's on both norms.
+# For every channel pair, either the paper's two norm is below the H2 optimum of the H2 channel (no
+# controller has it), or the LMI optimum at $\gamma \le \gamma_p$ is below $\nu_p$, and the LMI front is
+# itself an upper bound on the best achievable trade-off. The paper calls its pair "optimal"; on none of
+# these readings is it (the {doc}`reproduction report <reproduction>` records this claim as not
+# reproduced).
 #
 # (sec-fig10)=
 # ## Fig. 10 — nominal step with the mixed H2/H∞ controller
 #
 # The closest design of the search is recomputed and its nominal unit depth step drawn next to those of the
-# H∞ controller (Fig. 4) and the H2/LQG controller (Fig. 9). All three are closed around the exact plant, with
-# the fin unbounded as in the paper. The dashed red line is the value at which the paper says its mixed design
-# settles.
+# H∞ controller (Fig. 4) and the H2/LQG controller (Fig. 9) of the {doc}`results chapter <results>`, in
+# {numref}`fig-mixed-step`. All three are closed around the exact plant, with the fin unbounded as in the
+# paper.
 
 # %%
 design = mixed.mixed_design(
@@ -380,58 +300,62 @@ steps = {
     label: analysis.closed_loop_step(d.K, depth_plane_ss(speed=study.speed))
     for label, d in designs.items()
 }
-print(
-    f"recomputed mixed design: ‖T∞‖∞ = {design.info['hinf_norm']:.4g}, ‖T2‖₂ = {design.info['h2_norm']:.4g}"
+Markdown(
+    "The recomputed mixed design has "
+    f"$\\|T_\\infty\\|_\\infty = {shown(design.info['hinf_norm'], 'controller')}$ and "
+    f"$\\|T_2\\|_2 = {shown(design.info['h2_norm'], 'controller')}$."
 )
+
+# %%
+#| name: fig-mixed-step
+#| caption: Unit depth step of the nominal loop (exact plant, unbounded fin) with the
+#|   mixed H2/H∞ controller closest to the paper's norms, next to the H∞ (Fig. 4) and
+#|   H2/LQG (Fig. 9) controllers: the paper's Fig. 10. The dashed red line is the value
+#|   at which the paper says its mixed design settles (1.5 m).
 fig = figures.mixed_step_figure(
     steps,
     claimed=step_p,
     title="Fig. 10 — nominal plant, unit depth step",
-    suptitle="Mixed H2/H∞ controller closest to the paper's norms, with the H∞ and H2 controllers",
+    suptitle="Mixed H2/H∞ controller closest to the paper's norms, "
+    "with the H∞ and H2 controllers",
 )
 
 # %%
-rows = []
-for label, d in designs.items():
-    m = analysis.step_metrics(steps[label]["t"], steps[label]["z"], steps[label]["u"])
-    rows.append(
-        {
-            "controller": label,
-            "order": d.K.nstates,
-            "overshoot (%)": f"{m.overshoot:.3g}",
-            "rise time (s)": f"{m.rise_time:.2g}",
-            "z(30 s) (m)": f"{m.final_value:.4g}",
-            "peak |δs| (deg)": f"{np.degrees(m.peak_control):.3g}",
-            "fastest closed-loop pole, decade (rad/s)": bound(
-                np.max(np.abs(loop_functions(d.plant, d.K).poles))
-            ),
-        }
-    )
-pd.DataFrame(rows).set_index("controller")
+styled(mixed_tables.step_metrics_table(designs, steps))
 
 # %% [markdown]
-# The recomputed controller is the one of the search table (same norms, printed above the figure). Its step
-# looks like the other two: a fast rise, an overshoot, then a slow creep towards 1 m that has not finished at
-# 30 s. It does not settle near 1.5 m, and it does overshoot. The fin angles are physically meaningless: the
-# initial kick is $D_K$ times the 1 m error, and with $W_2 = 0.001$ nothing in the H∞ channel keeps it small
-# (a ±25° stern plane saturates at once; see the results chapter for the H∞ controller with a limited fin).
+# The recomputed controller is the one of the search table (same norms). Its step
+# ({numref}`fig-mixed-step`) looks like the other two: a fast rise, an overshoot, then a slow creep
+# towards 1 m that has not finished at 30 s. It does not settle near 1.5 m, and it does overshoot. The
+# fin angles are physically meaningless: the initial kick is $D_K$ times the 1 m error, and with
+# $W_2 = 0.001$ nothing in the H∞ channel keeps it small (a ±25° stern plane saturates at once; see the
+# {doc}`results chapter <results>` for the H∞ controller with a limited fin).
 #
 # ## Pareto fronts
 #
 # min $\nu$ subject to $\gamma$ for a few channel choices (`mixed.pareto_front`): the three `h2hinfsyn`
-# partitions, the plain reading "all | all" and the pair of the closest design. Each solid curve is the LMI
-# bound; the open circles are the recomputed norms of the same controllers, always on or below it. The dotted
-# lines mark each channel's pure-H∞ optimum (left limit) and the pure-H2 optimum of its H2 channel (lower
-# limit), where they fall inside the axes. The γ grid runs from 1.1 times each H∞ channel's optimum (at least
-# 0.5) to 4.
+# partitions, the plain reading "all | all" and the pair of the closest design
+# ({numref}`fig-mixed-pareto`). Each solid curve is the LMI bound; the open circles are the recomputed
+# norms of the same controllers, always on or below it. The dotted lines mark each channel's pure-H∞
+# optimum (left limit) and the pure-H2 optimum of its H2 channel (lower limit), where they fall inside
+# the axes. The γ grid runs from 1.1 times each H∞ channel's optimum (at least 0.5) to 4.
 
 # %%
+#| name: fig-mixed-pareto
+#| caption: Two norm against infinity norm of the mixed designs (min ν subject to
+#|   ‖T∞‖∞ ≤ γ) for five channel choices: LMI fronts (solid), the recomputed norms of
+#|   the same controllers (open circles), the channels' pure-H∞ and pure-H2 optima
+#|   (dotted) and the paper's pair (γ_p, ν_p) (star).
+best_pair = (
+    tuple(best["hinf_channels"].split("+")),
+    tuple(best["h2_channels"].split("+")),
+)
 pairs = [
     (("z1", "z2"), ("z3",)),
     (("z1",), ("z2", "z3")),
     (("z1", "z3"), ("z2",)),
     (mixed.CHANNELS, mixed.CHANNELS),
-    (tuple(best["hinf_channels"].split("+")), tuple(best["h2_channels"].split("+"))),
+    best_pair,
 ]
 xlim, ylim = (0.4, 4.4), (0.08, 30.0)
 fronts = {}
@@ -455,33 +379,14 @@ fig = figures.pareto_figure(
 )
 
 # %%
-at_paper_idx = at_paper.set_index(["hinf_channels", "h2_channels"])
-rows = []
-for hi_c, h2_c in pairs:
-    key = ("+".join(hi_c), "+".join(h2_c))
-    r = at_paper_idx.loc[key]
-    if pure_h2[key[1]] > nu_p:
-        verdict = "unreachable: ν_p below the pure-H2 optimum"
-    elif r["h2_bound"] < nu_p:
-        verdict = "achievable, not optimal"
-    else:
-        verdict = "below the LMI front"
-    rows.append(
-        {
-            "H∞ channel | H2 channel": f"{key[0]} | {key[1]}",
-            "LMI ν at γ ≤ γ_p": f"{r['h2_bound']:.4g}",
-            "recomputed ‖T2‖₂": f"{r['h2_norm']:.4g}",
-            "pure-H2 optimum": fmt_norm(pure_h2[key[1]]),
-            "paper's pair": verdict,
-        }
-    )
-pd.DataFrame(rows).set_index("H∞ channel | H2 channel")
+styled(mixed_tables.pareto_verdict_table(search, pairs, nu_p))
 
 # %% [markdown]
-# Where the star lies above a front, the paper's pair is achievable but dominated: at the same $\gamma$, a
-# smaller two norm is possible. Where it lies below the pure-H2 optimum of the H2 channel (the whole stack), no
-# controller reaches it. Below an LMI front but above the channel's H2 optimum the LMIs would be inconclusive
-# (their front is an upper bound); none of these channel choices is in that case.
+# Where the star of {numref}`fig-mixed-pareto` lies above a front, the paper's pair is achievable but
+# dominated: at the same $\gamma$, a smaller two norm is possible. Where it lies below the pure-H2
+# optimum of the H2 channel (the whole stack), no controller reaches it. Below an LMI front but above the
+# channel's H2 optimum the LMIs would be inconclusive (their front is an upper bound); none of these
+# channel choices is in that case.
 #
 # ## Why no stable loop settles at 1.5 m
 #
@@ -504,10 +409,14 @@ pd.DataFrame(rows).set_index("H∞ channel | H2 channel")
 #
 # So the 1.5 m of Fig. 10 is not a property of a mixed H2/H∞ design. It needs something outside the paper's
 # loop: a reference prefilter or feedforward of gain 1.5, a different output in the plot, or a plotting error.
-# The numbers agree: the step of every designed loop tends to 1, and its 30-s value equals the
-# regularised $T(0)$ closely:
+# The numbers agree: the step of every designed loop tends to 1 ({numref}`fig-mixed-long-step`), and its
+# 30-s value equals the regularised $T(0)$ closely (table below).
 
 # %%
+#| name: fig-mixed-long-step
+#| caption: The unit depth steps of the paper's Fig. 10 (mixed, H∞ and H2/LQG
+#|   controllers) on a logarithmic time axis out to 10⁷ s (exact plant): every
+#|   loop creeps to 1 m, none to the paper's 1.5 m (dashed red).
 t_long = np.geomspace(0.01, 1e7, 300)
 curves = {
     label: (t_long, np.array([mixed.step_value(d, t) for t in t_long]))
@@ -520,21 +429,7 @@ fig = figures.long_time_step_figure(
 )
 
 # %%
-pd.DataFrame(
-    [
-        {
-            "controller": label,
-            "z(30 s) (m)": f"{mixed.step_value(d):.4g}",
-            "regularised T(0)": f"{mixed.dc_gain_regularised(d):.4g}",
-            "z(10⁷ s) (m)": f"{mixed.step_value(d, 1e7):.4f}",
-            "slowest closed-loop pole (rad/s)": shown(
-                verify_design(d).slowest_pole, "fast"
-            ),
-            "controller stable": verify_design(d).controller_stable,
-        }
-        for label, d in designs.items()
-    ]
-).set_index("controller")
+styled(mixed_tables.long_time_table(designs))
 
 # %% [markdown]
 # ## Conclusion
@@ -545,11 +440,12 @@ pd.DataFrame(
 # * **The paper's mixed norms do not reproduce.** With an H2 channel that is the whole weighted stack (or
 #   $z_1$ with $z_2$ or $z_3$) the paper's two norm is below the H2 optimum, so no controller has it. On the
 #   other readings the paper's pair is achievable but not optimal: controllers with an infinity norm no larger
-#   and a smaller two norm exist. The nearest design found is listed above; it is better than the paper's
-#   pair on both norms but still far from it. Readings outside the search (norms of unweighted loop
-#   functions, other weights, a reduced-order controller) were not tried.
+#   and a smaller two norm exist ({numref}`fig-mixed-pareto`). The nearest design found is listed above; it
+#   is better than the paper's pair on both norms but still far from it. Readings outside the search (norms
+#   of unweighted loop functions, other weights, a reduced-order controller) were not tried.
 # * **Fig. 10 does not reproduce, and cannot.** With the paper's one-degree-of-freedom unity-feedback loop
 #   and its integrating plant, every stabilising controller gives a unit step that settles at exactly 1 m;
 #   the mixed controller closest to the paper's numbers overshoots and creeps towards 1 m like the H∞ and
-#   H2 controllers. A 1.5 m settling value would take an unstable loop (or a prefilter the paper does not
-#   mention).
+#   H2 controllers ({numref}`fig-mixed-step`, {numref}`fig-mixed-long-step`). A 1.5 m settling value would
+#   take an unstable loop (or a prefilter the paper does not mention). Both verdicts are rows of the
+#   {doc}`reproduction report <reproduction>`.
