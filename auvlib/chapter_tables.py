@@ -581,3 +581,35 @@ __all__ = [
     "units",
     "worst_sensitivity_table",
 ]
+
+
+def mu_feature_table(features: dict):
+    """Where the real μ of each loop has its peak, its notches and its corners (:func:`auvlib.figures.mu_features`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``max μ``, ``at ω (rad/s)``, ``μ = 0 at ω (rad/s)`` (where
+        Re K(jω) = 0), ``corners (rad/s)`` (where the worst-case parameter set changes)
+        and ``bound switches (rad/s)`` (where the plotted bound changes from complex to real μ).
+    """
+    import pandas as pd
+
+    from .digits import shown
+
+    def freqs(values):
+        return ", ".join(shown(w, "controller") for w in values) if values else "—"
+
+    rows = []
+    for label, f in features.items():
+        rows.append(
+            {
+                "Controller": label,
+                "max μ": shown(f["mu_peak"], "controller"),
+                "at ω (rad/s)": shown(f["mu_peak_frequency"], "controller"),
+                "μ = 0 at ω (rad/s)": freqs(f["notches"] or []),
+                "corners (rad/s)": freqs([c["frequency"] for c in f["cusps"] or []]),
+                "bound switches (rad/s)": freqs(f["bound_switches"]),
+            }
+        )
+    return pd.DataFrame(rows)

@@ -236,3 +236,20 @@ def test_robustness_checks():
     stable["vertices"] = [{"stable": True}] * 8
     stable["vertices_stable"] = True
     assert ct_tables.robustness_checks({"a": stable})["all_stable"]
+
+
+def test_mu_feature_table_lists_notches_and_corners():
+    from auvlib.chapter_tables import mu_feature_table
+
+    features = {
+        "K": {
+            "mu_peak": 0.25,
+            "mu_peak_frequency": 22.0,
+            "notches": [0.2, 20.0],
+            "cusps": [{"frequency": 22.1}],
+            "bound_switches": [],
+        }
+    }
+    row = mu_feature_table(features).iloc[0]
+    assert row["max μ"] == "0.250" and row["μ = 0 at ω (rad/s)"] == "0.200, 20.0"
+    assert row["corners (rad/s)"] == "22.1" and row["bound switches (rad/s)"] == "—"

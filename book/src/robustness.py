@@ -135,11 +135,27 @@ Markdown(
 
 # %%
 #| name: fig-mu
-#| caption: Upper bound of the structured singular value μΔ(M(jω)) of the uncertain
-#|   loop, Δ = diag(δ1, δ2, δ3) the paper's box, for the three controllers; the box
-#|   can be scaled by 1/max μ before stability is lost.
+#| caption: The structured singular value μΔ(M(jω)) of the uncertain loop,
+#|   Δ = diag(δ1, δ2, δ3) the paper's box, for the three controllers between 10⁻² and
+#|   10³ rad/s: the exact real μ (from zero exclusion), the complex-μ bound and the peak;
+#|   the box can be scaled by 1/max μ before stability is lost.
 mus = {name: robust.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
-fig = figures.mu_figure(mus)
+fig = figures.mu_figure(mus, controllers=designs, speed=study.speed)
+
+# %%
+styled(chapter_tables.mu_feature_table(fig.mu_features))
+
+# %% [markdown]
+# Real μ is not a smooth function of frequency, and the curves show why. The uncertain
+# parameters enter the closed-loop characteristic equation affinely,
+# $q(j\omega, \delta) = q_0 + \delta_1 q_1 + \delta_2 q_2 + \delta_3 q_3$, where only the
+# fin-moment term $q_1 \propto K(j\omega)$ has a real part: the added-inertia term
+# ($\propto (j\omega)^3$) and the hydrostatic term ($\propto j\omega$) are imaginary. Where
+# $\operatorname{Re} K(j\omega) = 0$ no real $\delta$ can cancel $\operatorname{Re} q_0$, and μ
+# drops to zero (the notches of the table); just above the upper notch it climbs to its peak
+# within a few per cent of frequency, which on a coarse grid looks like a jump. μ also has
+# corners where the worst-case $\delta$ changes which parameters sit at their bounds; the
+# peak is such a corner. The complex-μ bound (dotted) is smooth but conservative.
 
 # %% [markdown]
 # The μ peaks lie near the crossover (tens of rad/s), where the fin-moment and inertia
