@@ -967,3 +967,58 @@ def design_space_figure(df, mark=None, mark_label: str = "this design", title: s
     if title:
         fig.suptitle(title)
     return fig
+
+
+def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None):
+    """Depth, pitch, fin angle and fin rate of runs on the REMUS 100 model (chapter Beyond the paper).
+
+    Parameters
+    ----------
+    runs : dict
+        Label → :class:`auvlib.remus.DepthRun`.
+    title : str
+        Figure title.
+    t_max : float, optional
+        End of the time axis (s); default the longest run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Four panels sharing the time axis: depth (with the reference), pitch, the
+        actual fin angle with the stern-plane limit, and the fin rate with the
+        servo's rate limit; one legend below.
+    """
+    fig, axes = _figure(4, 1, height=6.4, sharex=True)
+    first = next(iter(runs.values()))
+    for label, r in runs.items():
+        t = np.asarray(r.t)
+        (line,) = axes[0].plot(t, r.depth, label=label)
+        axes[1].plot(t, np.degrees(r.pitch), color=line.get_color())
+        axes[2].plot(t, np.degrees(r.fin), color=line.get_color())
+        rate = np.gradient(np.degrees(np.asarray(r.fin)), t)
+        axes[3].plot(t, rate, color=line.get_color(), lw=0.8)
+    axes[0].plot(first.t, first.reference, "k--", lw=0.8, label="reference")
+    axes[0].invert_yaxis()  # depth is positive down: deeper is lower on the page
+    lim = math.degrees(first.fin_limit)
+    for s in (1, -1):
+        axes[2].axhline(s * lim, color="r", ls=":", lw=1, label=f"fin limit ±{lim:g}°" if s > 0 else None)
+    rate_limit = getattr(getattr(first, "vehicle", None), "fin_rate", None)
+    if rate_limit is not None and math.isfinite(rate_limit):
+        for s in (1, -1):
+            axes[3].axhline(
+                s * math.degrees(rate_limit),
+                color="m",
+                ls=":",
+                lw=1,
+                label=f"rate limit ±{math.degrees(rate_limit):g}°/s" if s > 0 else None,
+            )
+    axes[0].set_ylabel("depth z (m)")
+    axes[1].set_ylabel("pitch θ (°)")
+    axes[2].set_ylabel("fin δs (°)")
+    axes[3].set_ylabel("fin rate (°/s)")
+    axes[3].set_xlabel("time (s)")
+    axes[3].set_xlim(0, t_max if t_max is not None else max(float(r.t[-1]) for r in runs.values()))
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig

@@ -347,3 +347,25 @@ def test_mu_figure_band_and_features(mu_paper, hinf):
     assert mu.max() == pytest.approx(f["mu_peak"], rel=0.02)
     # the complex/real switches of the bound array are reported
     assert f["bound_switches"]
+
+
+def test_vehicle_runs_figure_draws_the_limits():
+    import math
+
+    from auvlib import remus
+
+    class Hold:
+        def reset(self, depth, pitch):
+            pass
+
+        def step(self, depth_ref, depth, pitch, pitch_rate):
+            return math.radians(30.0)  # beyond the limit: clipped by the servo
+
+    run = remus.simulate_depth_change(Hold(), vehicle=remus.Remus100(1.0), step=1.0, duration=3.0)
+    fig = figures.vehicle_runs_figure({"hold": run})
+    axes = fig.axes
+    assert len(axes) == 4
+    fin_lines = [ln.get_ydata()[0] for ln in axes[2].get_lines()[1:]]
+    assert sorted(fin_lines) == pytest.approx([-15.0, 15.0])
+    assert axes[0].yaxis_inverted()  # depth positive down
+    assert max(axes[2].get_lines()[0].get_ydata()) <= 15.0 + 1e-9

@@ -187,3 +187,97 @@ Markdown(
     f"error is {shown(abs(dd_dist['z'][-1]), 'fast')} m, with a peak of "
     f"{shown(np.max(np.abs(dd_dist['z'])))} m ({{numref}}`fig-fin-bias`)."
 )
+
+# %% [markdown]
+# (sec-remus-model)=
+# ## A real vehicle: the REMUS 100
+#
+# The paper's Table 1 ($I_{yy} = 3.45$ kg m², $M_{\dot q} = -4.88$ kg m²) matches the REMUS 100 of
+# Prestero {cite}`prestero_2001`, the vehicle Fossen's handbook {cite}`fossen_2011` also describes.
+# `auvlib.remus` models its depth plane at a constant forward speed $U$: heave velocity $w$, pitch rate
+# $q$, depth $z$ (positive down) and pitch $\theta$ (positive nose up), with the origin at the centre of
+# buoyancy and $x_G = 0$:
+#
+# $$
+# \begin{aligned}
+# (m - Z_{\dot w})\,\dot w - Z_{\dot q}\,\dot q &= Z_{uw} U w + (Z_{uq} + m)\,U q
+#   + Z_{w|w|}\, w|w| + Z_{q|q|}\, q|q| \\
+# &\quad + m z_G q^2 + Z_{uu\delta_s} U^2 \delta_s + (W - B)\cos\theta, \\
+# -M_{\dot w}\,\dot w + (I_{yy} - M_{\dot q})\,\dot q &= M_{uw} U w + M_{uq} U q
+#   + M_{w|w|}\, w|w| + M_{q|q|}\, q|q| \\
+# &\quad - m z_G w q - z_G W \sin\theta + M_{uu\delta_s} U^2 \delta_s + M_d, \\
+# \dot z &= -U\sin\theta + w\cos\theta, \qquad \dot\theta = q .
+# \end{aligned}
+# $$
+#
+# The fin lift grows with $U^2$, the hydrostatic moment is in $\sin\theta$, and $M_d$ is a pitch-moment
+# disturbance (a trim error). The stern plane is a servo: the command is clipped to the angle limit,
+# then the fin follows it with a first-order lag whose rate is limited. The coefficients, from
+# `data/remus100.json`:
+
+# %% tags=hide-input
+from auvlib import remus, vehicle_tables
+
+styled(vehicle_tables.coefficient_table(), wrap=("Meaning", "Source"))
+
+# %%
+styled(vehicle_tables.actuator_table(), wrap=("Source",))
+
+# %% [markdown]
+# The model is checked against its own small-signal linearisation (`remus.linearise`, the analytic
+# Jacobian at level trim): a small fin step held from trim, with the nonlinear model's actual fin angle
+# driving the linear one.
+
+# %%
+check_small = remus.small_signal_check(fin_deg=0.01)
+check_larger = remus.small_signal_check(fin_deg=0.05)
+Markdown(
+    f"For a {check_small['fin_deg']:g}° fin step at {check_small['speed']:g} m/s the depth and "
+    f"pitch of the two models differ by at most {shown(check_small['depth_mismatch'] * 100, 'fast')} % "
+    f"and {shown(check_small['pitch_mismatch'] * 100, 'fast')} % of their peaks over "
+    f"{check_small['duration']:g} s (tolerance 2 %). The mismatch grows in proportion to the "
+    f"step ({shown(check_larger['pitch_mismatch'] * 100, 'fast')} % for {check_larger['fin_deg']:g}°): "
+    "it is the quadratic cross-flow damping, so the tangent is right."
+)
+
+# %% [markdown]
+# (sec-remus-vs-paper)=
+# ### How far the paper's plant is from this vehicle
+#
+# The paper's eq. 7 at the same speed against the REMUS linearisation, at four speeds:
+
+# %%
+gains, roots = vehicle_tables.plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5))
+styled(gains)
+
+# %%
+styled(roots)
+
+# %% [markdown]
+# Three differences matter for a depth autopilot.
+#
+# * **Fin effectiveness.** The paper's $B = \dot q/\delta_s$ is the same at every speed; on the vehicle
+#   it grows with $U^2$. At 1 m/s the paper's fin is several times stronger than the REMUS fin; near
+#   2.5 m/s they are alike.
+# * **The heave dynamics and their zeros.** The paper's plant has no heave state. On the REMUS, the
+#   Munk moment ($M_{uw} > 0$) outweighs the restoring lift of body and fins: the open-loop vehicle is
+#   unstable in pitch at every speed, and depth over fin has a right-half-plane zero (the vehicle first
+#   rises when the fin dives it). An autopilot for this vehicle must stabilise pitch.
+# * **Steady pitch.** With the fin held, the Munk moment adds to the fin's: a REMUS holds far more
+#   pitch per degree of fin than Table 1 implies, and from about 1.5 m/s a held hard-over fin would loop
+#   the vehicle. The *hard-over bound* (fin hard over from $t = 0$, with the servo's lag and rate limit,
+#   until the depth first reaches the 2 % band; pitch held at 90° at most) is the physical limit
+#   against which the settling times below are read.
+#
+# (sec-mdelta-revisited)=
+# ### The $M_{\delta_s}$ erratum, revisited
+#
+# Table 1 prints $M_{\delta_s} = -3.46$; eq. 7's $B = -4.16$ needs $-34.6$ (the {ref}`errata
+# <sec-errata>` of the reproduction report). Which one is the slip? The REMUS 100 gives evidence:
+
+# %%
+evidence = remus.mdelta_evidence()
+styled(vehicle_tables.mdelta_table(evidence), wrap=("Quantity",))
+
+# %%
+Markdown(evidence["verdict"])
