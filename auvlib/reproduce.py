@@ -639,6 +639,6 @@ def report_explanations(study: StudyParameters) -> str:
         name = r["quantity"] if r["reading"] else paper_values()[r["key"]]["label"]
         paragraphs.append(
             f"**{STATUS_SYMBOL[r['status']]} {name}** ({r['where']}; computed in "
-            f"[{page.replace('_', ' ')}]({page}.md#{label})). {r['explanation']}"
+            f"{{ref}}`{page.replace('_', ' ')} <{label}>`). {r['explanation']}"
         )
     return "\n\n".join(paragraphs)

@@ -87,7 +87,7 @@ def test_explanations_are_prose_with_links():
     md = reproduce.report_explanations(paper_parameters())
     paragraphs = md.split("\n\n")
     assert len(paragraphs) == len(reproduce.ROW_ORDER)
-    assert all(re.search(r"\]\(\w+\.md#sec-[\w-]+\)", p) for p in paragraphs)
+    assert all(re.search(r"\{ref\}`[\w ]+ <sec-[\w-]+>`", p) for p in paragraphs)
 
 
 def test_errata_in_one_form():

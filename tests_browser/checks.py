@@ -165,7 +165,14 @@ JS_OVERFLOW = (
   const kind = (e) => e.closest('div.cell_output') ? 'cell output'
     : e.closest('div.math, mjx-container') || e.querySelector('div.math, mjx-container') ? 'display math'
     : 'code cell';
-  const over = [...boxes].filter(e => e.scrollWidth > e.clientWidth + tol);
+  // an element with overflow-x: visible only matters when its content spills out of the
+  // output area (a wide table); the italic overhang of an inline formula in a table cell does not
+  const spills = (e) => {
+    if (getComputedStyle(e).overflowX !== 'visible') return true;
+    const area = (e.closest('div.cell_output') || e.closest('div.cell') || root).getBoundingClientRect();
+    return e.getBoundingClientRect().left + e.scrollWidth > area.right + tol;
+  };
+  const over = [...boxes].filter(e => e.scrollWidth > e.clientWidth + tol && spills(e));
   // report the innermost overflowing element: the one that actually scrolls / is too wide
   const inner = over.filter(e => !over.some(o => o !== e && e.contains(o)));
   return inner.map(e => {

@@ -77,10 +77,10 @@ dist = simulate.simulate_loop(
     t_final=100.0,
     plant_ss=plant,
 )
+slowest = res["hinf_verification"].slowest_pole
 Markdown(
-    f"After 100 s the depth error is still {shown(abs(dist['z'][-1]))} m. The slowest "
-    "closed-loop pole is at "
-    f"{shown(res['hinf_verification'].slowest_pole, 'fast')} rad/s."
+    f"After 100 s the depth error is still {shown(abs(dist['z'][-1]))} m. "
+    f"The slowest closed-loop pole is at {shown(slowest, 'fast')} rad/s."
 )
 
 # %% [markdown]
@@ -124,10 +124,10 @@ db = simulate.simulate_loop(
     plant_ss=plant,
 )
 Markdown(
-    f"With the fin-aware design ($\\gamma = {shown(bd.gamma)}$, verified on the exact plant: "
-    f"{'yes' if vb.ok else 'no'}), a 1° fin bias still leaves "
-    f"{shown(abs(db['z'][-1]))} m of depth error after 100 s; the slowest closed-loop pole is "
-    f"at {shown(vb.slowest_pole, 'fast')} rad/s."
+    f"With the fin-aware design ($\\gamma = {shown(bd.gamma)}$, verified on the "
+    f"exact plant: {'yes' if vb.ok else 'no'}), a 1° fin bias still leaves "
+    f"{shown(abs(db['z'][-1]))} m of depth error after 100 s; the slowest "
+    f"closed-loop pole is at {shown(vb.slowest_pole, 'fast')} rad/s."
 )
 
 # %% [markdown]
@@ -148,7 +148,9 @@ dd = disturbance_design(speed=study.speed)
 vd = verify_design(dd)
 ramp = prefiltered_step()
 sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
-sdl = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant)
+sdl = simulate.simulate_loop(
+    dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant
+)
 fig = figures.closed_loop_step_figure(
     {"with disturbance channel + prefilter": sd, "fin-aware (1-DOF)": sb},
     "The study's designs, unit depth step",
@@ -174,17 +176,19 @@ dd_dist = simulate.simulate_loop(
     dt=1e-3,
     plant_ss=plant,
 )
-fig = figures.disturbance_figure(
-    {"paper's H∞": dist, "fin-aware (1-DOF)": db, "with disturbance channel": dd_dist},
-    fin_bias_deg=1.0,
-)
+biased = {
+    "paper's H∞": dist,
+    "fin-aware (1-DOF)": db,
+    "with disturbance channel": dd_dist,
+}
+fig = figures.disturbance_figure(biased, fin_bias_deg=1.0)
 
 # %%
 Markdown(
-    f"The design with a disturbance channel ($\\gamma = {shown(dd.gamma)}$, verified: "
-    f"{'yes' if vd.ok else 'no'}; slowest closed-loop pole "
-    f"{shown(vd.slowest_pole, 'fast')} rad/s) removes the fin bias: after 100 s the depth "
-    f"error is {shown(abs(dd_dist['z'][-1]), 'fast')} m, with a peak of "
+    f"The design with a disturbance channel ($\\gamma = {shown(dd.gamma)}$, "
+    f"verified: {'yes' if vd.ok else 'no'}; slowest closed-loop pole "
+    f"{shown(vd.slowest_pole, 'fast')} rad/s) removes the fin bias: after 100 s "
+    f"the depth error is {shown(abs(dd_dist['z'][-1]), 'fast')} m, with a peak of "
     f"{shown(np.max(np.abs(dd_dist['z'])))} m ({{numref}}`fig-fin-bias`)."
 )
 
@@ -229,15 +233,16 @@ styled(vehicle_tables.actuator_table(), wrap=("Source",))
 # driving the linear one.
 
 # %%
-check_small = remus.small_signal_check(fin_deg=0.01)
-check_larger = remus.small_signal_check(fin_deg=0.05)
+small = remus.small_signal_check(fin_deg=0.01)
+larger = remus.small_signal_check(fin_deg=0.05)
+dz, dtheta = (shown(100 * small[k], "fast") for k in ("depth_mismatch", "pitch_mismatch"))
 Markdown(
-    f"For a {check_small['fin_deg']:g}° fin step at {check_small['speed']:g} m/s the depth and "
-    f"pitch of the two models differ by at most {shown(check_small['depth_mismatch'] * 100, 'fast')} % "
-    f"and {shown(check_small['pitch_mismatch'] * 100, 'fast')} % of their peaks over "
-    f"{check_small['duration']:g} s (tolerance 2 %). The mismatch grows in proportion to the "
-    f"step ({shown(check_larger['pitch_mismatch'] * 100, 'fast')} % for {check_larger['fin_deg']:g}°): "
-    "it is the quadratic cross-flow damping, so the tangent is right."
+    f"For a {small['fin_deg']:g}° fin step at {small['speed']:g} m/s the depth and "
+    f"pitch of the two models differ by at most {dz} % and {dtheta} % of their peaks "
+    f"over {small['duration']:g} s (tolerance 2 %). The mismatch grows in proportion "
+    f"to the step ({shown(100 * larger['pitch_mismatch'], 'fast')} % for "
+    f"{larger['fin_deg']:g}°): it is the quadratic cross-flow damping, so the tangent "
+    "is right."
 )
 
 # %% [markdown]
@@ -247,7 +252,8 @@ Markdown(
 # The paper's eq. 7 at the same speed against the REMUS linearisation, at four speeds:
 
 # %%
-gains, roots = vehicle_tables.plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5))
+speeds = (1.0, 1.5, 2.0, 2.5)
+gains, roots = vehicle_tables.plant_comparison_tables(speeds=speeds)
 styled(gains)
 
 # %%
