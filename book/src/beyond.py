@@ -235,7 +235,8 @@ styled(vehicle_tables.actuator_table(), wrap=("Source",))
 # %%
 small = remus.small_signal_check(fin_deg=0.01)
 larger = remus.small_signal_check(fin_deg=0.05)
-dz, dtheta = (shown(100 * small[k], "fast") for k in ("depth_mismatch", "pitch_mismatch"))
+dz = shown(100 * small["depth_mismatch"], "fast")
+dtheta = shown(100 * small["pitch_mismatch"], "fast")
 Markdown(
     f"For a {small['fin_deg']:g}° fin step at {small['speed']:g} m/s the depth and "
     f"pitch of the two models differ by at most {dz} % and {dtheta} % of their peaks "
