@@ -39,6 +39,25 @@ def _unit(text: str) -> str:
     return re.sub(r"\^2", "²", text)
 
 
+_CODE_NAME = re.compile(r"\b([XYZM])_([a-z]+(?:_delta_s)?|delta_s)\b")
+
+
+def _tex_name(match) -> str:
+    """``M_uwa`` → ``$M_{uwa}$``, ``Z_wdot`` → ``$Z_{\\dot w}$``, ``M_delta_s`` → ``$M_{\\delta_s}$``."""
+    letter, sub = match.groups()
+    sub = sub.replace("delta_s", "\\delta_s").replace("uuds", "uu\\delta_s")
+    if sub.endswith("dot") and len(sub) == 4:
+        sub = f"\\dot {sub[0]}"
+    return f"${letter}_{{{sub}}}$"
+
+
+def _prose(text: str) -> str:
+    """Code names of coefficients in the data file's prose written as the paper writes them."""
+    text = _CODE_NAME.sub(_tex_name, text)
+    text = text.replace("U^2", "$U^2$").replace(" delta_s", " $\\delta_s$")
+    return re.sub(r"\b([xyz])_G\b", r"$\1_G$", text)
+
+
 def coefficient_table():
     """The REMUS 100 coefficients of ``data/remus100.json``: symbol, value, unit, meaning, source.
 
@@ -58,8 +77,8 @@ def coefficient_table():
                 "Symbol": f"${_TEX.get(key, c['symbol'])}$",
                 "Value": f"{c['value']:g}",
                 "Unit": _unit(c["unit"]),
-                "Meaning": c["description"],
-                "Source": c["source"],
+                "Meaning": _prose(c["description"]),
+                "Source": _prose(c["source"]),
             }
         )
     return pd.DataFrame(rows)

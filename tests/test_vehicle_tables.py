@@ -29,3 +29,10 @@ def test_mdelta_table_reads_the_evidence():
     t = vehicle_tables.mdelta_table(e)
     assert t.loc[0, "Value"] == shown(e["Mdelta_table1"]) and t.loc[1, "Value"] == shown(e["Mdelta_eq7"])
     assert abs(e["Mdelta_eq7"] / e["Mdelta_table1"] - 10) < 0.1  # the factor of ten of the erratum
+
+
+def test_coefficient_prose_uses_the_paper_symbols():
+    t = vehicle_tables.coefficient_table()
+    text = " ".join(t["Meaning"]) + " ".join(t["Source"])
+    assert "$M_{uu\\delta_s}$" in text and "$Z_{\\dot w}$" in text
+    assert "M_uwa" not in text and "Z_wdot" not in text

@@ -153,6 +153,8 @@ JS_OVERFLOW = (
   for (const el of root.querySelectorAll(selector)) {
     // MathJax internals (e.g. the clipped assistive MathML) are not boxes of the page
     if (el.closest('mjx-container') && el.tagName !== 'MJX-CONTAINER') continue;
+    // inline math: MathJax's glyph box overhangs its span by a few pixels, which is not a scroll
+    if (el.matches('span.math') || (el.tagName === 'MJX-CONTAINER' && el.getAttribute('display') !== 'true')) continue;
     boxes.add(el);
     // its wrappers: up to the cell, or (outside cells) while they wrap nothing else
     const cell = el.closest('div.cell');
