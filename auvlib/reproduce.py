@@ -619,14 +619,14 @@ def styled_report(table):
     from .tables import styled
 
     colours = {"✔": "#d4edda", "≈": "#fff3cd", "✘": "#f8d7da"}
-    shown_table = table.assign(
-        **{
-            "Computed in": [
-                f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]
-            ]
-        }
-    )
-    return styled(shown_table, wrap=("Claim", "Reading", "This study", "Where")).map(
+    links = [f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]]
+    shown_table = table.assign(**{"Computed in": links})
+    if "Where" in shown_table:  # the paper's place under the claim, to keep the table narrow
+        shown_table["Claim"] = [
+            f'{c}<br><span style="font-size: 85%; color: #555">{w}</span>'
+            for c, w in zip(shown_table["Claim"], shown_table.pop("Where"), strict=True)
+        ]
+    return styled(shown_table, wrap=("Claim", "Reading", "This study")).map(
         lambda s: f"background-color: {colours[s[0]]}", subset=["Status"]
     )
 

@@ -42,7 +42,10 @@ fig = diagrams.one_dof_loop_diagram()
 # With $e = r - y_m$, $u = Ke$, $y = G(u + d_i) + d_o$ and $y_m = y + n_o$:
 #
 # $$
-# S = \frac{1}{1 + GK}, \qquad T = 1 - S = \frac{GK}{1 + GK}, \qquad R = KS = \frac{K}{1 + GK}. \tag{15}
+# \begin{gathered}
+# S = \frac{1}{1 + GK}, \qquad T = 1 - S = \frac{GK}{1 + GK}, \\
+# R = KS = \frac{K}{1 + GK}.
+# \end{gathered} \tag{15}
 # $$
 #
 # $S$ maps $r \to e$ and $d_o \to y$; $T$ maps $r \to y$ and $n_o \to -y$; $KS$ maps $r \to u$ (and
@@ -282,9 +285,11 @@ fig = figures.design_space_figure(
 )
 
 # %%
+verified = int(space["verified"].sum())
+below_one = int((space["gamma_opt"] < 1).sum())
 Markdown(
-    f"{int(space['verified'].sum())} of the {len(space)} designs are verified on the exact "
-    f"plant; $\\gamma_{{\\mathrm{{opt}}}} < 1$ for {int((space['gamma_opt'] < 1).sum())} of them."
+    f"{verified} of the {len(space)} designs are verified on the exact plant; "
+    f"$\\gamma_{{\\mathrm{{opt}}}} < 1$ for {below_one} of them."
 )
 
 # %% [markdown]

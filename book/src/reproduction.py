@@ -51,7 +51,8 @@ styled_report(table.drop(columns=["Reading"]))
 # Each qualitative claim is read as a measurable statement:
 
 # %%
-styled(table[["Claim", "Reading"]][table["Reading"] != "the number as printed"], wrap=("Claim", "Reading"))
+readings = table[table["Reading"] != "the number as printed"]
+styled(readings[["Claim", "Reading"]])
 
 # %% [markdown]
 # (sec-report-why)=

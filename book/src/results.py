@@ -116,11 +116,13 @@ fig = figures.sensitivity_magnitudes(
 )
 
 # %%
+worst_peak, worst_frequency = peaks[worst_sample]
+mark = paper["sensitivity_peak_frequency"]
 Markdown(
     f"Nominally $\\|S\\|_\\infty = {shown(res['sensitivity_peak'])}$ at "
     f"{shown(res['sensitivity_peak_frequency'])} rad/s; the largest sampled peak is "
-    f"{shown(peaks[worst_sample][0])} at {shown(peaks[worst_sample][1])} rad/s. At the paper's "
-    f"{paper['sensitivity_peak_frequency']:g} rad/s, $|S| = {shown(res['S_at_paper_frequency'])}$."
+    f"{shown(worst_peak)} at {shown(worst_frequency)} rad/s. At the paper's "
+    f"{mark:g} rad/s, $|S| = {shown(res['S_at_paper_frequency'])}$."
 )
 
 # %% [markdown]
@@ -138,7 +140,9 @@ Markdown(
 #| name: fig-sensitivity-worst
 #| caption: $|S(j\omega)|$ at the vertices and at the worst case over the uncertainty box, found by
 #|   optimisation (the paper's Fig. 7).
-mc = robust.summarise(robust.sample_analysis(hinf.K, samples=2000, seed=seed, speed=study.speed))
+mc = robust.summarise(
+    robust.sample_analysis(hinf.K, samples=2000, seed=seed, speed=study.speed)
+)
 wc = robust.optimise_worst_sensitivity(hinf.K, speed=study.speed)
 fig = figures.sensitivity_magnitudes(
     hinf.K,
@@ -192,9 +196,10 @@ fig = figures.closed_loop_step_figure(
 
 # %%
 vh = res["h2_verification"]
+difference = shown(abs(vh.h2_norm / paper["h2_norm"] - 1) * 100, "fast")
 Markdown(
-    f"The closed-loop H2 norm is {shown(vh.h2_norm)} (paper {paper['h2_norm']:g}, difference "
-    f"{shown(abs(vh.h2_norm / paper['h2_norm'] - 1) * 100, 'fast')} %). The steps:"
+    f"The closed-loop H2 norm is {shown(vh.h2_norm)} (paper {paper['h2_norm']:g}, "
+    f"difference {difference} %). The steps:"
 )
 
 # %%
