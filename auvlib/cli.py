@@ -1,4 +1,9 @@
-"""Command-line interface: ``python -m auvlib {design,reproduce,robust,sweep}``.
+"""Command-line interface: ``python -m auvlib {design,reproduce,robust,sweep,simulate}``.
+
+``simulate`` runs one depth change of the nonlinear REMUS 100 (:mod:`auvlib.remus`) under an
+autopilot of :mod:`auvlib.autopilot` (``paper``, ``study``, ``pid`` or an exported controller
+file) and prints the step metrics (``--json``: one object with the inputs), optionally a
+PNG of depth, pitch, fin angle and fin rate (``--plot``).
 
 User input is checked with numpy-only code before python-control, slycot or
 cvxpy are imported, so bad input fails in well under two seconds with exit
@@ -68,7 +73,7 @@ EXIT_CODES = (
 
 EPILOG = """exit codes:
   0    success (design: synthesised and verified)
-  1    design: synthesised but not verified on the exact plant
+  1    design: synthesised but not verified on the exact plant (simulate: never)
   2    bad input: one line "error: NAME: what is wrong" on stderr, before any solver runs
   3    no controller meets the request (e.g. --gamma-bound below the achievable level)
   4    internal error (a bug; AUVLIB_TRACEBACK=1 shows the traceback)
@@ -157,7 +162,143 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--scheduler", default=None, metavar="ADDRESS", help="run on a Dask cluster (tcp://host:port)")
     w.add_argument("--out", default=None, metavar="FILE.csv", help="write the table as CSV")
     w.add_argument("--json", action="store_true", help="print the rows as a JSON list of objects")
+
+    m = sub.add_parser("simulate", help="a depth change of the nonlinear REMUS 100 under an autopilot")
+    m.add_argument(
+        "--autopilot",
+        default="study",
+        metavar="KIND",
+        help="paper, study, pid, or a controller file from design --export (default study)",
+    )
+    m.add_argument(
+        "--speed", default="1", help=f"forward speed U in m/s, {SIM_SPEED[0]:g} to {SIM_SPEED[1]:g} (default 1)"
+    )
+    m.add_argument("--step", default="10", help=f"depth change in m, positive = deeper, |step| <= {SIM_MAX_STEP:g}")
+    m.add_argument("--fin-limit", dest="fin_limit", default="15", help="stern-plane limit in degrees, 0 < limit <= 45")
+    m.add_argument(
+        "--disturbance", default="0", help=f"constant pitch moment in N m from t = 0, |M| <= {SIM_MAX_MOMENT:g}"
+    )
+    m.add_argument("--noise", default="0", help=f"depth-sensor noise standard deviation in m, 0 to {SIM_MAX_NOISE:g}")
+    m.add_argument("--duration", default="300", help=f"run length in s, 0 < duration <= {SIM_MAX_DURATION:g}")
+    m.add_argument("--seed", default="0", help="noise seed (whole number >= 0)")
+    m.add_argument("--json", action="store_true", help="print one JSON object")
+    m.add_argument("--plot", default=None, metavar="FILE.png", help="write depth, pitch, fin and fin rate as a PNG")
     return p
+
+
+#: Ranges of the ``simulate`` arguments: the speeds the study's designs are made for (and a
+#: margin), depth changes and disturbances a small AUV meets, runs of at most an hour.
+SIM_SPEED = (0.5, 4.0)
+SIM_MAX_STEP = 100.0
+SIM_MAX_MOMENT = 20.0
+SIM_MAX_NOISE = 1.0
+SIM_MAX_DURATION = 3600.0
+SIM_MAX_FIN = 45.0
+
+
+def _check_simulate_args(a) -> dict:
+    """Every ``simulate`` argument, checked before the vehicle is built or a controller designed."""
+    from .validate import _finite_float, _show, check_count
+
+    def ranged(value, name, what, lo, hi, lo_open=False):
+        x = _finite_float(value, name, what)
+        if x < lo or (lo_open and x == lo) or x > hi:
+            left = "(" if lo_open else "["
+            raise ParameterError(f"{name}: must be in {left}{lo:g}, {hi:g}], got {_show(value)}")
+        return x
+
+    out = {
+        "speed": ranged(a.speed, "speed", "a forward speed in m/s", *SIM_SPEED),
+        "step": ranged(a.step, "step", "a depth change in m", -SIM_MAX_STEP, SIM_MAX_STEP),
+        "fin_limit_deg": ranged(a.fin_limit, "fin-limit", "a fin limit in degrees", 0.0, SIM_MAX_FIN, lo_open=True),
+        "disturbance": ranged(a.disturbance, "disturbance", "a pitch moment in N m", -SIM_MAX_MOMENT, SIM_MAX_MOMENT),
+        "noise_depth_sd": ranged(a.noise, "noise", "a standard deviation in m", 0.0, SIM_MAX_NOISE),
+        "duration": ranged(a.duration, "duration", "a run length in s", 0.0, SIM_MAX_DURATION, lo_open=True),
+        "seed": check_count(a.seed, "seed", 0),
+    }
+    if out["duration"] < 0.01:
+        raise ParameterError(f"duration: must be at least 0.01 s (two samples), got {_show(a.duration)}")
+    kind = a.autopilot
+    if kind not in ("paper", "study", "pid"):
+        if not kind.strip():
+            raise ParameterError("autopilot: expected paper, study, pid or a controller file, got an empty name")
+        if "\x00" in kind:
+            raise ParameterError("autopilot: the file name contains a NUL character")
+        if not os.path.isfile(kind):
+            raise ParameterError(f"autopilot: expected paper, study, pid or a controller file; {_show(kind)} is none")
+        from .autopilot import load_controller_file
+
+        load_controller_file(kind)  # a malformed file is bad input too, found before any run
+    out["autopilot"] = kind
+    if a.plot is not None:
+        if not a.plot.lower().endswith(".png"):
+            raise ParameterError(f"plot: the file name must end in .png, got {_show(a.plot)}")
+        _check_export_path(a.plot, "plot")
+    return out
+
+
+def simulate_summary(args: dict, metrics: dict, description: dict) -> dict:
+    """The JSON object printed by ``simulate --json``: the inputs, the step metrics, the autopilot."""
+    out = {
+        "autopilot": args["autopilot"],
+        "speed": args["speed"],
+        "step": args["step"],
+        "fin_limit_deg": args["fin_limit_deg"],
+        "disturbance": args["disturbance"],
+        "noise": args["noise_depth_sd"],
+        "duration": args["duration"],
+        "seed": args["seed"],
+    }
+    for k in (
+        "max_fin_deg",
+        "time_at_fin_limit_s",
+        "max_fin_rate_deg_s",
+        "max_pitch_deg",
+        "overshoot",
+        "settling_time",
+        "settling_lower_bound",
+        "depth_error_at_end",
+        "steady_state_error",
+        "diverged",
+    ):
+        out[k] = metrics.get(k)
+    out["autopilot_details"] = {
+        k: v for k, v in description.items() if isinstance(v, (int, float, str, bool)) or v is None
+    }
+    return out
+
+
+def _run_simulate(a) -> int:
+    args = _check_simulate_args(a)
+    from .autopilot import make_autopilot, plot_runs
+    from .remus import Remus100, simulate_depth_change, step_metrics
+
+    veh = Remus100(speed=args["speed"], fin_limit_deg=args["fin_limit_deg"])
+    ap = make_autopilot(
+        args["autopilot"], speed=args["speed"], fin_limit_deg=args["fin_limit_deg"], fin_rate_deg_s=veh.fin_rate_deg_s
+    )
+    res = simulate_depth_change(
+        ap,
+        vehicle=veh,
+        step=args["step"],
+        duration=args["duration"],
+        disturbance=args["disturbance"],
+        noise_depth_sd=args["noise_depth_sd"],
+        seed=args["seed"],
+    )
+    summary = simulate_summary(args, step_metrics(res), ap.describe())
+    if a.plot:
+        try:
+            plot_runs({str(args["autopilot"]): res}, a.plot)
+        except OSError as e:  # checked before the run, but the file system may have changed since
+            raise ParameterError(f"plot: cannot write {a.plot!r}: {e.strerror or e}") from None
+    if a.json:
+        print(json.dumps(_json_safe(summary), indent=1, allow_nan=False))
+    else:
+        for k, v in summary.items():
+            if k != "autopilot_details":
+                print(f"{k:24s} {_fmt(v)}")
+    return EXIT_OK
 
 
 def _check_design_args(a):
@@ -534,6 +675,8 @@ def _dispatch(argv) -> int:
         return _run_reproduce(a)
     if a.command == "sweep":
         return _run_sweep(a)
+    if a.command == "simulate":
+        return _run_simulate(a)
     return _run_robust(a)
 
 
