@@ -7,6 +7,7 @@ Each function returns a :class:`pandas.DataFrame` of display strings (digits fro
 
 from __future__ import annotations
 
+import math
 import re
 
 import pandas as pd
@@ -172,3 +173,196 @@ def mdelta_table(evidence: dict):
         ("steady pitch, 15° fin, REMUS at 1 m/s", shown(e["theta_max_remus_deg"]), "°"),
     ]
     return pd.DataFrame(rows, columns=["Quantity", "Value", "Unit"])
+
+
+#: Digits of the nonlinear-run metrics: the study's controllers come from Riccati solutions
+#: (digits of kind "controller"), and settling times are multiples of the 5-ms step.
+_RUN = "controller"
+
+
+def _small(x: float, floor: float, scale: float = 1.0) -> str:
+    """A value that should be zero: its digits below ``floor`` are round-off, so a bound."""
+    if abs(x) < floor:
+        return f"< {floor * scale:g}"
+    return shown(x * scale, _RUN)
+
+
+def _seconds(x: float, unit: str = "") -> str:
+    return "never" if x is None or not math.isfinite(x) else shown(x, _RUN) + unit
+
+
+def run_table(df):
+    """:func:`auvlib.autopilot.compare_autopilots` as the book shows it.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Autopilot, U, step, overshoot, settling time against the hard-over bound,
+        largest pitch and fin, time at the fin limit, final depth error (cm; below
+        1 mm as "< 0.1").
+    """
+    return pd.DataFrame(
+        {
+            "Autopilot": df["autopilot"],
+            "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
+            "Step (m)": [f"{s:g}" for s in df["step (m)"]],
+            "Overshoot (%)": [_small(x, 0.01) for x in df["overshoot (%)"]],
+            "Settling 2 % (s)": [_seconds(x) for x in df["settling 2 % (s)"]],
+            "Hard-over bound (s)": [shown(x, _RUN) for x in df["hard-over bound (s)"]],
+            "max |θ| (°)": [shown(x, _RUN) for x in df["max |θ| (deg)"]],
+            "max |δs| (°)": [shown(x, _RUN) for x in df["max |δs| (deg)"]],
+            "At fin limit (s)": [shown(x, _RUN) if x else "0" for x in df["time at fin limit (s)"]],
+            "Error at end (cm)": [_small(x, 1e-3, 100) for x in df["depth error at end (m)"]],
+        }
+    )
+
+
+def sample_time_display(df):
+    """:func:`auvlib.autopilot.sample_time_table` with portable digits."""
+    return pd.DataFrame(
+        {
+            "Controller": df["controller"],
+            "Order": df["order"],
+            "Fastest pole (rad/s)": [shown(x, "fast") for x in df["fastest pole |p| (rad/s)"]],
+            "Sample time needed (ms)": [shown(1e3 * x, "fast") for x in df["needed dt (s)"]],
+            "|p| dt at 200 Hz": [shown(x, "fast") for x in df["|p| dt at 200 Hz"]],
+            "Tustin image of that pole": [shown(x, "fast") for x in df["Tustin image of fastest pole"]],
+            "Tustin error ≤ 10 rad/s (%)": [_small(x, 0.1) for x in df["tustin error ≤ 10 rad/s (%)"]],
+            "ZOH error ≤ 1 rad/s (%)": [shown(x, "fast") for x in df["zoh error ≤ 1 rad/s (%)"]],
+            "ZOH error ≤ 10 rad/s (%)": [shown(x, "fast") for x in df["zoh error ≤ 10 rad/s (%)"]],
+        }
+    )
+
+
+def robust_display(df):
+    """:func:`auvlib.autopilot.robust_stability_table` with portable digits."""
+    return pd.DataFrame(
+        {
+            "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
+            "Inner γ": [shown(x, _RUN) for x in df["inner γ"]],
+            "Outer γ": [shown(x, _RUN) for x in df["outer γ"]],
+            "Verified": ["yes" if v else "no" for v in df["syntheses verified"]],
+            "Worst real part, 9 models (1/s)": [
+                shown(x, _RUN) for x in df["worst spectral abscissa over vertices (1/s)"]
+            ],
+            "All stable": ["yes" if v else "no" for v in df["all 9 models stable"]],
+            "Min phase margin (°)": [shown(x, _RUN) for x in df["min fin-loop phase margin (deg)"]],
+            "Max input sensitivity": [shown(x, _RUN) for x in df["max input-sensitivity peak"]],
+        }
+    )
+
+
+def noise_display(df):
+    """:func:`auvlib.autopilot.noise_table` with portable digits."""
+    return pd.DataFrame(
+        {
+            "Autopilot": df["autopilot"],
+            "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
+            "Fin RMS (°)": [shown(x, _RUN) for x in df["fin RMS (deg)"]],
+            "Fin command RMS (°)": [shown(x, _RUN) for x in df["fin command RMS (deg)"]],
+            "Fin rate RMS (°/s)": [shown(x, _RUN) for x in df["fin rate RMS (deg/s)"]],
+            "Depth RMS (cm)": [shown(x, _RUN) for x in df["depth RMS (cm)"]],
+        }
+    )
+
+
+def disturbance_display(df):
+    """:func:`auvlib.autopilot.disturbance_table` with portable digits (errors below 0.01 cm as a bound)."""
+    return pd.DataFrame(
+        {
+            "Autopilot": df["autopilot"],
+            "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
+            "$M_d$ (N m)": [f"{x:g}" for x in df["moment M_d (N m)"]],
+            "Steady-state error (cm)": [_small(x, 0.01) for x in df["steady-state error (cm)"]],
+            "Settling 2 % (s)": [_seconds(x) for x in df["settling 2 % (s)"]],
+            "max |θ| (°)": [shown(x, _RUN) for x in df["max |θ| (deg)"]],
+            "Final fin (°)": [shown(x, _RUN) for x in df["final fin (deg)"]],
+        }
+    )
+
+
+def runs_table(runs: dict):
+    """Metrics of runs on the REMUS 100 (label → :class:`auvlib.remus.DepthRun`), as :func:`run_table`."""
+    from .remus import step_metrics
+
+    rows = []
+    for label, r in runs.items():
+        m = step_metrics(r)
+        rows.append(
+            {
+                "autopilot": label,
+                "speed U (m/s)": r.speed,
+                "step (m)": r.step,
+                "overshoot (%)": 100.0 * m["overshoot"],
+                "settling 2 % (s)": m["settling_time"],
+                "hard-over bound (s)": m["settling_lower_bound"],
+                "max |θ| (deg)": m["max_pitch_deg"],
+                "max |δs| (deg)": m["max_fin_deg"],
+                "time at fin limit (s)": m["time_at_fin_limit_s"],
+                "depth error at end (m)": m["depth_error_at_end"],
+            }
+        )
+    return run_table(pd.DataFrame(rows))
+
+
+def requirements() -> dict:
+    """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``)."""
+    from .autopilot import autopilot_data
+
+    return autopilot_data()["requirements"]
+
+
+def requirements_table(df, kind: str = "study", baseline: str = "pid"):
+    """Each requirement on the study autopilot, measured on the nonlinear runs of ``df``.
+
+    ``df`` is :func:`auvlib.autopilot.compare_autopilots` output. Rows: overshoot ≤ 5 %,
+    |θ| ≤ 30°, the settling limits of :func:`requirements`, and settling no later
+    than ``baseline``, for every run of ``kind``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Run``, ``Requirement``, ``Measured``, ``Met``.
+    """
+    spec = requirements()
+    limits = {(x["step_m"], x["speed_m_s"]): x["limit_s"] for x in spec["settling_limits_s"]}
+    over, pitch = spec["max_overshoot_pct"], spec["max_pitch_deg"]
+    rows = []
+    runs = df[df["autopilot"] == kind]
+    base = df[df["autopilot"] == baseline].set_index(["speed U (m/s)", "step (m)"])
+    for r in runs.to_dict("records"):
+        U, step = r["speed U (m/s)"], r["step (m)"]
+        run = f"{step:g} m at {U:g} m/s"
+        checks = [
+            (
+                f"overshoot ≤ {over:g} %",
+                f"{shown(r['overshoot (%)'], _RUN)} %",
+                r["overshoot (%)"] <= over,
+            ),
+            (f"|θ| ≤ {pitch:g}°", f"{shown(r['max |θ| (deg)'], _RUN)}°", r["max |θ| (deg)"] <= pitch),
+        ]
+        ts = r["settling 2 % (s)"]
+        if (step, U) in limits:
+            limit = limits[(step, U)]
+            checks.append((f"settling ≤ {limit:g} s", _seconds(ts, " s"), ts <= limit))
+        if (U, step) in base.index:
+            tb = base.loc[(U, step), "settling 2 % (s)"]
+            checks.append((f"settling ≤ {baseline} ({_seconds(tb, ' s')})", _seconds(ts, " s"), ts <= tb))
+        rows += [{"Run": run, "Requirement": c, "Measured": m, "Met": "✔" if ok else "✘"} for c, m, ok in checks]
+    return pd.DataFrame(rows)
+
+
+def robust_nonlinear_display(df):
+    """:func:`auvlib.autopilot.robust_nonlinear_table` (worst of nominal and 8 vertices) with portable digits."""
+    return pd.DataFrame(
+        {
+            "Autopilot": df["autopilot"],
+            "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
+            "Step (m)": [f"{s:g}" for s in df["step (m)"]],
+            "Worst overshoot (%)": [_small(x, 0.01) for x in df["worst overshoot (%)"]],
+            "Worst settling 2 % (s)": [_seconds(x) for x in df["worst settling 2 % (s)"]],
+            "Worst max |θ| (°)": [shown(x, _RUN) for x in df["worst max |θ| (deg)"]],
+            "Hard-over bound (s)": [shown(x, _RUN) for x in df["nominal hard-over bound (s)"]],
+            "Any diverged": ["yes" if v else "no" for v in df["any diverged"]],
+        }
+    )

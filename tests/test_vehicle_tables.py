@@ -36,3 +36,48 @@ def test_coefficient_prose_uses_the_paper_symbols():
     text = " ".join(t["Meaning"]) + " ".join(t["Source"])
     assert "$M_{uu\\delta_s}$" in text and "$Z_{\\dot w}$" in text
     assert "M_uwa" not in text and "Z_wdot" not in text
+
+
+def test_run_tables_and_requirements_read_the_runs():
+    import math
+
+    import pandas as pd
+
+    df = pd.DataFrame(
+        [
+            {
+                "autopilot": "study",
+                "speed U (m/s)": 1.0,
+                "step (m)": 10.0,
+                "overshoot (%)": 1.0,
+                "settling 2 % (s)": 30.0,
+                "hard-over bound (s)": 23.4,
+                "max |θ| (deg)": 26.0,
+                "max |δs| (deg)": 15.0,
+                "time at fin limit (s)": 0.2,
+                "depth error at end (m)": 1e-6,
+            },
+            {
+                "autopilot": "pid",
+                "speed U (m/s)": 1.0,
+                "step (m)": 10.0,
+                "overshoot (%)": 0.5,
+                "settling 2 % (s)": math.inf,
+                "hard-over bound (s)": 23.4,
+                "max |θ| (deg)": 31.0,
+                "max |δs| (deg)": 15.0,
+                "time at fin limit (s)": 0.0,
+                "depth error at end (m)": 0.02,
+            },
+        ]
+    )
+    t = vehicle_tables.run_table(df)
+    assert list(t["Settling 2 % (s)"]) == ["30.0", "never"]
+    assert list(t["Error at end (cm)"]) == ["< 0.1", "2.00"]
+    req = vehicle_tables.requirements_table(df)
+    assert set(req["Run"]) == {"10 m at 1 m/s"}
+    met = dict(zip(req["Requirement"], req["Met"], strict=True))
+    assert met["overshoot ≤ 5 %"] == "✔" and met["settling ≤ 110 s"] == "✔"
+    assert met["settling ≤ pid (never)"] == "✔"
+    bad = df.assign(**{"overshoot (%)": [6.0, 0.5]})
+    assert "✘" in set(vehicle_tables.requirements_table(bad)["Met"])

@@ -9,9 +9,10 @@
 
 # %% tags=hide-input
 import numpy as np
+import pandas as pd
 from IPython.display import Markdown
 
-from auvlib import analysis, figures, simulate
+from auvlib import analysis, autopilot, figures, remus, simulate, vehicle_tables
 from auvlib.better import better_design, disturbance_design, prefiltered_step
 from auvlib.digits import shown
 from auvlib.reproduce import core_results
@@ -219,13 +220,11 @@ Markdown(
 # then the fin follows it with a first-order lag whose rate is limited. The coefficients, from
 # `data/remus100.json`:
 
-# %% tags=hide-input
-from auvlib import remus, vehicle_tables
-
-styled(vehicle_tables.coefficient_table(), wrap=("Meaning", "Source"))
+# %%
+styled(vehicle_tables.coefficient_table())
 
 # %%
-styled(vehicle_tables.actuator_table(), wrap=("Source",))
+styled(vehicle_tables.actuator_table())
 
 # %% [markdown]
 # The model is checked against its own small-signal linearisation (`remus.linearise`, the analytic
@@ -284,7 +283,231 @@ styled(roots)
 
 # %%
 evidence = remus.mdelta_evidence()
-styled(vehicle_tables.mdelta_table(evidence), wrap=("Quantity",))
+styled(vehicle_tables.mdelta_table(evidence))
 
 # %%
 Markdown(evidence["verdict"])
+
+# %% [markdown]
+# (sec-autopilots)=
+# ## Depth autopilots for the vehicle
+#
+# `auvlib.autopilot` gives every controller one small interface, so that any simulator can drive
+# it step by step (pure numpy, no global state):
+#
+# ```python
+# ap = make_autopilot(kind, speed=1.0, dt=0.005, fin_limit_deg=15.0)
+# ap.reset(depth=20.0, pitch=0.0)                        # trimmed at this depth
+# delta = ap.step(depth_ref, depth, pitch, pitch_rate)   # stern-plane command, rad
+# ```
+#
+# with `kind` one of `"paper"` (the paper's H∞ controller, on the depth error only), `"pid"`,
+# `"study"`, a `Design` or a controller file written by `python -m auvlib design --export`. Each
+# holds its discretised controller, its saturation and anti-windup, and its schedule on $U$. The
+# same runs are on the command line:
+# `python -m auvlib simulate --autopilot study --speed 1 --step 10 --json`.
+#
+# * **`"pid"`** is the classical cascade a practitioner would pick: a PID pitch loop with rate
+#   feedback, tuned by successive loop closure (inner loop at $\omega_n = 1.5$ rad/s, $\zeta = 0.8$,
+#   on the REMUS linearisation with heave coupling and servo lag), and a PI depth loop a few times
+#   slower that commands a limited pitch angle; gains scheduled with $1/U^2$ for the fin lift;
+#   back-calculation anti-windup on the pitch integrator, clamping on the depth integrator.
+# * **`"study"`** is an H∞ design for this vehicle. The hull is statically unstable, so a pitch-rate
+#   damper $\delta_s \mathrel{+}= k_q q$ comes first. On it sit two mixed-sensitivity H∞ loops,
+#   each synthesised with the book's own routines at the vehicle's speed (gain scheduling by
+#   design point) with a plant-input disturbance channel, so that no controller cancels the plant's
+#   slow poles (the paper's defect): an inner loop from pitch error to fin, and an outer loop from
+#   depth error to a pitch reference limited to 24°. A first-order reference filter kept within
+#   2 m of the target removes the small-step overshoot of the double-integrating depth loop without
+#   slowing a large step. Anti-windup holds the controllers' slow modes while their output is
+#   limited and pushed further in. Weights and tuning are in `data/autopilot.json`.
+#
+# (sec-paper-on-vehicle)=
+# ### The paper's controller on the vehicle
+#
+# {numref}`fig-vehicle-10m` runs the three autopilots for a 10 m depth change at 1 m/s on the
+# nonlinear vehicle with the ±15° stern plane, its 20°/s rate limit and 0.1 s lag, at 200 Hz.
+
+# %%
+#| name: fig-vehicle-10m
+#| caption: A 10 m depth change at 1 m/s on the nonlinear REMUS 100 model with the paper's
+#|   controller, the study's H∞ autopilot and the PID baseline: depth, pitch, fin angle and fin
+#|   rate, with the stern plane's angle and rate limits.
+runs_1 = {
+    kind: autopilot.run_autopilot(kind, speed=1.0, step=10.0, duration=120.0)[0]
+    for kind in ("paper", "study", "pid")
+}
+fig = figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
+
+# %%
+styled(vehicle_tables.runs_table(runs_1))
+
+# %%
+paper_K = autopilot.paper_controller()
+loop_1 = autopilot.depth_error_loop_check(paper_K, speed=1.0)
+loop_25 = autopilot.depth_error_loop_check(paper_K, speed=2.5)
+Markdown(
+    "The paper's controller asks for "
+    f"{shown(loop_1['peak_fin_per_m_rad'], 'fast')} rad of fin per metre of "
+    "depth error within the first seconds of a step: on a ±15° fin it runs saturated from "
+    "the first "
+    "millimetre, and a saturated loop has almost no gain left. Its small-signal loop on the "
+    f"vehicle is {'stable' if loop_1['stable'] else 'unstable'} at 1 m/s and "
+    f"{'stable' if loop_25['stable'] else 'unstable'} at 2.5 m/s (largest closed-loop real "
+    f"part {shown(loop_25['spectral_abscissa'], 'fast')} 1/s)."
+)
+
+# %% [markdown]
+# The paper's controller fails on the vehicle for the reasons the earlier chapters found on the
+# paper's plant, made worse by the vehicle: the fin it needs is thousands of times larger than the
+# stern plane, it cancels the integrator (so no integral action is left to finish the manoeuvre),
+# and it was designed for a fin several times more effective and a hull that is stable in pitch.
+#
+# (sec-sampling)=
+# ### Sample rate and discretisation
+#
+# Each controller is run as a discrete-time system at the autopilot's call interval. The sample time
+# a controller needs follows from its fastest pole; at 200 Hz:
+
+# %%
+styled(vehicle_tables.sample_time_display(autopilot.sample_time_table(dt=0.005)))
+
+# %% [markdown]
+# The study's controllers are slow (their fastest poles are a few to tens of rad/s) and either
+# method is accurate at 200 Hz; they are run with Tustin's method. The paper's controller has a pole
+# near $-900$ rad/s: at 200 Hz ($|p|\,\Delta t > 4$) the zero-order-hold discretisation is wrong by
+# tens of per cent even at low frequency, because that fast mode carries a large residue. Tustin's
+# method keeps the low-frequency response but maps the pole to a negative real $z$, a mode that
+# flips sign every sample. The paper's controller would need a sample time of a fraction of a
+# millisecond to be run as designed.
+#
+# (sec-windup)=
+# ### Windup
+#
+# A 10 m change at 1 m/s keeps the fin or the pitch reference at its limit for seconds. The study
+# autopilot with and without its anti-windup ({numref}`fig-windup`):
+
+# %%
+#| name: fig-windup
+#| caption: The study autopilot with and without anti-windup, 10 m at 1 m/s on the nonlinear
+#|   vehicle.
+veh = remus.Remus100(1.0)
+windup_runs = {
+    label: remus.simulate_depth_change(
+        autopilot.make_autopilot("study", speed=1.0, anti_windup=aw),
+        vehicle=veh,
+        step=10.0,
+        duration=150.0,
+    )
+    for label, aw in (("with anti-windup", True), ("without anti-windup", False))
+}
+fig = figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at U = 1 m/s")
+
+# %%
+styled(vehicle_tables.runs_table(windup_runs))
+
+# %% [markdown]
+# Without anti-windup the integral modes of both loops keep charging while the pitch reference is
+# limited, and the vehicle overshoots the new depth by metres before they discharge. With it the fin
+# leaves its limit as soon as the error is small. The observer form of anti-windup (the controller
+# sees the saturated output) was tried and is worse here: in a 10 m dive the proportional part is
+# far beyond the limit, which drives the slow states to the wrong sign.
+#
+# (sec-study-vs-pid)=
+# ### The study design against the PID baseline, across speeds
+#
+# Both autopilots, and the paper's controller, for 1 m and 10 m changes at 1 and 2.5 m/s, 300 s each.
+# Each settling time is read against the hard-over bound of the same vehicle, speed and step.
+
+# %%
+compared = autopilot.compare_autopilots(
+    kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps=(1.0, 10.0)
+)
+styled(vehicle_tables.run_table(compared))
+
+# %%
+between = autopilot.compare_autopilots(
+    kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(10.0,)
+)
+styled(vehicle_tables.run_table(between))
+
+# %% [markdown]
+# The requirements on the study autopilot (`data/autopilot.json`), checked on these runs:
+
+# %%
+styled(vehicle_tables.requirements_table(pd.concat([compared, between])))
+
+# %%
+#| name: fig-vehicle-25
+#| caption: A 10 m depth change at 2.5 m/s on the nonlinear vehicle, study autopilot against the
+#|   PID baseline.
+runs_25 = {
+    kind: autopilot.run_autopilot(kind, speed=2.5, step=10.0, duration=60.0)[0]
+    for kind in ("study", "pid")
+}
+fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
+
+# %% [markdown]
+# The study design meets its specification at every speed tested from 1 to 2.5 m/s and settles no
+# later than the PID baseline; on the 1 m steps it settles much earlier, because the PID's depth
+# integrator overshoots a small step. Some margins are thin: the 1 m change at 1 m/s settles just
+# inside its 40 s, and at 2 m/s the two are within a fraction of a second on the 10 m change.
+#
+# The hard-over bound here is far below the "about 80 s" one might expect from Table 1: on the REMUS
+# the Munk moment adds to the fin's, so a 15° fin holds about 34° of pitch at 1 m/s instead of
+# Table 1's 9° ({ref}`sec-mdelta-revisited`). Neither autopilot comes near the bound: both limit the
+# pitch to stay within 30°, which a hard-over fin does not.
+#
+# (sec-disturbance-noise-robust)=
+# ### Disturbance, noise and robustness
+#
+# A constant pitch moment (a trim or buoyancy error) present from the start of a 10 m change:
+
+# %%
+styled(vehicle_tables.disturbance_display(autopilot.disturbance_table(moments=(0.5, 1.0))))
+
+# %% [markdown]
+# Holding depth with white depth-sensor noise of 1 cm standard deviation at 200 Hz, 120 s:
+
+# %%
+noise = autopilot.noise_table(sd=0.01)
+styled(vehicle_tables.noise_display(noise))
+
+# %%
+fin_rms = noise.set_index(["autopilot", "speed U (m/s)"])["fin RMS (deg)"]
+Markdown(
+    "The fin RMS of the study autopilot is "
+    f"{shown(fin_rms['study', 1.0] / fin_rms['pid', 1.0], 'fast')} times the PID's at 1 m/s "
+    f"and {shown(fin_rms['study', 2.5] / fin_rms['pid', 2.5], 'fast')} times at 2.5 m/s; the "
+    "paper's controller swings its command from limit to limit and lets the depth wander."
+)
+
+# %% [markdown]
+# Robust stability of the study autopilot over the uncertainty box of the {doc}`robustness` chapter
+# ($M_{\delta_s}$ ±20 %, $M_{\dot q}$ ±25 %, $M_\theta$ ±25 %), on the REMUS linearisation at the
+# nominal point and the 8 vertices, from 1 m/s to the paper's 4 m/s (the autopilot designed for each
+# speed):
+
+# %%
+styled(vehicle_tables.robust_display(autopilot.robust_stability_table()))
+
+# %%
+styled(
+    vehicle_tables.robust_nonlinear_display(
+        autopilot.robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
+    )
+)
+
+# %% [markdown]
+# Where the H∞ design loses, honestly:
+#
+# * The PID rejects a constant moment exactly; the study design leaves a few millimetres (its
+#   integral action is a near-integrator, a pole at a small negative frequency, as the synthesis
+#   needs), well inside the 1 cm requirement.
+# * With depth noise at 2.5 m/s the study autopilot moves the fin far more than the PID (the ratio
+#   above): its loops are faster there.
+# * Its phase margin falls with speed as the Munk instability grows; above 3 m/s it overshoots and
+#   pitches beyond 30° on a 10 m change, while the PID, slower, still meets those two limits. A
+#   design for 3–4 m/s would need more pitch-rate damping or a lower depth bandwidth at speed.
+# * The outer loop's γ is above 1: its weights are not all met, and each design is verified against
+#   the γ it reached, not against 1.
