@@ -38,6 +38,12 @@ styled_report(headline_table(paper_parameters()))
 # * The paper's sensitivity peak "near 10² rad/s" does not reproduce: |S| peaks near 10 rad/s.
 # * With $W_2 = 0.001$ the paper's controller commands fin angles far beyond any stern plane, and
 #   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
+# * On a nonlinear model of the REMUS 100 (the vehicle Table 1 appears to come from: heave dynamics,
+#   fin lift $\propto U^2$, a ±15° stern plane with servo lag and rate limit, 200 Hz control), the
+#   paper's controller does not complete a depth change at all. The hull is unstable in pitch, and
+#   the study's own H∞ autopilot, a cascade on a pitch-rate damper, meets an overshoot, settling,
+#   pitch, disturbance and robustness specification from 1 to 2.5 m/s, against a PID baseline; the
+#   chapter {doc}`beyond` says where it loses.
 #
 # See the {doc}`reproduction report <reproduction>` for the number-by-number comparison and the
 # errata, the {doc}`notation` page for the symbols (the paper's $C$ is the book's $K$; depth is
