@@ -626,9 +626,7 @@ def styled_report(table):
             f'{c}<br><span style="font-size: 85%; color: #555">{w}</span>'
             for c, w in zip(shown_table["Claim"], shown_table.pop("Where"), strict=True)
         ]
-    return styled(shown_table, wrap=("Claim", "Reading", "This study")).map(
-        lambda s: f"background-color: {colours[s[0]]}", subset=["Status"]
-    )
+    return styled(shown_table).map(lambda s: f"background-color: {colours[s[0]]}", subset=["Status"])
 
 
 def report_explanations(study: StudyParameters) -> str:

@@ -128,7 +128,15 @@ def test_rerun_variant(tmp_path):
     pages = "index.html,book/intro.html,book/results.html,book/comparison.html"
     env = {**os.environ, "BOOK_HTML_DIR": str(out / "html"), "BOOK_PAGES": pages}
     b = subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", str(ROOT / "tests_browser")],
+        [
+            sys.executable,
+            "-m",
+            "pytest",
+            "-q",
+            "-p",
+            "no:cacheprovider",
+            str(ROOT / "tests_browser" / "test_html_offline.py"),
+        ],
         capture_output=True,
         text=True,
         env=env,

@@ -41,12 +41,10 @@ fig = diagrams.one_dof_loop_diagram()
 # %% [markdown]
 # With $e = r - y_m$, $u = Ke$, $y = G(u + d_i) + d_o$ and $y_m = y + n_o$:
 #
-# $$
-# \begin{gathered}
-# S = \frac{1}{1 + GK}, \qquad T = 1 - S = \frac{GK}{1 + GK}, \\
-# R = KS = \frac{K}{1 + GK}.
-# \end{gathered} \tag{15}
-# $$
+# \begin{gather}
+# S = \frac{1}{1 + GK}, \qquad T = 1 - S = \frac{GK}{1 + GK}, \notag \\
+# R = KS = \frac{K}{1 + GK}. \tag{15}
+# \end{gather}
 #
 # $S$ maps $r \to e$ and $d_o \to y$; $T$ maps $r \to y$ and $n_o \to -y$; $KS$ maps $r \to u$ (and
 # $-(n_o + d_o) \to u$). Small $|S|$ at low frequency means tracking and disturbance rejection, small $|T|$ at
