@@ -1,6 +1,10 @@
 # Table of contents (Jupyter Book 1, sphinx-external-toc format).
 format: jb-book
 root: book/intro
+# Chapters are numbered, so that figures read "Fig. 6.1" (chapter 6, first figure) and
+# are not mistaken for the paper's figure numbers, which the captions quote.
+defaults:
+  numbered: true
 chapters:
   - file: book/notation
   - file: book/modelling

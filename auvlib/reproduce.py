@@ -7,6 +7,7 @@ is computed here when the table is built.
 from __future__ import annotations
 
 import copy
+import math
 from functools import cache
 
 from .digits import shown
@@ -505,8 +506,8 @@ def _claim_rows(study):
             f"{'<' if levels else '≥'} {pitch['final_deg']:g}°",
             "The pitch returns to level, as a depth change needs. Its excursion on the way is "
             "far outside the small-angle range of the linear model: it is driven by a fin "
-            "command of hundreds of degrees. What a real vehicle with a ±15° stern plane does "
-            "is the subject of the chapter Beyond the paper.",
+            f"command of up to {shown(math.degrees(m['hinf'].peak_control))}°. What a "
+            "real vehicle with a ±15° stern plane does is the subject of the chapter Beyond the paper.",
             status="explained" if levels and not small else None,
         ),
         "mixed_no_oscillation": _claim_row(
@@ -574,6 +575,15 @@ def _number(key, value):
     return shown(value)
 
 
+def _paper_number(key, value):
+    """The paper's value as the paper prints it (data, not a computed number)."""
+    import math
+
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "—"
+    return f"{value:.0%}" if key == "uncertain_loops_stable" else f"{value:g}"
+
+
 def _display_row(study, r):
     import math
 
@@ -588,7 +598,7 @@ def _display_row(study, r):
     return {
         "Claim": label[0].upper() + label[1:] if label[0].islower() else label,
         "Reading": r["reading"] or "the number as printed",
-        "Paper": "—" if qualitative else _number(r["key"], r["paper"]),
+        "Paper": "—" if qualitative else _paper_number(r["key"], r["paper"]),
         "This study": ours,
         "Unit": r.get("unit") or paper_values().get(r["key"], {}).get("unit") or "—",
         "Difference": "—" if math.isnan(rel) or r["status"] == "explained" else f"{rel:.2%}",

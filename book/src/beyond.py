@@ -70,7 +70,7 @@ styled(analysis.step_table({"H∞, unlimited fin": step, "H∞, fin limited": sa
 # ### Input disturbance
 # A constant fin trim error of 1° (a fin bias, or a pitching moment of the same size):
 
-# %%
+# %% tags=hide-input
 dist = simulate.simulate_loop(
     hinf.K,
     reference=0.0,
@@ -115,7 +115,7 @@ styled(analysis.step_table({"fin-aware": sb, "fin-aware, fin limited": satb}))
 # The fin now stays inside its limit and the step settles at 1 m. But the controller still cancels
 # the integrator, so a fin bias is still rejected only over hours:
 
-# %%
+# %% tags=hide-input
 db = simulate.simulate_loop(
     bd.K,
     reference=0.0,
@@ -184,7 +184,7 @@ biased = {
 }
 fig = figures.disturbance_figure(biased, fin_bias_deg=1.0)
 
-# %%
+# %% tags=hide-input
 Markdown(
     f"The design with a disturbance channel ($\\gamma = {shown(dd.gamma)}$, "
     f"verified: {'yes' if vd.ok else 'no'}; slowest closed-loop pole "
@@ -231,7 +231,7 @@ styled(vehicle_tables.actuator_table())
 # Jacobian at level trim): a small fin step held from trim, with the nonlinear model's actual fin angle
 # driving the linear one.
 
-# %%
+# %% tags=hide-input
 small = remus.small_signal_check(fin_deg=0.01)
 larger = remus.small_signal_check(fin_deg=0.05)
 dz = shown(100 * small["depth_mismatch"], "fast")
@@ -285,7 +285,7 @@ styled(roots)
 evidence = remus.mdelta_evidence()
 styled(vehicle_tables.mdelta_table(evidence))
 
-# %%
+# %% tags=hide-input
 Markdown(evidence["verdict"])
 
 # %% [markdown]
@@ -342,7 +342,7 @@ fig = figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
 # %%
 styled(vehicle_tables.runs_table(runs_1))
 
-# %%
+# %% tags=hide-input
 paper_K = autopilot.paper_controller()
 loop_1 = autopilot.depth_error_loop_check(paper_K, speed=1.0)
 loop_25 = autopilot.depth_error_loop_check(paper_K, speed=2.5)
@@ -473,7 +473,7 @@ styled(vehicle_tables.disturbance_display(autopilot.disturbance_table(moments=(0
 noise = autopilot.noise_table(sd=0.01)
 styled(vehicle_tables.noise_display(noise))
 
-# %%
+# %% tags=hide-input
 fin_rms = noise.set_index(["autopilot", "speed U (m/s)"])["fin RMS (deg)"]
 Markdown(
     "The fin RMS of the study autopilot is "

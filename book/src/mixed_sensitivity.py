@@ -102,7 +102,7 @@ styled(design_tables.weights_table(weights, G, study.speed))
 #
 # ## The generalised plant
 
-# %%
+# %% tags=hide-input
 parts = {"G": G, "W_1": weights.W1, "W_2": weights.W2, "W_3": weights.W3}
 Markdown(
     f"The generalised plant $P$ has {design.P.nstates} states (orders of the parts: "
@@ -202,7 +202,7 @@ fig = figures.weighted_closed_loop(
 # singular values of the controller measure how much each balanced state contributes to its input–output
 # behaviour:
 
-# %%
+# %% tags=hide-input
 hsv = hankel_singular_values(K)
 order = int(paper["hinf_controller_order"])
 Markdown(
@@ -282,7 +282,7 @@ fig = figures.design_space_figure(
     title="Mixed-sensitivity designs over (W1 scale, W2)",
 )
 
-# %%
+# %% tags=hide-input
 verified = int(space["verified"].sum())
 below_one = int((space["gamma_opt"] < 1).sum())
 Markdown(

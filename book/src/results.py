@@ -65,7 +65,7 @@ Markdown(
 # %%
 #| name: fig-hinf-step
 #| caption: Unit depth step of the nominal loop with the H∞ controller (the paper's Fig. 4):
-#|   depth, and the fin command it needs. The right column shows the first seconds.
+#|   depth, and the fin command it needs; the left column shows the first 5 s.
 step = analysis.closed_loop_step(hinf.K, plant)
 fig = figures.closed_loop_step_figure(
     {"H∞ (γ = backoff·γ_opt)": step}, "Nominal plant, H∞ controller"
@@ -78,7 +78,7 @@ styled(analysis.step_table({"H∞": step}))
 # The depth reaches the set point quickly, with an overshoot, but it does **not** settle at 1 m within
 # 30 s: the optimal controller has a zero at $s \approx -\varepsilon$ that cancels the (shifted)
 # integrator, so the loop behaves like a type-0 loop whose residual error decays with the time constant
-# $1/\varepsilon$. The fin command peaks at hundreds of degrees: with $W_2 = 0.001$ the design puts
+# $1/\varepsilon$. The fin command peaks at tens of thousands of degrees: with $W_2 = 0.001$ the design puts
 # essentially no price on control, which a real stern plane (±15–25°) cannot deliver.
 #
 # (sec-fig5)=
@@ -115,7 +115,7 @@ fig = figures.sensitivity_magnitudes(
     title="|S(jω)|, uncertain samples",
 )
 
-# %%
+# %% tags=hide-input
 worst_peak, worst_frequency = peaks[worst_sample]
 mark = paper["sensitivity_peak_frequency"]
 Markdown(
@@ -194,7 +194,7 @@ fig = figures.closed_loop_step_figure(
     {"H2 / LQG": step2, "H∞": step}, "Nominal plant, H2 controller"
 )
 
-# %%
+# %% tags=hide-input
 vh = res["h2_verification"]
 difference = shown(abs(vh.h2_norm / paper["h2_norm"] - 1) * 100, "fast")
 Markdown(
@@ -227,7 +227,7 @@ fig = figures.closed_loop_step_figure(
     {"H∞": step}, "Pitch angle, H∞ controller", show_pitch=True
 )
 
-# %%
+# %% tags=hide-input
 Markdown(
     "The largest pitch excursion of the linear model is "
     f"{shown(np.degrees(np.max(np.abs(step['theta']))))}°, reached "
@@ -238,7 +238,7 @@ Markdown(
 # The vehicle pitches nose-down to start the dive and back. An excursion of several hundred degrees
 # is more than a full turn: that is the linear model's answer, not a vehicle's. Eq. 5 holds only for
 # small angles ($\sin\theta \approx \theta$, $\cos\theta \approx 1$), and behind the excursion is a fin
-# command of hundreds of degrees ({numref}`fig-hinf-step`). A real stern plane saturates at 15–25°,
+# command of tens of thousands of degrees ({numref}`fig-hinf-step`). A real stern plane saturates at 15–25°,
 # and the hydrostatic restoring moment (in $\sin\theta$) then keeps the pitch within tens of degrees.
 # A 1 m depth change needs far less: at 1 m/s, 10° of pitch held for about 6 s ($1/\sin 10°$). The
 # chapter {doc}`beyond` runs the same controller on a nonlinear model of a real vehicle with a bounded
