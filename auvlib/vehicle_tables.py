@@ -175,15 +175,24 @@ def mdelta_table(evidence: dict):
     return pd.DataFrame(rows, columns=["Quantity", "Value", "Unit"])
 
 
-#: Digits of the nonlinear-run metrics: the study's controllers come from Riccati solutions
-#: (digits of kind "controller"), and settling times are multiples of the 5-ms step.
-_RUN = "controller"
+#: Digits of the nonlinear-run metrics. A saturated, rate-limited loop with conditional
+#: integration amplifies the last bits of its controller's matrices (which LAPACK computes a
+#: little differently under each OpenBLAS kernel) into differences of about 1 % in a 300-s
+#: run, so two digits are printed. Settling times are worse: where a response grazes the 2 %
+#: band they move by seconds (see the chapter Beyond the paper).
+_RUN = "fast"
 
 
-def _small(x: float, floor: float, scale: float = 1.0) -> str:
-    """A value that should be zero: its digits below ``floor`` are round-off, so a bound."""
+def _small(x: float, floor: float, scale: float = 1.0, ceiling: float | None = None) -> str:
+    """A value that should be zero: its digits below ``floor`` are round-off, so a bound.
+
+    Above ``ceiling`` (a failed run, whose size is set by chattering at the fin limits) the
+    value is shown as a bound too.
+    """
     if abs(x) < floor:
         return f"< {floor * scale:g}"
+    if ceiling is not None and abs(x) > ceiling:
+        return f"> {ceiling * scale:g}"
     return shown(x * scale, _RUN)
 
 
@@ -212,7 +221,7 @@ def run_table(df):
             "max |θ| (°)": [shown(x, _RUN) for x in df["max |θ| (deg)"]],
             "max |δs| (°)": [shown(x, _RUN) for x in df["max |δs| (deg)"]],
             "At fin limit (s)": [shown(x, _RUN) if x else "0" for x in df["time at fin limit (s)"]],
-            "Error at end (cm)": [_small(x, 1e-3, 100) for x in df["depth error at end (m)"]],
+            "Error at end (cm)": [_small(x, 1e-3, 100, ceiling=1.0) for x in df["depth error at end (m)"]],
         }
     )
 
@@ -273,7 +282,7 @@ def disturbance_display(df):
             "Autopilot": df["autopilot"],
             "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
             "$M_d$ (N m)": [f"{x:g}" for x in df["moment M_d (N m)"]],
-            "Steady-state error (cm)": [_small(x, 0.01) for x in df["steady-state error (cm)"]],
+            "Steady-state error (cm)": [_small(x, 0.01, ceiling=100.0) for x in df["steady-state error (cm)"]],
             "Settling 2 % (s)": [_seconds(x) for x in df["settling 2 % (s)"]],
             "max |θ| (°)": [shown(x, _RUN) for x in df["max |θ| (deg)"]],
             "Final fin (°)": [shown(x, _RUN) for x in df["final fin (deg)"]],

@@ -72,8 +72,8 @@ def test_run_tables_and_requirements_read_the_runs():
         ]
     )
     t = vehicle_tables.run_table(df)
-    assert list(t["Settling 2 % (s)"]) == ["30.0", "never"]
-    assert list(t["Error at end (cm)"]) == ["< 0.1", "2.00"]
+    assert list(t["Settling 2 % (s)"]) == ["30", "never"]
+    assert list(t["Error at end (cm)"]) == ["< 0.1", "2.0"]
     req = vehicle_tables.requirements_table(df)
     assert set(req["Run"]) == {"10 m at 1 m/s"}
     met = dict(zip(req["Requirement"], req["Met"], strict=True))

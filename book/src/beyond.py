@@ -419,22 +419,31 @@ styled(vehicle_tables.runs_table(windup_runs))
 # Both autopilots, and the paper's controller, for 1 m and 10 m changes at 1 and 2.5 m/s, 300 s each.
 # Each settling time is read against the hard-over bound of the same vehicle, speed and step.
 
-# %%
+# %% tags=nbval-ignore-output
 compared = autopilot.compare_autopilots(
     kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps=(1.0, 10.0)
 )
 styled(vehicle_tables.run_table(compared))
 
-# %%
+# %% tags=nbval-ignore-output
 between = autopilot.compare_autopilots(
     kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(10.0,)
 )
 styled(vehicle_tables.run_table(between))
 
 # %% [markdown]
+# These runs are sensitive to the last bits of the arithmetic: the loop saturates, its servo is
+# rate limited and its anti-windup switches, so a difference in the 16th digit of a controller
+# matrix (LAPACK computes them a little differently under each OpenBLAS kernel) changes a
+# switching instant, and where a response grazes the 2 % band its settling time moves by
+# seconds. Under other kernels of the same machine the overshoots of these tables change by a
+# few tenths of a per cent and some settling times by up to 3 s. nbval does not compare these
+# tables for that reason; `tests/test_autopilot.py` asserts the requirements on the same runs.
+# The two run tables above, whose runs are shorter, are compared.
+#
 # The requirements on the study autopilot (`data/autopilot.json`), checked on these runs:
 
-# %%
+# %% tags=nbval-ignore-output
 styled(vehicle_tables.requirements_table(pd.concat([compared, between])))
 
 # %%
@@ -451,7 +460,8 @@ fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 # The study design meets its specification at every speed tested from 1 to 2.5 m/s and settles no
 # later than the PID baseline; on the 1 m steps it settles much earlier, because the PID's depth
 # integrator overshoots a small step. Some margins are thin: the 1 m change at 1 m/s settles just
-# inside its 40 s, and at 2 m/s the two are within a fraction of a second on the 10 m change.
+# inside its 40 s, so close that under another OpenBLAS kernel of the same machine it ends just
+# beyond it; and at 2 m/s the two are within a fraction of a second on the 10 m change.
 #
 # The hard-over bound here is far below the "about 80 s" one might expect from Table 1: on the REMUS
 # the Munk moment adds to the fin's, so a 15° fin holds about 34° of pitch at 1 m/s instead of
@@ -463,13 +473,13 @@ fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 #
 # A constant pitch moment (a trim or buoyancy error) present from the start of a 10 m change:
 
-# %%
+# %% tags=nbval-ignore-output
 styled(vehicle_tables.disturbance_display(autopilot.disturbance_table(moments=(0.5, 1.0))))
 
 # %% [markdown]
 # Holding depth with white depth-sensor noise of 1 cm standard deviation at 200 Hz, 120 s:
 
-# %%
+# %% tags=nbval-ignore-output
 noise = autopilot.noise_table(sd=0.01)
 styled(vehicle_tables.noise_display(noise))
 
@@ -491,7 +501,7 @@ Markdown(
 # %%
 styled(vehicle_tables.robust_display(autopilot.robust_stability_table()))
 
-# %%
+# %% tags=nbval-ignore-output
 styled(
     vehicle_tables.robust_nonlinear_display(
         autopilot.robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
