@@ -339,7 +339,7 @@ runs_1 = {
 }
 fig = figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
 
-# %%
+# %% tags=nbval-ignore-output
 styled(vehicle_tables.runs_table(runs_1))
 
 # %% tags=hide-input
@@ -403,7 +403,7 @@ windup_runs = {
 }
 fig = figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at U = 1 m/s")
 
-# %%
+# %% tags=nbval-ignore-output
 styled(vehicle_tables.runs_table(windup_runs))
 
 # %% [markdown]
@@ -438,8 +438,9 @@ styled(vehicle_tables.run_table(between))
 # switching instant, and where a response grazes the 2 % band its settling time moves by
 # seconds. Under other kernels of the same machine the overshoots of these tables change by a
 # few tenths of a per cent and some settling times by up to 3 s. nbval does not compare these
-# tables for that reason; `tests/test_autopilot.py` asserts the requirements on the same runs.
-# The two run tables above, whose runs are shorter, are compared.
+# tables, nor the two run tables above, for that reason; `tests/test_autopilot.py` asserts the
+# requirements on the same runs. The model, the evidence, the sampling and the linear robustness
+# tables do not switch and are compared.
 #
 # The requirements on the study autopilot (`data/autopilot.json`), checked on these runs:
 
