@@ -237,12 +237,13 @@ larger = remus.small_signal_check(fin_deg=0.05)
 dz = shown(100 * small["depth_mismatch"], "fast")
 dtheta = shown(100 * small["pitch_mismatch"], "fast")
 Markdown(
-    f"For a {small['fin_deg']:g}° fin step at {small['speed']:g} m/s the depth and "
-    f"pitch of the two models differ by at most {dz} % and {dtheta} % of their peaks "
-    f"over {small['duration']:g} s (tolerance 2 %). The mismatch grows in proportion "
-    f"to the step ({shown(100 * larger['pitch_mismatch'], 'fast')} % for "
-    f"{larger['fin_deg']:g}°): it is the quadratic cross-flow damping, so the tangent "
-    "is right."
+    f"For a {small['fin_deg']:g}° fin step at {small['speed']:g} m/s the depth "
+    f"and pitch of the two models differ by at most {dz} % and {dtheta} % of "
+    f"their peaks over {small['duration']:g} s (tolerance 2 %). The mismatch "
+    "grows in proportion to the step "
+    f"({shown(100 * larger['pitch_mismatch'], 'fast')} % for "
+    f"{larger['fin_deg']:g}°): it is the quadratic cross-flow damping, so the "
+    "tangent is right."
 )
 
 # %% [markdown]
@@ -346,15 +347,15 @@ styled(vehicle_tables.runs_table(runs_1))
 paper_K = autopilot.paper_controller()
 loop_1 = autopilot.depth_error_loop_check(paper_K, speed=1.0)
 loop_25 = autopilot.depth_error_loop_check(paper_K, speed=2.5)
+fin_per_m = shown(loop_1["peak_fin_per_m_rad"], "fast")
 Markdown(
-    "The paper's controller asks for "
-    f"{shown(loop_1['peak_fin_per_m_rad'], 'fast')} rad of fin per metre of "
-    "depth error within the first seconds of a step: on a ±15° fin it runs saturated from "
-    "the first "
-    "millimetre, and a saturated loop has almost no gain left. Its small-signal loop on the "
-    f"vehicle is {'stable' if loop_1['stable'] else 'unstable'} at 1 m/s and "
-    f"{'stable' if loop_25['stable'] else 'unstable'} at 2.5 m/s (largest closed-loop real "
-    f"part {shown(loop_25['spectral_abscissa'], 'fast')} 1/s)."
+    f"The paper's controller asks for {fin_per_m} rad of fin per metre of depth "
+    "error within the first seconds of a step: on a ±15° fin it runs saturated "
+    "from the first millimetre, and a saturated loop has almost no gain left. Its "
+    "small-signal loop on the vehicle is "
+    f"{'stable' if loop_1['stable'] else 'unstable'} at 1 m/s and "
+    f"{'stable' if loop_25['stable'] else 'unstable'} at 2.5 m/s (largest "
+    f"closed-loop real part {shown(loop_25['spectral_abscissa'], 'fast')} 1/s)."
 )
 
 # %% [markdown]
@@ -401,7 +402,7 @@ windup_runs = {
     )
     for label, aw in (("with anti-windup", True), ("without anti-windup", False))
 }
-fig = figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at U = 1 m/s")
+fig = figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at 1 m/s")
 
 # %% tags=nbval-ignore-output
 styled(vehicle_tables.runs_table(windup_runs))
@@ -475,7 +476,8 @@ fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 # A constant pitch moment (a trim or buoyancy error) present from the start of a 10 m change:
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.disturbance_display(autopilot.disturbance_table(moments=(0.5, 1.0))))
+disturbed = autopilot.disturbance_table(moments=(0.5, 1.0))
+styled(vehicle_tables.disturbance_display(disturbed))
 
 # %% [markdown]
 # Holding depth with white depth-sensor noise of 1 cm standard deviation at 200 Hz, 120 s:
@@ -486,11 +488,12 @@ styled(vehicle_tables.noise_display(noise))
 
 # %% tags=hide-input
 fin_rms = noise.set_index(["autopilot", "speed U (m/s)"])["fin RMS (deg)"]
+ratio_1 = shown(fin_rms["study", 1.0] / fin_rms["pid", 1.0], "fast")
+ratio_25 = shown(fin_rms["study", 2.5] / fin_rms["pid", 2.5], "fast")
 Markdown(
-    "The fin RMS of the study autopilot is "
-    f"{shown(fin_rms['study', 1.0] / fin_rms['pid', 1.0], 'fast')} times the PID's at 1 m/s "
-    f"and {shown(fin_rms['study', 2.5] / fin_rms['pid', 2.5], 'fast')} times at 2.5 m/s; the "
-    "paper's controller swings its command from limit to limit and lets the depth wander."
+    f"The fin RMS of the study autopilot is {ratio_1} times the PID's at 1 m/s and "
+    f"{ratio_25} times at 2.5 m/s; the paper's controller swings its command from "
+    "limit to limit and lets the depth wander."
 )
 
 # %% [markdown]
