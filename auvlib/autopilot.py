@@ -1168,7 +1168,7 @@ def make_autopilot(
 
 
 def plot_runs(runs: dict, path=None):
-    """Depth, pitch, fin angle and fin rate of one or more runs against time (matplotlib Figure).
+    """Depth, pitch, fin angle and fin rate of runs (:func:`auvlib.figures.vehicle_runs_figure`).
 
     ``runs`` maps a label to a :class:`auvlib.remus.DepthRun`; with ``path`` the figure is
     written there (PNG, Agg backend) and closed.
@@ -1179,31 +1179,11 @@ def plot_runs(runs: dict, path=None):
         matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(4, 1, figsize=(7.5, 8.0), sharex=True)
-    first = next(iter(runs.values()))
-    for label, r in runs.items():
-        ax[0].plot(r.t, r.depth, label=label)
-        ax[1].plot(r.t, np.degrees(r.pitch))
-        ax[2].plot(r.t, np.degrees(r.fin))
-        rate = np.degrees(np.diff(r.fin)) / (r.t[1] - r.t[0]) if r.t.size > 1 else np.zeros(0)
-        ax[3].plot(r.t[1:], rate)
-    ax[0].plot(first.t, first.reference, "k--", lw=0.8, label="reference")
-    ax[0].invert_yaxis()
-    lim = math.degrees(first.fin_limit)
-    for s in (-1, 1):
-        ax[2].axhline(s * lim, color="0.5", lw=0.8, ls=":")
-        ax[1].axhline(s * 30.0, color="0.5", lw=0.8, ls=":")
-    ax[0].set_ylabel("depth z (m)")
-    ax[1].set_ylabel("pitch θ (deg)")
-    ax[2].set_ylabel("fin δs (deg)")
-    ax[3].set_ylabel("fin rate (deg/s)")
-    ax[3].set_xlabel("time t (s)")
-    ax[0].legend(loc="best", fontsize=8)
-    for a in ax:
-        a.grid(True, lw=0.3)
-    fig.tight_layout()
+    from .figures import vehicle_runs_figure
+
+    fig = vehicle_runs_figure(runs)
     if path is not None:
-        fig.savefig(path, dpi=100)
+        fig.savefig(path)
         plt.close(fig)
     return fig
 

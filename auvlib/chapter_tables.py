@@ -507,6 +507,42 @@ def worst_sensitivity_table(reports: dict) -> pd.DataFrame:
     )
 
 
+def worst_case_search_table(sampled: dict, worst: dict):
+    """The worst |S| peak of one loop over the uncertainty box, sampled and optimised (Fig. 7).
+
+    Parameters
+    ----------
+    sampled : dict
+        :func:`auvlib.robust.summarise` of a Monte Carlo run.
+    worst : dict
+        :func:`auvlib.robust.optimise_worst_sensitivity` (``peak``, ``frequency``,
+        ``factors``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Search``, ``$\\|S\\|_\\infty$``, ``at ω (rad/s)`` and the factors on
+        $M_{\\delta_s}$, $M_q$, $M_\\theta$ where the optimum is reached.
+    """
+    factors = dict(zip(_factor_headers("factor"), _factors(worst["factors"], "controller"), strict=True))
+    return pd.DataFrame(
+        [
+            {
+                "Search": f"largest of {sampled['samples']} samples",
+                "$\\|S\\|_\\infty$": shown(sampled["worst_sensitivity_peak"]),
+                "at ω (rad/s)": shown(sampled["worst_sensitivity_frequency"]),
+                **{k: "—" for k in factors},
+            },
+            {
+                "Search": "optimised over the box",
+                "$\\|S\\|_\\infty$": shown(worst["peak"]),
+                "at ω (rad/s)": shown(worst["frequency"]),
+                **factors,
+            },
+        ]
+    )
+
+
 def margin_table(reports: dict) -> pd.DataFrame:
     """Robust-stability margins (scalings of the box) and the destabilising perturbation.
 
@@ -579,6 +615,7 @@ __all__ = [
     "table1",
     "uncertainty_table",
     "units",
+    "worst_case_search_table",
     "worst_sensitivity_table",
 ]
 

@@ -42,9 +42,8 @@ def objective_text(row) -> str:
 
     >>> objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1})
     'min 1·γ² + 0.1·ν²'
-    >>> objective_text({"objective": "min_h2", "gamma_limit": 1.8244,
-    ...                 "kind": "min_h2@paper"})
-    'min ν, γ ≤ 1.8244 (γ_p)'
+    >>> objective_text({"objective": "min_h2", "gamma_limit": 1.5, "kind": "min_h2@paper"})
+    'min ν, γ ≤ 1.5 (γ_p)'
     """
     if row["objective"] == "weighted":
         return f"min {row['alpha']:g}·γ² + {row['beta']:g}·ν²"

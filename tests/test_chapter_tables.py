@@ -253,3 +253,15 @@ def test_mu_feature_table_lists_notches_and_corners():
     row = mu_feature_table(features).iloc[0]
     assert row["max μ"] == "0.250" and row["μ = 0 at ω (rad/s)"] == "0.200, 20.0"
     assert row["corners (rad/s)"] == "22.1" and row["bound switches (rad/s)"] == "—"
+
+
+def test_worst_case_search_table_reads_both_searches():
+    from auvlib.chapter_tables import worst_case_search_table
+    from auvlib.digits import shown
+
+    sampled = {"samples": 2000, "worst_sensitivity_peak": 1.957, "worst_sensitivity_frequency": 13.44}
+    worst = {"peak": 1.970, "frequency": 13.5, "factors": {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25}}
+    t = worst_case_search_table(sampled, worst)
+    assert list(t["Search"]) == ["largest of 2000 samples", "optimised over the box"]
+    assert t.iloc[1, 1] == shown(1.970) and t.iloc[0, 3] == "—"
+    assert t.iloc[1, 3:].tolist() == ["1.20", "0.750", "1.25"]

@@ -2,7 +2,8 @@
 
 The search and validation inputs are small hand-made stand-ins with the columns and keys
 that :func:`auvlib.mixed.paper_mixed_search` and :func:`auvlib.mixed.lmi_validation`
-return, so that the tests check the tables and not the (slow) synthesis.
+return, so that the tests check the tables and not the (slow) synthesis. Their numbers are
+made up (not the study's results); the paper's come from ``data/``.
 """
 
 import numpy as np
@@ -11,23 +12,25 @@ import pytest
 
 from auvlib import analysis, mixed_tables
 from auvlib.model import depth_plane_ss
+from auvlib.params import paper_values
 from auvlib.study import PAPER, h2_design_for, hinf_design_for, paper_parameters
 
-NU_P = 1.5356
+NU_P = paper_values()["mixed_h2_norm"]["value"]
+GAMMA_P = paper_values()["mixed_hinf_norm"]["value"]
 
 
 def _validation():
     side = {
-        "hinf_lmi": 0.881123,
-        "hinf_riccati": 0.881120,
+        "hinf_lmi": 0.512345,
+        "hinf_riccati": 0.512344,
         "hinf_rel_err": 3e-6,
-        "h2_lmi": 2.73161,
-        "h2_riccati": 2.73160,
+        "h2_lmi": 3.14161,
+        "h2_riccati": 3.14160,
         "h2_rel_err": 4e-6,
         "exact_stable": True,
     }
-    paper = dict(side, h2_riccati_regularised=2.73161, h2_rel_err_regularised=2e-7)
-    textbook = dict(side, hinf_lmi=1.36621, hinf_riccati=1.36620, hinf_published=1.37)
+    paper = dict(side, h2_riccati_regularised=3.14161, h2_rel_err_regularised=2e-7)
+    textbook = dict(side, hinf_lmi=1.23457, hinf_riccati=1.23456, hinf_published=1.37)
     plain = {
         "hinf_lmi": 0.97,
         "hinf_rel_err": 0.1,
@@ -63,14 +66,14 @@ def _search():
     rows = [
         _row("pure_hinf", "z1", "", gamma_bound=0.05),
         _row("pure_hinf", "z2+z3", "", gamma_bound=1e-7),
-        _row("pure_hinf", "z1+z2+z3", "", gamma_bound=0.881123),
+        _row("pure_hinf", "z1+z2+z3", "", gamma_bound=0.512345),
         _row("pure_h2", "", "z1", h2_bound=0.04),
-        _row("pure_h2", "", "z1+z2+z3", h2_bound=2.73161),
+        _row("pure_h2", "", "z1+z2+z3", h2_bound=3.14161),
         _row(
             "min_h2@paper",
             "z2+z3",
             "z1",
-            gamma_limit=1.8244,
+            gamma_limit=GAMMA_P,
             hinf_norm=1.77912,
             h2_norm=1.19288,
             step_30s=0.957123,
@@ -81,7 +84,7 @@ def _search():
             "min_h2@paper",
             "z1+z2+z3",
             "z1+z2+z3",
-            gamma_limit=1.8244,
+            gamma_limit=GAMMA_P,
             hinf_norm=1.8101,
             h2_norm=2.77812,
             step_30s=0.9334,
@@ -124,7 +127,7 @@ def test_plain_lmi_table():
         "cond(Lyapunov)",
     ]
     assert t["Plain LMI"].tolist() == ["0.97", "2.7"]
-    assert t["Riccati"].tolist() == ["0.8811", "2.732"]
+    assert t["Riccati"].tolist() == ["0.5123", "3.142"]
     assert t["Relative excess"].tolist() == ["~1e-01", "~1e-03"]
     assert t["cond(Lyapunov)"].tolist() == ["~1e+09", "~1e+06"]
 
@@ -133,7 +136,7 @@ def test_validation_table():
     t = mixed_tables.validation_table(_validation())
     assert list(t.columns) == ["Plant", "Problem", "LMI", "Riccati", "Relative difference"]
     assert t["Plant"].tolist() == ["paper, eq. 18"] * 3 + ["S&P Ex. 2.11"] * 2
-    assert t["LMI"].tolist() == ["0.8811", "2.732", "2.732", "1.366", "2.732"]
+    assert t["LMI"].tolist() == ["0.5123", "3.142", "3.142", "1.235", "3.142"]
     assert set(t["Relative difference"]) == {"< 1e-05"}
     assert "regularised" in t["Problem"].iloc[2]
 
@@ -142,8 +145,8 @@ def test_channel_optima_table():
     t = mixed_tables.channel_optima_table(_search(), unreachable=["z1+z2+z3"])
     assert t.columns[0] == "Channel"
     assert t["Channel"].tolist() == ["z1", "z2+z3", "z1+z2+z3"]
-    assert t.iloc[:, 1].tolist() == ["< 0.1", "≈ 0", "0.8811"]
-    assert t.iloc[:, 2].tolist() == ["< 0.1", "—", "2.732"]
+    assert t.iloc[:, 1].tolist() == ["< 0.1", "≈ 0", "0.5123"]
+    assert t.iloc[:, 2].tolist() == ["< 0.1", "—", "3.142"]
     assert t.iloc[:, 3].tolist() == ["yes", "yes", "no"]
 
 
@@ -160,7 +163,7 @@ def test_closest_designs_table():
         "Distance $d$",
     ]
     first = t.iloc[0]
-    assert first["Objective"] == "min ν, γ ≤ 1.8244 (γ_p)"
+    assert first["Objective"] == f"min ν, γ ≤ {GAMMA_P:g} (γ_p)"
     assert (first["$\\|T_\\infty\\|_\\infty$"], first["$\\|T_2\\|_2$"]) == ("1.78", "1.19")
     assert (first["$z$(30 s) (m)"], first["Distance $d$"]) == ("0.957", "0.224")
 
@@ -175,7 +178,7 @@ def test_pareto_verdict_table():
     t = mixed_tables.pareto_verdict_table(_search(), pairs, NU_P)
     assert t["H∞ channel | H2 channel"].tolist() == ["z2+z3 | z1", "z1+z2+z3 | z1+z2+z3"]
     assert t.iloc[:, 1].tolist() == ["1.27", "3.09"]
-    assert t["Pure-H2 optimum"].tolist() == ["< 0.1", "2.732"]
+    assert t["Pure-H2 optimum"].tolist() == ["< 0.1", "3.142"]
     assert t["Paper's pair"].tolist() == [
         "achievable, not optimal",
         "unreachable: ν_p below the pure-H2 optimum",

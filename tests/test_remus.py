@@ -2,7 +2,6 @@
 
 import math
 
-import control as ct
 import numpy as np
 import pytest
 
@@ -127,15 +126,10 @@ def test_open_loop_is_unstable_with_prestero_coefficients():
 
 
 def _small_step_mismatch(fin_deg, duration=5.0):
-    veh = Remus100(1.0)
-    run = simulate_depth_change(Const(math.radians(fin_deg)), vehicle=veh, step=0.0, duration=duration)
-    out = np.asarray(ct.forced_response(linearise(veh), T=run.t, U=run.fin).outputs)  # actual fin as input
-    dz = run.depth - run.initial_depth
-    assert np.abs(dz).max() > 0  # the run really moved
-    return (
-        np.abs(dz - out[0]).max() / np.abs(out[0]).max(),
-        np.abs(run.pitch - out[1]).max() / np.abs(out[1]).max(),
-    )
+    from auvlib.remus import small_signal_check
+
+    c = small_signal_check(fin_deg=fin_deg, speed=1.0, duration=duration)
+    return c["depth_mismatch"], c["pitch_mismatch"]
 
 
 def test_nonlinear_small_fin_step_matches_linearisation():

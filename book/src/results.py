@@ -12,7 +12,7 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib import analysis, figures, robust, uncertainty
+from auvlib import analysis, chapter_tables, figures, robust, uncertainty
 from auvlib.digits import shown
 from auvlib.loops import loop_functions
 from auvlib.params import model_data, paper_values
@@ -155,7 +155,7 @@ fig = figures.sensitivity_magnitudes(
 )
 
 # %%
-styled(analysis.worst_sensitivity_table(mc, wc))
+styled(chapter_tables.worst_case_search_table(mc, wc))
 
 # %% [markdown]
 # The worst case found by optimisation is at least the largest of 2000 samples; the peak is again near
