@@ -242,10 +242,28 @@ def test_mdelta_evidence_is_computed_from_the_data():
 # --------------------------------------------------------------------------- uncertainty factors
 
 
+#: Slots of :meth:`Remus100._coefficients`: the fin moment M_uuδs U² and the fin heave force Z_uuδs U².
+MD, ZD = 16, 9
+
+
+@pytest.mark.parametrize("U", [1.0, 2.5])
+def test_mdelta_factor_scales_the_fin_moment_the_model_uses(U):
+    # the coefficient the equations of motion are integrated with, not a derived quantity
+    # with room for a loose tolerance: a factor left out fails by 20 %, a factor applied to
+    # the fin force as well fails on Z_uuδs
+    base, veh = Remus100(U), Remus100(U, factors={"Mdelta": 1.2})
+    assert veh.effective.Muuds == pytest.approx(1.2 * base.effective.Muuds, rel=1e-12)
+    assert veh._c[MD] == pytest.approx(1.2 * base._c[MD], rel=1e-12)
+    assert veh._c[ZD] == base._c[ZD]
+    assert [c for k, c in enumerate(veh._c) if k != MD] == [c for k, c in enumerate(base._c) if k != MD]
+    # and the linearisation takes it: B = M⁻¹ [Z_uuδs U², 1.2 M_uuδs U²]
+    i11, i12, i21, i22 = base._c[:4]
+    zd, md = base._c[ZD], 1.2 * base._c[MD]
+    np.testing.assert_allclose(linearise(veh).B[:2, 0], [i11 * zd + i12 * md, i21 * zd + i22 * md], rtol=1e-12, atol=0)
+
+
 def test_factors_scale_the_right_coefficients():
     base = linearise(1.0)
-    f = linearise(Remus100(1.0, factors={"Mdelta": 1.2}))
-    np.testing.assert_allclose(f.B[:2, 0], 1.2 * base.B[:2, 0] + 0 * base.B[:2, 0], rtol=0.2)
     p = remus_params()
     th = linearise(Remus100(1.0, factors={"Mtheta": 1.25})).A[1, 3] / base.A[1, 3]
     assert th == pytest.approx(1.25)
