@@ -721,6 +721,9 @@ def pid_gains(speed: float, pitch_limit_deg: float | None = None) -> PIDGains:
     ``outer_bandwidth`` (five times below the inner ω) and kzi = α_o ω_o kz puts the PI
     zero α_o = ``outer_integral_ratio`` times lower.  θ_ref is clipped at the pitch limit.
     """
+    from .validate import check_autopilot_speed
+
+    speed = check_autopilot_speed(speed)  # the gains scale as 1/U and 1/U²: U <= 0 flips or divides by 0
     cfg = autopilot_data()
     p = cfg["pid"]
     lim = math.radians(cfg["pitch_limit_deg"] if pitch_limit_deg is None else pitch_limit_deg)
@@ -1020,6 +1023,9 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1) -> StudyDesign:
 
     The whole loop is then checked on the full linearisation (:func:`cascade_check`).
     """
+    from .validate import check_autopilot_speed
+
+    speed = check_autopilot_speed(speed)  # before any synthesis: the weights scale with U
     return _study_design_cached(round(float(speed), 6), float(servo_tau))
 
 
@@ -1126,8 +1132,12 @@ def make_autopilot(
         none for a depth-error controller (paper, Design, file: "as it is"),
         ``"conditional"`` for the study's; ``False`` switches it off.
     """
-    if not (isinstance(dt, (int, float)) and math.isfinite(dt) and 0 < dt <= 1.0):
-        raise ParameterError(f"dt: expected a sample time 0 < dt <= 1 s, got {dt!r}")
+    from .validate import check_autopilot_speed, check_fin_limit_deg, check_sample_time
+
+    # before any design, with the messages of ``simulate --speed`` and ``--fin-limit``
+    speed = check_autopilot_speed(speed)
+    dt = check_sample_time(dt)
+    fin_limit_deg = check_fin_limit_deg(fin_limit_deg)
     fin = math.radians(float(fin_limit_deg))
     if fin_rate_deg_s is None:  # the REMUS 100 servo's default rate (data/remus100.json)
         fin_rate_deg_s = _remus().remus_data()["actuator"]["fin_rate_deg_s"]["value"]

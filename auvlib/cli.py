@@ -187,7 +187,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: Ranges of the ``simulate`` arguments: the speeds the study's designs are made for (and a
-#: margin), depth changes and disturbances a small AUV meets, runs of at most an hour.
+#: margin; the library's own range, :data:`auvlib.validate.AUTOPILOT_SPEED`), depth changes and
+#: disturbances a small AUV meets, runs of at most an hour.
 SIM_SPEED = (0.5, 4.0)
 SIM_MAX_STEP = 100.0
 SIM_MAX_MOMENT = 20.0
@@ -198,14 +199,8 @@ SIM_MAX_FIN = 45.0
 
 def _check_simulate_args(a) -> dict:
     """Every ``simulate`` argument, checked before the vehicle is built or a controller designed."""
-    from .validate import _finite_float, _show, check_count
-
-    def ranged(value, name, what, lo, hi, lo_open=False):
-        x = _finite_float(value, name, what)
-        if x < lo or (lo_open and x == lo) or x > hi:
-            left = "(" if lo_open else "["
-            raise ParameterError(f"{name}: must be in {left}{lo:g}, {hi:g}], got {_show(value)}")
-        return x
+    from .validate import _show, check_count
+    from .validate import check_range as ranged
 
     out = {
         "speed": ranged(a.speed, "speed", "a forward speed in m/s", *SIM_SPEED),

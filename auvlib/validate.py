@@ -51,6 +51,63 @@ def check_speed(speed) -> float:
     return u
 
 
+def check_range(value, name: str, what: str, lo: float, hi: float, lo_open: bool = False) -> float:
+    """A finite number in [lo, hi] (``(lo, hi]`` with ``lo_open``), as a float.
+
+    Parameters
+    ----------
+    value
+        The number, or a string of one (as typed on the command line).
+    name : str
+        The argument's name, the start of the message.
+    what : str
+        What the number is, for a value that is no number (``"a forward speed in m/s"``).
+    lo, hi : float
+        The bounds.
+    lo_open : bool
+        Exclude ``lo`` itself (a positive quantity).
+
+    Raises
+    ------
+    ParameterError
+        ``name: must be in [lo, hi], got value`` (or ``expected WHAT``, ``must be finite``).
+    """
+    x = _finite_float(value, name, what)
+    if x < lo or (lo_open and x == lo) or x > hi:
+        left = "(" if lo_open else "["
+        raise ParameterError(f"{name}: must be in {left}{lo:g}, {hi:g}], got {_show(value)}")
+    return x
+
+
+#: Speeds (m/s) the REMUS 100 autopilots of :mod:`auvlib.autopilot` are designed for: the paper's
+#: 1–4 m/s with a margin below.  The PID gains are scheduled as 1/U² and the study's weights scale
+#: with U, so U <= 0 gives negative gains or a division by zero, and much faster than the REMUS's
+#: top speed is no design question.  ``simulate --speed`` accepts the same range.
+AUTOPILOT_SPEED = (0.5, 4.0)
+
+#: Largest fin limit (deg) of an autopilot's own clip: beyond about 45° a stern plane stalls, and
+#: ``simulate --fin-limit`` accepts the same.
+MAX_FIN_LIMIT_DEG = 45.0
+
+#: Longest autopilot sample time (s): the study's loops cross over near 1 rad/s.
+MAX_SAMPLE_TIME = 1.0
+
+
+def check_autopilot_speed(speed) -> float:
+    """Forward speed (m/s) an autopilot is designed for: finite, in :data:`AUTOPILOT_SPEED`."""
+    return check_range(speed, "speed", "a forward speed in m/s", *AUTOPILOT_SPEED)
+
+
+def check_fin_limit_deg(value, name: str = "fin_limit_deg") -> float:
+    """Fin angle limit in degrees: finite, > 0 and at most :data:`MAX_FIN_LIMIT_DEG`."""
+    return check_range(value, name, "a fin limit in degrees", 0.0, MAX_FIN_LIMIT_DEG, lo_open=True)
+
+
+def check_sample_time(dt, name: str = "dt") -> float:
+    """Sample time in s: finite, > 0 and at most :data:`MAX_SAMPLE_TIME`."""
+    return check_range(dt, name, "a sample time in s", 0.0, MAX_SAMPLE_TIME, lo_open=True)
+
+
 #: Largest back-off γ/γ_opt accepted.  From about 10³ on the central controller is that of γ → ∞
 #: (the ‖S‖∞ of the design no longer changes in its fifth digit), and near 10²⁰⁰ SLICOT's Riccati
 #: solver overflows, which would read as "no controller" although one exists.
