@@ -8,6 +8,7 @@ chapters not re-run copied, and the browser check of the main book on the varian
 test, so that the variant is built once whatever worker runs it.
 """
 
+import importlib.util
 import json
 import os
 import re
@@ -22,6 +23,16 @@ from auvlib.digits import shown
 
 ROOT = Path(__file__).resolve().parents[1]
 RERUN = [sys.executable, str(ROOT / "tools" / "rerun.py")]
+
+
+def _rerun_module():
+    spec = importlib.util.spec_from_file_location("rerun_tool", ROOT / "tools" / "rerun.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+rerun_tool = _rerun_module()
 
 
 def _stdout(nb) -> str:
@@ -69,6 +80,107 @@ def test_bad_name(tmp_path):
     assert p.returncode == 2 and p.stderr.startswith("error: NAME:")
 
 
+# --------------------------------------------------------------------------- --out: never delete a stranger's folder
+
+
+def _other_folder(tmp_path):
+    """A folder that no re-run made: one file of someone's work."""
+    d = tmp_path / "mine"
+    d.mkdir()
+    (d / "thesis.tex").write_text("months of work")
+    return d
+
+
+def test_out_that_is_no_rerun_output_is_refused_and_kept(tmp_path):
+    d = _other_folder(tmp_path)
+    # valid parameters, so that only --out can stop the run (before any chapter runs)
+    p = subprocess.run([*RERUN, "w2", "--W2", "0.01", "--out", str(d)], capture_output=True, text=True, timeout=60)
+    assert p.returncode == 2, p.stderr
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("error: --out:") and "nothing was deleted" in lines[0], p.stderr
+    assert p.stdout == ""
+    assert sorted(q.name for q in d.iterdir()) == ["thesis.tex"]
+    assert (d / "thesis.tex").read_text() == "months of work"
+
+
+def test_which_out_folders_may_be_rebuilt(tmp_path):
+    check = rerun_tool.check_out_folder
+    assert check(tmp_path / "new") is None  # not there yet
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert check(empty) is None
+    earlier = tmp_path / "earlier"
+    (earlier / "book").mkdir(parents=True)
+    (earlier / rerun_tool.MARKER).write_text("")
+    assert check(earlier) is None
+    a_file = tmp_path / "f.txt"
+    a_file.write_text("x")
+    link = tmp_path / "link"
+    link.symlink_to(earlier)
+    for refused in (_other_folder(tmp_path), a_file, link, ROOT, ROOT / "book"):
+        msg = check(refused)
+        assert msg is not None and msg.startswith("--out: ") and "\n" not in msg, refused
+        assert "nothing was deleted" in msg
+    # a folder like a re-run's but without the marker (its book/ could be anyone's) is refused too
+    (tmp_path / "lookalike" / "book").mkdir(parents=True)
+    assert check(tmp_path / "lookalike") is not None
+
+
+def test_a_rerun_folder_is_marked_and_may_be_rebuilt(tmp_path, monkeypatch, capsys):
+    """Two runs into one --out, with the chapter runs and the book build stubbed (no notebook runs)."""
+    import subprocess as sp
+
+    class NoPool:
+        def __init__(self, *a):
+            pass
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *a):
+            return False
+
+        def map(self, *a):
+            return []
+
+    monkeypatch.setattr(rerun_tool, "ProcessPoolExecutor", NoPool)
+    monkeypatch.setattr(rerun_tool.subprocess, "run", lambda *a, **k: sp.CompletedProcess(a, 1))
+    out = tmp_path / "w2"
+    argv = ["w2", "--W2", "0.01", "--out", str(out), "--chapters", "results"]
+    assert rerun_tool.main(argv) == 1  # the stubbed book build "fails": the folder stays
+    assert (out / rerun_tool.MARKER).is_file()
+    (out / "stale.txt").write_text("from the first run")
+    assert rerun_tool.check_out_folder(out) is None
+    assert rerun_tool.main(argv) == 1
+    assert (out / rerun_tool.MARKER).is_file() and not (out / "stale.txt").exists()
+    capsys.readouterr()
+
+
+# --------------------------------------------------------------------------- banners
+
+
+def test_banners_of_a_partial_rerun():
+    from auvlib.study import StudyParameters
+
+    study = StudyParameters.from_values(W2="0.01")
+    pages = ["book/intro", "book/modelling", "book/results", "book/beyond", "book/robustness", "book/comparison"]
+    b = rerun_tool.page_banners(study, "w2", ("results", "comparison"), pages)
+    assert set(b) == set(pages)
+    differs = study.describe_differences()
+    assert differs == "W2 = 0.01 (paper: 0.001)"
+    for page in ("book/results", "book/comparison"):  # re-executed: the variant's design
+        assert "not the paper&#x27;s design" in b[page] or "not the paper's design" in b[page], b[page]
+        assert differs in b[page]
+    for page in ("book/beyond", "book/robustness", "book/modelling", "book/intro"):  # copied: the paper's
+        assert "shows the paper's design" in b[page], b[page]
+        assert differs not in b[page] and "not the paper" not in b[page], b[page]
+        assert 'href="results.html"' in b[page] and 'href="comparison.html"' in b[page]
+    # a full re-run: every design chapter carries the variant's banner
+    full = rerun_tool.page_banners(study, "w2", (*rerun_tool.DESIGN_CHAPTERS, "comparison"), pages)
+    assert all(differs in full[p] for p in ("book/results", "book/beyond", "book/robustness"))
+    assert differs not in full["book/modelling"]
+
+
 def test_rerun_variant(tmp_path):
     out = tmp_path / "w2"
     p = subprocess.run(
@@ -82,15 +194,26 @@ def test_rerun_variant(tmp_path):
     for chapter in ("results", "comparison"):
         assert re.search(rf"^rerun: {chapter}\s+\d+\.\d s$", p.stdout, re.MULTILINE), p.stdout
 
-    # the banner on every page (the root index.html only redirects)
+    # a banner on every page (the root index.html only redirects): the variant's on the pages
+    # re-run, the paper's design on the chapters copied
+    assert (out / rerun_tool.MARKER).is_file()
     pages = [q for q in (out / "html").rglob("*.html") if q.relative_to(out / "html").parts[0] != "_static"]
     assert len(pages) >= 10
+    seen = set()
     for page in pages:
         text = page.read_text(encoding="utf-8")
         if 'http-equiv="refresh"' in text.lower():
             continue
-        assert "not the paper&#39;s design" in text or "not the paper's design" in text, page
-        assert "W2 = 0.01 (paper: 0.001)" in text, page
+        banner = re.search(r'bd-header-announcement__content">(.*?)</div>', text, re.DOTALL)
+        assert banner, page
+        banner = banner.group(1)
+        if page.parent.name == "book" and page.stem in ("results", "comparison"):
+            assert "not the paper&#39;s design" in banner or "not the paper's design" in banner, page
+            assert "W2 = 0.01 (paper: 0.001)" in banner, page
+        elif page.parent.name == "book":
+            assert "shows the paper" in banner and "W2 = 0.01" not in banner, page
+        seen.add(page.stem)
+    assert {"results", "comparison", "beyond", "robustness", "modelling", "intro"} <= seen
 
     # the comparison page
     text = (out / "html" / "book" / "comparison.html").read_text(encoding="utf-8")

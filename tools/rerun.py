@@ -11,9 +11,15 @@ Usage: python tools/rerun.py NAME [--W1 EXPR] [--W2 EXPR] [--W3 EXPR] [--speed U
    parallel, one progress line per chapter with its time; the other chapters are copied
    with their stored outputs.
 3. A second Jupyter Book is built from there into ``_build/rerun/NAME/html/`` (``-W``, with
-   execution off), every page carrying a banner that names the parameters that differ.
+   execution off), every page carrying a banner (:func:`page_banners`): the re-executed
+   chapters and the comparison page name the parameters that differ; a chapter that was not
+   re-run (``--chapters``, or one that does not depend on the design) says that it shows the
+   paper's design.
 
-The main book in ``_build/html`` is not touched.
+The output folder gets a marker file (:data:`MARKER`) when it is created; an existing
+``--out`` is deleted and rebuilt only if it holds that marker (or is empty), so that a
+mistyped ``--out`` cannot delete a folder that is not an earlier re-run. The main book in
+``_build/html`` is not touched.
 """
 
 from __future__ import annotations
@@ -35,6 +41,8 @@ BUILD = ROOT / "_build" / "rerun"
 #: Chapters with a ``parameters`` cell, re-executed for the variant; the rest are copied.
 DESIGN_CHAPTERS = ("mixed_sensitivity", "results", "robustness", "mixed_h2hinf", "beyond", "reproduction")
 COMPARISON = "comparison"
+#: File that marks a folder as made by this script: only such a folder is deleted for a new run.
+MARKER = ".auvlib-rerun-output"
 
 
 def _parse(argv):
@@ -92,7 +100,30 @@ def _execute(name: str, src: Path, out: Path, parameters: dict) -> float:
     return dt
 
 
+def check_out_folder(out: Path) -> str | None:
+    """Why ``out`` must not be deleted for a new run, as one line naming ``--out``; None if it may.
+
+    It may if it does not exist, is an empty folder, or holds :data:`MARKER` (an earlier
+    re-run made it). Anything else (a file, a folder of other content, the repository
+    itself) is refused, since the run starts by deleting it.
+    """
+    shown = repr(str(out))
+    if not out.exists() and not out.is_symlink():
+        return None
+    if out.is_symlink():  # shutil.rmtree refuses a link, and what it points to is not ours to delete
+        return f"--out: {shown} is a symbolic link; nothing was deleted"
+    if not out.is_dir():
+        return f"--out: {shown} exists and is not a folder; nothing was deleted"
+    if (out / MARKER).is_file() or not any(out.iterdir()):
+        return None
+    return (
+        f"--out: {shown} is not empty and is no earlier re-run output (it has no {MARKER}); "
+        "nothing was deleted: choose another folder"
+    )
+
+
 def _banner(study, name: str) -> str:
+    """The banner of a page re-executed with the variant's parameters."""
     return (
         f'<b>Re-run "{html.escape(name)}":</b> not the paper\'s design. '
         + html.escape(study.describe_differences())
@@ -100,16 +131,73 @@ def _banner(study, name: str) -> str:
     )
 
 
-def _write_book(out: Path, study, name: str) -> None:
+def _paper_banner(name: str, executed) -> str:
+    """The banner of a chapter copied with its stored outputs: the paper's design, and where the variant is."""
+    where = ", ".join(f'<a href="{html.escape(c)}.html">{html.escape(c)}</a>' for c in executed)
+    return (
+        f'<b>Re-run "{html.escape(name)}":</b> this chapter was not re-run; it shows the paper\'s design. '
+        f"The re-run design is in: {where}."
+    )
+
+
+def page_banners(study, name: str, executed, pages) -> dict[str, str]:
+    """The banner of every page of the variant, by Sphinx page name (``"book/results"``).
+
+    Parameters
+    ----------
+    study : auvlib.study.StudyParameters
+        The variant's parameters.
+    name : str
+        The variant's NAME.
+    executed : sequence of str
+        Chapter stems executed with the variant's parameters (``--chapters`` and the
+        comparison page).
+    pages : sequence of str
+        Every page of the book, as ``book/STEM``.
+
+    Returns
+    -------
+    dict
+        ``{page: html}``: :func:`_banner` (the parameters that differ) for the executed
+        pages, :func:`_paper_banner` (the paper's design) for every other page, which
+        keeps the outputs of the main book.
+    """
+    executed = tuple(executed)
+    variant, paper = _banner(study, name), _paper_banner(name, executed)
+    return {p: variant if p.removeprefix("book/") in executed else paper for p in pages}
+
+
+def setup(app):
+    """Sphinx extension of the variant's book: the banner of each page from ``rerun_banners``.
+
+    The theme shows ``html.announcement`` on every page alike; this replaces it per page
+    (pages not in the mapping, such as the search page, keep the announcement).
+    """
+    app.add_config_value("rerun_banners", {}, "html", types=[dict])
+
+    def banner(app, pagename, templatename, context, doctree):
+        text = app.config.rerun_banners.get(pagename)
+        if text is not None:
+            context["theme_announcement"] = text
+
+    app.connect("html-page-context", banner)
+    return {"parallel_read_safe": True, "parallel_write_safe": True}
+
+
+def _write_book(out: Path, study, name: str, executed) -> None:
     cfg = yaml.safe_load((ROOT / "_config.yml").read_text())
     cfg["title"] = f"{cfg['title']} — re-run “{name}”"
     cfg["execute"]["execute_notebooks"] = "off"
     cfg["html"]["announcement"] = _banner(study, name)
-    (out / "_config.yml").write_text(yaml.safe_dump(cfg, allow_unicode=True, sort_keys=False))
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
     chapters = toc["chapters"]
     at = next((i for i, c in enumerate(chapters) if c.get("file") == "book/references"), len(chapters))
     chapters.insert(at, {"file": f"book/{COMPARISON}"})
+    # this file is also the Sphinx extension that puts each page's own banner in place of the announcement
+    pages = [toc["root"], *(c["file"] for c in chapters)]
+    cfg["sphinx"].setdefault("local_extensions", {})[Path(__file__).stem] = str(Path(__file__).resolve().parent)
+    cfg["sphinx"].setdefault("config", {})["rerun_banners"] = page_banners(study, name, executed, pages)
+    (out / "_config.yml").write_text(yaml.safe_dump(cfg, allow_unicode=True, sort_keys=False))
     (out / "_toc.yml").write_text(yaml.safe_dump(toc, allow_unicode=True, sort_keys=False))
     shutil.copytree(ROOT / "_ext", out / "_ext", ignore=shutil.ignore_patterns("__pycache__"))
     shutil.copytree(ROOT / "_static", out / "_static", ignore=shutil.ignore_patterns(".stamp"))
@@ -123,10 +211,19 @@ def main(argv=None) -> int:
         print(f"error: chapters: one or more of {', '.join(DESIGN_CHAPTERS)}", file=sys.stderr)
         return 2
     out = Path(a.out) if a.out else BUILD / a.name
+    refused = check_out_folder(out)
+    if refused:
+        print(f"error: {refused}", file=sys.stderr)
+        return 2
     t_start = time.perf_counter()
     if out.exists():
         shutil.rmtree(out)
-    (out / "book").mkdir(parents=True)
+    try:
+        (out / "book").mkdir(parents=True)
+    except OSError as e:
+        print(f"error: --out: cannot create {str(out)!r}: {e.strerror or e}", file=sys.stderr)
+        return 2
+    (out / MARKER).write_text("made by tools/rerun.py: deleted and rebuilt by the next re-run into this folder\n")
     print(f"rerun: {a.name}: {study.describe_differences() or 'the paper’s parameters'}", flush=True)
     for p in (ROOT / "book").iterdir():
         if p.suffix in (".md", ".ipynb", ".bib") and p.stem not in chapters + (COMPARISON,):
@@ -137,7 +234,7 @@ def main(argv=None) -> int:
     jobs.sort(key=lambda j: j[0] not in ("mixed_h2hinf", "robustness", "results"))
     with ProcessPoolExecutor(max(1, a.jobs)) as pool:
         list(pool.map(_execute, *zip(*jobs, strict=True), [parameters] * len(jobs)))
-    _write_book(out, study, a.name)
+    _write_book(out, study, a.name, (*chapters, COMPARISON))
     t0 = time.perf_counter()
     build = subprocess.run(
         [str(Path(sys.executable).parent / "jupyter-book"), "build", str(out), "-W", "-n", "--keep-going", "-q"]
