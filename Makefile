@@ -4,7 +4,8 @@
 #   make book    build the Jupyter Book into _build/html (open _build/html/index.html)
 #   make test    ruff + unit tests + notebook validation (nbval) + book build (-W)
 #                + headless-Chromium check of every built page
-#   make nbval-portable   nbval under three OpenBLAS kernels (a developer's check)
+#   make test-portable    unit tests + nbval under four OpenBLAS kernels (a developer's check)
+#   make nbval-portable   nbval alone under those kernels
 #   make lock    regenerate requirements.lock from a fresh venv (see the target below)
 #   make lint / make format / make clean / make distclean
 #
@@ -159,16 +160,34 @@ nbval: $(VENV_STAMP)
 	  rm -rf $(EXECUTED_DIR); mv $(EXECUTED_DIR).tmp $(EXECUTED_DIR); echo "$$h" > $(EXECUTED_DIR)/.inputs.sha256; \
 	fi
 
-# The stored outputs must hold whatever OpenBLAS kernel a reader's CPU selects. This runs
-# nbval under the native kernel and two others (a developer's command: the OpenBLAS
-# variables must not be changed in tests or CI). Each run names the kernel it used.
-PORTABLE_KERNELS ?= native Haswell Prescott
+# The verdicts and the stored outputs must hold whatever OpenBLAS kernel a reader's CPU
+# selects. test-portable runs the unit tests and nbval under the native kernel and under
+# Haswell, Prescott and Sandybridge (a developer's command: tests and CI never set the
+# OpenBLAS variables). A kernel this CPU cannot execute (SkylakeX needs AVX-512) is skipped
+# with one line; every other kernel must pass. nbval-portable is the notebooks alone.
+PORTABLE_KERNELS ?= native Haswell Prescott Sandybridge
+.PHONY: test-portable
+test-portable: $(VENV_STAMP)
+	@for k in $(PORTABLE_KERNELS); do \
+	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
+	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
+	  if ! "$${env[@]}" $(BIN)/python tools/openblas_kernel.py --check >/dev/null 2>&1; then \
+	    echo "== $$k: skipped, this CPU cannot execute the kernel"; continue; fi; \
+	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
+	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal tests \
+	    || { echo "test-portable: unit tests fail under kernel $$k"; exit 1; }; \
+	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
+	    || { echo "test-portable: stored outputs differ under kernel $$k"; exit 1; }; \
+	done; echo "test-portable: passed under $(PORTABLE_KERNELS) (less any skipped above)"
+
 nbval-portable: $(VENV_STAMP)
 	@for k in $(PORTABLE_KERNELS); do \
 	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
 	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
+	  if ! "$${env[@]}" $(BIN)/python tools/openblas_kernel.py --check >/dev/null 2>&1; then \
+	    echo "== $$k: skipped, this CPU cannot execute the kernel"; continue; fi; \
 	  echo "== nbval, OPENBLAS_CORETYPE=$$k, kernel in use: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
-	  "$${env[@]}" $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) book/ \
+	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
 	    || { echo "nbval-portable: stored outputs differ under kernel $$k"; exit 1; }; \
 	done
 

@@ -105,9 +105,13 @@ def regularise(G: ct.TransferFunction, shift: float = DEFAULT_SHIFT, warn: bool 
 def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_disturbance: float = 0.0) -> ct.StateSpace:
     """Generalised plant P for ``‖[W1 S; W2 KS; W3 T]‖∞ < γ`` (eq. 16–17).
 
-    W3 may be improper; W3·G is formed as one proper block so that it shares
-    the plant's dynamics, and the stacked realisation is reduced to a minimal
-    one (5 states for the paper's plant and weights).
+    W3 may be improper; z3 = W3·G u is read off the plant's own states (the
+    polynomial part of W3 acts on y and its derivatives, y⁽ʲ⁾ = C Aʲ x + C Aʲ⁻¹ B u,
+    which the plant's relative degree keeps free of derivatives of u; the strictly
+    proper rest of W3 is a block of its own driven by y).  So the plant's poles appear
+    once: the paper's plant and weights give 5 states, and a plant with an
+    integrator (eq. 10) keeps one integrator, never a second copy that is cancelled
+    only to rounding (whose survival in ``minreal`` would depend on the BLAS kernel).
 
     Parameters
     ----------
@@ -148,8 +152,10 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     W1s, W2s = ct.ss(weights.W1), ct.ss(weights.W2)
     blocks = [Gs, W1s, W2s]
     if use_w3:
-        W3G = ct.tf(np.polymul(W3num, G.num[0][0]), np.polymul(W3den, G.den[0][0]))
-        blocks.append(ct.ss(W3G))
+        q, rem = np.polydiv(W3num, W3den)  # W3 = q(s) + rem(s)/W3den(s)
+        rem = np.trim_zeros(np.atleast_1d(rem), "f")
+        if rem.size and np.any(rem != 0):
+            blocks.append(ct.ss(ct.tf(rem, W3den)))
     n = [b.nstates for b in blocks]
     N = sum(n)
     off = np.cumsum([0, *n])
@@ -161,7 +167,7 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     for i, b in enumerate(blocks):
         A[off[i] : off[i + 1], off[i] : off[i + 1]] = b.A
     iG, i1, i2 = slice(off[0], off[1]), slice(off[1], off[2]), slice(off[2], off[3])
-    # plant and W2 (and W3·G) are driven by u; W1 by e = w - G u
+    # plant and W2 are driven by u; W1 by e = w - G u
     B[iG, 1:2] = Gs.B
     B[i2, 1:2] = W2s.B
     A[i1, iG] = -W1s.B @ Gs.C
@@ -173,10 +179,21 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     C[1, i2] = W2s.C.ravel()
     D[1, 1] = W2s.D[0, 0]
     if use_w3:
-        i3 = slice(off[3], off[4])
-        B[i3, 1:2] = blocks[3].B
-        C[2, i3] = blocks[3].C.ravel()
-        D[2, 1] = blocks[3].D[0, 0]
+        Ag, Bg, Cg, Dg = (np.asarray(M, float) for M in (Gs.A, Gs.B, Gs.C, Gs.D))
+        # polynomial part: sum_j q_j y^(j), y^(j) = Cg Ag^j x + Cg Ag^(j-1) Bg u (j >= 1)
+        row, CAj = Dg[0, 0] * q[-1], Cg.copy()
+        c3 = q[-1] * Cg
+        for j in range(1, q.size):
+            row += q[-1 - j] * (CAj @ Bg).item()
+            CAj = CAj @ Ag
+            c3 = c3 + q[-1 - j] * CAj
+        C[2, iG] = c3.ravel()
+        D[2, 1] = row
+        if len(blocks) > 3:  # strictly proper rest of W3, driven by y = Cg x + Dg u
+            R, i3 = blocks[3], slice(off[3], off[4])
+            A[i3, iG] = R.B @ Cg
+            B[i3, 1:2] = R.B @ Dg
+            C[2, i3] = R.C.ravel()
     C[-1, iG] = -Gs.C.ravel()
     D[-1] = [1.0, -Gs.D[0, 0]]
     outputs = ["z1", "z2", "z3", "e"] if use_w3 else ["z1", "z2", "e"]

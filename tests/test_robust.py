@@ -190,8 +190,16 @@ def test_margin_brackets(Km, margin):
     # the slow pole (fin effectiveness → 0) is covered and is not the binding limit
     # ω = 0: the loop gain is −U b K(0), lost only when M_δs vanishes (δ1 = −1/r1)
     assert margin["fin_reversal_scale"] == pytest.approx(1 / box.ranges[0], rel=1e-12)
-    assert margin["mu_at_zero"] == pytest.approx(box.ranges[0], rel=1e-5)
-    assert margin["mu_at_zero"] >= box.ranges[0] * (1 - 1e-9)
+    # M(0) is rank one (only δ1 acts at ω = 0), so its exact real μ is Σ|M_ii|; the bound must not
+    # fall below the exact μ of the *computed* M(0). M(0) itself comes from a solve against the
+    # closed-loop state matrix (condition ≈ 1e11): its δ1 entry differs from r1 by ~1e-6 with a
+    # sign that depends on the BLAS kernel, so r1 is compared with a tolerance 100 times that.
+    M0 = freqresp_matrix(closed_loop_lft(Km), [0.0])[0]
+    assert np.linalg.svd(M0, compute_uv=False)[1] <= 1e-12 * np.abs(M0).max()  # rank one
+    exact_mu0 = float(np.abs(np.diag(M0)).sum())
+    assert margin["mu_at_zero"] >= exact_mu0 * (1 - 1e-9)
+    assert margin["mu_at_zero"] <= exact_mu0 * (1 + 1e-6)  # and the D,G scaling is tight there
+    assert exact_mu0 == pytest.approx(box.ranges[0], rel=1e-4)
     assert ex <= margin["slow_pole_margin"] <= margin["fin_reversal_scale"]
     assert margin["slow_pole_frequency"] <= 1e-2
 

@@ -1,5 +1,6 @@
 """python -m auvlib sweep: many verified designs, analysed in batches, locally or on Dask."""
 
+import inspect
 import json
 
 import numpy as np
@@ -92,12 +93,44 @@ def test_margin_matches_zero_exclusion(small):
 
 
 def test_failures_are_rows(capsys):
-    code, out, err = in_process(capsys, "sweep", "--W1-scale", "1e6", "--json")
+    """A request no controller can meet is a row with its error, never a stopped sweep.
+
+    W1 and W3 both scaled by 1e14: since |S| + |T| >= 1 at every frequency,
+    ‖[W1 S; W3 T]‖∞ >= max_ω |W1||W3|/(|W1| + |W3|), a bound of exact arithmetic that lies far
+    above the largest γ the search tries, so the row fails on every machine (a scale that is merely
+    large, such as 1e6 on W1, gives a design whose slow pole sits within round-off of zero).
+    """
+    from auvlib.params import study_defaults
+    from auvlib.synthesis import hinf_gamma_opt
+    from auvlib.weights import make_weights
+
+    scale = 1e14
+    base = study_defaults()
+    W = make_weights(
+        W1=f"{scale!r}*({base['W1']})", W2=base["W2"], W3=f"{scale!r}*({base['W3']})", plant_relative_degree=3
+    )
+    w = np.logspace(-3, 4, 400)
+    m1, m3 = (np.abs(np.asarray(F(1j * w), complex)).ravel() for F in (W.W1, W.W3))
+    lower_bound = np.max(m1 * m3 / (m1 + m3))
+    gamma_max = inspect.signature(hinf_gamma_opt).parameters["gamma_max"].default
+    assert lower_bound > 100 * gamma_max
+
+    code, out, err = in_process(capsys, "sweep", "--W1-scale", "1:1e14:2:log", "--W3-scale", "1:1e14:2:log", "--json")
     assert code == 0
     rows = json.loads(out)
-    assert len(rows) == 1 and set(REQUIRED) <= set(rows[0])
-    assert rows[0]["verified"] is False and rows[0]["error"]
-    assert "0 of 1 designs verified" in err
+    assert len(rows) == 4 and all(set(REQUIRED) <= set(r) for r in rows)
+    for r in rows:
+        assert r["verified"] == (r["error"] is None), r
+    failing = [r for r in rows if r["W1_scale"] == scale and r["W3_scale"] == scale]
+    assert len(failing) == 1 and failing[0]["verified"] is False and failing[0]["error"]
+    assert rows[0]["W1_scale"] == rows[0]["W3_scale"] == 1.0 and rows[0]["verified"] is True
+    verified = sum(r["verified"] for r in rows)
+    assert f"{verified} of 4 designs verified" in err
+
+
+def test_every_row_is_verified_exactly_when_it_has_no_error(small):
+    assert len(small) == 4
+    assert (small["verified"] == small["error"].isna()).all()
 
 
 def test_csv_and_json(capsys, tmp_path):

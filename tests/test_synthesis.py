@@ -66,13 +66,27 @@ def test_unregularised_plant_is_rejected_by_slicot():
 
 
 def test_at_optimum_controller_is_unusable(hinf):
-    """Just above γ_opt the central controller has a pole racing to -inf and the loop is lost."""
+    """Toward γ_opt the central controller has a pole racing to −∞, as 1/(γ/γ_opt − 1).
+
+    Asserted where it holds on every machine: for γ = γ_opt (1 + δ) with δ = 1e-1 … 1e-3, well
+    above the ~1e-5 to which γ_opt itself is known (see :func:`hinf_gamma_opt`), the fastest pole
+    grows by about ten per decade of δ; what happens closer to γ_opt is decided by round-off
+    (stable on one BLAS kernel, unstable on another), so it is not asserted.
+    """
     from auvlib.loops import loop_functions
 
-    K, _ = central_controller(hinf.P, hinf.gamma_opt * (1 + 1e-9))
-    fast = np.max(np.abs(np.linalg.eigvals(K.A)))
-    assert fast > 1e3 * verify_design(hinf).controller_fastest_pole
-    assert not loop_functions(hinf.plant, K).stable or fast > 1e7
+    deltas = (1e-1, 1e-2, 1e-3)
+    fast = []
+    for delta in deltas:
+        K, _ = central_controller(hinf.P, hinf.gamma_opt * (1 + delta))
+        fast.append(np.max(np.abs(np.linalg.eigvals(K.A))))
+        assert loop_functions(hinf.plant, K).stable
+    ratios = np.array(fast[1:]) / np.array(fast[:-1])
+    assert np.all((ratios > 5) & (ratios < 20)), ratios  # ∝ 1/δ
+    # the design's back-off (0.5 %) sits between: its pole is far slower than the one at δ = 1e-3
+    design_pole = verify_design(hinf).controller_fastest_pole
+    assert fast[1] < design_pole < fast[2]
+    assert fast[2] > 4 * design_pole
 
 
 def test_h2_matches_paper_and_python_control(h2, paper):
