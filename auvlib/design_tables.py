@@ -15,6 +15,7 @@ import pandas as pd
 from .digits import shown, sig
 from .norms import hinf_norm
 from .theory import decade, format_roots, output_injection_poles
+from .verify import NORM_ACCURACY, below_decision
 
 
 def weights_table(weights, G, speed: float):
@@ -111,11 +112,11 @@ def verification_table(design, verification, loops):
     """
     v = verification
     rows = [
-        ("closed loop internally stable (S, T, KS, GS)", "yes" if v.closed_loop_stable else "no"),
+        ("closed loop internally stable (S, T, KS, GS)", v.stability),
         ("slowest closed-loop pole (rad/s)", f"−{shown(abs(v.slowest_pole), 'fast')}"),
         ("$\\|[W_1S;\\ W_2KS;\\ W_3T]\\|_\\infty$", shown(v.hinf_norm)),
-        ("$\\|CL\\|_\\infty \\le \\gamma$ (to 0.1 %)", "yes" if v.norm_within_gamma else "no"),
-        ("$\\|CL\\|_\\infty < 1$ (eq. 16)", "yes" if v.hinf_norm < 1 else "no"),
+        ("$\\|CL\\|_\\infty \\le \\gamma$ (to 0.1 %)", v.norm_check or "—"),
+        ("$\\|CL\\|_\\infty < 1$ (eq. 16)", below_decision(v.hinf_norm, 1.0, NORM_ACCURACY)),
         ("$\\|S\\|_\\infty$", shown(hinf_norm(loops.S)[0])),
         ("$\\|T\\|_\\infty$", shown(hinf_norm(loops.T)[0])),
         ("$\\|KS\\|_\\infty$ (rad/m)", shown(hinf_norm(loops.KS)[0])),
@@ -153,7 +154,7 @@ def reduction_study(design, order: int, methods):
                 "Method": method,
                 "Order": Kr.nstates,
                 "$\\|K - K_r\\|_\\infty / \\|K\\|_\\infty$": shown(hinf_norm(K - Kr)[0] / nK),
-                "Loop stable": "yes" if vr.closed_loop_stable else "no",
+                "Loop stable": vr.stability,
                 "$\\|CL\\|_\\infty$": shown(vr.hinf_norm),
                 "$< 1$": "yes" if vr.hinf_norm < 1 else "no",
                 "$\\le \\gamma$": "yes" if vr.hinf_norm <= design.gamma * (1 + 1e-3) else "no",

@@ -138,9 +138,10 @@ def _design(point: SweepPoint, base: dict):
         return row, None
     row.update(gamma_opt=d.gamma_opt, gamma=d.gamma, verified=bool(v.ok), closed_loop_stable=bool(v.closed_loop_stable))
     if not v.ok:
-        failed = ["closed loop unstable"] if not v.closed_loop_stable else []
-        failed += ["‖CL‖∞ above γ"] if v.norm_within_gamma is False else []
-        row["error"] = "not verified: " + (", ".join(failed) or "see verify_design")
+        failed = {"no": ["closed loop unstable"], "undecided": ["a closed-loop pole within rounding of the jω-axis"]}
+        reasons = failed.get(v.stability, [])
+        reasons += {"no": ["‖CL‖∞ above γ"], "undecided": ["‖CL‖∞ within rounding of γ"]}.get(v.norm_check, [])
+        row["error"] = f"{v.status}: " + (", ".join(reasons) or "see verify_design")
     return row, d
 
 

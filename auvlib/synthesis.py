@@ -125,11 +125,23 @@ def _feasible(P, g):
         return False
 
 
+#: Relative accuracy of :func:`hinf_gamma_opt` whatever its ``rtol``: the feasibility test is decided
+#: by rounding near γ* (the central controller's fastest pole grows as 1/(γ/γ* − 1) and the
+#: X-Riccati condition estimate reaches 1e-10), so the γ where it changes moves between BLAS
+#: kernels and between equivalent realisations of P. Measured on the paper's problem: 2e-6 between
+#: OpenBLAS kernels, up to 2.6e-5 under orthogonal changes of P's coordinates.
+GAMMA_OPT_ACCURACY = 1e-4
+
+
 def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8) -> float:
     """Optimal H∞ level γ_opt of P by bisection on :func:`hinf_controller`.
 
-    Returns the smallest γ found feasible, within relative tolerance ``rtol``
-    of the infimum (the infimum itself is not attained by a usable controller).
+    Returns the smallest γ found feasible.  ``rtol`` is the width of the bisection's final
+    bracket around the γ at which the floating-point feasibility test changes; that γ lies
+    above the infimum γ* (not attained by a usable controller) by rounding-dependent amounts,
+    so the result is accurate only to :data:`GAMMA_OPT_ACCURACY` (relative), not to ``rtol``.
+    It is never below γ* by more than the test's 1 % norm slack allows, since below γ* SLICOT
+    finds no controller or the one it returns fails the closed-loop check.
 
     Raises
     ------

@@ -1,5 +1,6 @@
 """Synthesis checked against references not produced by the code under test."""
 
+import dataclasses
 import warnings
 
 import control as ct
@@ -276,3 +277,21 @@ def test_linear_simulation_path_matches_the_saturating_loop(hinf):
     loop = simulate_loop(hinf.K, fin_limit=1e300, **kw)  # a limit that never acts: the general loop
     for k in ("z", "theta", "u", "u_command"):
         assert np.allclose(fast[k], loop[k], rtol=1e-7, atol=1e-9 * np.max(np.abs(loop[k])))
+
+
+def test_gamma_opt_is_reproducible_to_its_stated_accuracy(hinf):
+    """Equivalent realisations of P round differently: γ_opt agrees to GAMMA_OPT_ACCURACY."""
+    from auvlib.synthesis import GAMMA_OPT_ACCURACY, hinf_gamma_opt
+
+    P = hinf.P
+    found = []
+    for seed in range(3):
+        Q = np.linalg.qr(np.random.default_rng(seed).standard_normal((P.nstates, P.nstates)))[0]
+        found.append(hinf_gamma_opt(ct.ss(Q.T @ P.A @ Q, Q.T @ P.B, P.C @ Q, P.D)))
+    spread = (max(found) - min(found)) / min(found)
+    assert spread < GAMMA_OPT_ACCURACY
+    assert abs(hinf.gamma_opt / np.median(found) - 1) < GAMMA_OPT_ACCURACY
+    # and a controller a decade of that accuracy above any of them is a verified controller of P
+    K, _ = central_controller(P, max(found) * (1 + 10 * GAMMA_OPT_ACCURACY))
+    v = verify_design(dataclasses.replace(hinf, K=K, gamma=max(found) * (1 + 10 * GAMMA_OPT_ACCURACY)))
+    assert v.ok
