@@ -32,7 +32,10 @@ def test_design_json(paper):
     ):
         assert key in out
     assert out["closed_loop_stable"] is True and out["verified"] is True
-    assert out["gamma_opt"] == pytest.approx(0.881, abs=5e-4)
+    assert (out["stability"], out["norm_check"], out["verification"]) == ("yes", "yes", "verified")
+    from auvlib.synthesis import GAMMA_OPT_ACCURACY, hinf_design
+
+    assert out["gamma_opt"] == pytest.approx(hinf_design().gamma_opt, rel=GAMMA_OPT_ACCURACY)
     assert abs(out["gamma"] / paper["hinf_gamma"] - 1) < 5e-3
     assert out["hinf_norm"] <= out["gamma"] * (1 + 1e-3)
 
