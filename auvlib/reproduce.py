@@ -791,7 +791,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
     holds = both(below(q["w1s_norm"], dist["bound"], _margin("disturbance_rejection") * dist["bound"]), stable)
     expl = {
         True: f"The design requirement holds: |W1 S| stays below {dist['bound']:g} at every frequency (its peak, "
-        f"{shown(q['w1s_norm'])}, is at {shown(q['w1s_frequency'], 'fast')} rad/s) and all four loop transfer "
+        f"{shown(q['w1s_norm'])}, is near {decade(q['w1s_frequency'])} rad/s) and all four loop transfer "
         "functions are stable.",
         False: f"The design requirement does not hold: ‖W1 S‖∞ = {shown(q['w1s_norm'])}"
         + (" with an unstable loop." if stable is False else f", not below {dist['bound']:g}."),
@@ -1163,3 +1163,38 @@ def explanations_from_rows(rows: list[dict]) -> str:
 def report_explanations(study: StudyParameters) -> str:
     """The report's explanations as Markdown prose: one paragraph per row, in the table's order."""
     return explanations_from_rows(rows_from_measurements(measurements(study)))
+
+
+def status_legend() -> str:
+    """The report's legend as Markdown: what each badge means, with the tolerances of ``data/``."""
+    rtol = {tolerance(k)["rtol"] for k in paper_values() if "rtol" in paper_values()[k].get("tolerance", {})}
+    rtol_text = " or ".join(_pct(x) for x in sorted(rtol))
+    return (
+        f"*Status*: {Status.REPRODUCED.symbol} **{Status.REPRODUCED}**: within the row's tolerance (a relative "
+        f"{rtol_text} for a printed number), or the reading of the claim holds; {Status.EXPLAINED.symbol} "
+        f"**{Status.EXPLAINED}**: differs, but within an explained band stated in `data/` with its reason; "
+        f"{Status.UNDECIDED.symbol} **{Status.UNDECIDED}**: the measured value lies within round-off of a threshold, "
+        f"so the verdict is not guessed; {Status.NOT_REPRODUCED.symbol} **{Status.NOT_REPRODUCED}**: the claim does "
+        "not hold for the design of this page. Every status is computed from the measured value, the paper's value "
+        "and the tolerance, never typed."
+    )
+
+
+def tolerance_table():
+    """The rules of the report, one row per claim: tolerance or margin, and the reason kept with it in ``data/``."""
+    import pandas as pd
+
+    rows = []
+    for key in ROW_ORDER:
+        if key in paper_values():
+            t = paper_values()[key]["tolerance"]
+            label = paper_values()[key]["label"]
+            values = ", ".join(f"{k} = {v:g}" for k, v in t.items() if isinstance(v, (int, float)))
+        else:
+            t = claims()[key]["margin"]
+            label = f"“{claims()[key]['quote']}”"
+            values = f"margin = {t['value']:g} {t['unit']}"
+        rows.append({"Claim": label[0].upper() + label[1:], "Tolerance": values or "—", "Reason": t["reason"]})
+    for name, r in _read_json("paper_values.json")["_round_off"].items():
+        rows.append({"Claim": f"round-off margin `{name}`", "Tolerance": f"{r['value']:g}", "Reason": r["reason"]})
+    return pd.DataFrame(rows)

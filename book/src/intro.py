@@ -33,9 +33,15 @@ styled_report(headline_table(paper_parameters()))
 #   $U = 1$ m/s with the weights of eq. 18. Its integrator sits on the $j\omega$-axis, which the
 #   Riccati solvers reject; the study shifts it to $-\varepsilon$ for synthesis and verifies every
 #   controller on the exact plant.
-# * The optimum $\gamma_\mathrm{opt}$ is slightly below the paper's γ; the paper's value is what a γ-iteration
-#   returns when it stops at a tolerance of about half a percent. The H2 (LQG) two norm reproduces.
-# * The paper's sensitivity peak "near 10² rad/s" does not reproduce: |S| peaks near 10 rad/s.
+
+# %% tags=hide-input
+from IPython.display import Markdown
+
+from auvlib.reproduce import headline_findings
+
+Markdown(headline_findings(paper_parameters()))
+
+# %% [markdown]
 # * With $W_2 = 0.001$ the paper's controller commands fin angles far beyond any stern plane, and
 #   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
 # * On a nonlinear model of the REMUS 100 (the vehicle Table 1 appears to come from: heave dynamics,

@@ -4,20 +4,20 @@
 # Every claim of the paper's Section 6 {cite}`nag_hinf_depth`, numbered or in words, against what this
 # study computes when this page is built. The paper's numbers come from `data/paper_values.json`; its
 # qualitative claims, quoted, and the measurable reading applied to each, from `data/claims.json`.
-# Nothing in the table is typed in.
-#
-# *Status*: ✔ **reproduced**: within 0.5 %, or the reading of the claim holds; ≈ **explained**:
-# differs, and the difference is understood and shown; ✘ **not reproduced**: the claim does not hold
-# for the paper's own design. The last column links to the section that computes the row. Symbols are
-# those of the {doc}`notation` page.
+# Nothing in the table is typed in: each status is decided from the measured value, the paper's value
+# and a tolerance kept in `data/` with its reason ({ref}`sec-report-rules`), and each sentence that states
+# a conclusion is chosen by that verdict. The last column links to the section that computes the row.
+# Symbols are those of the {doc}`notation` page.
 
 # %% tags=hide-input
 from IPython.display import Markdown
 
 from auvlib import errata
-from auvlib.reproduce import report_explanations, report_table, styled_report
+from auvlib.reproduce import report_explanations, report_table, status_legend, styled_report, tolerance_table
 from auvlib.study import PAPER, StudyParameters
 from auvlib.tables import styled
+
+Markdown(status_legend())
 
 
 # %% tags=parameters
@@ -60,6 +60,16 @@ styled(readings[["Claim", "Reading"]])
 
 # %%
 Markdown(report_explanations(study))
+
+# %% [markdown]
+# (sec-report-rules)=
+# ## The rules behind the statuses
+#
+# Each row's tolerance, and the round-off margins within which a measured value is too close to a
+# threshold to decide (`data/paper_values.json`, `data/claims.json`):
+
+# %%
+styled(tolerance_table(), wrap=("Reason",))
 
 # %% [markdown]
 # (sec-errata)=
