@@ -176,9 +176,13 @@ class DiscreteController:
         it drives the slow states to the opposite sign, which then take 1/|p| to unwind.
     aw_speed : float
         Threshold (rad/s) between slow and fast modes, see ``anti_windup``.
+    zone_speed : float, optional
+        Modes slower than this (rad/s; below ``aw_speed``) are the ones :meth:`update`'s
+        ``hold_slow`` holds (the integral action an integrator zone keeps out of a large
+        manoeuvre); default: all slow modes.
     """
 
-    def __init__(self, A, B, C, D, dt: float, method: str = "tustin", anti_windup=None, aw_speed=0.3):
+    def __init__(self, A, B, C, D, dt: float, method: str = "tustin", anti_windup=None, aw_speed=0.3, zone_speed=None):
         if anti_windup is True:
             anti_windup = "conditional"
         if anti_windup not in (None, False, "conditional", "observer"):
@@ -196,6 +200,14 @@ class DiscreteController:
         else:
             A2, B2, C2 = self.A_c, self.B_c, self.C_c
         k = self.n_slow
+        self.n_zone = k
+        if k and zone_speed is not None and zone_speed < aw_speed:
+            # the slowest modes (the integral action) first within the slow block: an integrator
+            # zone holds only those, the saturation test all slow modes
+            As, Bs, Cs, self.n_zone = split_slow_modes(A2[:k, :k], B2[:k], C2[:, :k], zone_speed)
+            A2 = la.block_diag(As, A2[k:, k:])
+            B2 = np.vstack([Bs, B2[k:]])
+            C2 = np.hstack([Cs, C2[:, k:]])
         if k:
             # discretise the two parts separately (block-diagonal: the same as discretising the whole)
             s = discretise(A2[:k, :k], B2[:k], C2[:, :k], np.zeros_like(self.D_c), dt, method)
@@ -254,9 +266,9 @@ class DiscreteController:
         np.dot(self._M, xy, out=x)
         k = self.n_slow
         excess = self._u - u_applied
-        if hold_slow and k:
-            x[:k] = xy[:k]
-        elif excess != 0.0 and k and self.L is None:
+        if hold_slow and self.n_zone:
+            x[: self.n_zone] = xy[: self.n_zone]
+        if excess != 0.0 and k and self.L is None:
             push = float(self.Cd_slow @ (x[:k] - xy[:k]))
             if push * excess > 0.0:  # the slow part would drive the output further into the limit
                 x[:k] = xy[:k]
@@ -444,8 +456,11 @@ class CascadeAutopilot(Autopilot):
         info=None,
         pitch_rate_limit=None,
         integral_zone=None,
+        speed=1.0,
+        zone_closing_speed=0.0,
     ):
         self.outer, self.inner, self.kq = outer, inner, float(kq)
+        self.speed, self.zone_closing_speed = float(speed), float(zone_closing_speed)
         self.integral_zone = None if integral_zone is None else float(integral_zone)
         self.pitch_rate_limit = None if pitch_rate_limit is None else float(pitch_rate_limit)
         self._th_ref = 0.0
@@ -478,7 +493,7 @@ class CascadeAutopilot(Autopilot):
             dth = self.pitch_rate_limit * self.dt
             th_ref = min(max(th_ref, self._th_ref - dth), self._th_ref + dth)
         self._th_ref = th_ref
-        self.outer.update(th_ref - th_ff, self.integral_zone is not None and abs(r - depth) > self.integral_zone)
+        self.outer.update(th_ref - th_ff, self._in_manoeuvre(r - depth, pitch))
         damp = self.kq * pitch_rate
         u = self.inner.output(th_ref - pitch) + damp
         us = _clip(u, self.fin_limit)
@@ -488,6 +503,18 @@ class CascadeAutopilot(Autopilot):
         self.inner.update(us - damp)
         self._u = us
         return us
+
+    def _in_manoeuvre(self, e: float, pitch: float) -> bool:
+        """Integrator zone: hold the depth loop's integral action while |e| exceeds the zone *and* the
+        vehicle is closing on the target (kinematic depth rate −U sin θ towards it above ``zone_speed``).
+
+        A standing error outside the zone (a disturbance the proportional part cannot remove) is
+        therefore still integrated away: only the manoeuvre itself is kept out of the integrator.
+        """
+        if self.integral_zone is None or abs(e) <= self.integral_zone:
+            return False
+        closing = -math.copysign(1.0, e) * self.speed * math.sin(pitch)
+        return closing > self.zone_closing_speed
 
     def describe(self):
         d = super().describe()
@@ -822,7 +849,11 @@ class StudyDesign:
     cascade : dict
         :func:`cascade_check` of the whole loop on the full REMUS linearisation.
     pitch_limit : float
-        Clip of θ_ref (rad).
+        Clip of θ_ref (rad): ``study.pitch_limit_deg``, lowered to
+        ``study.pitch_peak_deg / (1 + inner_overshoot)`` where the pitch loop overshoots more.
+    inner_overshoot : float
+        Overshoot of the closed pitch loop's linear step response θ_ref → θ (fraction), see
+        :func:`inner_step_overshoot`.
     descent_gain : float
         ż/θ_ref of the closed inner loop at DC (m/s per rad, negative: nose down dives), from
         the unreduced linearisation; the pitch feedforward is θ_ff = v_f / descent_gain.
@@ -839,15 +870,43 @@ class StudyDesign:
     outer_verification: object
     cascade: dict
     pitch_limit: float
+    inner_overshoot: float
     descent_gain: float
     trajectory_tau: float
     trajectory_offset: float
     servo_tau: float
 
     @property
-    def verified(self) -> bool:
+    def linear_checks_passed(self) -> bool:
         """Both syntheses verified (stable, norm within γ) and the full cascade stable on the linearisation."""
         return bool(self.inner_verification.ok and self.outer_verification.ok and self.cascade["stable"])
+
+    @property
+    def within_specified_speed_range(self) -> bool:
+        """Whether the design speed lies in :func:`specified_speed_range` (where the nonlinear runs meet the spec)."""
+        lo, hi = specified_speed_range()
+        return bool(lo <= self.speed <= hi)
+
+    @property
+    def verified(self) -> bool:
+        """The linear checks passed *and* the speed is one at which the nonlinear runs meet the specification.
+
+        Outside :func:`specified_speed_range` the linear checks can all pass while the
+        nonlinear runs overshoot and pitch beyond the limits (4 m/s), so such a design is not
+        called verified.
+        """
+        return self.linear_checks_passed and self.within_specified_speed_range
+
+
+def specified_speed_range() -> tuple[float, float]:
+    """Speeds (m/s) at which the study autopilot meets its specification on the nonlinear model.
+
+    ``data/autopilot.json`` ``study.specified_speed_range_m_s``: established by the nonlinear
+    runs of the chapter Beyond the paper (requirement runs and the across-speed table) and
+    asserted by ``tests/test_autopilot.py``.
+    """
+    lo, hi = autopilot_data()["study"]["specified_speed_range_m_s"]
+    return float(lo), float(hi)
 
 
 def verify_loop(design):
@@ -860,14 +919,14 @@ def verify_loop(design):
     GS are all stable.  In that case (only) the norm is recomputed on ``control.minreal``
     of the closed loop, and if that still holds the marginal mode, by a dense frequency sweep
     from 1e-4 to 1e3 rad/s (a lower bound, so the check is then slightly optimistic); the
-    stability verdict is always that of :func:`auvlib.loops.loop_functions`.
+    stability verdict is always that of :func:`auvlib.loops.loop_functions`. (The generalised
+    plant now keeps one copy of the integrator, :func:`auvlib.plant.mixed_sensitivity_plant`,
+    so this fallback is kept only for plants given in another realisation.)
     """
-    from dataclasses import replace
-
     import control as ct
 
     from .norms import hinf_norm, hinf_norm_sweep
-    from .verify import NORM_RTOL, verify_design
+    from .verify import verify_design, with_norm
 
     v = verify_design(design)
     if v.closed_loop_stable and not math.isfinite(v.hinf_norm):
@@ -875,9 +934,31 @@ def verify_loop(design):
         n, w = hinf_norm(cl)
         if not math.isfinite(n):  # a marginal copy of the integrator survives: a dense sweep off s = 0
             n, w = hinf_norm_sweep(cl, np.logspace(-4, 3, 6000))
-        within = None if design.gamma is None else bool(n <= design.gamma * (1.0 + NORM_RTOL))
-        v = replace(v, hinf_norm=float(n), hinf_frequency=float(w), norm_within_gamma=within)
+        v = with_norm(v, n, w)
     return v
+
+
+def inner_step_overshoot(speed, inner_K, kq, servo_tau=0.1, duration=None) -> float:
+    """Overshoot (fraction of the step, >= 0) of θ_ref → θ of the closed pitch loop, linear, unit step.
+
+    The rate-damped REMUS linearisation with the servo lag and the inner controller, simulated
+    exactly (ZOH of the step) for ``duration`` s (default 60/U: the slow tail of the loop's
+    integral action, which holds the peak at speed, is over by then).
+    """
+    A, B, C = damped_vehicle(speed, servo_tau, None, kq)
+    Acl, Bcl, Ccl = _close_inner(A, B, C, inner_K)
+    T = 60.0 / float(speed) if duration is None else float(duration)
+    n, h = Acl.shape[0], 0.01
+    M = np.zeros((n + 1, n + 1))
+    M[:n, :n], M[:n, n:] = Acl, Bcl
+    E = la.expm(M * h)
+    Ad, Bd = E[:n, :n], E[:n, n]
+    x, peak = np.zeros(n), 0.0
+    c = Ccl[1]
+    for _ in range(int(round(T / h))):
+        x = Ad @ x + Bd
+        peak = max(peak, float(c @ x))
+    return max(0.0, peak - 1.0)
 
 
 def descent_gain(speed, inner_K, kq, servo_tau=0.1, factors=None) -> float:
@@ -985,6 +1066,11 @@ def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
     outer = hinf_design(Go, Wo, backoff=backoff, rtol=1e-5, input_disturbance=float(st["outer"]["input_disturbance"]))
     outer = replace(outer, K=_minimal(outer.K))
     lim = math.radians(float(st.get("pitch_limit_deg", cfg["pitch_limit_deg"])))
+    overshoot = inner_step_overshoot(speed, inner.K, kq, servo_tau)
+    if st.get("pitch_peak_deg") is not None:
+        # the pitch loop overshoots a held pitch reference by its own step overshoot: limit the
+        # reference so that the peak stays at pitch_peak_deg (lower at speed, where the loop is less damped)
+        lim = min(lim, math.radians(float(st["pitch_peak_deg"])) / (1.0 + overshoot))
     g = descent_gain(speed, inner.K, kq, servo_tau)
     tr = st["trajectory"]
     tau = float(tr["tau_s"]) / (speed if tr.get("tau_speed_scaled", False) else 1.0)
@@ -997,6 +1083,7 @@ def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
         outer_verification=verify_loop(outer),
         cascade=cascade_check(speed, inner.K, outer.K, kq, servo_tau),
         pitch_limit=lim,
+        inner_overshoot=overshoot,
         descent_gain=g,
         trajectory_tau=tau,
         trajectory_offset=float(tr["offset_m"]) * (speed if tr.get("offset_speed_scaled", False) else 1.0),
@@ -1154,17 +1241,29 @@ def make_autopilot(
         aw_out = float(st.get("aw_speed_outer", 0.1))
         aw = "conditional" if anti_windup is None else (anti_windup or None)
         inner = DiscreteController(d.inner.K.A, d.inner.K.B, d.inner.K.C, d.inner.K.D, dt, m, aw, aw_in)
-        outer = DiscreteController(d.outer.K.A, d.outer.K.B, d.outer.K.C, d.outer.K.D, dt, m, aw, aw_out)
+        zs = st.get("integral_zone_speed")
+        zs = None if zs is None else float(zs)
+        outer = DiscreteController(d.outer.K.A, d.outer.K.B, d.outer.K.C, d.outer.K.D, dt, m, aw, aw_out, zs)
         lim = d.pitch_limit if pitch_limit_deg is None else math.radians(pitch_limit_deg)
         tau = d.trajectory_tau if trajectory_tau is None else float(trajectory_tau)
         traj = ReferenceTrajectory(tau, d.trajectory_offset, dt)
-        info = {"inner_gamma": d.inner.gamma, "outer_gamma": d.outer.gamma, "verified": d.verified}
+        lo, hi = specified_speed_range()
+        info = {
+            "inner_gamma": d.inner.gamma,
+            "outer_gamma": d.outer.gamma,
+            "verified": d.verified,
+            "linear_checks_passed": d.linear_checks_passed,
+            "within_specified_speed_range": d.within_specified_speed_range,
+            "specified_speed_min_m_s": lo,
+            "specified_speed_max_m_s": hi,
+        }
         ff = d.descent_gain if st["trajectory"].get("feedforward", False) else None
         prl = st.get("pitch_ref_rate_deg_s")
         prl = None if prl is None else math.radians(float(prl))
         iz = st.get("integral_zone_m")
         iz = None if iz is None else float(iz) * speed
-        return CascadeAutopilot(outer, inner, lim, fin, rate, traj, ff, dt, d.kq, info, prl, iz)
+        zc = float(st.get("integral_zone_closing", 0.0)) * speed
+        return CascadeAutopilot(outer, inner, lim, fin, rate, traj, ff, dt, d.kq, info, prl, iz, speed, zc)
     m = method or "zoh"
     if hasattr(kind, "K") and hasattr(kind, "method"):  # a Design
         return DepthErrorAutopilot(kind.K, dt, m, fin, anti_windup, kind=f"design:{kind.method}")

@@ -260,6 +260,12 @@ def simulate_summary(args: dict, metrics: dict, description: dict) -> dict:
     out["autopilot_details"] = {
         k: v for k, v in description.items() if isinstance(v, (int, float, str, bool)) or v is None
     }
+    if "within_specified_speed_range" in description:  # the study autopilot: its specification's speed range
+        out["within_specified_speed_range"] = bool(description["within_specified_speed_range"])
+        out["specified_speed_range_m_s"] = [
+            description["specified_speed_min_m_s"],
+            description["specified_speed_max_m_s"],
+        ]
     return out
 
 
@@ -282,6 +288,13 @@ def _run_simulate(a) -> int:
         seed=args["seed"],
     )
     summary = simulate_summary(args, step_metrics(res), ap.describe())
+    if summary.get("within_specified_speed_range") is False:
+        lo, hi = summary["specified_speed_range_m_s"]
+        print(
+            f"warning: speed: {args['speed']:g} m/s is outside {lo:g}-{hi:g} m/s, the range in which the study "
+            "autopilot meets its specification on the nonlinear model ('verified' is false)",
+            file=sys.stderr,
+        )
     if a.plot:
         try:
             plot_runs({str(args["autopilot"]): res}, a.plot)

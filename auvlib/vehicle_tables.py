@@ -321,44 +321,169 @@ def requirements() -> dict:
     return autopilot_data()["requirements"]
 
 
-def requirements_table(df, kind: str = "study", baseline: str = "pid"):
-    """Each requirement on the study autopilot, measured on the nonlinear runs of ``df``.
+def verdict_band() -> float:
+    """Relative band within which a requirement verdict is undecided (``data/autopilot.json``)."""
+    from .autopilot import autopilot_data
 
-    ``df`` is :func:`auvlib.autopilot.compare_autopilots` output. Rows: overshoot ≤ 5 %,
-    |θ| ≤ 30°, the settling limits of :func:`requirements`, and settling no later
-    than ``baseline``, for every run of ``kind``.
+    return float(autopilot_data()["verdict_band"]["relative"])
+
+
+def verdict(value: float, limit: float, band: float) -> str:
+    """✔, ✘ or "undecided": ``value`` against the upper ``limit``, with a relative ``band``.
+
+    ✔ when ``value`` clears the limit by more than ``band·|limit|``, ✘ when it exceeds it by
+    more than that (an infinite value, a run that never settles, is ✘), "undecided" in
+    between: there a round-off difference between machines could flip the answer.
+
+    Examples
+    --------
+    >>> verdict(38.0, 40.0, 0.01), verdict(40.2, 40.0, 0.01), verdict(41.0, 40.0, 0.01)
+    ('✔', 'undecided', '✘')
+    """
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "undecided"
+    if math.isinf(limit) and limit > 0:
+        return "✔" if not math.isinf(value) else "undecided"
+    margin = band * abs(limit)
+    if value < limit - margin:
+        return "✔"
+    if value > limit + margin:
+        return "✘"
+    return "undecided"
+
+
+def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid"):
+    """Every requirement on ``kind``, measured on its runs and on ``baseline``'s, with verdicts.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.autopilot.compare_autopilots` output with runs of both autopilots.
+    disturbed : pandas.DataFrame, optional
+        :func:`auvlib.autopilot.disturbance_table` output (rows of the disturbance requirement).
+    kind, baseline : str
+        The autopilot under test and the one it must settle no later than.
 
     Returns
     -------
     pandas.DataFrame
-        ``Run``, ``Requirement``, ``Measured``, ``Met``.
+        Numbers, not strings: ``requirement``, ``run``, ``limit``, ``unit``, ``study``,
+        ``baseline`` (measured values; NaN where the requirement has no baseline value) and
+        ``study verdict``, ``baseline verdict`` (:func:`verdict` with :func:`verdict_band`;
+        "—" where the requirement is not the baseline's: settling against itself).
+        Settling limits apply to the runs named in ``requirements()["settling_limits_s"]``,
+        the rest to every run.
     """
     spec = requirements()
+    band = verdict_band()
     limits = {(x["step_m"], x["speed_m_s"]): x["limit_s"] for x in spec["settling_limits_s"]}
     over, pitch = spec["max_overshoot_pct"], spec["max_pitch_deg"]
     rows = []
     runs = df[df["autopilot"] == kind]
     base = df[df["autopilot"] == baseline].set_index(["speed U (m/s)", "step (m)"])
+
+    def add(req, run, limit, unit, v, vb, base_applies=True):
+        rows.append(
+            {
+                "requirement": req,
+                "run": run,
+                "limit": float(limit),
+                "unit": unit,
+                "study": float(v),
+                "baseline": math.nan if vb is None else float(vb),
+                "study verdict": verdict(float(v), float(limit), band),
+                "baseline verdict": verdict(float(vb), float(limit), band) if base_applies and vb is not None else "—",
+            }
+        )
+
     for r in runs.to_dict("records"):
         U, step = r["speed U (m/s)"], r["step (m)"]
         run = f"{step:g} m at {U:g} m/s"
-        checks = [
-            (
-                f"overshoot ≤ {over:g} %",
-                f"{shown(r['overshoot (%)'], _RUN)} %",
-                r["overshoot (%)"] <= over,
-            ),
-            (f"|θ| ≤ {pitch:g}°", f"{shown(r['max |θ| (deg)'], _RUN)}°", r["max |θ| (deg)"] <= pitch),
-        ]
+        b = base.loc[(U, step)] if (U, step) in base.index else None
+        add("overshoot", run, over, "%", r["overshoot (%)"], None if b is None else b["overshoot (%)"])
+        add("max |θ|", run, pitch, "°", r["max |θ| (deg)"], None if b is None else b["max |θ| (deg)"])
         ts = r["settling 2 % (s)"]
         if (step, U) in limits:
-            limit = limits[(step, U)]
-            checks.append((f"settling ≤ {limit:g} s", _seconds(ts, " s"), ts <= limit))
-        if (U, step) in base.index:
-            tb = base.loc[(U, step), "settling 2 % (s)"]
-            checks.append((f"settling ≤ {baseline} ({_seconds(tb, ' s')})", _seconds(ts, " s"), ts <= tb))
-        rows += [{"Run": run, "Requirement": c, "Measured": m, "Met": "✔" if ok else "✘"} for c, m, ok in checks]
+            tb = None if b is None else b["settling 2 % (s)"]
+            add("settling 2 %", run, limits[(step, U)], "s", ts, tb)
+        if b is not None:
+            add(f"settling no later than {baseline}", run, b["settling 2 % (s)"], "s", ts, None, False)
+    if disturbed is not None:
+        lim = spec["max_disturbance_error_cm"]
+        dis = disturbed.set_index(["autopilot", "speed U (m/s)", "moment M_d (N m)"])["steady-state error (cm)"]
+        for r in disturbed[disturbed["autopilot"] == kind].to_dict("records"):
+            U, md = r["speed U (m/s)"], r["moment M_d (N m)"]
+            key = (baseline, U, md)
+            vb = abs(dis[key]) if key in dis.index else None
+            run = f"10 m at {U:g} m/s, M_d = {md:g} N m"
+            add("|steady-state error|", run, lim, "cm", abs(r["steady-state error (cm)"]), vb)
     return pd.DataFrame(rows)
+
+
+def _limit_text(r) -> str:
+    if r["requirement"].startswith("settling no later"):
+        return f"≤ {_seconds(r['limit'], ' s')}"
+    return f"≤ {r['limit']:g} {r['unit']}".replace(" °", "°")
+
+
+def requirements_table(verdicts, kind: str = "study", baseline: str = "pid"):
+    """The verdicts of :func:`requirement_verdicts` as the book shows them (no measured digits).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Requirement``, ``Run``, ``Limit``, and ``kind`` and ``baseline`` verdicts (✔, ✘,
+        undecided, or — where the requirement is not the baseline's). The settling time
+        against the baseline's is listed without the baseline's number: its digits differ
+        between machines, its verdict does not.
+    """
+    return pd.DataFrame(
+        {
+            "Requirement": verdicts["requirement"],
+            "Run": verdicts["run"],
+            "Limit": [
+                f"≤ {baseline}'s" if r["requirement"].startswith("settling no later") else _limit_text(r)
+                for r in verdicts.to_dict("records")
+            ],
+            kind: verdicts["study verdict"],
+            baseline: verdicts["baseline verdict"],
+        }
+    )
+
+
+def _measured(x: float, unit: str) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "—"
+    if unit == "s":
+        return _seconds(x, " s")
+    if unit == "cm":
+        return _small(x, 0.01, ceiling=100.0) + " cm"
+    return f"{shown(x, _RUN)} {unit}".replace(" °", "°")
+
+
+def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
+    """The measured values behind :func:`requirements_table` (digits of nonlinear runs: not portable)."""
+    return pd.DataFrame(
+        {
+            "Requirement": verdicts["requirement"],
+            "Run": verdicts["run"],
+            "Limit": [_limit_text(r) for r in verdicts.to_dict("records")],
+            f"{kind} measured": [_measured(r["study"], r["unit"]) for r in verdicts.to_dict("records")],
+            f"{baseline} measured": [_measured(r["baseline"], r["unit"]) for r in verdicts.to_dict("records")],
+        }
+    )
+
+
+def requirements_summary(verdicts, kind: str = "study") -> str:
+    """One sentence from the verdicts: whether ``kind`` meets its specification, and what fails if not."""
+    bad = verdicts[verdicts["study verdict"] != "✔"]
+    if bad.empty:
+        return (
+            f"The {kind} design meets its specification: every requirement holds on every run with "
+            f"more than the stated band of {100 * verdict_band():g} % of its limit."
+        )
+    items = [f"{r['requirement']} on {r['run']} ({r['study verdict']})" for r in bad.to_dict("records")]
+    return f"The {kind} design does not meet its specification: " + "; ".join(items) + "."
 
 
 def robust_nonlinear_display(df):

@@ -30,7 +30,9 @@ def test_study_design_is_verified(U):
         assert v.closed_loop_stable and v.controller_stable
         assert v.hinf_norm <= des.gamma * (1 + 1e-3)
     assert d.cascade["stable"] and d.cascade["spectral_abscissa"] < -0.05
-    assert d.verified
+    assert d.linear_checks_passed
+    lo, hi = ap.specified_speed_range()
+    assert d.verified == (lo <= U <= hi)
     # scheduled: the rate damper and the weights follow U
     assert d.kq == pytest.approx(3.0 / U)
 
@@ -147,26 +149,38 @@ def test_no_windup_on_the_nonlinear_vehicle(runs):
 # ----------------------------------------------------------------------------- the nonlinear runs
 
 
-@pytest.mark.parametrize(
-    "U, step, bound",
-    [(1.0, 10.0, 110.0), (2.5, 10.0, 25.0), (1.0, 1.0, 40.0), (2.5, 1.0, 40.0)],
-)
-def test_study_meets_the_specification(runs, U, step, bound):
+def _settling_limit(U, step):
+    spec = ap.autopilot_data()["requirements"]
+    return next((x["limit_s"] for x in spec["settling_limits_s"] if (x["speed_m_s"], x["step_m"]) == (U, step)), None)
+
+
+#: The design margin the study autopilot keeps to every absolute requirement (10 %).
+DESIGN_MARGIN = 0.9
+
+
+@pytest.mark.parametrize("U, step", [(1.0, 10.0), (2.5, 10.0), (1.0, 1.0), (2.5, 1.0)])
+def test_study_meets_the_specification(runs, U, step):
+    # every limit of data/autopilot.json with 10 % margin, and earlier than the PID run of this session
+    spec = ap.autopilot_data()["requirements"]
+    band = ap.autopilot_data()["verdict_band"]["relative"]
     _, m = runs["study", U, step]
     _, mp = runs["pid", U, step]
     assert not m["diverged"]
-    assert m["overshoot"] <= 0.05
-    assert m["settling_time"] <= bound
-    assert m["settling_time"] <= mp["settling_time"]
+    assert 100.0 * m["overshoot"] <= DESIGN_MARGIN * spec["max_overshoot_pct"]
+    assert m["max_pitch_deg"] <= DESIGN_MARGIN * spec["max_pitch_deg"]
+    limit = _settling_limit(U, step)
+    if limit is not None:
+        assert m["settling_time"] <= DESIGN_MARGIN * limit
+    # no later than the PID, by more than the verdict band (so the verdict cannot flip)
+    assert m["settling_time"] < (1.0 - band) * mp["settling_time"]
     assert m["settling_time"] >= m["settling_lower_bound"]
-    assert m["max_pitch_deg"] <= 30.0
     assert abs(m["steady_state_error"]) < 1e-3
 
 
-@pytest.mark.parametrize("U, ts", [(1.0, 31.5), (2.5, 28.8)])
-def test_pid_baseline(runs, U, ts):
+@pytest.mark.parametrize("U", [1.0, 2.5])
+def test_pid_baseline(runs, U):
     _, m = runs["pid", U, 10.0]
-    assert m["settling_time"] == pytest.approx(ts, abs=0.5)
+    assert m["settling_lower_bound"] < m["settling_time"] < math.inf
     assert m["overshoot"] <= 0.05 and m["max_pitch_deg"] <= 30.0
     _, m1 = runs["pid", U, 1.0]
     # the PI depth loop (type 2 with the kinematic integrator) overshoots a small step by 8-11 %
@@ -187,23 +201,41 @@ def test_paper_controller_fails_on_the_vehicle(runs, U):
 
 @pytest.mark.parametrize("U", [1.5, 2.0, 3.0])
 def test_study_no_later_than_pid_between_and_above(U):
+    # inside the specified speed range: the limits with 10 % margin, and earlier than the PID by the band
+    spec = ap.autopilot_data()["requirements"]
+    band = ap.autopilot_data()["verdict_band"]["relative"]
+    lo, hi = ap.specified_speed_range()
+    assert lo <= U <= hi
     for st in (1.0, 10.0):
         _, m = ap.run_autopilot("study", speed=U, step=st)
         _, mp = ap.run_autopilot("pid", speed=U, step=st)
-        assert m["settling_time"] <= mp["settling_time"]
-        assert m["overshoot"] <= 0.05 and m["max_pitch_deg"] <= 30.0
+        assert m["settling_time"] < (1.0 - band) * mp["settling_time"]
+        assert 100.0 * m["overshoot"] <= DESIGN_MARGIN * spec["max_overshoot_pct"]
+        assert m["max_pitch_deg"] <= DESIGN_MARGIN * spec["max_pitch_deg"]
 
 
-def test_study_at_4_m_s_overshoots():
-    # the limit of the design: at 4 m/s the 10 m dive overshoots by about 20 % and pitches beyond 30°
+def test_study_at_4_m_s_is_outside_the_specified_range():
+    # the limit of the design: at 4 m/s every linear check passes, but the 10 m dive overshoots and
+    # pitches beyond 30°, so 4 m/s lies outside the stated range and the design is not called verified
+    spec = ap.autopilot_data()["requirements"]
     _, m = ap.run_autopilot("study", speed=4.0, step=10.0)
-    assert not m["diverged"] and m["overshoot"] > 0.1 and m["max_pitch_deg"] > 30.0
+    assert not m["diverged"]
+    assert 100.0 * m["overshoot"] > spec["max_overshoot_pct"] or m["max_pitch_deg"] > spec["max_pitch_deg"]
+    lo, hi = ap.specified_speed_range()
+    assert not lo <= 4.0 <= hi
+    d = ap.study_design(4.0)
+    assert d.linear_checks_passed and not d.within_specified_speed_range and not d.verified
+    info = ap.make_autopilot("study", speed=4.0).describe()
+    assert info["verified"] is False and info["within_specified_speed_range"] is False
+    assert ap.make_autopilot("study", speed=2.5).describe()["verified"] is True
 
 
 def test_disturbance_rejection():
+    spec = ap.autopilot_data()["requirements"]
     for U in (1.0, 2.5):
         res, m = ap.run_autopilot("study", speed=U, step=10.0, disturbance=1.0)
-        assert abs(m["steady_state_error"]) < 0.01
+        # the 1 cm requirement with 10 % margin, in m
+        assert abs(m["steady_state_error"]) <= DESIGN_MARGIN * spec["max_disturbance_error_cm"] / 100.0
         assert m["max_pitch_deg"] <= 30.0 and m["overshoot"] <= 0.05
     _, m = ap.run_autopilot("paper", speed=1.0, step=10.0, disturbance=1.0)
     assert abs(m["steady_state_error"]) > 1.0

@@ -40,18 +40,61 @@ def simulate(*args, timeout=120):
     return out
 
 
-@pytest.mark.parametrize("speed, limit, pid_settling", [("1", 110.0, 31.5), ("2.5", 25.0, 28.8)])
-def test_study_acceptance(speed, limit, pid_settling):
+@pytest.mark.parametrize("speed", ["1", "2.5"])
+def test_study_acceptance(speed):
+    from auvlib.autopilot import autopilot_data
+
+    data = autopilot_data()
+    spec, band = data["requirements"], data["verdict_band"]["relative"]
+    limit = next(
+        x["limit_s"] for x in spec["settling_limits_s"] if (x["speed_m_s"], x["step_m"]) == (float(speed), 10.0)
+    )
     out = simulate("--autopilot", "study", "--step", "10", "--speed", speed)
+    pid = simulate("--autopilot", "pid", "--step", "10", "--speed", speed)  # the baseline, run here
     assert out["speed"] == float(speed) and out["step"] == 10.0 and out["fin_limit_deg"] == 15.0
     assert out["diverged"] is False
     assert out["overshoot"] <= 0.05
     assert out["settling_lower_bound"] <= out["settling_time"] <= limit
-    assert out["settling_time"] <= pid_settling  # no later than the PID baseline (tests/test_autopilot.py)
+    assert out["settling_time"] < (1.0 - band) * pid["settling_time"]  # earlier than the PID, beyond the band
     assert out["max_pitch_deg"] <= 30.0
     assert out["max_fin_deg"] <= 15.0 + 1e-9 and out["time_at_fin_limit_s"] < 2.0
     assert abs(out["steady_state_error"]) < 0.01
     assert out["autopilot_details"]["verified"] is True
+    assert out["within_specified_speed_range"] is True
+    assert "within_specified_speed_range" not in pid
+
+
+def test_study_outside_the_specified_speed_range():
+    from auvlib.autopilot import specified_speed_range
+
+    lo, hi = specified_speed_range()
+    assert hi < 4.0
+    p = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "auvlib",
+            "simulate",
+            "--autopilot",
+            "study",
+            "--speed",
+            "4",
+            "--duration",
+            "60",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert p.returncode == 0
+    out = json.loads(p.stdout)
+    assert out["within_specified_speed_range"] is False
+    assert out["specified_speed_range_m_s"] == [lo, hi]
+    assert out["autopilot_details"]["verified"] is False
+    assert out["autopilot_details"]["linear_checks_passed"] is True
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("warning: speed:") and f"{hi:g}" in lines[0]
 
 
 @pytest.mark.parametrize("speed", ["1", "2.5"])

@@ -74,10 +74,31 @@ def test_run_tables_and_requirements_read_the_runs():
     t = vehicle_tables.run_table(df)
     assert list(t["Settling 2 % (s)"]) == ["30", "never"]
     assert list(t["Error at end (cm)"]) == ["< 0.1", "2.0"]
-    req = vehicle_tables.requirements_table(df)
-    assert set(req["Run"]) == {"10 m at 1 m/s"}
-    met = dict(zip(req["Requirement"], req["Met"], strict=True))
-    assert met["overshoot ≤ 5 %"] == "✔" and met["settling ≤ 110 s"] == "✔"
-    assert met["settling ≤ pid (never)"] == "✔"
-    bad = df.assign(**{"overshoot (%)": [6.0, 0.5]})
-    assert "✘" in set(vehicle_tables.requirements_table(bad)["Met"])
+    v = vehicle_tables.requirement_verdicts(df)
+    assert set(v["run"]) == {"10 m at 1 m/s"}
+    req = vehicle_tables.requirements_table(v)
+    assert list(req.columns) == ["Requirement", "Run", "Limit", "study", "pid"]
+    met = dict(zip(req["Requirement"], req["study"], strict=True))
+    assert met["overshoot"] == "✔" and met["settling 2 %"] == "✔"
+    assert met["settling no later than pid"] == "✔"  # the PID never settles
+    pid = dict(zip(req["Requirement"], req["pid"], strict=True))
+    assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than pid"] == "—"
+    assert "meets its specification" in vehicle_tables.requirements_summary(v)
+    # within the band of its limit a verdict is undecided, beyond it ✘; the summary names what fails
+    band = vehicle_tables.verdict_band()
+    edge = df.assign(**{"overshoot (%)": [5.0 * (1 + band / 2), 0.5]})
+    assert vehicle_tables.requirements_table(vehicle_tables.requirement_verdicts(edge))["study"].iloc[0] == "undecided"
+    bad = vehicle_tables.requirement_verdicts(df.assign(**{"overshoot (%)": [6.0, 0.5]}))
+    assert bad["study verdict"].iloc[0] == "✘"
+    assert "does not meet" in vehicle_tables.requirements_summary(
+        bad
+    ) and "overshoot" in vehicle_tables.requirements_summary(bad)
+    shown = vehicle_tables.requirements_measured(v)
+    assert shown["study measured"].iloc[0] == "1.0 %"
+
+
+def test_verdict_band():
+    from auvlib.vehicle_tables import verdict
+
+    assert verdict(38.0, 40.0, 0.01) == "✔" and verdict(42.0, 40.0, 0.01) == "✘"
+    assert verdict(40.3, 40.0, 0.01) == "undecided" and verdict(float("inf"), 40.0, 0.01) == "✘"
