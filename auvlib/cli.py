@@ -91,7 +91,12 @@ class _Parser(argparse.ArgumentParser):
         super().__init__(*args, **kwargs)
 
     def error(self, message):
-        raise ParameterError(message.replace("\n", " "))
+        message = message.replace("\n", " ")
+        if len(message) > 200:
+            # argparse quotes the whole value ("invalid choice: '…' (choose from ...)"): keep the line short
+            head, sep, tail = message.rpartition(" (choose from ")
+            message = f"{head[:120]}…{sep}{tail}" if sep else f"{message[:200]}…"
+        raise ParameterError(message)
 
 
 def _num(x):
@@ -317,7 +322,7 @@ def _check_design_args(a):
     speed = None if a.speed is None else check_speed(a.speed)
     backoff = None if a.backoff is None else check_backoff(a.backoff)
     shift = None if a.shift is None else check_shift(a.shift)
-    base = _load_weights(a.weights) if a.weights else {}
+    base = _load_weights(a.weights) if a.weights is not None else {}  # "" is a file name that does not exist
     given = {w: getattr(a, w) if getattr(a, w) is not None else base.get(w) for w in ("W1", "W2", "W3")}
     exprs = dict(zip(("W1", "W2", "W3"), _with_defaults(given["W1"], given["W2"], given["W3"]), strict=True))
     check_weights(exprs["W1"], exprs["W2"], exprs["W3"], plant_relative_degree=3)
@@ -326,7 +331,7 @@ def _check_design_args(a):
     mixed = None
     if a.method == "mixed":
         mixed = _check_mixed_args(a)
-    if a.export:
+    if a.export is not None:  # also "", which would otherwise be taken as no export
         _check_export_path(a.export)
     return speed, backoff, shift, exprs, mixed
 
@@ -349,6 +354,8 @@ def _check_export_path(path, option: str = "export") -> None:
     """Refuse an export file that cannot be written, before the synthesis rather than after it."""
     from .validate import _show
 
+    if not path.strip():
+        raise ParameterError(f"{option}: empty file name")
     if "\x00" in path:
         raise ParameterError(f"{option}: the file name contains a NUL character")
     target = os.path.abspath(path)
@@ -359,6 +366,16 @@ def _check_export_path(path, option: str = "export") -> None:
         raise ParameterError(f"{option}: folder {_show(folder)} does not exist")
     if not os.access(folder, os.W_OK) or (os.path.exists(target) and not os.access(target, os.W_OK)):
         raise ParameterError(f"{option}: {_show(path)} is not writable")
+    # os.access says yes to root for every path (also /proc/version, /sys/x): try to open it for
+    # appending, which neither truncates an existing file nor leaves a new one behind
+    existed = os.path.exists(target)
+    try:
+        with open(target, "a", encoding="utf-8"):
+            pass
+    except OSError as e:
+        raise ParameterError(f"{option}: {_show(path)} is not writable ({e.strerror or type(e).__name__})") from None
+    if not existed:
+        os.remove(target)
 
 
 def _check_mixed_args(a):
@@ -626,13 +643,14 @@ def _silence_stdout() -> None:
 
 def _check_sweep_args(a):
     """The grid, the base weights and the execution options, before any synthesis."""
+    from .errors import WeightError
     from .params import default_weight_expressions
-    from .sweep import grid, parse_axis
+    from .sweep import SweepPoint, grid, parse_axis
     from .validate import check_count, check_speed
     from .weights import check_weights
 
     base = dict(default_weight_expressions())
-    if a.weights:
+    if a.weights is not None:
         base.update({k: v for k, v in _load_weights(a.weights).items() if k in ("W1", "W3") and v is not None})
     W2 = parse_axis(a.W2 if a.W2 is not None else base["W2"], "W2")
     speeds = parse_axis(a.speed, "speed") if a.speed is not None else [1.0]
@@ -640,15 +658,43 @@ def _check_sweep_args(a):
         check_speed(U)
     points = grid(parse_axis(a.W1_scale, "W1-scale"), W2, parse_axis(a.W3_scale, "W3-scale"), speeds)
     for p in (points[0], points[-1]):
-        check_weights(**p.expressions(base), plant_relative_degree=3)
+        try:
+            check_weights(**p.expressions(base), plant_relative_degree=3)
+        except WeightError as e:
+            # a scale factor that spoils a valid weight (1e200 × W1 overflows) is the scale's fault
+            name = str(e).partition(":")[0]
+            scale = {"W1": p.W1_scale, "W3": p.W3_scale}.get(name)
+            if scale is None or scale == 1.0:
+                raise
+            check_weights(**SweepPoint(1.0, p.W2, 1.0, p.speed).expressions(base), plant_relative_degree=3)
+            raise WeightError(f"{name}-scale: {scale:g} × {name} gives {e}") from None
     workers = None if a.workers is None else check_count(a.workers, "workers", 1)
     if workers is not None and workers > 64:
-        raise ParameterError(f"workers: at most 64, got {workers}")
-    if a.scheduler is not None and not a.scheduler.strip():
-        raise ParameterError("scheduler: empty address")
-    if a.out:
+        from .validate import _show
+
+        raise ParameterError(f"workers: at most 64, got {_show(a.workers)}")
+    if a.scheduler is not None:
+        _check_scheduler(a.scheduler)
+    if a.out is not None:
         _check_export_path(a.out, "out")
     return points, base, workers
+
+
+#: A Dask scheduler address: ``[SCHEME://]HOST:PORT`` (host name, IPv4 or bracketed IPv6).
+_SCHEDULER = r"(?:(?:tcp|tls|ucx|ws|wss)://)?(?:[A-Za-z0-9](?:[A-Za-z0-9.-]{0,252})|\[[0-9A-Fa-f:.]+\]):([0-9]{1,5})"
+
+
+def _check_scheduler(address: str) -> None:
+    """Refuse a scheduler address that cannot be one, before Dask tries (and fails, or waits 30 s) to connect."""
+    import re
+
+    from .validate import _show
+
+    if not address.strip():
+        raise ParameterError("scheduler: empty address")
+    m = re.fullmatch(_SCHEDULER, address)
+    if m is None or not 1 <= int(m.group(1)) <= 65535:
+        raise ParameterError(f"scheduler: expected an address tcp://HOST:PORT (port 1-65535), got {_show(address)}")
 
 
 def _run_sweep(a) -> int:
