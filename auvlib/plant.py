@@ -105,13 +105,16 @@ def regularise(G: ct.TransferFunction, shift: float = DEFAULT_SHIFT, warn: bool 
 def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_disturbance: float = 0.0) -> ct.StateSpace:
     """Generalised plant P for ``‖[W1 S; W2 KS; W3 T]‖∞ < γ`` (eq. 16–17).
 
-    W3 may be improper; z3 = W3·G u is read off the plant's own states (the
-    polynomial part of W3 acts on y and its derivatives, y⁽ʲ⁾ = C Aʲ x + C Aʲ⁻¹ B u,
-    which the plant's relative degree keeps free of derivatives of u; the strictly
-    proper rest of W3 is a block of its own driven by y).  So the plant's poles appear
-    once: the paper's plant and weights give 5 states, and a plant with an
-    integrator (eq. 10) keeps one integrator, never a second copy that is cancelled
-    only to rounding (whose survival in ``minreal`` would depend on the BLAS kernel).
+    W3 may be improper.  For a plant with jω-axis poles (the exact depth plant's
+    integrator, eq. 10), z3 = W3·G u is read off the plant's own states: the polynomial
+    part of W3 acts on y and its derivatives, y⁽ʲ⁾ = C Aʲ x + C Aʲ⁻¹ B u, which the
+    plant's relative degree keeps free of derivatives of u, and the strictly proper rest
+    of W3 is a block of its own driven by y.  The integrator then appears once, never as
+    a second, marginal copy that only rounding cancels (whether ``minreal`` removes it
+    depends on the BLAS kernel, and a copy left in makes the closed loop's H∞ norm
+    infinite).  Otherwise (the regularised plant given to SLICOT) W3·G is formed as one
+    proper block; a duplicated stable pole is harmless and ``minreal`` removes it.
+    Either way the paper's plant and weights give 5 states.
 
     Parameters
     ----------
@@ -152,10 +155,14 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     W1s, W2s = ct.ss(weights.W1), ct.ss(weights.W2)
     blocks = [Gs, W1s, W2s]
     if use_w3:
-        q, rem = np.polydiv(W3num, W3den)  # W3 = q(s) + rem(s)/W3den(s)
-        rem = np.trim_zeros(np.atleast_1d(rem), "f")
-        if rem.size and np.any(rem != 0):
-            blocks.append(ct.ss(ct.tf(rem, W3den)))
+        shared = jomega_axis_poles(G).size > 0
+        if shared:
+            q, rem = np.polydiv(W3num, W3den)  # W3 = q(s) + rem(s)/W3den(s)
+            rem = np.trim_zeros(np.atleast_1d(rem), "f")
+            if rem.size and np.any(rem != 0):
+                blocks.append(ct.ss(ct.tf(rem, W3den)))
+        else:
+            blocks.append(ct.ss(ct.tf(np.polymul(W3num, G.num[0][0]), np.polymul(W3den, G.den[0][0]))))
     n = [b.nstates for b in blocks]
     N = sum(n)
     off = np.cumsum([0, *n])
@@ -178,7 +185,12 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     D[0] = [W1s.D[0, 0], -W1s.D[0, 0] * Gs.D[0, 0]]
     C[1, i2] = W2s.C.ravel()
     D[1, 1] = W2s.D[0, 0]
-    if use_w3:
+    if use_w3 and not shared:
+        i3 = slice(off[3], off[4])
+        B[i3, 1:2] = blocks[3].B
+        C[2, i3] = blocks[3].C.ravel()
+        D[2, 1] = blocks[3].D[0, 0]
+    elif use_w3:
         Ag, Bg, Cg, Dg = (np.asarray(M, float) for M in (Gs.A, Gs.B, Gs.C, Gs.D))
         # polynomial part: sum_j q_j y^(j), y^(j) = Cg Ag^j x + Cg Ag^(j-1) Bg u (j >= 1)
         row, CAj = Dg[0, 0] * q[-1], Cg.copy()
