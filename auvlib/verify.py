@@ -9,7 +9,7 @@ Every yes/no is decided with a stated margin, so that round-off cannot turn a ye
 a no between machines (BLAS kernels):
 
 * stability: each closed-loop pole λ_i must lie left of −b_i, with b_i =
-  :data:`ROUNDOFF_SAFETY` · n · eps · ‖A‖₂ / s_i, the first-order bound on the rounding
+  :data:`ROUNDOFF_SAFETY` · n · eps · ‖A‖₂ / s_i, a thousand times the first-order bound on the rounding
   error of an eigenvalue of A whose left and right eigenvectors meet at cosine s_i; a
   pole right of +b_i is unstable; a pole within ±b_i of the axis leaves the verdict
   *undecided* (a quantity that is zero in exact arithmetic, such as a mode cancelled
@@ -36,8 +36,10 @@ NORM_RTOL = 1e-3
 #: Relative accuracy of the measured ‖CL‖∞ (:func:`auvlib.norms.hinf_norm` bisects to 1e-9;
 #: the band is wider so that it also covers the realisation's rounding).
 NORM_ACCURACY = 1e-6
-#: Safety factor on the first-order eigenvalue error bound n·eps·‖A‖/s_i.
-ROUNDOFF_SAFETY = 100.0
+#: Safety factor on the first-order eigenvalue error bound n·eps·‖A‖/s_i: the slow, near-cancelled
+#: integrator pole of a design moves between BLAS kernels by up to about 100 such bounds (W1 × 4,
+#: W2 = 1e-4: −2.2e-5 against −6.2e-5 rad/s), so a pole must clear a thousand.
+ROUNDOFF_SAFETY = 1000.0
 
 YES, NO, UNDECIDED = "yes", "no", "undecided"
 

@@ -48,7 +48,7 @@ def test_the_paper_design_is_verified_with_margin(hinf):
     # the margins are real: the slowest pole clears its rounding band many times over
     lam, b = pole_roundoff(loop_functions(hinf.plant, hinf.K).A)
     k = np.argmax(lam.real)
-    assert -lam[k].real > 10 * b[k]
+    assert -lam[k].real > 5 * b[k]
     assert v.hinf_norm < v.gamma * (1 + NORM_RTOL) * (1 - 100 * NORM_ACCURACY)
 
 
