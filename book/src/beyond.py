@@ -318,10 +318,13 @@ Markdown(evidence["verdict"])
 #   each synthesised with the book's own routines at the vehicle's speed (gain scheduling by
 #   design point) with a plant-input disturbance channel, so that no controller cancels the plant's
 #   slow poles (the paper's defect): an inner loop from pitch error to fin, and an outer loop from
-#   depth error to a pitch reference limited to 24°. A first-order reference filter kept within
-#   2 m of the target removes the small-step overshoot of the double-integrating depth loop without
-#   slowing a large step. Anti-windup holds the controllers' slow modes while their output is
-#   limited and pushed further in. Weights and tuning are in `data/autopilot.json`.
+#   depth error to a limited pitch reference: the limit is lowered at speed by the pitch loop's own
+#   step overshoot, so that the pitch peak stays at a design value inside 30°. A first-order reference
+#   filter kept within 2 m of the target keeps a large step from being slowed; an integrator zone
+#   keeps the integral action of the double-integrating depth loop out of a manoeuvre (so a small
+#   step does not overshoot), but not out of a standing offset. Anti-windup holds the controllers'
+#   slow modes while their output is limited and pushed further in. Weights, tuning and the reason
+#   for each value are in `data/autopilot.json`.
 #
 # (sec-paper-on-vehicle)=
 # ### The paper's controller on the vehicle
@@ -428,25 +431,50 @@ styled(vehicle_tables.run_table(compared))
 
 # %% tags=nbval-ignore-output
 between = autopilot.compare_autopilots(
-    kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(10.0,)
+    kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(1.0, 10.0)
 )
-styled(vehicle_tables.run_table(between))
+outside = autopilot.compare_autopilots(kinds=("study", "pid"), speeds=(3.5, 4.0), steps=(10.0,))
+styled(vehicle_tables.run_table(pd.concat([between, outside])))
 
 # %% [markdown]
 # These runs are sensitive to the last bits of the arithmetic: the loop saturates, its servo is
 # rate limited and its anti-windup switches, so a difference in the 16th digit of a controller
 # matrix (LAPACK computes them a little differently under each OpenBLAS kernel) changes a
 # switching instant, and where a response grazes the 2 % band its settling time moves by
-# seconds. Under other kernels of the same machine the overshoots of these tables change by a
-# few tenths of a per cent and some settling times by up to 3 s. nbval does not compare these
-# tables, nor the two run tables above, for that reason; `tests/test_autopilot.py` asserts the
-# requirements on the same runs. The model, the evidence, the sampling and the linear robustness
-# tables do not switch and are compared.
+# seconds. The design keeps its responses away from that edge (overshoots well below the 2 %
+# band, see `data/autopilot.json`), but the printed digits of these tables still differ in the
+# last place between kernels, so nbval does not compare them, nor the two run tables above;
+# `tests/test_autopilot.py` asserts the requirements on the same runs. The model, the evidence,
+# the sampling and the linear robustness tables do not switch and are compared.
 #
-# The requirements on the study autopilot (`data/autopilot.json`), checked on these runs:
+# The requirements on the study autopilot (`data/autopilot.json`), checked on these runs and on
+# the disturbance runs below, for the study autopilot and the PID. A verdict is decided with a
+# stated band (`verdict_band` in `data/autopilot.json`): ✔ when the value clears its limit by
+# more than the band, ✘ when it exceeds it by more, "undecided" in between, so no verdict depends
+# on round-off. The verdicts (compared by nbval):
+
+# %%
+disturbed = autopilot.disturbance_table(moments=(0.5, 1.0))
+verdicts = vehicle_tables.requirement_verdicts(
+    pd.concat([compared, between]), disturbed=disturbed
+)
+styled(vehicle_tables.requirements_table(verdicts))
+
+# %% [markdown]
+# and the measured values behind them (not compared: their last digits are the kernel's):
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.requirements_table(pd.concat([compared, between])))
+styled(vehicle_tables.requirements_measured(verdicts))
+
+# %% tags=hide-input
+speed_lo, speed_hi = autopilot.specified_speed_range()
+Markdown(
+    vehicle_tables.requirements_summary(verdicts)
+    + f" The speed range in which it does so on the nonlinear model is {speed_lo:g} to "
+    f"{speed_hi:g} m/s (`data/autopilot.json`, from the runs above); outside it, at "
+    + " and ".join(f"{u:g}" for u in outside["speed U (m/s)"].unique())
+    + " m/s, the study design is not called verified, although its linear checks pass."
+)
 
 # %%
 #| name: fig-vehicle-25
@@ -459,11 +487,8 @@ runs_25 = {
 fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 
 # %% [markdown]
-# The study design meets its specification at every speed tested from 1 to 2.5 m/s and settles no
-# later than the PID baseline; on the 1 m steps it settles much earlier, because the PID's depth
-# integrator overshoots a small step. Some margins are thin: the 1 m change at 1 m/s settles just
-# inside its 40 s, so close that under another OpenBLAS kernel of the same machine it ends just
-# beyond it; and at 2 m/s the two are within a fraction of a second on the 10 m change.
+# On the 1 m steps the study design settles much earlier than the PID, because the PID's depth
+# integrator overshoots a small step (its ✘ on overshoot above).
 #
 # The hard-over bound here is far below the "about 80 s" one might expect from Table 1: on the REMUS
 # the Munk moment adds to the fin's, so a 15° fin holds about 34° of pitch at 1 m/s instead of
@@ -476,7 +501,6 @@ fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 # A constant pitch moment (a trim or buoyancy error) present from the start of a 10 m change:
 
 # %% tags=nbval-ignore-output
-disturbed = autopilot.disturbance_table(moments=(0.5, 1.0))
 styled(vehicle_tables.disturbance_display(disturbed))
 
 # %% [markdown]
@@ -520,8 +544,9 @@ styled(
 #   needs), well inside the 1 cm requirement.
 # * With depth noise at 2.5 m/s the study autopilot moves the fin far more than the PID (the ratio
 #   above): its loops are faster there.
-# * Its phase margin falls with speed as the Munk instability grows; above 3 m/s it overshoots and
-#   pitches beyond 30° on a 10 m change, while the PID, slower, still meets those two limits. A
-#   design for 3–4 m/s would need more pitch-rate damping or a lower depth bandwidth at speed.
+# * Its phase margin falls with speed as the Munk instability grows; above 3 m/s it leaves its
+#   margins, and at 4 m/s it overshoots and pitches beyond 30° on a 10 m change, while the PID,
+#   slower, still meets those two limits. A design for 3–4 m/s would need more pitch-rate damping
+#   or a lower depth bandwidth at speed.
 # * The outer loop's γ is above 1: its weights are not all met, and each design is verified against
 #   the γ it reached, not against 1.
