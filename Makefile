@@ -168,12 +168,15 @@ nbval: $(VENV_STAMP)
 PORTABLE_KERNELS ?= native Haswell Prescott Sandybridge
 .PHONY: test-portable
 test-portable: $(VENV_STAMP)
-	@for k in $(PORTABLE_KERNELS); do \
+	@seen=; for k in $(PORTABLE_KERNELS); do \
 	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
 	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
 	  if ! "$${env[@]}" $(BIN)/python tools/openblas_kernel.py --check >/dev/null 2>&1; then \
 	    echo "== $$k: skipped, this CPU cannot execute the kernel"; continue; fi; \
-	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
+	  used=$$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py); \
+	  case " $$seen " in *" $$used "*) echo "== $$k: skipped, it is $$used, already run"; continue;; esac; \
+	  seen="$$seen $$used"; \
+	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$used"; \
 	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal tests \
 	    || { echo "test-portable: unit tests fail under kernel $$k"; exit 1; }; \
 	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
