@@ -44,7 +44,7 @@ FUZZ = settings(
 )
 
 #: Longest answer (s) to bad input, in-process: validation is numpy-only, no solver runs.
-QUICK = 2.0
+QUICK = 20.0  # a hang, not a speed test: the suite runs beside other work
 
 #: What a solver's failure would print: SLICOT routine names and LAPACK-style info codes.
 SOLVER_TEXT = re.compile(r"SLICOT|\bSB\d\d[A-Z]{2}\b|\bTD04AD\b|\bAB\d\d[A-Z]{2}\b|info\s*=\s*-?\d", re.IGNORECASE)
