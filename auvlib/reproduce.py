@@ -220,18 +220,24 @@ def mixed_results(study: StudyParameters) -> dict:
     (30-s step values of the exactly stable searched designs) and ``front_pairs`` (the
     number of channel pairs whose trade-off front was computed at the paper's γ).
     """
-    from .mixed import paper_mixed_search, summarise_paper_search
+    from .mixed import paper_mixed_search
 
-    df = paper_mixed_search(study.plant(), study.weights())
-    out = summarise_paper_search(df)
-    out["step_values"] = [float(x) for x in df[df["exact_stable"].astype(bool)]["step_30s"]]
-    out["front_pairs"] = int((df["kind"] == "min_h2@paper").sum())
+    return mixed_summary(paper_mixed_search(study.plant(), study.weights()))
+
+
+def mixed_summary(search) -> dict:
+    """:func:`mixed_results` of a search already made (:func:`auvlib.mixed.paper_mixed_search`)."""
+    from .mixed import summarise_paper_search
+
+    out = summarise_paper_search(search)
+    out["step_values"] = [float(x) for x in search[search["exact_stable"].astype(bool)]["step_30s"]]
+    out["front_pairs"] = int((search["kind"] == "min_h2@paper").sum())
     return out
 
 
-def mixed_measurements(study: StudyParameters) -> dict:
-    """The numbers of :func:`mixed_results` that the mixed rows judge."""
-    m = mixed_results(study)
+def mixed_measurements(study: StudyParameters, search=None) -> dict:
+    """The numbers of :func:`mixed_results` (or of ``search``, when given) that the mixed rows judge."""
+    m = mixed_results(study) if search is None else mixed_summary(search)
     c = m["closest_measured"]
     return {
         "closest": {k: c[k] for k in ("hinf_channels", "h2_channels", "objective", "h2_norm", "hinf_norm", "step_30s")},
@@ -291,8 +297,11 @@ def closest_mixed_design(study: StudyParameters):
 
 
 @cache
-def qualitative_results(study: StudyParameters) -> dict:
+def qualitative_results(study: StudyParameters, with_mixed: bool = True) -> dict:
     """The measurements behind the qualitative rows (nominal steps, W1 S, fin bias, σ(S), pitch).
+
+    ``with_mixed=False`` leaves out the step of the closest mixed design (it needs the
+    mixed search of :func:`closest_mixed_design`), for a chapter that reads only the other rows.
 
     ``reversal_counts[name]`` counts the direction reversals of a step at the reading's
     swing minus, at and plus its margin (``data/claims.json``), so that a swing that
@@ -313,12 +322,14 @@ def qualitative_results(study: StudyParameters) -> dict:
     steps = {
         "hinf": closed_loop_step(hinf.K, plant, t_final=c["set_point_tracking"]["horizon_s"]),
         "h2": closed_loop_step(h2.K, plant, t_final=c["h2_oscillation"]["horizon_s"]),
-        "mixed": closed_loop_step(closest_mixed_design(study).K, plant, t_final=c["mixed_no_oscillation"]["horizon_s"]),
     }
+    if with_mixed:
+        K = closest_mixed_design(study).K
+        steps["mixed"] = closed_loop_step(K, plant, t_final=c["mixed_no_oscillation"]["horizon_s"])
     metrics = {k: step_metrics(s["t"], s["z"], s["u"]) for k, s in steps.items()}
     reading = {"hinf": "h2_oscillation", "h2": "h2_oscillation", "mixed": "mixed_no_oscillation"}
     reversals, counts = {}, {}
-    for k, claim in reading.items():
+    for k, claim in ((k, v) for k, v in reading.items() if k in steps):
         swing, margin = c[claim]["swing_pct"], c[claim]["margin"]["value"]
         reversals[k] = direction_reversals(steps[k]["z"], swing / 100)
         counts[k] = tuple(
@@ -356,9 +367,9 @@ def qualitative_results(study: StudyParameters) -> dict:
     }
 
 
-def claim_measurements(study: StudyParameters) -> dict:
+def claim_measurements(study: StudyParameters, with_mixed: bool = True) -> dict:
     """The numbers of :func:`qualitative_results` that the qualitative rows judge."""
-    q = qualitative_results(study)
+    q = qualitative_results(study, with_mixed)
     m = q["metrics"]
     return {
         "overshoot": {k: float(v.overshoot) for k, v in m.items()},
@@ -912,6 +923,8 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
+    if "mixed" not in counts:  # measured without the mixed search (claim_measurements(with_mixed=False))
+        return rows
     n_mixed = counts["mixed"][1]
     holds = _agreeing(counts["mixed"], counts["mixed"], lambda a, _: a == 0)
     closest = "The closest searched mixed design"
@@ -991,6 +1004,36 @@ def rows_from_measurements(m: dict) -> list[dict]:
             row["central_order"] = m["core"]["central_order"]
         out.append(row)
     return out
+
+
+def rows_for(study: StudyParameters, keys, mixed_search=None) -> dict:
+    """The report's rows ``keys``, measuring only what those rows need.
+
+    For the chapters that discuss a claim where they compute it: the status and the
+    sentence that states the conclusion are the report's, decided by the same numbers and
+    tolerances. The mixed rows take the chapter's own search (``mixed_search``) when given,
+    so that it is not made twice; ``mixed_no_oscillation`` is the report's alone (it needs
+    the closest mixed design recomputed).
+
+    Returns
+    -------
+    dict
+        ``key → row`` (``status``, ``explanation``, ``measured``, …).
+    """
+    keys = list(keys)
+    robust_keys = {"uncertain_loops_stable", "worst_sensitivity_peak_frequency"}
+    mixed_keys = {"mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value"}
+    m = measurements(study, robust=bool(robust_keys & set(keys)), mixed=False, qualitative=False)
+    if mixed_keys & set(keys):
+        m["mixed"] = mixed_measurements(study, mixed_search)
+    rows = {r["key"]: r for r in numbered_rows(m)}
+    if (set(keys) & set(claims())) - {"mixed_no_oscillation"}:
+        m["claims"] = claim_measurements(study, with_mixed=False)
+        rows.update(claim_rows(m))
+    missing = [k for k in keys if k not in rows]
+    if missing:
+        raise KeyError(f"rows_for: no row {missing} outside the full report (report_rows)")
+    return {k: rows[k] for k in keys}
 
 
 def report_rows(study: StudyParameters):

@@ -397,3 +397,26 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
     reproduce.robust_results.__wrapped__(study)
     K = reproduce.core_results(study)["hinf"].K
     assert seen == [(K, study.speed)] * 3
+
+
+def test_rows_for_a_chapter_are_the_reports_rows():
+    """The chapters' conclusion sentences (rows_for) are the report's, measured on less."""
+    from auvlib.reproduce import rows_for
+
+    keys = [
+        "sensitivity_peak_frequency",
+        "worst_sensitivity_peak_frequency",
+        "fig8_hump",
+        "h2_overshoot",
+        "h2_oscillation",
+        "mixed_h2_norm",
+        "mixed_step_final_value",
+    ]
+    study = paper_parameters()
+    rows = rows_for(study, keys)
+    full = reproduce.report_rows(study).set_index("key")
+    for k in keys:
+        assert rows[k]["status"] == full.loc[k, "status"], k
+        assert rows[k]["explanation"] == full.loc[k, "explanation"], k
+    with pytest.raises(KeyError, match="mixed_no_oscillation"):
+        rows_for(study, ["mixed_no_oscillation"])

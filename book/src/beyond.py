@@ -433,7 +433,9 @@ styled(vehicle_tables.run_table(compared))
 between = autopilot.compare_autopilots(
     kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(1.0, 10.0)
 )
-outside = autopilot.compare_autopilots(kinds=("study", "pid"), speeds=(3.5, 4.0), steps=(10.0,))
+outside = autopilot.compare_autopilots(
+    kinds=("study", "pid"), speeds=(3.5, 4.0), steps=(10.0,)
+)
 styled(vehicle_tables.run_table(pd.concat([between, outside])))
 
 # %% [markdown]

@@ -22,7 +22,9 @@ from IPython.display import Markdown
 from auvlib import analysis, figures, mixed, mixed_tables, params
 from auvlib.digits import shown
 from auvlib.model import depth_plane_ss
+from auvlib.reproduce import rows_for
 from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
+from auvlib.verdict import Status
 from auvlib.tables import styled
 
 # %% tags=parameters
@@ -264,14 +266,22 @@ Markdown(
     f"come{'s' if near == 1 else ''} within 0.05 m of the paper's {step_p:g} m."
 )
 
+# %% tags=hide-input
+# the verdicts are the reproduction report's rows, judged on this chapter's search
+verdicts = rows_for(
+    study,
+    ["mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value"],
+    mixed_search=search,
+)
+Markdown(
+    verdicts["mixed_h2_norm"]["explanation"]
+    + " "
+    + verdicts["mixed_hinf_norm"]["explanation"]
+    + " The LMI front is itself an upper bound on the best achievable trade-off. "
+    "These are rows of the {doc}`reproduction report <reproduction>`."
+)
+
 # %% [markdown]
-# No reading reproduces the paper's pair. The nearest design is *better* than the paper's on both norms.
-# For every channel pair, either the paper's two norm is below the H2 optimum of the H2 channel (no
-# controller has it), or the LMI optimum at $\gamma \le \gamma_p$ is below $\nu_p$, and the LMI front is
-# itself an upper bound on the best achievable trade-off. The paper calls its pair "optimal"; on none of
-# these readings is it (the {doc}`reproduction report <reproduction>` records this claim as not
-# reproduced).
-#
 # (sec-fig10)=
 # ## Fig. 10 — nominal step with the mixed H2/H∞ controller
 #
@@ -437,15 +447,30 @@ styled(mixed_tables.long_time_table(designs))
 # * The LMI synthesis is validated: for pure H∞ and pure H2 problems it reproduces the Riccati optima on the
 #   paper's plant and on a textbook plant (table above). That needed the disturbance-feedforward reduction
 #   and a pole disk: the LMIs as published stall well above the optimum on this plant.
-# * **The paper's mixed norms do not reproduce.** With an H2 channel that is the whole weighted stack (or
-#   $z_1$ with $z_2$ or $z_3$) the paper's two norm is below the H2 optimum, so no controller has it. On the
-#   other readings the paper's pair is achievable but not optimal: controllers with an infinity norm no larger
-#   and a smaller two norm exist ({numref}`fig-mixed-pareto`). The nearest design found is listed above; it
-#   is better than the paper's pair on both norms but still far from it. Readings outside the search (norms
-#   of unweighted loop functions, other weights, a reduced-order controller) were not tried.
-# * **Fig. 10 does not reproduce, and cannot.** With the paper's one-degree-of-freedom unity-feedback loop
-#   and its integrating plant, every stabilising controller gives a unit step that settles at exactly 1 m;
-#   the mixed controller closest to the paper's numbers overshoots and creeps towards 1 m like the H∞ and
-#   H2 controllers ({numref}`fig-mixed-step`, {numref}`fig-mixed-long-step`). A 1.5 m settling value would
-#   take an unstable loop (or a prefilter the paper does not mention). Both verdicts are rows of the
-#   {doc}`reproduction report <reproduction>`.
+
+# %% tags=hide-input
+norms = {verdicts[k]["status"] for k in ("mixed_h2_norm", "mixed_hinf_norm")}
+norm_words = (
+    "reproduce"
+    if norms == {Status.REPRODUCED}
+    else "do not reproduce"
+    if Status.NOT_REPRODUCED in norms
+    else "reproduce only within round-off of the tolerance (undecided)"
+)
+step_status = verdicts["mixed_step_final_value"]["status"]
+step_words = {
+    Status.REPRODUCED: "reproduces",
+    Status.NOT_REPRODUCED: "does not reproduce",
+}.get(step_status, "is undecided")
+Markdown(
+    f"* **The paper's mixed norms {norm_words}.** "
+    + verdicts["mixed_h2_norm"]["explanation"]
+    + " Readings outside the search (norms of unweighted loop functions, other "
+    "weights, a reduced-order controller) were not tried "
+    "({numref}`fig-mixed-pareto`).\n"
+    f"* **Fig. 10 {step_words}.** "
+    + verdicts["mixed_step_final_value"]["explanation"]
+    + " The closest mixed controller is drawn beside the H∞ and H2 ones in "
+    "{numref}`fig-mixed-step` and {numref}`fig-mixed-long-step`. Both verdicts are "
+    "rows of the {doc}`reproduction report <reproduction>`."
+)

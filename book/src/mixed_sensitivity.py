@@ -284,23 +284,20 @@ fig = figures.design_space_figure(
 
 # %% tags=hide-input
 verified = int(space["verified"].sum())
-undecided = int(space["error"].fillna("").str.startswith("undecided").sum())
 below_one = int((space["gamma_opt"] < 1).sum())
-smallest_W2 = space.loc[space["error"].fillna("").str.startswith("undecided"), "W2"]
-where = (
-    f" (all at the smallest $W_2$, {shown(space['W2'].min())})"
-    if undecided and (smallest_W2 == space["W2"].min()).all()
+undecided = space[space["error"].fillna("").str.startswith("undecided")]
+W2_lo, W2_hi = (shown(x) for x in (undecided["W2"].min(), undecided["W2"].max()))
+undecided_text = (
+    f"; {len(undecided)} have a closed-loop pole within a thousand rounding "
+    f"bounds of the jω-axis ($W_2$ from {W2_lo} to {W2_hi}), so their "
+    "stability is undecided and they are not verified"
+    if len(undecided)
     else ""
 )
 Markdown(
     f"{verified} of the {len(space)} designs are verified on the exact plant"
-    + (
-        f"; for {undecided}{where} a closed-loop pole lies within "
-        "a thousand rounding bounds of the jω-axis, so their stability is undecided (not verified)"
-        if undecided
-        else ""
-    )
-    + f"; $\\gamma_{{\\mathrm{{opt}}}} < 1$ for {below_one} of them."
+    f"{undecided_text}; "
+    f"$\\gamma_{{\\mathrm{{opt}}}} < 1$ for {below_one} of them."
 )
 
 # %% [markdown]

@@ -13,7 +13,13 @@
 from IPython.display import Markdown
 
 from auvlib import errata
-from auvlib.reproduce import report_explanations, report_table, status_legend, styled_report, tolerance_table
+from auvlib.reproduce import (
+    report_explanations,
+    report_table,
+    status_legend,
+    styled_report,
+    tolerance_table,
+)
 from auvlib.study import PAPER, StudyParameters
 from auvlib.tables import styled
 

@@ -16,7 +16,7 @@ from auvlib import analysis, chapter_tables, figures, robust, uncertainty
 from auvlib.digits import shown
 from auvlib.loops import loop_functions
 from auvlib.params import model_data, paper_values
-from auvlib.reproduce import core_results
+from auvlib.reproduce import core_results, rows_for
 from auvlib.study import PAPER, StudyParameters
 from auvlib.tables import styled
 
@@ -125,13 +125,22 @@ Markdown(
     f"{mark:g} rad/s, $|S| = {shown(res['S_at_paper_frequency'])}$."
 )
 
+# %% tags=hide-input
+# the conclusions are the reproduction report's, decided by the same numbers and tolerances
+why = rows_for(
+    study,
+    [
+        "sensitivity_peak_frequency",
+        "worst_sensitivity_peak_frequency",
+        "fig8_hump",
+        "h2_overshoot",
+        "h2_oscillation",
+    ],
+)
+why = {k: r["explanation"] for k, r in why.items()}
+Markdown(why["sensitivity_peak_frequency"])
+
 # %% [markdown]
-# The peak of $|S|$ is near 10 rad/s for every sample, not near $10^2$ rad/s, and it is a modest
-# resonance ($\|S\|_\infty$ below 2 for every sample), not a singularity. At $10^2$ rad/s
-# $|S| \approx 1$. What does peak near $10^2$ rad/s is the control sensitivity $KS$ (see the
-# {ref}`reproduction report <sec-report-why>`): the paper's plots were possibly of $KS$ or of the
-# weighted closed loop.
-#
 # (sec-fig7)=
 # ## Fig. 7 — worst-case sensitivity over the uncertainty box
 # *Paper:* the worst-case $|S|$ has the same peak near $10^2$ rad/s.
@@ -157,12 +166,15 @@ fig = figures.sensitivity_magnitudes(
 # %%
 styled(chapter_tables.worst_case_search_table(mc, wc))
 
+# %% tags=hide-input
+Markdown(
+    why["worst_sensitivity_peak_frequency"]
+    + " At low frequency $|S|$ levels off instead of falling towards zero: the "
+    "controller's zero at $-\\varepsilon$ cancels the integrator, so the loop has "
+    f"integral action only below about $\\varepsilon = {hinf.shift:g}$ rad/s."
+)
+
 # %% [markdown]
-# The worst case found by optimisation is at least the largest of 2000 samples; the peak is again near
-# 10 rad/s, not near $10^2$ rad/s. At low frequency $|S|$ levels off instead of falling towards zero:
-# the controller's zero at $-\varepsilon$ cancels the integrator, so the loop has integral action only
-# below about $10^{-4}$ rad/s.
-#
 # (sec-fig8)=
 # ## Fig. 8 — singular values of S and T
 # *Paper:* "a hump in the singular value plot of the sensitivity function at the same frequency"
@@ -175,11 +187,13 @@ styled(chapter_tables.worst_case_search_table(mc, wc))
 L = loop_functions(hinf.plant, hinf.K)
 fig = figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 
+# %% tags=hide-input
+Markdown(
+    "For a single-input single-output loop the singular values of "
+    "{numref}`fig-singular-values` are the magnitudes. " + why["fig8_hump"]
+)
+
 # %% [markdown]
-# For a single-input single-output loop the singular values are the magnitudes; the hump of $\sigma(S)$
-# in {numref}`fig-singular-values` is the same one as in Fig. 6, near 10 rad/s, where $\sigma(T)$ rolls
-# off. Between 30 and 300 rad/s $\sigma(S)$ tends monotonically to one: there is no hump there.
-#
 # (sec-fig9)=
 # ## Fig. 9 — the LQG (H2) controller
 # *Paper:* the two norm is 2.7298; the H2 design overshoots more and oscillates slightly before
@@ -205,10 +219,10 @@ Markdown(
 # %%
 styled(analysis.step_table({"H2 / LQG": step2, "H∞": step}))
 
+# %% tags=hide-input
+Markdown(why["h2_overshoot"] + " " + why["h2_oscillation"])
+
 # %% [markdown]
-# The H2 loop overshoots more than the H∞ loop and swings back below the set point before it creeps
-# towards it, as the paper says.
-#
 # (sec-fig10-results)=
 # ## Fig. 10 — the mixed H2/H∞ controller
 # The mixed design needs its own LMI machinery and a search over the paper's unstated channel
