@@ -13,6 +13,7 @@ import re
 import pandas as pd
 
 from .digits import shown
+from .verdict import below
 
 _TEX = {
     "Iyy": "I_{yy}",
@@ -340,16 +341,11 @@ def verdict(value: float, limit: float, band: float) -> str:
     >>> verdict(38.0, 40.0, 0.01), verdict(40.2, 40.0, 0.01), verdict(41.0, 40.0, 0.01)
     ('✔', 'undecided', '✘')
     """
-    if value is None or (isinstance(value, float) and math.isnan(value)):
+    if value is None:
         return "undecided"
     if math.isinf(limit) and limit > 0:
         return "✔" if not math.isinf(value) else "undecided"
-    margin = band * abs(limit)
-    if value < limit - margin:
-        return "✔"
-    if value > limit + margin:
-        return "✘"
-    return "undecided"
+    return {True: "✔", False: "✘", None: "undecided"}[below(value, limit, band * abs(limit))]
 
 
 def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid"):

@@ -30,6 +30,7 @@ import scipy.linalg as la
 
 from .loops import loop_functions
 from .norms import h2_norm, hinf_norm
+from .verdict import below
 
 #: Relative slack allowed between the measured ‖CL‖∞ and γ.
 NORM_RTOL = 1e-3
@@ -73,14 +74,11 @@ def stability_decision(A) -> str:
 
 
 def below_decision(value: float, limit: float, rtol: float) -> str:
-    """``value <= limit`` decided with a relative band ``rtol`` of ``limit`` on either side."""
-    if not np.isfinite(value):
-        return NO if value > 0 else YES
-    if value <= limit * (1.0 - rtol):
-        return YES
-    if value > limit * (1.0 + rtol):
-        return NO
-    return UNDECIDED
+    """``value <= limit`` decided with a relative band ``rtol`` of ``limit`` on either side.
+
+    :func:`auvlib.verdict.below` (the study's one margin rule) in this module's words.
+    """
+    return {True: YES, False: NO, None: UNDECIDED}[below(value, limit, rtol * abs(limit))]
 
 
 @dataclass(frozen=True)
