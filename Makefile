@@ -166,6 +166,8 @@ nbval: $(VENV_STAMP)
 # OpenBLAS variables). A kernel this CPU cannot execute (SkylakeX needs AVX-512) is skipped
 # with one line; every other kernel must pass. nbval-portable is the notebooks alone.
 PORTABLE_KERNELS ?= native Haswell Prescott Sandybridge
+# PORTABLE_UNIT=no leaves out the unit tests (that is nbval-portable).
+PORTABLE_UNIT ?= yes
 .PHONY: test-portable
 test-portable: $(VENV_STAMP)
 	@seen=; for k in $(PORTABLE_KERNELS); do \
@@ -177,22 +179,16 @@ test-portable: $(VENV_STAMP)
 	  case " $$seen " in *" $$used "*) echo "== $$k: skipped, it is $$used, already run"; continue;; esac; \
 	  seen="$$seen $$used"; \
 	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$used"; \
-	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal tests \
-	    || { echo "test-portable: unit tests fail under kernel $$k"; exit 1; }; \
+	  if [ "$(PORTABLE_UNIT)" = yes ]; then \
+	    "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal tests \
+	      || { echo "test-portable: unit tests fail under kernel $$k"; exit 1; }; \
+	  fi; \
 	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
 	    || { echo "test-portable: stored outputs differ under kernel $$k"; exit 1; }; \
 	done; echo "test-portable: passed under $(PORTABLE_KERNELS) (less any skipped above)"
 
-nbval-portable: $(VENV_STAMP)
-	@for k in $(PORTABLE_KERNELS); do \
-	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
-	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
-	  if ! "$${env[@]}" $(BIN)/python tools/openblas_kernel.py --check >/dev/null 2>&1; then \
-	    echo "== $$k: skipped, this CPU cannot execute the kernel"; continue; fi; \
-	  echo "== nbval, OPENBLAS_CORETYPE=$$k, kernel in use: $$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py)"; \
-	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
-	    || { echo "nbval-portable: stored outputs differ under kernel $$k"; exit 1; }; \
-	done
+nbval-portable:
+	@$(MAKE) --no-print-directory test-portable PORTABLE_UNIT=no
 
 # Opens every page of the already built book in headless Debian Chromium (/usr/bin/chromium).
 browser: sysdeps-test $(VENV_STAMP)
