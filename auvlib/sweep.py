@@ -72,7 +72,7 @@ def parse_axis(text, name: str) -> np.ndarray:
     if not (math.isfinite(lo) and math.isfinite(hi)) or lo <= 0 or hi < lo:
         raise ParameterError(f"{name}: needs 0 < LO <= HI (finite), got {str(text)[:40]!r}")
     if not 1 <= n <= 10_000:
-        raise ParameterError(f"{name}: N must be between 1 and 10000, got {n}")
+        raise ParameterError(f"{name}: N must be between 1 and 10000, got {str(parts[2])[:40]!r}")
     if n > 1 and lo == hi:
         raise ParameterError(f"{name}: LO = HI with N = {n} repeats one point")
     return np.geomspace(lo, hi, n) if log else np.linspace(lo, hi, n)

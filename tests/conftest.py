@@ -3,6 +3,12 @@ import warnings
 from pathlib import Path
 
 import pytest
+from hypothesis import settings
+
+#: Property tests draw the same examples on every machine and run (fixed seeds, no example
+#: database carried between runs): a failure is reproducible, not a lottery.
+settings.register_profile("reproducible", derandomize=True, database=None)
+settings.load_profile("reproducible")
 
 HERE = Path(__file__).resolve().parent
 

@@ -154,3 +154,9 @@ def test_dask_cluster_gives_the_local_result(small):
         )
     cols = ["gamma_opt", "overshoot", "sensitivity_peak", "robust_margin"]
     assert np.allclose(remote[cols].to_numpy(float), small[cols].to_numpy(float), rtol=1e-12)
+
+
+def test_a_huge_count_is_refused_in_one_short_line():
+    with pytest.raises(AuvlibInputError) as e:
+        parse_axis("1:2:" + "9" * 400, "W1-scale")
+    assert str(e.value).startswith("W1-scale: N must be between 1 and 10000") and len(str(e.value)) < 120
