@@ -1232,12 +1232,13 @@ def tolerance_table():
         if key in paper_values():
             t = paper_values()[key]["tolerance"]
             label = paper_values()[key]["label"]
-            values = ", ".join(f"{k} = {v:g}" for k, v in t.items() if isinstance(v, (int, float)))
+            values = ", ".join(f"{k.replace('_', ' ')} = {v:g}" for k, v in t.items() if isinstance(v, (int, float)))
         else:
             t = claims()[key]["margin"]
             label = f"“{claims()[key]['quote']}”"
             values = f"margin = {t['value']:g} {t['unit']}"
         rows.append({"Claim": label[0].upper() + label[1:], "Tolerance": values or "—", "Reason": t["reason"]})
     for name, r in _read_json("paper_values.json")["_round_off"].items():
-        rows.append({"Claim": f"round-off margin `{name}`", "Tolerance": f"{r['value']:g}", "Reason": r["reason"]})
+        claim = f"round-off margin: {name.replace('_', ' ')}"
+        rows.append({"Claim": claim, "Tolerance": f"{r['value']:g}", "Reason": r["reason"]})
     return pd.DataFrame(rows)

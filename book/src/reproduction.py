@@ -75,7 +75,7 @@ Markdown(report_explanations(study))
 # threshold to decide (`data/paper_values.json`, `data/claims.json`):
 
 # %%
-styled(tolerance_table(), wrap=("Reason",))
+styled(tolerance_table())
 
 # %% [markdown]
 # (sec-errata)=
