@@ -672,11 +672,12 @@ def _mixed_rows(mix):
     step_holds = below(abs(c["step_30s"] - paper_step), atol, margin)
     values = mix["step_values"]
     near = [v for v in values if below(abs(v - paper_step), atol, margin) is not False]
-    lo, hi = min(values), max(values)
+    # only the largest value is printed: the smallest belongs to a design whose slow pole sits at
+    # the regularised integrator, and its 30-s value moves in the second digit between BLAS kernels
     step_text = (
-        f"The closest design's step is at {shown(c['step_30s'], 'controller')} m after 30 s. The 30-s step "
-        f"values of all {len(values)} stable searched designs lie in "
-        f"[{'≈ 0' if lo < 1e-3 else shown(lo)}, {shown(hi)}]; "
+        f"The closest design's step is at {shown(c['step_30s'], 'controller')} m after 30 s. Of the "
+        f"30-s step values of all {len(values)} stable searched designs the largest is "
+        f"{shown(max(values))} m; "
         + (f"{len(near)} within" if near else "none is within")
         + f" {atol:g} m of the paper's {paper_step:g} m."
     )
