@@ -193,14 +193,27 @@ def step_metrics_table(designs: dict, steps: dict) -> pd.DataFrame:
     decade of the fastest closed-loop pole.
     """
     from .analysis import step_table
-    from .loops import loop_functions
 
     table = step_table(steps)
     table.insert(1, "Order", [designs[k].K.nstates for k in steps])
-    table["Fastest closed-loop pole, decade (rad/s)"] = [
-        bound(np.max(np.abs(loop_functions(designs[k].plant, designs[k].K).poles))) for k in steps
-    ]
+    table["Fastest closed-loop pole, decade (rad/s)"] = [_fastest_pole_text(designs[k]) for k in steps]
     return table
+
+
+def _fastest_pole_text(design) -> str:
+    """The fastest closed-loop pole as its decade; for an LMI design, the pole disk it lies in.
+
+    The LMI optimum leaves the recovered controller's fast dynamics free inside the pole disk:
+    the interior-point solution lands elsewhere under each BLAS kernel (the closest mixed design's
+    fastest pole: 106 rad/s under Haswell, 806 under Sandybridge), so only the disk is portable.
+    """
+    from .loops import loop_functions
+
+    fastest = float(np.max(np.abs(loop_functions(design.plant, design.K).poles)))
+    disk = getattr(design, "info", {}).get("pole_bound")
+    if disk and fastest <= disk:
+        return f"≤ {disk:.0e} (pole disk)"
+    return bound(fastest)
 
 
 def verdict(h2_optimum: float, h2_front: float, nu_p: float) -> str:

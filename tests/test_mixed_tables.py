@@ -212,3 +212,15 @@ def test_long_time_table(designs):
     z30 = t["$z$(30 s) (m)"].astype(float)
     assert ((z30 > 0.8) & (z30 < 1.0)).all()
     assert (abs(z30 - t["Regularised $T(0)$"].astype(float)) < 2e-3).all()
+
+
+def test_an_lmi_design_shows_its_pole_disk(designs):
+    import dataclasses
+
+    d = designs["H∞"]
+    plant = depth_plane_ss(speed=PAPER.speed)
+    steps = {"lmi": analysis.closed_loop_step(d.K, plant)}
+    inside = {"lmi": dataclasses.replace(d, info={"pole_bound": 1e4})}
+    outside = {"lmi": dataclasses.replace(d, info={"pole_bound": 1e2})}  # a disk the loop does not respect
+    assert mixed_tables.step_metrics_table(inside, steps).iloc[0, -1] == "≤ 1e+04 (pole disk)"
+    assert mixed_tables.step_metrics_table(outside, steps).iloc[0, -1].startswith("~1e+")
