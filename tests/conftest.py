@@ -6,8 +6,9 @@ import pytest
 from hypothesis import settings
 
 #: Property tests draw the same examples on every machine and run (fixed seeds, no example
-#: database carried between runs): a failure is reproducible, not a lottery.
-settings.register_profile("reproducible", derandomize=True, database=None)
+#: database carried between runs), and no per-example deadline (timing belongs in benchmarks;
+#: a loaded machine exceeded the default 200 ms): a failure is reproducible, not a lottery.
+settings.register_profile("reproducible", derandomize=True, database=None, deadline=None)
 settings.load_profile("reproducible")
 
 HERE = Path(__file__).resolve().parent
