@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import os
 import re
+import time
 from pathlib import Path
 from urllib.parse import urljoin, urlsplit
 
@@ -135,8 +136,11 @@ class PageRecorder:
         self.failed: list[str] = []
         self.bad_status: list[str] = []
         self.js_errors: list[str] = []
+        self.pending: dict = {}  # request -> url, from "request" to "requestfinished"/"requestfailed"
+        self.last_activity = time.monotonic()
         context.route("**/*", self._route)
-        page.on("request", lambda r: self.requests.append(r.url))
+        page.on("request", self._started)
+        page.on("requestfinished", self._done)
         page.on("requestfailed", self._failed)
         page.on("response", self._response)
         page.on("pageerror", lambda e: self.js_errors.append(str(e)))
@@ -155,7 +159,30 @@ class PageRecorder:
         else:
             route.abort("blockedbyclient")
 
+    def _started(self, request):
+        self.requests.append(request.url)
+        self.pending[request] = request.url
+        self.last_activity = time.monotonic()
+
+    def _done(self, request):
+        self.pending.pop(request, None)
+        self.last_activity = time.monotonic()
+
+    def wait_settled(self, page, quiet_s: float = 0.5, timeout_s: float = TIMEOUT_MS / 1000) -> list[str]:
+        """Wait until no request of the page has been open for ``quiet_s``; return what is still open.
+
+        Playwright's ``networkidle`` does the same inside the browser, but when it never comes
+        (once, under load, on one page) it says only "Timeout"; this names the requests.
+        """
+        end = time.monotonic() + timeout_s
+        while time.monotonic() < end:
+            if not self.pending and time.monotonic() - self.last_activity >= quiet_s:
+                return []
+            page.wait_for_timeout(100)  # lets Playwright deliver the request events
+        return sorted(set(self.pending.values()))
+
     def _failed(self, request):
+        self._done(request)
         if request.url not in self.external:
             self.failed.append(f"{request.url} ({request.failure})")
 
@@ -179,9 +206,10 @@ def test_page_offline(browser, base_url, page_path):
         if refresh:  # e.g. Jupyter Book's index.html -> root page
             target = urljoin(url, refresh.group(1).strip())
             page.wait_for_url(target, wait_until="load")
-        page.wait_for_load_state("networkidle")
-
         problems: list[str] = []
+        open_requests = rec.wait_settled(page)
+        if open_requests:
+            problems.append(f"requests still open after {TIMEOUT_MS // 1000} s: {open_requests[:5]}")
         info = page.evaluate(JS_MATH)
         if info["math"] or info["mathjaxScript"]:
             try:
@@ -192,7 +220,9 @@ def test_page_offline(browser, base_url, page_path):
                 page.evaluate("() => MathJax.startup.promise")
             except Exception as exc:  # reported below as a problem
                 problems.append(f"MathJax did not start: {exc.__class__.__name__}")
-            page.wait_for_load_state("networkidle")
+            open_requests = rec.wait_settled(page)  # the fonts and components MathJax loaded
+            if open_requests:
+                problems.append(f"requests still open after MathJax: {open_requests[:5]}")
             info = page.evaluate(JS_MATH)
             if info["math"] and not info["containers"]:
                 problems.append(f"{info['math']} math elements but no mjx-container")
