@@ -612,14 +612,22 @@ def _remus():
     return remus
 
 
-def vehicle_linear_model(speed: float, servo_tau: float = 0.1, factors=None):
+def vehicle_linear_model(speed: float, servo_tau: float = 0.1, factors=None, vehicle=None):
     """REMUS linearisation at ``speed`` with the servo lag in front (input: fin command).
+
+    ``vehicle`` (a :class:`auvlib.remus.Remus100`, e.g. a sample of the coefficient box) replaces
+    Prestero's vehicle at ``speed``; its own speed and servo lag are then used and ``speed``,
+    ``servo_tau`` and ``factors`` are ignored.
 
     Returns
     -------
     (A, B, C) : numpy arrays; C has the rows z, θ, q (states w, q, z, θ, then the lag's δ).
     """
-    lin = _remus().linearise(speed, factors=dict(factors) if factors else None)
+    if vehicle is not None:
+        servo_tau = vehicle.servo_tau
+        lin = _remus().linearise(vehicle)
+    else:
+        lin = _remus().linearise(speed, factors=dict(factors) if factors else None)
     A, B, C = (np.asarray(M, float) for M in (lin.A, lin.B, lin.C))
     labels = list(lin.output_labels)
     C = C[[labels.index(k) for k in ("z", "theta", "q")]]
@@ -875,11 +883,23 @@ class StudyDesign:
     trajectory_tau: float
     trajectory_offset: float
     servo_tau: float
+    box_abscissae: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    box_input_peaks: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    rate_gain_tried: tuple = ()
+    box_margin: float = 0.0
+
+    @property
+    def box_robust(self) -> bool:
+        """The linear cascade is stable, with ``box_margin`` (1/s) to spare, at every controllable box corner."""
+        return bool(self.box_abscissae.size and self.box_abscissae.max() < -self.box_margin)
 
     @property
     def linear_checks_passed(self) -> bool:
-        """Both syntheses verified (stable, norm within γ) and the full cascade stable on the linearisation."""
-        return bool(self.inner_verification.ok and self.outer_verification.ok and self.cascade["stable"])
+        """Both syntheses verified (stable, norm within γ), the full cascade stable on the linearisation
+        and at every controllable corner of the coefficient box (:attr:`box_robust`)."""
+        return bool(
+            self.inner_verification.ok and self.outer_verification.ok and self.cascade["stable"] and self.box_robust
+        )
 
     @property
     def within_specified_speed_range(self) -> bool:
@@ -973,13 +993,19 @@ def descent_gain(speed, inner_K, kq, servo_tau=0.1, factors=None) -> float:
     return float((cz @ Acl)[keep] @ xs + cz @ Bcl[:, 0])
 
 
-def cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None):
+def cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, vehicle=None):
     """State matrix and (r → z, θ, q, δ_cmd) of the whole study loop on the REMUS linearisation.
 
     δ_cmd = kq q + Ki (θ_ref − θ), θ_ref = Ko (r − z): no limits (the small-signal loop).
+    ``vehicle``: another REMUS (a box sample), see :func:`vehicle_linear_model`.
     Returns ``(A, B, C, D)`` with outputs z, θ, q, δ_cmd.
     """
-    A, B, C = vehicle_linear_model(speed, servo_tau, factors)
+    return _cascade_matrices(vehicle_linear_model(speed, servo_tau, factors, vehicle), inner_K, outer_K, kq)
+
+
+def _cascade_matrices(model, inner_K, outer_K, kq):
+    """:func:`cascade_closed_loop` on a vehicle model ``(A, B, C)`` of :func:`vehicle_linear_model`."""
+    A, B, C = model
     Ki, Ko = ([np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D)] for K in (inner_K, outer_K))
     Ai, Bi, Ci, Di = Ki
     Ao, Bo, Co, Do = Ko
@@ -1005,12 +1031,13 @@ def cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None
     return Acl, Bcl, Ccl, Dcl
 
 
-def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, omega=None) -> dict:
+def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, omega=None, vehicle=None) -> dict:
     """Loop broken at the fin command: gain and phase margins and the peak of the input sensitivity.
 
     The loop gain L(jω) = −(controller from [z, θ, q] to δ_cmd)·(vehicle from δ_cmd to [z, θ, q]).
+    ``vehicle``: another REMUS (a box sample), see :func:`vehicle_linear_model`.
     """
-    A, B, C = vehicle_linear_model(speed, servo_tau, factors)
+    A, B, C = vehicle_linear_model(speed, servo_tau, factors, vehicle)
     omega = np.logspace(-3, 2.5, 1500) if omega is None else np.asarray(omega, float)
     Gv = continuous_mimo(A, B, C, np.zeros((3, 1)), omega)  # (w, 3, 1)
     Ai, Bi, Ci, Di = (np.atleast_2d(np.asarray(M, float)) for M in (inner_K.A, inner_K.B, inner_K.C, inner_K.D))
@@ -1039,24 +1066,79 @@ def continuous_mimo(A, B, C, D, omega) -> np.ndarray:
     return freqresp_matrix(ct.ss(A, B, C, D), omega)
 
 
-def cascade_check(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None) -> dict:
+def cascade_check(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, vehicle=None) -> dict:
     """Closed-loop stability of the whole cascade on the REMUS linearisation (independent of the syntheses)."""
-    Acl = cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau, factors)[0]
+    Acl = cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau, factors, vehicle)[0]
     ev = np.linalg.eigvals(Acl)
     return {"stable": bool(np.max(ev.real) < 0), "spectral_abscissa": float(np.max(ev.real))}
 
 
-@lru_cache(maxsize=64)
-def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
+def box_vehicles(speed: float, which: str = "vertices") -> list:
+    """The REMUS 100 vehicles of the coefficient box (:mod:`auvlib.remus_box`) at scheduled ``speed``.
+
+    ``which``: ``"vertices"`` (the 512 corners) or ``"controllable"`` (the corners whose fin
+    still dives the vehicle in steady state, :func:`auvlib.remus.depth_rate_per_fin` > 0).
+    """
+    from .remus_box import remus_box
+
+    box = remus_box()
+    vehicles = [box.vehicle(s, speed) for s in box.vertices()]
+    if which == "controllable":
+        vehicles = [v for v in vehicles if not _remus().control_reversed(v)]
+    return vehicles
+
+
+@lru_cache(maxsize=16)
+def _box_models(speed: float) -> tuple:
+    """:func:`vehicle_linear_model` of every controllable box corner at ``speed`` (computed once)."""
+    return tuple(vehicle_linear_model(speed, vehicle=v) for v in box_vehicles(speed, "controllable"))
+
+
+def box_stability(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=None) -> np.ndarray:
+    """Spectral abscissa (1/s) of the linear cascade on each vehicle of the box (default: the controllable corners)."""
+    models = (
+        _box_models(float(speed)) if vehicles is None else [vehicle_linear_model(speed, vehicle=v) for v in vehicles]
+    )
+    return np.array(
+        [float(np.linalg.eigvals(_cascade_matrices(m, inner_K, outer_K, kq)[0]).real.max()) for m in models]
+    )
+
+
+def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=None, omega=None) -> np.ndarray:
+    """Peak of the input sensitivity (loop broken at the fin command) on each vehicle of the box.
+
+    The classical robustness measure of a loop: a peak M_s guarantees a gain margin of at least
+    M_s/(M_s − 1) and a phase margin of at least 2 arcsin(1/(2 M_s)).  The loop gain is that of
+    :func:`fin_loop_margins`.  Default vehicles: the controllable corners (:func:`box_vehicles`).
+    """
+    omega = np.logspace(-3, 2.5, 400) if omega is None else np.asarray(omega, float)
+    models = (
+        _box_models(float(speed)) if vehicles is None else [vehicle_linear_model(speed, vehicle=v) for v in vehicles]
+    )
+    Ki = continuous_mimo(
+        *(np.atleast_2d(np.asarray(M, float)) for M in (inner_K.A, inner_K.B, inner_K.C, inner_K.D)), omega
+    )
+    Ko = continuous_mimo(
+        *(np.atleast_2d(np.asarray(M, float)) for M in (outer_K.A, outer_K.B, outer_K.C, outer_K.D)), omega
+    )
+    ki, ko = Ki[:, 0, 0], Ko[:, 0, 0]
+    peaks = []
+    for A, B, C in models:
+        G = continuous_mimo(A, B, C, np.zeros((3, 1)), omega)
+        L = ki * ko * G[:, 0, 0] + ki * G[:, 1, 0] - kq * G[:, 2, 0]  # δ = kq q + Ki (Ko (0 − z) − θ), negated
+        peaks.append(float(np.abs(1.0 / (1.0 + L)).max()))
+    return np.array(peaks)
+
+
+def _design_loops(speed: float, servo_tau: float, kq: float):
+    """The two H∞ loops at ``speed`` for rate-damper gain ``kq`` (nominal plant, ``data/autopilot.json`` weights)."""
     from dataclasses import replace
 
     from .plant import relative_degree
     from .synthesis import hinf_design
 
-    cfg = autopilot_data()
-    st = cfg["study"]
+    st = autopilot_data()["study"]
     backoff = float(st["backoff"])
-    kq = rate_damping_gain(speed)
     Gi = pitch_plant(speed, servo_tau, kq)
     Wi = _weights(st["inner"], relative_degree(Gi), speed)
     inner = hinf_design(Gi, Wi, backoff=backoff, rtol=1e-5, input_disturbance=float(st["inner"]["input_disturbance"]))
@@ -1065,6 +1147,43 @@ def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
     Wo = _weights(st["outer"], relative_degree(Go), speed)
     outer = hinf_design(Go, Wo, backoff=backoff, rtol=1e-5, input_disturbance=float(st["outer"]["input_disturbance"]))
     outer = replace(outer, K=_minimal(outer.K))
+    return inner, outer
+
+
+@lru_cache(maxsize=64)
+def _box_rate_gain(speed: float, servo_tau: float):
+    """Rate-damper gain chosen over the coefficient box, with the loops designed for it (multi-model).
+
+    For every candidate kq = c/U, c in ``study.box_design.rate_gain_candidates``, both H∞ loops
+    are designed on the nominal vehicle and the linear cascade is closed around every
+    controllable corner of the box.  Among the candidates for which every corner is stable
+    with the margin ``study.box_design.stability_margin_per_s``, the one with the smallest
+    worst input-sensitivity peak over the corners (:func:`box_input_sensitivity`) is taken.
+    Returns ``(kq, inner, outer, abscissae, peaks, tried)``; if no candidate keeps every corner
+    stable, the one with the smallest worst abscissa (``StudyDesign.box_robust`` is then false).
+    """
+    bd = autopilot_data()["study"]["box_design"]
+    margin = float(bd["stability_margin_per_s"])
+    tried, options = [], []
+    for c in bd["rate_gain_candidates"]:
+        kq = float(c) / speed
+        inner, outer = _design_loops(speed, servo_tau, kq)
+        ab = box_stability(speed, inner.K, outer.K, kq, servo_tau)
+        worst = float(ab.max()) if ab.size else -math.inf
+        stable = worst < -margin
+        peaks = box_input_sensitivity(speed, inner.K, outer.K, kq, servo_tau) if stable else np.zeros(0)
+        peak = float(peaks.max()) if peaks.size else math.inf
+        tried.append({"rate_gain_kq0": float(c), "kq": kq, "worst_abscissa": worst, "worst_peak": peak})
+        options.append((0 if stable else 1, peak if stable else worst, kq, inner, outer, ab, peaks))
+    best = min(options, key=lambda o: (o[0], o[1]))
+    return (*best[2:], tuple(tried))
+
+
+@lru_cache(maxsize=64)
+def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
+    cfg = autopilot_data()
+    st = cfg["study"]
+    kq, inner, outer, box_abscissae, box_peaks, kq_tried = _box_rate_gain(speed, servo_tau)
     lim = math.radians(float(st.get("pitch_limit_deg", cfg["pitch_limit_deg"])))
     overshoot = inner_step_overshoot(speed, inner.K, kq, servo_tau)
     if st.get("pitch_peak_deg") is not None:
@@ -1088,6 +1207,10 @@ def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
         trajectory_tau=tau,
         trajectory_offset=float(tr["offset_m"]) * (speed if tr.get("offset_speed_scaled", False) else 1.0),
         servo_tau=servo_tau,
+        box_abscissae=box_abscissae,
+        box_input_peaks=box_peaks,
+        rate_gain_tried=kq_tried,
+        box_margin=float(st["box_design"]["stability_margin_per_s"]),
     )
 
 
@@ -1098,8 +1221,11 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1) -> StudyDesign:
     :func:`auvlib.synthesis.hinf_design` with a plant-input disturbance channel, so that no
     controller cancels the plant's slow poles, checked by :func:`auvlib.verify.verify_design`):
 
-    1. rate damper δ_cmd = u + kq q, kq = kq0/U (pitch rate is measured; the REMUS's Munk
-       moment makes the hull statically unstable, with an unstable pole growing ∝ U);
+    1. rate damper δ_cmd = u + kq q, kq = c/U with c the smallest of
+       ``study.box_design.rate_gain_candidates`` for which the whole linear cascade is stable at
+       every controllable corner of the coefficient box (:mod:`auvlib.remus_box`,
+       :func:`_box_rate_gain`): a multi-model choice, the box's 2⁹ corners as design models
+       (pitch rate is measured; the Munk moment makes the nominal hull statically unstable);
     2. inner H∞ pitch loop u = Ki(s)(θ_ref − θ) on servo lag × damped vehicle, weights
        ``study.inner`` scaled with U (bandwidth ∝ U like the instability); its integral
        action rejects a pitch-moment disturbance at the pitch level;

@@ -1022,3 +1022,67 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
         fig.suptitle(title)
     _legend_below(fig, axes)
     return fig
+
+
+def box_weight_figure(coverage: dict, title: str = ""):
+    """The REMUS box's spread against the study design's weights, per loop (:func:`auvlib.box_study.weight_coverage`).
+
+    Top row: the largest relative deviation |G/G0 − 1| of the box's plants from the nominal and
+    the design's |W3|/γ' (the multiplicative uncertainty the loop tolerates where |S| is small)
+    and |W1|/γ'.  Bottom row: the coverage ratio; the weights cover the box where it is ≤ 1.
+    """
+    w = coverage["omega"]
+    fig, axes = _figure(2, 2, height=5.6, sharex=True)
+    for j, (name, label) in enumerate((("inner", "pitch loop u → θ"), ("outer", "depth loop θ_ref → z"))):
+        c = coverage[name]
+        top, bottom = axes[0, j], axes[1, j]
+        top.loglog(w, c["spread"], color="C3", lw=1.6, label="box spread max |G/G₀ − 1|")
+        top.loglog(w, c["W3"], color="C0", lw=1.3, label="|W3|/γ′ (tolerated multiplicative)")
+        top.loglog(w, c["W1"], color="C2", lw=1.1, ls="--", label="|W1|/γ′")
+        top.set(title=f"{label} (γ′ = {c['gamma']:.2f})", ylabel="gain")
+        bottom.loglog(w, c["coverage"], color="k", lw=1.4, label="coverage ratio (≤ 1: covered)")
+        bottom.fill_between(
+            w, 1.0, c["coverage"], where=c["coverage"] > 1.0, color="C3", alpha=0.25, label="not covered by the weights"
+        )
+        _unit_line(bottom, "ratio 1")
+        bottom.set(xlabel="frequency ω (rad/s)", ylabel="ratio", xlim=(w[0], w[-1]))
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig
+
+
+def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = "", bins: int = 40):
+    """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), both autopilots.
+
+    ``outcomes``: :func:`auvlib.box_study.requirement_outcomes` rows (controllable samples are drawn;
+    reversed ones are left out).  ``limit``: a number, or a column name of per-run limits whose
+    smallest value is drawn.
+    """
+    cases = list(dict.fromkeys(zip(outcomes["speed"], outcomes["step"], strict=True)))
+    steps = sorted({s for _, s in cases}, reverse=True)
+    speeds = sorted({u for u, _ in cases})
+    fig, axes = _figure(len(steps), len(speeds), height=2.3 * len(steps) + 1.2, sharey="row", squeeze=False)
+    data = outcomes[~outcomes["reversed"] & (outcomes["set"] == "sample")]
+    for i, step in enumerate(steps):
+        for j, U in enumerate(speeds):
+            ax = axes[i, j]
+            g = data[(data["speed"] == U) & (data["step"] == step)]
+            vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in ("study", "pid")}
+            finite = np.concatenate([v[np.isfinite(v)] for v in vals.values()] or [np.zeros(1)])
+            edges = np.histogram_bin_edges(finite if finite.size else np.zeros(1), bins=bins)
+            for k, color in (("study", "C0"), ("pid", "C1")):
+                v = vals[k]
+                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, color=color, alpha=0.55, label=k)
+            if limit is not None:
+                lim = float(g[limit].min()) if isinstance(limit, str) else float(limit)
+                ax.axvline(lim, color="C3", ls="--", lw=1.2, label="limit")
+            ax.set_title(f"{step:g} m at {U:g} m/s", fontsize=9)
+            if i == len(steps) - 1:
+                ax.set_xlabel(xlabel)
+            if j == 0:
+                ax.set_ylabel("samples")
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig

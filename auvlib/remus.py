@@ -60,6 +60,8 @@ __all__ = [
     "Remus100",
     "RemusParams",
     "compare_with_paper_plant",
+    "control_reversed",
+    "depth_rate_per_fin",
     "depth_tf",
     "hard_over_bound",
     "linearise",
@@ -896,6 +898,43 @@ def linearise(speed=1.0, fin_limit_deg=15.0, params=None, factors=None, actuator
         C = np.hstack([C, np.zeros((4, 1))])
         states, inp = [*states, "delta"], "delta_cmd"
     return ct.ss(A, B, C, np.zeros((4, 1)), states=states, inputs=[inp], outputs=["z", "theta", "q", "w"])
+
+
+def depth_rate_per_fin(vehicle) -> float:
+    """Steady depth rate per fin angle ż/δs (m/s per rad) of the linearised vehicle, pitch free.
+
+    With the fin held at a small δs the heave velocity w and pitch θ settle where heave
+    force and pitch moment balance (q = 0): ``[Z_uw U, 0; M_uw U, −z_G W] [w; θ] =
+    −[Z_uuδs; M_uuδs] U² δs`` (the mass matrix drops out at steady state), and ż = w − U θ.
+    Positive for Prestero's vehicle: a positive stern plane pitches the nose down and dives.
+    Where the hydrostatic restoring moment z_G W outweighs what the fin's moment can hold against
+    it, the fin's own lift wins and the sign turns: *control reversal*, the classic stern-plane
+    limit of slow submarines.  No depth controller with integral action stabilises both a
+    vehicle with a positive and one with a negative ż/δs (the closed-loop characteristic
+    polynomial's constant term is the product of the controller's and the plant's DC numerators,
+    and changes sign with the plant's), see :func:`control_reversed`.
+
+    Parameters
+    ----------
+    vehicle : Remus100 or float
+        A vehicle, or a speed (Prestero's vehicle at that speed).
+
+    Examples
+    --------
+    >>> round(depth_rate_per_fin(1.0), 2)
+    2.09
+    """
+    veh = _as_vehicle(vehicle)
+    _i11, _i12, _i21, _i22, zw, zq, _zww, _zqq, _mzg, zd, _wmb, mw, _mq, _mww, _mqq, bg, md, U = veh._c
+    # steady state with q = 0:  zw w + zd δ = 0,  mw w − bg θ + md δ = 0
+    w = -zd / zw
+    theta = (mw * w + md) / bg
+    return float(w - U * theta)
+
+
+def control_reversed(vehicle) -> bool:
+    """Whether a positive stern plane makes the vehicle rise in steady state (:func:`depth_rate_per_fin` < 0)."""
+    return depth_rate_per_fin(vehicle) < 0.0
 
 
 # --------------------------------------------------------------------------- steady state, comparison, evidence

@@ -1,0 +1,200 @@
+"""Tables of the chapter Robust performance on the vehicle (display strings, portable digits).
+
+The numbers come from :mod:`auvlib.remus_box`, :mod:`auvlib.remus`, :mod:`auvlib.autopilot`
+and :mod:`auvlib.box_study`; digits from :mod:`auvlib.digits`.  A verdict is computed with
+its band (:func:`auvlib.vehicle_tables.verdict`), never typed.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+
+from .digits import shown
+
+__all__ = [
+    "box_parameter_table",
+    "design_table",
+    "fraction_text",
+    "montecarlo_table",
+    "reversal_table",
+    "specification_verdicts",
+    "worst_table",
+]
+
+
+def _range(p) -> str:
+    if p.kind == "factor":
+        return f"{p.low:g}× – {p.high:g}×"
+    if p.kind == "munk_fraction":
+        return f"{100 * p.low:g} – {100 * p.high:g} %"
+    if p.kind == "speed_factor":
+        return f"{100 * (p.low - 1):+g} % – {100 * (p.high - 1):+g} %"
+    if p.kind == "value" and p.coefficients == ("zG",):
+        return f"{100 * p.low:g} – {100 * p.high:g} cm"
+    return f"{p.low:g} – {p.high:g}"
+
+
+def _nominal(p) -> str:
+    if p.kind == "munk_fraction":
+        return f"{100 * p.nominal:g} %"
+    if p.kind == "value" and p.coefficients == ("zG",):
+        return f"{100 * p.nominal:g} cm"
+    if p.kind in ("factor", "speed_factor"):
+        return f"{p.nominal:g}×"
+    return f"{p.nominal:g}"
+
+
+def box_parameter_table():
+    """The nine parameters of ``data/remus_box.json``: range, Prestero's value and the reason."""
+    from .remus_box import remus_box
+
+    return pd.DataFrame(
+        [
+            {"Parameter": p.label, "Range": _range(p), "Prestero": _nominal(p), "Reason": p.reason}
+            for p in remus_box().parameters
+        ]
+    )
+
+
+def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
+    """Per scheduled speed: how many corners and random samples of the box reverse the stern plane."""
+    from .remus import control_reversed, depth_rate_per_fin
+    from .remus_box import remus_box
+
+    box = remus_box()
+    corners, drawn = box.vertices(), box.samples(samples)
+    rows = []
+    for U in speeds:
+        rc = sum(control_reversed(box.vehicle(s, U)) for s in corners)
+        rs = sum(control_reversed(box.vehicle(s, U)) for s in drawn)
+        rows.append(
+            {
+                "U (m/s)": f"{U:g}",
+                "ż/δs, Prestero (m/s per rad)": shown(depth_rate_per_fin(U)),
+                "reversed corners": f"{rc} of {len(corners)}",
+                "reversed samples": f"{rs} of {len(drawn)}",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
+    """The multi-model choice of the rate damper at each speed: every candidate's worst pole over the box."""
+    from .autopilot import study_design
+
+    rows = []
+    for U in speeds:
+        d = study_design(U)
+        tried = ", ".join(
+            f"{t['rate_gain_kq0']:g}: {'stable' if t['worst_abscissa'] < -d.box_margin else 'unstable'}"
+            for t in d.rate_gain_tried
+        )
+        rows.append(
+            {
+                "U (m/s)": f"{U:g}",
+                "candidates c (kq = c/U)": tried,
+                "chosen kq (rad per rad/s)": shown(d.kq),
+                "controllable corners": str(d.box_abscissae.size),
+                "all stable with margin": "yes" if d.box_robust else "no",
+                "design verified": "yes" if d.verified else "no",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def montecarlo_table(summary):
+    """:func:`auvlib.box_study.box_summary` as percentages (measured: nonlinear-run digits, not portable)."""
+    from .box_study import REQUIREMENTS
+
+    out = pd.DataFrame(
+        {
+            "Autopilot": summary["autopilot"],
+            "Case": [
+                f"{s:g} m at {u:g} m/s" for s, u in zip(summary["step (m)"], summary["speed U (m/s)"], strict=True)
+            ],
+            "Reversed": [f"{n}" for n in summary["reversed samples"]],
+        }
+    )
+    for req in REQUIREMENTS:
+        out[req] = [_pct(x) for x in summary[f"{req} met"]]
+    out["all"] = [_pct(x) for x in summary["all met"]]
+    out["corners failing"] = [str(n) for n in summary["corners failing"]]
+    return out
+
+
+def _pct(x) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "—"
+    return f"{100 * x:.1f} %"
+
+
+def worst_table(outcomes):
+    """Worst controllable run of each autopilot per requirement metric (measured values)."""
+    rows = []
+    ok = outcomes[~outcomes["reversed"]]
+    for kind, g in ok.groupby("kind", sort=False):
+        for label, col, scale, unit in (
+            ("overshoot", "overshoot_frac", 100.0, "%"),
+            ("max |θ|", "max_pitch_deg", 1.0, "°"),
+            ("settling / its limit", "settling ratio", 1.0, ""),
+        ):
+            vals = g[col] if col != "settling ratio" else g["settling_time"] / g["settling limit (s)"]
+            i = int(np.nanargmax(np.where(np.isfinite(vals), vals, np.inf)))
+            r = g.iloc[i]
+            v = float(vals.iloc[i]) * scale
+            rows.append(
+                {
+                    "Autopilot": kind,
+                    "Worst": label,
+                    "Value": ("∞" if math.isinf(v) else f"{shown(v)}{unit}"),
+                    "Case": f"{r['step']:g} m at {r['speed']:g} m/s",
+                    "Sample": f"{r['set']} {r['index']}",
+                    "fin": f"{r['fin']:.2f}×",
+                    "Munk": f"{100 * r['munk']:.0f} %",
+                    "z_G": f"{100 * r['zG']:.2f} cm",
+                    "τ": f"{r['servo_tau']:.3f} s",
+                    "U": f"{r['speed'] * r['speed_factor']:.2f} m/s" if "speed_factor" in r else "",
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99):
+    """Point by point whether ``kind`` meets the specification over the box: per case and requirement.
+
+    ✔ when, among the controllable random samples, the share of ✔ runs is at least ``fraction``
+    even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
+    below ``fraction`` even if every undecided run were ✔, or a corner is ✘; undecided otherwise.
+    """
+    from .box_study import REQUIREMENTS
+
+    rows = []
+    g0 = outcomes[(outcomes["kind"] == kind) & ~outcomes["reversed"]]
+    for (U, step), g in g0.groupby(["speed", "step"], sort=False):
+        row = {"Case": f"{step:g} m at {U:g} m/s"}
+        for req in REQUIREMENTS:
+            s = g[(g["set"] == "sample") & (g[req] != "—")][req]
+            v = g[(g["set"] == "vertex") & (g[req] != "—")][req]
+            if s.empty and v.empty:
+                row[req] = "—"
+                continue
+            n = len(s)
+            yes, und = int((s == "✔").sum()), int((s == "undecided").sum())
+            low, high = (yes / n, (yes + und) / n) if n else (1.0, 1.0)
+            cv_no, cv_und = bool((v == "✘").any()), bool((v == "undecided").any())
+            if low >= fraction and not cv_no and not cv_und:
+                row[req] = "✔"
+            elif high < fraction or cv_no:
+                row[req] = "✘"
+            else:
+                row[req] = "undecided"
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def fraction_text(x: float) -> str:
+    """A share as the book prints it (one decimal of a percent)."""
+    return _pct(x)
