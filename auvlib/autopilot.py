@@ -1094,6 +1094,16 @@ def _box_models(speed: float) -> tuple:
     return tuple(vehicle_linear_model(speed, vehicle=v) for v in box_vehicles(speed, "controllable"))
 
 
+def _models_of(speed, vehicles):
+    if vehicles is None:
+        return _box_models(float(speed))
+    return [vehicle_linear_model(speed, vehicle=v) for v in vehicles]
+
+
+def _abcd(K):
+    return tuple(np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D))
+
+
 def box_stability(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=None) -> np.ndarray:
     """Spectral abscissa (1/s) of the linear cascade on each vehicle of the box (default: the controllable corners)."""
     models = (

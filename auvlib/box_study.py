@@ -266,7 +266,7 @@ def requirement_outcomes(runs):
     """
     import pandas as pd
 
-    from .vehicle_tables import verdict_band
+    from .vehicle_tables import verdict, verdict_band
 
     spec = _requirements()
     band = verdict_band()

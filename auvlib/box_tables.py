@@ -125,6 +125,10 @@ def montecarlo_table(summary):
     return out
 
 
+def _case(step, speed) -> str:
+    return f"{step:g} m at {speed:g} m/s"
+
+
 def _pct(x) -> str:
     if x is None or (isinstance(x, float) and math.isnan(x)):
         return "—"
