@@ -17,7 +17,8 @@ limit), so that round-off cannot flip it.
 
 Samples whose stern plane reverses the steady depth rate
 (:func:`auvlib.remus.control_reversed`) are counted apart: no controller with integral
-action stabilises both them and the nominal vehicle, and their hard-over bound is infinite.
+action stabilises both them and the nominal vehicle (their hard-over descent, a large-signal
+run, can still reach the new depth, slowly).
 """
 
 from __future__ import annotations
@@ -415,4 +416,37 @@ def weight_coverage(speed: float, samples: int = 200, omega=None) -> dict:
             spread = np.maximum(spread, np.abs(r - 1.0))
             cover = np.maximum(cover, np.abs(r - 1.0) * gamma / np.sqrt(W3**2 + np.abs(r) ** 2 * W1**2))
         out[name] = {"spread": spread, "W3": W3 / gamma, "W1": W1 / gamma, "coverage": cover, "gamma": gamma}
+    return out
+
+
+def box_json(outcomes, args: dict | None = None) -> dict:
+    """The object ``simulate --samples --json`` prints: per autopilot and case, the fractions and worst cases."""
+    from .box_tables import specification_verdicts
+
+    summary = box_summary(outcomes)
+    cases = []
+    for r in summary.to_dict("records"):
+        cases.append(
+            {
+                "autopilot": r["autopilot"],
+                "speed_m_s": r["speed U (m/s)"],
+                "step_m": r["step (m)"],
+                "samples": r["samples"],
+                "reversed_samples": r["reversed samples"],
+                "reversed_corners": r["reversed corners"],
+                "fractions": {**{req: r[f"{req} met"] for req in REQUIREMENTS}, "all": r["all met"]},
+                "undecided_runs": r["undecided runs"],
+                "corners_failing": r["corners failing"],
+                "worst": {
+                    "overshoot_pct": r["worst overshoot (%)"],
+                    "settling_over_limit": r["worst settling / limit"],
+                    "max_pitch_deg": r["worst max |θ| (deg)"],
+                },
+            }
+        )
+    out = {k: v for k, v in (args or {}).items() if k in ("samples", "seed", "speeds", "steps", "kinds")}
+    out["cases"] = cases
+    if "study" in set(outcomes["kind"]):
+        verdicts = specification_verdicts(outcomes, "study")
+        out["study_meets_specification"] = verdicts.to_dict(orient="records")
     return out

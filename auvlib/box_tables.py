@@ -202,3 +202,28 @@ def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99
 def fraction_text(x: float) -> str:
     """A share as the book prints it (one decimal of a percent)."""
     return _pct(x)
+
+
+def binding_text(verdicts, summary, kind: str = "study") -> str:
+    """Which requirement binds where: one sentence per failing case, from the verdicts and the shares."""
+    from .box_study import REQUIREMENTS
+
+    s = summary[summary["autopilot"] == kind]
+    parts = []
+    for row in verdicts.to_dict("records"):
+        failing = [r for r in REQUIREMENTS if row.get(r) not in ("✔", "—")]
+        if not failing:
+            continue
+        case = s[[_case(a, b) == row["Case"] for a, b in zip(s["step (m)"], s["speed U (m/s)"], strict=True)]]
+        shares = {r: float(case[f"{r} met"].iloc[0]) for r in failing} if len(case) else {}
+        worst = min(shares, key=shares.get) if shares else failing[0]
+        parts.append(f"{row['Case']}: {', '.join(failing)} (lowest: {worst}, {_pct(shares.get(worst))})")
+    if not parts:
+        return (
+            f"The {kind} autopilot meets every requirement over the box in every case: in at least 99 % "
+            "of the controllable samples and at every controllable corner."
+        )
+    return (
+        f"The {kind} autopilot does not meet the specification over the whole box. Not met, case by "
+        "case: " + "; ".join(parts) + "."
+    )

@@ -176,18 +176,40 @@ def build_parser() -> argparse.ArgumentParser:
         help="paper, study, pid, or a controller file from design --export (default study)",
     )
     m.add_argument(
-        "--speed", default="1", help=f"forward speed U in m/s, {SIM_SPEED[0]:g} to {SIM_SPEED[1]:g} (default 1)"
+        "--speed",
+        default=None,
+        help=f"forward speed U in m/s, {SIM_SPEED[0]:g} to {SIM_SPEED[1]:g} (default 1; with --samples: "
+        "every speed of data/remus_box.json)",
     )
-    m.add_argument("--step", default="10", help=f"depth change in m, positive = deeper, |step| <= {SIM_MAX_STEP:g}")
+    m.add_argument(
+        "--step",
+        default=None,
+        help=f"depth change in m, positive = deeper, |step| <= {SIM_MAX_STEP:g} (default 10; with --samples: "
+        "every step of data/remus_box.json)",
+    )
     m.add_argument("--fin-limit", dest="fin_limit", default="15", help="stern-plane limit in degrees, 0 < limit <= 45")
     m.add_argument(
         "--disturbance", default="0", help=f"constant pitch moment in N m from t = 0, |M| <= {SIM_MAX_MOMENT:g}"
     )
     m.add_argument("--noise", default="0", help=f"depth-sensor noise standard deviation in m, 0 to {SIM_MAX_NOISE:g}")
     m.add_argument("--duration", default="300", help=f"run length in s, 0 < duration <= {SIM_MAX_DURATION:g}")
-    m.add_argument("--seed", default="0", help="noise seed (whole number >= 0)")
+    m.add_argument(
+        "--seed", default=None, help="noise seed (whole number >= 0, default 0); with --samples: the box draw's seed"
+    )
     m.add_argument("--json", action="store_true", help="print one JSON object")
     m.add_argument("--plot", default=None, metavar="FILE.png", help="write depth, pitch, fin and fin rate as a PNG")
+    m.add_argument(
+        "--samples",
+        default=None,
+        help="Monte Carlo over the REMUS coefficient box (data/remus_box.json): this many random samples "
+        "plus the 512 corners, for the autopilot and the PID baseline; prints the fractions meeting each "
+        "requirement and the worst cases (--seed: the draw's seed, default the box's)",
+    )
+    m.add_argument("--workers", default=None, help="with --samples: local processes (default 1)")
+    m.add_argument(
+        "--scheduler", default=None, metavar="ADDRESS", help="with --samples: a Dask cluster (tcp://host:port)"
+    )
+    m.add_argument("--force", action="store_true", help="with --samples: run even if the estimate exceeds 10 min")
     return p
 
 
@@ -207,14 +229,17 @@ def _check_simulate_args(a) -> dict:
     from .validate import _show, check_count
     from .validate import check_range as ranged
 
+    for name in ("workers", "scheduler", "force"):
+        if getattr(a, name) not in (None, False):
+            raise ParameterError(f"{name}: applies with --samples only (the Monte Carlo over the box)")
     out = {
-        "speed": ranged(a.speed, "speed", "a forward speed in m/s", *SIM_SPEED),
-        "step": ranged(a.step, "step", "a depth change in m", -SIM_MAX_STEP, SIM_MAX_STEP),
+        "speed": ranged("1" if a.speed is None else a.speed, "speed", "a forward speed in m/s", *SIM_SPEED),
+        "step": ranged("10" if a.step is None else a.step, "step", "a depth change in m", -SIM_MAX_STEP, SIM_MAX_STEP),
         "fin_limit_deg": ranged(a.fin_limit, "fin-limit", "a fin limit in degrees", 0.0, SIM_MAX_FIN, lo_open=True),
         "disturbance": ranged(a.disturbance, "disturbance", "a pitch moment in N m", -SIM_MAX_MOMENT, SIM_MAX_MOMENT),
         "noise_depth_sd": ranged(a.noise, "noise", "a standard deviation in m", 0.0, SIM_MAX_NOISE),
         "duration": ranged(a.duration, "duration", "a run length in s", 0.0, SIM_MAX_DURATION, lo_open=True),
-        "seed": check_count(a.seed, "seed", 0),
+        "seed": check_count("0" if a.seed is None else a.seed, "seed", 0),
     }
     if out["duration"] < 0.01:
         raise ParameterError(f"duration: must be at least 0.01 s (two samples), got {_show(a.duration)}")
@@ -274,7 +299,86 @@ def simulate_summary(args: dict, metrics: dict, description: dict) -> dict:
     return out
 
 
+#: Options of ``simulate`` that a box Monte Carlo does not take (it flies fixed cases, noise-free).
+_SINGLE_RUN_ONLY = ("plot", "noise", "duration", "disturbance", "fin_limit")
+
+
+def _check_box_args(a) -> dict:
+    """Every ``simulate --samples`` argument, and the cost estimate, before any design or run."""
+    from .validate import _show, check_box_budget, check_count
+    from .validate import check_range as ranged
+
+    defaults = {"plot": None, "noise": "0", "duration": "300", "disturbance": "0", "fin_limit": "15"}
+    for name in _SINGLE_RUN_ONLY:
+        if getattr(a, name) != defaults[name]:
+            flag = name.replace("_", "-")
+            raise ParameterError(f"{flag}: not with --samples (the Monte Carlo flies the cases of data/remus_box.json)")
+    n = check_count(a.samples, "samples", 1)
+    if n > 10**7:
+        raise ParameterError(f"samples: at most 10000000, got {_show(a.samples)}")
+    seed = None if a.seed is None else check_count(a.seed, "seed", 0)
+    if a.autopilot not in ("study", "pid"):
+        raise ParameterError(f"autopilot: the Monte Carlo over the box flies study or pid, got {_show(a.autopilot)}")
+    from .box_study import montecarlo_config
+
+    cfg = montecarlo_config()
+    speeds = list(cfg["speeds_m_s"]) if a.speed is None else [ranged(a.speed, "speed", "a speed in m/s", *SIM_SPEED)]
+    steps = (
+        list(cfg["steps_m"])
+        if a.step is None
+        else [ranged(a.step, "step", "a depth change in m", -SIM_MAX_STEP, SIM_MAX_STEP)]
+    )
+    if any(s == 0 for s in steps):
+        raise ParameterError("step: must be nonzero for the Monte Carlo (it measures a depth change)")
+    workers = 1 if a.workers is None else check_count(a.workers, "workers", 1)
+    if workers > 64:
+        raise ParameterError(f"workers: at most 64, got {_show(a.workers)}")
+    if a.scheduler is not None:
+        _check_scheduler(a.scheduler)
+    kinds = ["study", "pid"] if a.autopilot == "study" else ["pid"]
+    runs = n + 512
+    per_case = sum(float(cfg["durations_s"].get(f"{s:g}", 300.0)) for s in steps) + float(
+        cfg["durations_s"][f"{float(cfg['disturbance_step_m']):g}"]
+    )
+    check_box_budget(n, runs * per_case * len(speeds) * len(kinds), workers, a.force)
+    return {"samples": n, "seed": seed, "speeds": speeds, "steps": steps, "workers": workers, "kinds": kinds}
+
+
+def _run_box(a) -> int:
+    args = _check_box_args(a)
+    from tqdm import tqdm
+
+    from .box_study import box_json, requirement_outcomes, run_box_montecarlo
+
+    with tqdm(total=1, file=sys.stderr, unit="run", disable=not sys.stderr.isatty(), leave=False) as bar:
+
+        def progress(done, total):
+            bar.total = total
+            bar.update(done - bar.n)
+
+        runs = run_box_montecarlo(
+            samples=args["samples"],
+            seed=args["seed"],
+            kinds=tuple(args["kinds"]),
+            speeds=args["speeds"],
+            steps=args["steps"],
+            workers=args["workers"],
+            scheduler=a.scheduler,
+            progress=progress,
+        )
+    summary = box_json(requirement_outcomes(runs), args)
+    if a.json:
+        print(json.dumps(_json_safe(summary), indent=1, allow_nan=False))
+    else:
+        for row in summary["cases"]:
+            head = f"{row['autopilot']:6s} {row['step_m']:g} m at {row['speed_m_s']:g} m/s"
+            print(f"{head:24s} all met {100 * row['fractions']['all']:.1f} %  corners failing {row['corners_failing']}")
+    return EXIT_OK
+
+
 def _run_simulate(a) -> int:
+    if a.samples is not None:
+        return _run_box(a)
     args = _check_simulate_args(a)
     from .autopilot import make_autopilot, plot_runs
     from .remus import Remus100, simulate_depth_change, step_metrics

@@ -476,3 +476,40 @@ def check_mixed_arguments(
         if not h2:
             raise ParameterError("h2_channels: must be non-empty for objective='min_h2'")
     return hi, h2, objective, a, b, gb, formulation, rho
+
+
+# --------------------------------------------------------------------------- cost of a box Monte Carlo
+
+#: Measured cost of one nonlinear run of :func:`auvlib.fleet.simulate_fleet` per simulated second
+#: (s/s) on the 2-core study machine, one process, averaged over the study and PID autopilots and
+#: the box's vehicles (a 300-s run of the study autopilot at 200 Hz, hard-over bound included).
+BOX_SECONDS_PER_SIMULATED_SECOND = 4.0e-5
+
+#: Fixed part of a box Monte Carlo (s): the study designs at each speed (the multi-model choice
+#: over the box's corners, about 3 s a speed) and the first compilation of the compiled loop.
+BOX_FIXED_SECONDS = 40.0
+
+#: Longest box Monte Carlo started without ``force`` (s).
+BOX_MAX_SECONDS = 600.0
+
+
+def estimate_box_cost(runs_seconds: float, workers: int = 1) -> float:
+    """Estimated wall time (s) of a box Monte Carlo that simulates ``runs_seconds`` seconds in all."""
+    return BOX_FIXED_SECONDS + float(runs_seconds) * BOX_SECONDS_PER_SIMULATED_SECOND / max(1, int(workers))
+
+
+def check_box_budget(samples: int, runs_seconds: float, workers: int = 1, force: bool = False) -> float:
+    """Refuse a box Monte Carlo whose estimate exceeds :data:`BOX_MAX_SECONDS` (unless ``force``).
+
+    Raises
+    ------
+    ParameterError
+        ``samples: ...`` with the estimate, the limit and what to do.
+    """
+    seconds = estimate_box_cost(runs_seconds, workers)
+    if not force and seconds > BOX_MAX_SECONDS:
+        raise ParameterError(
+            f"samples: {_count(samples)} samples would take about {_duration(seconds)} on {workers} worker(s), "
+            f"more than {_duration(BOX_MAX_SECONDS)}; use fewer samples, more --workers, or pass --force"
+        )
+    return seconds

@@ -1,0 +1,218 @@
+# %% [markdown]
+# # Robust performance on the vehicle
+#
+# The paper's subject is robustness to uncertain hydrodynamic coefficients, and the
+# {doc}`robustness` chapter checks it on the paper's linear plant. The chapter {doc}`beyond` flies
+# the REMUS 100 with Prestero's coefficients {cite}`prestero_2001` exactly. An AUV engineer knows
+# those coefficients only roughly: published REMUS 100 models disagree by more than the paper's
+# Section 6 box. This chapter takes the paper's theme to the vehicle: a box of how wrong the
+# coefficients may be, a design that accounts for it, and a nonlinear Monte Carlo over it for the
+# study autopilot and the PID baseline, against the specification of the chapter {doc}`beyond`.
+
+# %% tags=hide-input
+import math
+
+from IPython.display import Markdown
+
+from auvlib import box_study, box_tables, figures, remus
+from auvlib.remus_box import remus_box
+from auvlib.tables import styled
+
+# %% tags=parameters
+samples = 1000
+seed = None
+
+# %% [markdown]
+# ## The coefficient box
+#
+# Nine parameters, each drawn uniformly between its bounds (`data/remus_box.json`, where every
+# range has its reason):
+
+# %%
+styled(box_tables.box_parameter_table())
+
+# %% tags=hide-input
+box = remus_box()
+prestero = box.nominal()
+no_munk = dict(prestero, munk=0.0)
+held = {
+    k: math.degrees(abs(remus.steady_pitch(box.vehicle(s, 1.0), 15.0)))
+    for k, s in (("with", prestero), ("without", no_munk))
+}
+Markdown(
+    f"The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin holds "
+    f"{held['with']:.0f}° of pitch with it and {held['without']:.0f}° without it "
+    "(`remus.steady_pitch`, the nonlinear steady state)."
+)
+
+# %% [markdown]
+# (sec-control-reversal)=
+# ## Control reversal
+#
+# With the fin held at a small $\delta_s$, heave velocity and pitch settle where force and moment
+# balance ($q = 0$): $Z_{uw} U w = -Z_{uu\delta_s} U^2 \delta_s$ and
+# $M_{uw} U w - z_G W \theta + M_{uu\delta_s} U^2 \delta_s = 0$, and the depth rate is
+# $\dot z = w - U\theta$. For Prestero's vehicle a positive stern plane pitches the nose down and
+# the vehicle dives. Where the hydrostatic moment $z_G W$ is large, the Munk moment absent and the
+# speed low, the fin's own lift wins and $\dot z/\delta_s$ changes sign: the stern plane's
+# *control reversal*, the classic low-speed limit of submarines. No depth controller with integral
+# action stabilises both such a vehicle and the nominal one: the constant term of the closed-loop
+# characteristic polynomial is the product of the controller's and the plant's DC numerators, and
+# it changes sign with the plant's, so one of the two loops has a real pole in the right half-plane.
+# The reversal is a small-signal property (near the target, where the fin moves little); a fin
+# held hard over is a large-signal run in which the cross-flow terms act, so such a vehicle may
+# still reach a new depth, slowly. Those samples cannot meet the specification with an autopilot
+# that also serves the nominal vehicle; they are counted apart, not hidden:
+
+# %%
+styled(box_tables.reversal_table(samples=samples))
+
+# %% [markdown]
+# (sec-box-design)=
+# ## A design for the box
+#
+# The study autopilot is the cascade of the chapter {doc}`beyond`: a pitch-rate damper
+# $\delta_s \mathrel{+}= k_q q$, an inner H∞ pitch loop and an outer H∞ depth loop, each a
+# mixed-sensitivity design on the nominal vehicle at the scheduled speed. The box enters in two
+# ways.
+#
+# **Can the weights cover the box?** A mixed-sensitivity design with
+# $\|[W_1 S;\ W_3 T]\|_\infty = \gamma' < 1$ keeps the loop stable for every plant
+# $G_0 (1 + W_3\Delta_1)(1 + W_1\Delta_2)^{-1}$ with $\|[\Delta_1\ \Delta_2]\|_\infty \le 1/\gamma'$
+# (the perturbed loop's return difference is $1 + T W_3 \Delta_1 + S W_1 \Delta_2$, small gain).
+# A box plant with $r = G/G_0$ lies in that set at $\omega$ when
+# $|r - 1| \le \sqrt{|W_3|^2 + |r|^2 |W_1|^2}/\gamma'$. The ratio of the two sides, largest over
+# the box's controllable corners and 200 random samples, is the coverage ratio of
+# {numref}`fig-box-weights`: the weights cover the box where it is at most 1.
+
+# %% tags=hide-input
+coverage = box_study.weight_coverage(1.0)
+
+# %%
+#| name: fig-box-weights
+#| caption: The REMUS box's spread against the study design's weights at 1 m/s, for the pitch loop
+#|   (left) and the depth loop (right). Top, the largest relative deviation of the box's plants from
+#|   the nominal with the design's |W3|/γ′ and |W1|/γ′; bottom, the coverage ratio, ≤ 1 where the
+#|   small-gain bound of the design covers the box.
+fig = figures.box_weight_figure(coverage, "REMUS box against the study design, 1 m/s")
+
+# %% tags=hide-input
+uncovered = {
+    k: (float(coverage[k]["coverage"].max()), float((coverage[k]["coverage"] > 1).mean()))
+    for k in ("inner", "outer")
+}
+Markdown(
+    f"The ratio reaches {uncovered['inner'][0]:.1f} in the pitch loop and "
+    f"{uncovered['outer'][0]:.1f} in the depth loop, between about 0.01 and 1 rad/s: there "
+    "the box's fin effectiveness and Munk moment change the plant's gain by factors no complex "
+    "disc around the nominal contains while $|T| \\approx 1$. No choice of $W_3$ can fix that "
+    "without giving up integral action ($|T(0)| = 1$). The small-gain certificate is therefore "
+    "too conservative for this box, and the design checks the box's corners directly."
+)
+
+# %% [markdown]
+# **A multi-model choice over the corners.** The free parameter of the cascade that the
+# H∞ loops cannot choose for themselves is the rate damper's gain $k_q$: it decides how unstable
+# the plant the pitch loop sees is. For each candidate $k_q = c/U$ both H∞ loops are designed on
+# the nominal vehicle and the linear cascade is closed around every controllable corner of the
+# box; among the candidates that keep every corner stable (every pole left of −0.005 1/s), the one
+# with the smallest worst input-sensitivity peak over the corners is taken (a peak $M_s$ guarantees
+# a gain margin of at least $M_s/(M_s - 1)$ and a phase margin of at least
+# $2\arcsin(1/(2M_s))$). The loops, the anti-windup and the reference filter are as before; the
+# autopilot interface is unchanged.
+
+# %%
+styled(box_tables.design_table())
+
+# %% [markdown]
+# (sec-box-montecarlo)=
+# ## Monte Carlo over the box
+#
+# `samples` random samples and the 512 corners of the box, flown by the study autopilot and the PID
+# at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
+# ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
+# moment. The runs are batched: the vehicles of a batch run together in one compiled loop
+# (`auvlib.fleet`), checked against the one-by-one simulation of `auvlib.remus` in
+# `tests/test_fleet.py`. The same runs are on the command line:
+# `python -m auvlib simulate --samples 1000 --json` (with `--workers N` or `--scheduler ADDRESS`).
+# One cell per speed:
+
+# %% tags=hide-input
+parts = []
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0]))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5]))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0]))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5]))
+
+# %% tags=hide-input
+import pandas as pd  # noqa: E402
+
+runs = pd.concat(parts, ignore_index=True)
+outcomes = box_study.requirement_outcomes(runs)
+summary = box_study.box_summary(outcomes)
+
+# %% [markdown]
+# Each run is judged against the specification of the chapter {doc}`beyond`: overshoot ≤ 5 %, no
+# windup (the fin does not return to its limit once the vehicle is in the 2 % band), max $|\theta|$
+# ≤ 30°, steady error under the 1 N m moment < 1 cm (10 m runs), settling within the cap of the
+# case or 1.5 × that sample's hard-over bound where that is larger, and no later than the PID on the
+# same sample. The caps: 110 s for 10 m at 1 m/s and 25 s at 2.5 m/s (log-linear in $U$ between),
+# 40 s for 1 m at every speed (`box_study.settling_cap`). Each verdict has the 1 % band of the
+# chapter {doc}`beyond`. The share of the controllable random samples that meet each requirement
+# (measured: these digits come from nonlinear runs and may differ in the last place between
+# machines):
+
+# %% tags=nbval-ignore-output
+styled(box_tables.montecarlo_table(summary))
+
+# %% [markdown]
+# The study autopilot against the specification over the box, case by case: ✔ where at least
+# 99 % of the controllable samples (counting undecided runs as failures) and every controllable
+# corner meet the requirement, ✘ where fewer do even counting undecided runs as met, or a corner
+# fails:
+
+# %%
+verdicts = box_tables.specification_verdicts(outcomes, "study")
+styled(verdicts)
+
+# %% tags=hide-input
+Markdown(box_tables.binding_text(verdicts, summary))
+
+# %% [markdown]
+# The distributions behind the table, for the controllable random samples (reversed samples left
+# out): settling time as a multiple of its limit, overshoot and peak pitch.
+
+# %%
+#| name: fig-box-settling
+#| caption: Settling time over its limit (the case's cap or 1.5 × the sample's hard-over bound),
+#|   study autopilot and PID, per case; the dashed line is the limit (1). Runs that never settle are
+#|   drawn at the right edge.
+outcomes["settling / limit"] = outcomes["settling_time"] / outcomes["settling limit (s)"]
+fig = figures.box_histograms(outcomes, "settling / limit", "settling / limit", limit=1.0)
+
+# %%
+#| name: fig-box-overshoot
+#| caption: Overshoot (% of the step) over the box, study autopilot and PID, per case; the dashed
+#|   line is the 5 % limit.
+outcomes["overshoot (%)"] = 100.0 * outcomes["overshoot_frac"]
+fig = figures.box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
+
+# %%
+#| name: fig-box-pitch
+#| caption: Peak |θ| over the box, study autopilot and PID, per case; the dashed line is the 30°
+#|   limit.
+fig = figures.box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
+
+# %% [markdown]
+# The worst controllable run of each autopilot, per metric, and the sample it came from:
+
+# %% tags=nbval-ignore-output
+styled(box_tables.worst_table(outcomes))

@@ -1,0 +1,120 @@
+"""The REMUS coefficient box, control reversal and the multi-model design over the box."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from auvlib import autopilot as ap
+from auvlib import remus
+from auvlib.errors import ParameterError
+from auvlib.remus_box import remus_box
+
+BOX = remus_box()
+
+
+def test_box_ranges_are_the_issue_s():
+    """Each parameter's range and nominal as ``data/remus_box.json`` states them, nominal inside."""
+    for p in BOX.parameters:
+        assert p.low < p.high and p.low <= p.nominal <= p.high and p.reason
+    nominal = BOX.vehicle(BOX.nominal(), 1.0)
+    assert nominal.params == remus.remus_params()  # the nominal sample is Prestero's vehicle
+    assert nominal.servo_tau == remus.Remus100().servo_tau and nominal.speed == 1.0
+
+
+def test_sample_sets_the_coefficients():
+    s = dict(BOX.nominal(), fin=0.5, munk=0.0, zG=0.03, heave_damping=1.3, servo_tau=0.2, speed_factor=1.1)
+    v = BOX.vehicle(s, 2.0)
+    base = remus.remus_params()
+    assert v.params.Muuds == pytest.approx(0.5 * base.Muuds) and v.params.Zuuds == pytest.approx(0.5 * base.Zuuds)
+    assert v.params.Muw == pytest.approx(base.Muw - base.Muwa)
+    assert v.params.zG == 0.03 and v.params.Zuw == pytest.approx(1.3 * base.Zuw)
+    assert v.params.Zww == pytest.approx(1.3 * base.Zww)
+    assert v.servo_tau == 0.2 and v.speed == pytest.approx(2.2)
+
+
+def test_vertices_and_samples():
+    corners = BOX.vertices()
+    assert len(corners) == 2 ** len(BOX.parameters)
+    assert len({tuple(c.values()) for c in corners}) == len(corners)
+    a, b = BOX.samples(50, seed=3), BOX.samples(50, seed=3)
+    assert a == b and a != BOX.samples(50, seed=4)
+    x = BOX.as_array(BOX.samples(2000))
+    lo = np.array([p.low for p in BOX.parameters])
+    hi = np.array([p.high for p in BOX.parameters])
+    assert np.all(x >= lo) and np.all(x <= hi)
+    # uniform: every parameter's mean is the middle of its range to a few standard errors
+    assert np.all(np.abs(x.mean(axis=0) - (lo + hi) / 2) < 4 * (hi - lo) / math.sqrt(12 * 2000))
+
+
+@pytest.mark.parametrize(
+    ("sample", "message"),
+    [
+        ("fin", "sample: expected a dict"),
+        ({"fin": 1.0}, "sample: missing"),
+        ({**BOX.nominal(), "Muw": 3.0}, "sample: unknown box parameter"),
+        ({**BOX.nominal(), "fin": 2.0}, "sample['fin']: must be in [0.5, 1.2]"),
+        ({**BOX.nominal(), "servo_tau": float("nan")}, "sample['servo_tau']: must be finite"),
+    ],
+)
+def test_bad_samples(sample, message):
+    with pytest.raises(ParameterError, match=message.replace("[", r"\[").replace("]", r"\]").replace("(", r"\(")):
+        BOX.vehicle(sample, 1.0)
+
+
+@pytest.mark.parametrize("seed", [-1, 1.5, True, "x"])
+def test_bad_seed(seed):
+    with pytest.raises(ParameterError, match="seed"):
+        BOX.samples(3, seed=seed)
+
+
+def test_depth_rate_per_fin_is_the_linearisation_s_steady_state():
+    """ż/δs in closed form against the steady state of the analytic linearisation (pitch free, z dropped)."""
+    for s in [BOX.nominal(), *BOX.vertices()[::37]]:
+        for U in (1.0, 2.5):
+            v = BOX.vehicle(s, U)
+            lin = remus.linearise(v)
+            A, B = np.asarray(lin.A), np.asarray(lin.B)
+            keep = [0, 1, 3]  # w, q, θ (z does not feed back)
+            x = np.linalg.solve(A[np.ix_(keep, keep)], -B[keep, 0])
+            assert remus.depth_rate_per_fin(v) == pytest.approx(x[0] - v.speed * x[2], rel=1e-9)
+
+
+def test_reversed_corners_exist_and_are_far_from_the_knife_edge():
+    """Prestero's vehicle is not reversed, some corners at 1 m/s are, and every corner's hard-over
+    descent (a large-signal run, where the cross-flow terms act) is no faster than the nominal's."""
+    assert not remus.control_reversed(1.0)
+    reversed_ = [s for s in BOX.vertices() if remus.control_reversed(BOX.vehicle(s, 1.0))]
+    assert reversed_
+    # far from the knife edge: no corner has |ż/δs| within 1 % of the nominal's of zero
+    gains = [abs(remus.depth_rate_per_fin(BOX.vehicle(s, 1.0))) for s in BOX.vertices()]
+    assert min(gains) > 0.01 * remus.depth_rate_per_fin(1.0)
+    nominal = remus.hard_over_bound(1.0, 10.0)
+    assert all(remus.hard_over_bound(BOX.vehicle(s, 1.0), 10.0) > nominal for s in reversed_[::16])
+
+
+def test_multi_model_design_keeps_every_controllable_corner_stable():
+    """The chosen rate damper keeps the linear cascade stable at every controllable corner, checked
+    here independently of the choice (eigenvalues of the closed loop on each corner's linearisation)."""
+    d = ap.study_design(1.0)
+    assert d.box_robust and d.verified
+    corners = ap.box_vehicles(1.0, "controllable")
+    ab = [ap.cascade_check(1.0, d.inner.K, d.outer.K, d.kq, vehicle=v)["spectral_abscissa"] for v in corners]
+    assert max(ab) < -d.box_margin
+    chosen = [t for t in d.rate_gain_tried if t["kq"] == d.kq][0]
+    stable = [t for t in d.rate_gain_tried if t["worst_abscissa"] < -d.box_margin]
+    assert chosen["worst_peak"] == min(t["worst_peak"] for t in stable)
+    # the nominal-only gain of the earlier design (c = 3) leaves corners unstable: the box changed the design
+    assert any(t["rate_gain_kq0"] == 3.0 and t["worst_abscissa"] > 0 for t in d.rate_gain_tried)
+
+
+def test_reversed_corner_is_unstable_with_the_study_loop():
+    """The proof's consequence, checked on one reversed corner: the cascade has a real unstable pole."""
+    d = ap.study_design(1.0)
+    rev = [v for v in ap.box_vehicles(1.0) if remus.control_reversed(v)][0]
+    A = ap.cascade_closed_loop(1.0, d.inner.K, d.outer.K, d.kq, vehicle=rev)[0]
+    ev = np.linalg.eigvals(A)
+    real_unstable = ev[(ev.real > 1e-6) & (np.abs(ev.imag) < 1e-9)]
+    assert real_unstable.size >= 1
