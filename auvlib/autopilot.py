@@ -73,7 +73,7 @@ from .errors import ParameterError
 from .params import DATA_DIR
 
 #: Kinds accepted by :func:`make_autopilot` besides a Design or a controller file.
-KINDS = ("paper", "study", "pid")
+KINDS = ("paper", "study", "robust", "pid")
 
 
 def autopilot_data() -> dict:
@@ -887,19 +887,20 @@ class StudyDesign:
     box_input_peaks: np.ndarray = field(default_factory=lambda: np.zeros(0))
     rate_gain_tried: tuple = ()
     box_margin: float = 0.0
+    box_designed: bool = False
 
     @property
     def box_robust(self) -> bool:
-        """The linear cascade is stable, with ``box_margin`` (1/s) to spare, at every controllable box corner."""
+        """The linear cascade is stable, with ``box_margin`` (1/s) to spare, at every controllable box corner
+        (computed for the box design, ``box=True``, only; false otherwise)."""
         return bool(self.box_abscissae.size and self.box_abscissae.max() < -self.box_margin)
 
     @property
     def linear_checks_passed(self) -> bool:
-        """Both syntheses verified (stable, norm within γ), the full cascade stable on the linearisation
-        and at every controllable corner of the coefficient box (:attr:`box_robust`)."""
-        return bool(
-            self.inner_verification.ok and self.outer_verification.ok and self.cascade["stable"] and self.box_robust
-        )
+        """Both syntheses verified (stable, norm within γ) and the full cascade stable on the linearisation;
+        for the box design also at every controllable corner of the coefficient box (:attr:`box_robust`)."""
+        ok = self.inner_verification.ok and self.outer_verification.ok and self.cascade["stable"]
+        return bool(ok and (self.box_robust or not self.box_designed))
 
     @property
     def within_specified_speed_range(self) -> bool:
@@ -1190,10 +1191,15 @@ def _box_rate_gain(speed: float, servo_tau: float):
 
 
 @lru_cache(maxsize=64)
-def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
+def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> StudyDesign:
     cfg = autopilot_data()
     st = cfg["study"]
-    kq, inner, outer, box_abscissae, box_peaks, kq_tried = _box_rate_gain(speed, servo_tau)
+    if box:
+        kq, inner, outer, box_abscissae, box_peaks, kq_tried = _box_rate_gain(speed, servo_tau)
+    else:
+        kq = rate_damping_gain(speed)
+        inner, outer = _design_loops(speed, servo_tau, kq)
+        box_abscissae, box_peaks, kq_tried = np.zeros(0), np.zeros(0), ()
     lim = math.radians(float(st.get("pitch_limit_deg", cfg["pitch_limit_deg"])))
     overshoot = inner_step_overshoot(speed, inner.K, kq, servo_tau)
     if st.get("pitch_peak_deg") is not None:
@@ -1221,21 +1227,22 @@ def _study_design_cached(speed: float, servo_tau: float) -> StudyDesign:
         box_input_peaks=box_peaks,
         rate_gain_tried=kq_tried,
         box_margin=float(st["box_design"]["stability_margin_per_s"]),
+        box_designed=bool(box),
     )
 
 
-def study_design(speed: float = 1.0, servo_tau: float = 0.1) -> StudyDesign:
+def study_design(speed: float = 1.0, servo_tau: float = 0.1, box: bool = False) -> StudyDesign:
     """The study's H∞ autopilot designed at ``speed`` (cached; gain scheduling by design point).
 
     Structure (successive loop closure; each H∞ loop is a mixed-sensitivity problem of
     :func:`auvlib.synthesis.hinf_design` with a plant-input disturbance channel, so that no
     controller cancels the plant's slow poles, checked by :func:`auvlib.verify.verify_design`):
 
-    1. rate damper δ_cmd = u + kq q, kq = c/U with c the smallest of
-       ``study.box_design.rate_gain_candidates`` for which the whole linear cascade is stable at
-       every controllable corner of the coefficient box (:mod:`auvlib.remus_box`,
-       :func:`_box_rate_gain`): a multi-model choice, the box's 2⁹ corners as design models
-       (pitch rate is measured; the Munk moment makes the nominal hull statically unstable);
+    1. rate damper δ_cmd = u + kq q (pitch rate is measured; the Munk moment makes the nominal
+       hull statically unstable): kq = ``study.rate_gain_kq0``/U, tuned on Prestero's vehicle;
+       with ``box=True`` (the ``"robust"`` autopilot) kq = c/U with c chosen over the
+       coefficient box (:mod:`auvlib.remus_box`, :func:`_box_rate_gain`): a multi-model choice,
+       the box's controllable corners as design models;
     2. inner H∞ pitch loop u = Ki(s)(θ_ref − θ) on servo lag × damped vehicle, weights
        ``study.inner`` scaled with U (bandwidth ∝ U like the instability); its integral
        action rejects a pitch-moment disturbance at the pitch level;
@@ -1249,7 +1256,7 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1) -> StudyDesign:
     from .validate import check_autopilot_speed
 
     speed = check_autopilot_speed(speed)  # before any synthesis: the weights scale with U
-    return _study_design_cached(round(float(speed), 6), float(servo_tau))
+    return _study_design_cached(round(float(speed), 6), float(servo_tau), bool(box))
 
 
 # --------------------------------------------------------------------------- factory
@@ -1262,7 +1269,7 @@ def default_method(kind) -> str:
     cfg = autopilot_data()
     if kind == "paper":
         return cfg["paper"]["method"]
-    if kind == "study":
+    if kind in ("study", "robust"):
         return cfg["study"]["method"]
     return "tustin"
 
@@ -1371,7 +1378,7 @@ def make_autopilot(
             return DepthErrorAutopilot(paper_controller(), dt, m, fin, anti_windup, kind="paper")
         if kind == "pid":
             return PIDAutopilot(pid_gains(speed, pitch_limit_deg), dt, fin, rate)
-        d = study_design(speed, servo_tau)
+        d = study_design(speed, servo_tau, box=kind == "robust")
         st = autopilot_data()["study"]
         aw_in = float(st.get("aw_speed_inner", 0.5))
         aw_out = float(st.get("aw_speed_outer", 0.1))
@@ -1399,7 +1406,10 @@ def make_autopilot(
         iz = st.get("integral_zone_m")
         iz = None if iz is None else float(iz) * speed
         zc = float(st.get("integral_zone_closing", 0.0)) * speed
-        return CascadeAutopilot(outer, inner, lim, fin, rate, traj, ff, dt, d.kq, info, prl, iz, speed, zc)
+        info["box_designed"] = d.box_designed
+        cascade = CascadeAutopilot(outer, inner, lim, fin, rate, traj, ff, dt, d.kq, info, prl, iz, speed, zc)
+        cascade.kind = kind
+        return cascade
     m = method or "zoh"
     if hasattr(kind, "K") and hasattr(kind, "method"):  # a Design
         return DepthErrorAutopilot(kind.K, dt, m, fin, anti_windup, kind=f"design:{kind.method}")

@@ -90,7 +90,9 @@ def settling_cap(step: float, speed: float) -> float:
     return float(np.exp(np.interp(float(speed), us, ls)))
 
 
-def tasks(samples: int | None = None, seed=None, kinds=("study", "pid"), speeds=None, steps=None, vertices=True):
+def tasks(
+    samples: int | None = None, seed=None, kinds=("study", "robust", "pid"), speeds=None, steps=None, vertices=True
+):
     """The batches of a Monte Carlo: a list of dicts, each one :func:`run_task` call.
 
     Each batch holds up to ``montecarlo.batch`` vehicles of one (autopilot, speed, step,
@@ -180,7 +182,7 @@ def run_task(task: dict) -> dict:
 def run_box_montecarlo(
     samples: int | None = None,
     seed=None,
-    kinds=("study", "pid"),
+    kinds=("study", "robust", "pid"),
     speeds=None,
     steps=None,
     vertices: bool = True,
@@ -372,7 +374,7 @@ def _loop_plants(design, vehicle=None):
     return (Ad, B, C[1]), (Acl, Bcl, Ccl[0])
 
 
-def weight_coverage(speed: float, samples: int = 200, omega=None) -> dict:
+def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = True) -> dict:
     """The box's spread against what each H∞ loop of the study design tolerates, frequency by frequency.
 
     A mixed-sensitivity design with ‖[W1 S; W3 T]‖∞ = γ' < 1 keeps the loop stable for every
@@ -393,10 +395,10 @@ def weight_coverage(speed: float, samples: int = 200, omega=None) -> dict:
     from .remus_box import remus_box
 
     omega = np.logspace(-3, 2, 400) if omega is None else np.asarray(omega, float)
-    d = ap.study_design(speed)
-    box = remus_box()
+    d = ap.study_design(speed, box=box)
+    rbox = remus_box()
     vehicles = ap.box_vehicles(speed, "controllable")
-    vehicles += [v for v in (box.vehicle(s, speed) for s in box.samples(samples)) if not control_reversed(v)]
+    vehicles += [v for v in (rbox.vehicle(s, speed) for s in rbox.samples(samples)) if not control_reversed(v)]
     nominal = _loop_plants(d)
     perturbed = [_loop_plants(d, v) for v in vehicles]
     out = {"omega": omega, "vehicles": len(vehicles)}

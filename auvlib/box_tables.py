@@ -82,12 +82,15 @@ def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
 
 
 def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
-    """The multi-model choice of the rate damper at each speed: every candidate's worst pole over the box."""
-    from .autopilot import study_design
+    """The multi-model choice of the rate damper at each speed (the ``"robust"`` autopilot), against
+    the study autopilot's own gain: every candidate's verdict over the box's controllable corners."""
+    from .autopilot import box_stability, study_design
 
     rows = []
     for U in speeds:
-        d = study_design(U)
+        nominal = study_design(U)
+        ab = box_stability(U, nominal.inner.K, nominal.outer.K, nominal.kq)
+        d = study_design(U, box=True)
         tried = ", ".join(
             f"{t['rate_gain_kq0']:g}: {'stable' if t['worst_abscissa'] < -d.box_margin else 'unstable'}"
             for t in d.rate_gain_tried
@@ -95,7 +98,8 @@ def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
         rows.append(
             {
                 "U (m/s)": f"{U:g}",
-                "candidates c (kq = c/U)": tried,
+                "study: corners unstable": f"{int((ab >= -d.box_margin).sum())} of {ab.size}",
+                "robust: candidates c (kq = c/U)": tried,
                 "chosen kq (rad per rad/s)": shown(d.kq),
                 "controllable corners": str(d.box_abscissae.size),
                 "all stable with margin": "yes" if d.box_robust else "no",

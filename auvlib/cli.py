@@ -173,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--autopilot",
         default="study",
         metavar="KIND",
-        help="paper, study, pid, or a controller file from design --export (default study)",
+        help="paper, study, robust, pid, or a controller file from design --export (default study)",
     )
     m.add_argument(
         "--speed",
@@ -244,7 +244,7 @@ def _check_simulate_args(a) -> dict:
     if out["duration"] < 0.01:
         raise ParameterError(f"duration: must be at least 0.01 s (two samples), got {_show(a.duration)}")
     kind = a.autopilot
-    if kind not in ("paper", "study", "pid"):
+    if kind not in ("paper", "study", "robust", "pid"):
         if not kind.strip():
             raise ParameterError("autopilot: expected paper, study, pid or a controller file, got an empty name")
         if "\x00" in kind:
@@ -317,8 +317,10 @@ def _check_box_args(a) -> dict:
     if n > 10**7:
         raise ParameterError(f"samples: at most 10000000, got {_show(a.samples)}")
     seed = None if a.seed is None else check_count(a.seed, "seed", 0)
-    if a.autopilot not in ("study", "pid"):
-        raise ParameterError(f"autopilot: the Monte Carlo over the box flies study or pid, got {_show(a.autopilot)}")
+    if a.autopilot not in ("study", "robust", "pid"):
+        raise ParameterError(
+            f"autopilot: the Monte Carlo over the box flies study, robust or pid, got {_show(a.autopilot)}"
+        )
     from .box_study import montecarlo_config
 
     cfg = montecarlo_config()
@@ -335,7 +337,7 @@ def _check_box_args(a) -> dict:
         raise ParameterError(f"workers: at most 64, got {_show(a.workers)}")
     if a.scheduler is not None:
         _check_scheduler(a.scheduler)
-    kinds = ["study", "pid"] if a.autopilot == "study" else ["pid"]
+    kinds = [a.autopilot, "pid"] if a.autopilot != "pid" else ["pid"]
     runs = n + 512
     per_case = sum(float(cfg["durations_s"].get(f"{s:g}", 300.0)) for s in steps) + float(
         cfg["durations_s"][f"{float(cfg['disturbance_step_m']):g}"]

@@ -98,7 +98,7 @@ def test_reversed_corners_exist_and_are_far_from_the_knife_edge():
 def test_multi_model_design_keeps_every_controllable_corner_stable():
     """The chosen rate damper keeps the linear cascade stable at every controllable corner, checked
     here independently of the choice (eigenvalues of the closed loop on each corner's linearisation)."""
-    d = ap.study_design(1.0)
+    d = ap.study_design(1.0, box=True)
     assert d.box_robust and d.verified
     corners = ap.box_vehicles(1.0, "controllable")
     ab = [ap.cascade_check(1.0, d.inner.K, d.outer.K, d.kq, vehicle=v)["spectral_abscissa"] for v in corners]
@@ -110,9 +110,17 @@ def test_multi_model_design_keeps_every_controllable_corner_stable():
     assert any(t["rate_gain_kq0"] == 3.0 and t["worst_abscissa"] > 0 for t in d.rate_gain_tried)
 
 
+def test_nominal_study_design_is_not_box_robust():
+    """The study autopilot tuned on Prestero's vehicle leaves controllable corners unstable at 1 m/s."""
+    d = ap.study_design(1.0)
+    assert not d.box_designed and d.verified
+    ab = ap.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
+    assert ab.max() > 0.01
+
+
 def test_reversed_corner_is_unstable_with_the_study_loop():
     """The proof's consequence, checked on one reversed corner: the cascade has a real unstable pole."""
-    d = ap.study_design(1.0)
+    d = ap.study_design(1.0, box=True)
     rev = [v for v in ap.box_vehicles(1.0) if remus.control_reversed(v)][0]
     A = ap.cascade_closed_loop(1.0, d.inner.K, d.outer.K, d.kq, vehicle=rev)[0]
     ev = np.linalg.eigvals(A)
