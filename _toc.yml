@@ -15,5 +15,6 @@ chapters:
   - file: book/mixed_h2hinf
   - file: book/robustness
   - file: book/beyond
+  - file: book/robust_vehicle
   - file: book/reproduction
   - file: book/references
