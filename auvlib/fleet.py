@@ -387,6 +387,8 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
     max_fin, max_dfin, max_pitch = np.zeros(nl), np.zeros(nl), np.zeros(nl)
     max_over = np.full(nl, -np.inf)
     n_at_lim = np.zeros(nl, dtype=np.int64)
+    n_at_lim_after = np.zeros(nl, dtype=np.int64)  # at the fin limit after the first entry into the band
+    in_band_once = np.zeros(nl, dtype=np.bool_)
     last_out = np.full(nl, -1, dtype=np.int64)
     m = np.zeros(nl, dtype=np.int64)
     e_end, d_prev = np.zeros(nl), np.zeros(nl)
@@ -470,7 +472,8 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
             a = abs(delta[ln])
             if a > max_fin[ln]:
                 max_fin[ln] = a
-            if a >= thr[ln]:
+            at_limit = a >= thr[ln]
+            if at_limit:
                 n_at_lim[ln] += 1
             if k > 0:
                 a = abs(delta[ln] - d_prev[ln])
@@ -487,6 +490,10 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
             e_end[ln] = e
             if abs(e) > band:
                 last_out[ln] = k
+            else:
+                in_band_once[ln] = True
+            if at_limit and in_band_once[ln]:
+                n_at_lim_after[ln] += 1
             ring[kr, ln] = e
         kr = kr + 1 if kr + 1 < W else 0
 
@@ -537,6 +544,7 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
         out_i[i, 0] = n_at_lim[ln]
         out_i[i, 1] = ml
         out_i[i, 2] = 1 if diverged[ln] else 0
+        out_i[i, 3] = n_at_lim_after[ln]
 
 
 @njit(cache=True, parallel=True)
@@ -768,6 +776,10 @@ class FleetRun:
     max_pitch_deg, max_fin_deg, max_fin_rate_deg_s, time_at_fin_limit_s : numpy.ndarray
         Largest |θ| and |δs| (deg), largest fin rate (deg/s), time with |δs| within
         0.1 % of the vehicle's fin limit (s).
+    fin_limit_after_band_s : numpy.ndarray
+        Time at the fin limit after the depth first entered the 2 % band (s): a fin driven back
+        to its limit once the vehicle has arrived is wound-up integral action (``nan`` for
+        ``step == 0``).  Not a metric of :func:`auvlib.remus.step_metrics`.
     steady_state_error, depth_error_at_end : numpy.ndarray
         Mean of reference − depth over the last 10 % of the recorded samples, and its
         last value (m).
@@ -792,6 +804,7 @@ class FleetRun:
     max_fin_deg: np.ndarray
     max_fin_rate_deg_s: np.ndarray
     time_at_fin_limit_s: np.ndarray
+    fin_limit_after_band_s: np.ndarray
     steady_state_error: np.ndarray
     depth_error_at_end: np.ndarray
     diverged: np.ndarray
@@ -906,7 +919,7 @@ def simulate_fleet(
     m_rec = 0 if every is None else n // every + 1
     rec = (np.full((N, m_rec), np.nan), np.full((N, m_rec), np.nan), np.full((N, m_rec), np.nan))
     out_f = np.empty((N, 7))
-    out_i = np.empty((N, 3), dtype=np.int64)
+    out_i = np.empty((N, 4), dtype=np.int64)
     _run_fleet(kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i)
     with np.errstate(invalid="ignore", divide="ignore"):
         overshoot = np.maximum(0.0, out_f[:, 5] / s) if step != 0 else np.full(N, np.nan)
@@ -918,6 +931,7 @@ def simulate_fleet(
         max_fin_deg=np.degrees(out_f[:, 0]),
         max_fin_rate_deg_s=np.where(out_i[:, 1] > 1, np.degrees(out_f[:, 1] / dt), 0.0),
         time_at_fin_limit_s=out_i[:, 0] * dt,
+        fin_limit_after_band_s=out_i[:, 3] * dt if step != 0 else np.full(N, np.nan),
         steady_state_error=out_f[:, 4].copy(),
         depth_error_at_end=out_f[:, 3].copy(),
         diverged=out_i[:, 2].astype(bool),

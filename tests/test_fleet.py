@@ -244,3 +244,23 @@ def test_product_check_is_a_plain_answer():
     # which way it goes depends on numpy's BLAS build; the batched runs are exact where it holds
     assert matches_numpy_products(make_autopilot("study", 1.0, DT)) in (True, False)
     assert isinstance(matches_numpy_products(make_autopilot("pid", 1.0, DT)), bool)
+
+
+def test_fin_limit_after_band_counts_only_after_arrival():
+    """The windup metric from a recorded run: samples at the fin limit after the first entry into the band."""
+    import math as _m
+
+    from auvlib import autopilot as _ap
+    from auvlib import fleet as _fleet
+    from auvlib.remus import SETTLING_BAND, Remus100
+
+    vehicles = [Remus100(1.0), Remus100(2.5, servo_tau=0.2, params={"Muuds": -3.0})]
+    for kind in ("study", "pid"):
+        a = _ap.make_autopilot(kind, speed=1.0)
+        r = _fleet.simulate_fleet(a, vehicles, step=10.0, duration=120.0, record_every=1)
+        for j, v in enumerate(vehicles):
+            e = r.depth[j] - (20.0 + 10.0)
+            inside = np.abs(e) <= SETTLING_BAND * 10.0
+            first = int(np.argmax(inside)) if inside.any() else len(e)
+            at = np.abs(r.fin[j]) >= v.fin_limit * (1 - 1e-3)
+            assert r.fin_limit_after_band_s[j] == _m.fsum(at[first:]) * r.dt
