@@ -8,9 +8,9 @@ batched (:func:`auvlib.fleet.simulate_fleet`: one compiled loop over the vehicle
 batch); batches run one after another, on local processes or on a Dask cluster.
 
 The specification over the box (:func:`requirement_outcomes`) is the section-3 one of the
-chapter Beyond the paper, per sample: overshoot ≤ 5 %, no windup (the fin does not return to
-its limit once the vehicle is in the 2 % band), max |θ| ≤ 30°, steady error under the
-moment < 1 cm, settling within the cap of the case (:func:`settling_cap`) or 1.5 × the
+chapter Beyond the paper, per sample: overshoot ≤ 5 %, no windup (the fin spends less than
+``max_fin_limit_after_arrival_s`` at its limit once the vehicle is in the 2 % band), max |θ| ≤
+30°, steady error under the moment < 1 cm, settling within the cap of the case (:func:`settling_cap`) or 1.5 × the
 sample's hard-over bound where that is larger, and no later than the PID on the same
 sample.  Each verdict is ✔, ✘ or undecided with the band of ``verdict_band`` (1 % of the
 limit), so that round-off cannot flip it.
@@ -132,8 +132,8 @@ def tasks(
 
 
 def _duration(step: float) -> float:
-    cfg = montecarlo_config()
-    return float(cfg["durations_s"][f"{step:g}"])
+    """Run length (s) of a depth change: ``montecarlo.durations_s`` by step, 300 s for a step not listed."""
+    return float(montecarlo_config()["durations_s"].get(f"{float(step):g}", 300.0))
 
 
 def run_task(task: dict) -> dict:
@@ -151,8 +151,9 @@ def run_task(task: dict) -> dict:
     U, step = task["speed"], task["step"]
     vehicles = [box.vehicle(s, U, fin_limit_deg=float(cfg["fin_limit_deg"])) for s in samples]
     ap = make_autopilot(task["kind"], speed=U, dt=float(cfg["dt_s"]), fin_limit_deg=float(cfg["fin_limit_deg"]))
+    duration = float(cfg["disturbance_duration_s"]) if task["disturbance"] else _duration(step)
     run = fleet.simulate_fleet(
-        ap, vehicles, step=step, duration=_duration(step), dt=float(cfg["dt_s"]), disturbance=task["disturbance"]
+        ap, vehicles, step=step, duration=duration, dt=float(cfg["dt_s"]), disturbance=task["disturbance"]
     )
     out = {
         "kind": [task["kind"]] * len(vehicles),
@@ -285,7 +286,9 @@ def requirement_outcomes(runs):
     rows["settling limit (s)"] = limit
     rows["overshoot"] = _verdict(100.0 * rows["overshoot_frac"], [spec["max_overshoot_pct"]] * len(rows), band)
     # a fin back at its limit after the vehicle reached the band is integral action that wound up
-    rows["no windup"] = _verdict(rows["fin_limit_after_band_s"], [0.0] * len(rows), band)
+    rows["no windup"] = _verdict(
+        rows["fin_limit_after_band_s"], [spec["max_fin_limit_after_arrival_s"]] * len(rows), band
+    )
     rows["max |θ|"] = _verdict(rows["max_pitch_deg"], [spec["max_pitch_deg"]] * len(rows), band)
     e = []
     for r in rows[key + ["step"]].itertuples(index=False):
@@ -297,7 +300,12 @@ def requirement_outcomes(runs):
     rows["steady error under M_d"] = [
         "—" if x is None else verdict(x, spec["max_disturbance_error_cm"], band) for x in e
     ]
-    rows["settling"] = _verdict(rows["settling_time"], limit, band)
+    settling = _verdict(rows["settling_time"], limit, band)
+    # a run that has not settled by its end says nothing against a limit beyond its end
+    durations = np.array([_duration(s) for s in rows["step"]])
+    beyond = np.isinf(rows["settling_time"].to_numpy(float)) & (limit >= durations)
+    settling[beyond] = "undecided"
+    rows["settling"] = settling
     tp = [pid.get((r.speed, r.step, r.set, r.index), math.nan) for r in rows.itertuples(index=False)]
     rows["pid settling (s)"] = tp
     rows["settling no later than pid"] = [

@@ -98,7 +98,7 @@ def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
         rows.append(
             {
                 "U (m/s)": f"{U:g}",
-                "study: corners unstable": f"{int((ab >= -d.box_margin).sum())} of {ab.size}",
+                "study: corners unstable": _unstable_count(ab, d.box_margin),
                 "robust: candidates c (kq = c/U)": tried,
                 "chosen kq (rad per rad/s)": shown(d.kq),
                 "controllable corners": str(d.box_abscissae.size),
@@ -107,6 +107,14 @@ def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
             }
         )
     return pd.DataFrame(rows)
+
+
+def _unstable_count(abscissae, margin: float) -> str:
+    """Corners whose worst pole is right of +margin, and those within ±margin of the axis (undecided)."""
+    ab = np.asarray(abscissae)
+    unstable, undecided = int((ab > margin).sum()), int((np.abs(ab) <= margin).sum())
+    text = f"{unstable} of {ab.size}"
+    return text + (f" ({undecided} undecided)" if undecided else "")
 
 
 def montecarlo_table(summary):
@@ -209,7 +217,8 @@ def fraction_text(x: float) -> str:
 
 
 def binding_text(verdicts, summary, kind: str = "study") -> str:
-    """Which requirement binds where: one sentence per failing case, from the verdicts and the shares."""
+    """Which requirement binds where: one sentence per failing case, from the verdicts and the shares
+    (no digits: the shares come from nonlinear runs, the sentence is compared by nbval)."""
     from .box_study import REQUIREMENTS
 
     s = summary[summary["autopilot"] == kind]
@@ -221,7 +230,7 @@ def binding_text(verdicts, summary, kind: str = "study") -> str:
         case = s[[_case(a, b) == row["Case"] for a, b in zip(s["step (m)"], s["speed U (m/s)"], strict=True)]]
         shares = {r: float(case[f"{r} met"].iloc[0]) for r in failing} if len(case) else {}
         worst = min(shares, key=shares.get) if shares else failing[0]
-        parts.append(f"{row['Case']}: {', '.join(failing)} (lowest: {worst}, {_pct(shares.get(worst))})")
+        parts.append(f"{row['Case']}: {', '.join(failing)} (the smallest share: {worst})")
     if not parts:
         return (
             f"The {kind} autopilot meets every requirement over the box in every case: in at least 99 % "

@@ -339,9 +339,7 @@ def _check_box_args(a) -> dict:
         _check_scheduler(a.scheduler)
     kinds = [a.autopilot, "pid"] if a.autopilot != "pid" else ["pid"]
     runs = n + 512
-    per_case = sum(float(cfg["durations_s"].get(f"{s:g}", 300.0)) for s in steps) + float(
-        cfg["durations_s"][f"{float(cfg['disturbance_step_m']):g}"]
-    )
+    per_case = sum(float(cfg["durations_s"].get(f"{s:g}", 300.0)) for s in steps) + float(cfg["disturbance_duration_s"])
     check_box_budget(n, runs * per_case * len(speeds) * len(kinds), workers, a.force)
     return {"samples": n, "seed": seed, "speeds": speeds, "steps": steps, "workers": workers, "kinds": kinds}
 

@@ -71,6 +71,8 @@ def test_outcomes_follow_the_limits(outcomes):
         ts = r["settling_time"]
         if math.isinf(limit):  # a sample that no fin held hard over brings to the new depth
             expect = "undecided" if math.isinf(ts) else "✔"
+        elif math.isinf(ts) and limit >= cfg["durations_s"][f"{r['step']:g}"]:  # the limit lies beyond the run
+            expect = "undecided"
         elif math.isinf(ts) or ts > limit * (1 + band):
             expect = "✘"
         else:
@@ -80,6 +82,9 @@ def test_outcomes_follow_the_limits(outcomes):
         lim = spec["max_overshoot_pct"]
         expect = "✘" if ov > lim * (1 + band) else ("✔" if ov < lim * (1 - band) else "undecided")
         assert r["overshoot"] == expect
+        w, wl = r["fin_limit_after_band_s"], spec["max_fin_limit_after_arrival_s"]
+        expect = "✘" if w > wl * (1 + band) else ("✔" if w < wl * (1 - band) else "undecided")
+        assert r["no windup"] == expect
         assert r["all met"] == all(r[q] in ("✔", "—") for q in box_study.REQUIREMENTS)
 
 

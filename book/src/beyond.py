@@ -552,3 +552,6 @@ styled(
 #   or a lower depth bandwidth at speed.
 # * The outer loop's γ is above 1: its weights are not all met, and each design is verified against
 #   the γ it reached, not against 1.
+# * Every run of this chapter flies Prestero's coefficients. How the autopilots do when those
+#   coefficients are wrong, over a box as wide as published REMUS 100 models disagree, is the
+#   subject of the chapter {doc}`robust_vehicle`.

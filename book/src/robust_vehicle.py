@@ -128,8 +128,9 @@ styled(box_tables.design_table())
 # (sec-box-montecarlo)=
 # ## Monte Carlo over the box
 #
-# `samples` random samples and the 512 corners of the box, flown by the study autopilot and the PID
-# at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
+# `samples` random samples and the 512 corners of the box, flown by the study autopilot (tuned on
+# Prestero's vehicle), the `robust` autopilot (the same cascade with the rate damper chosen over
+# the box) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
 # ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
 # moment. The runs are batched: the vehicles of a batch run together in one compiled loop
 # (`auvlib.fleet`), checked against the one-by-one simulation of `auvlib.remus` in
@@ -161,10 +162,12 @@ summary = box_study.box_summary(outcomes)
 
 # %% [markdown]
 # Each run is judged against the specification of the chapter {doc}`beyond`: overshoot ≤ 5 %, no
-# windup (the fin does not return to its limit once the vehicle is in the 2 % band), max $|\theta|$
-# ≤ 30°, steady error under the 1 N m moment < 1 cm (10 m runs), settling within the cap of the
-# case or 1.5 × that sample's hard-over bound where that is larger, and no later than the PID on the
-# same sample. The caps: 110 s for 10 m at 1 m/s and 25 s at 2.5 m/s (log-linear in $U$ between),
+# windup (the fin spends less than 1 s at its limit once the vehicle has first entered the 2 %
+# band: wound-up integral action drives it back there), max $|\theta|$ ≤ 30°, steady error under the
+# 1 N m moment < 1 cm (the mean over the last 60 s of a 600-s run with the 10 m change), settling
+# within the cap of the case or 1.5 × that sample's hard-over bound where that is larger, and no
+# later than the PID on the same sample. A run that has not settled by its end against a limit
+# beyond its end is undecided. The caps: 110 s for 10 m at 1 m/s and 25 s at 2.5 m/s (log-linear in $U$ between),
 # 40 s for 1 m at every speed (`box_study.settling_cap`). Each verdict has the 1 % band of the
 # chapter {doc}`beyond`. The share of the controllable random samples that meet each requirement
 # (measured: these digits come from nonlinear runs and may differ in the last place between
@@ -185,6 +188,16 @@ styled(verdicts)
 
 # %% tags=hide-input
 Markdown(box_tables.binding_text(verdicts, summary))
+
+# %% [markdown]
+# The same for the `robust` autopilot, the multi-model design over the corners:
+
+# %%
+robust_verdicts = box_tables.specification_verdicts(outcomes, "robust")
+styled(robust_verdicts)
+
+# %% tags=hide-input
+Markdown(box_tables.binding_text(robust_verdicts, summary, "robust"))
 
 # %% [markdown]
 # The distributions behind the table, for the controllable random samples (reversed samples left
