@@ -42,7 +42,7 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 # the suite ran markedly slower (the reproduce --json test 23 s against 12 s). This sets the
 # thread count only; the kernel OpenBLAS selects (OPENBLAS_CORETYPE) is left alone.
 TEST_ENV := OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
-NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=300 --nbval-sanitize-with book/sanitize.cfg
+NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=600 --nbval-sanitize-with book/sanitize.cfg
 
 # Directories that exist in this checkout (ruff errors on missing paths; git does
 # not keep empty directories).

@@ -91,13 +91,23 @@ def settling_cap(step: float, speed: float) -> float:
 
 
 def tasks(
-    samples: int | None = None, seed=None, kinds=("study", "robust", "pid"), speeds=None, steps=None, vertices=True
+    samples: int | None = None,
+    seed=None,
+    kinds=("study", "robust", "pid"),
+    speeds=None,
+    steps=None,
+    vertices=True,
+    cases: str = "all",
 ):
     """The batches of a Monte Carlo: a list of dicts, each one :func:`run_task` call.
 
     Each batch holds up to ``montecarlo.batch`` vehicles of one (autopilot, speed, step,
     disturbance) case; the vehicles are named by their set (``"sample"``/``"vertex"``) and index.
+    ``cases``: ``"all"``, ``"steps"`` (the depth changes only) or ``"disturbance"`` (the disturbed
+    change only), so that a long Monte Carlo can be run in parts.
     """
+    if cases not in ("all", "steps", "disturbance"):
+        raise ParameterError(f"cases: expected 'all', 'steps' or 'disturbance', got {cases!r}")
     from .remus_box import remus_box
 
     cfg = montecarlo_config()
@@ -113,9 +123,10 @@ def tasks(
     out = []
     for kind in kinds:
         for U in speeds:
-            cases = [(float(s), 0.0) for s in steps]
-            cases.append((float(cfg["disturbance_step_m"]), float(cfg["disturbance_N_m"])))
-            for step, md in cases:
+            todo = [(float(s), 0.0) for s in steps] if cases != "disturbance" else []
+            if cases != "steps":
+                todo.append((float(cfg["disturbance_step_m"]), float(cfg["disturbance_N_m"])))
+            for step, md in todo:
                 for k in range(0, len(members), size):
                     out.append(
                         {
@@ -190,6 +201,7 @@ def run_box_montecarlo(
     workers: int | None = 1,
     scheduler=None,
     progress=None,
+    cases: str = "all",
 ):
     """All runs of the Monte Carlo over the box, one row per run (pandas DataFrame).
 
@@ -211,6 +223,8 @@ def run_box_montecarlo(
         Address of a Dask scheduler: the batches run there.
     progress : callable, optional
         ``progress(done_runs, total_runs)`` after every batch.
+    cases : str
+        ``"all"``, ``"steps"`` or ``"disturbance"`` (:func:`tasks`).
 
     Returns
     -------
@@ -220,7 +234,7 @@ def run_box_montecarlo(
     """
     import pandas as pd
 
-    todo = tasks(samples, seed, kinds, speeds, steps, vertices)
+    todo = tasks(samples, seed, kinds, speeds, steps, vertices, cases)
     total = sum(len(t["members"]) for t in todo)
     results: list = [None] * len(todo)
     done = 0

@@ -50,6 +50,12 @@ Markdown(headline_findings(paper_parameters()))
 #   the study's own H∞ autopilot, a cascade on a pitch-rate damper, meets an overshoot, settling,
 #   pitch, disturbance and robustness specification from 1 to 2.5 m/s, against a PID baseline; the
 #   chapter {doc}`beyond` says where it loses.
+# * Those runs fly Prestero's coefficients. Over a box as wide as published REMUS 100 models
+#   disagree (fin effectiveness 0.5–1.2×, the Munk moment in or out, damping and added mass ±30 %,
+#   servo lag, speed), the chapter {doc}`robust_vehicle` flies more than a thousand vehicles per case
+#   and says, requirement by requirement and case by case, whether each autopilot meets the
+#   specification and what binds; some of the box's vehicles reverse the stern plane's effect at low
+#   speed, which no autopilot with integral action can serve together with the nominal vehicle.
 #
 # See the {doc}`reproduction report <reproduction>` for the number-by-number comparison and the
 # errata, the {doc}`notation` page for the symbols (the paper's $C$ is the book's $K$; depth is

@@ -136,22 +136,34 @@ styled(box_tables.design_table())
 # (`auvlib.fleet`), checked against the one-by-one simulation of `auvlib.remus` in
 # `tests/test_fleet.py`. The same runs are on the command line:
 # `python -m auvlib simulate --samples 1000 --json` (with `--workers N` or `--scheduler ADDRESS`).
-# One cell per speed:
+# Two cells per speed (the depth changes, then the disturbed change):
 
 # %% tags=hide-input
 parts = []
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0]))
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0], cases="steps"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5]))
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0], cases="disturbance"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0]))
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5], cases="steps"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5]))
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5], cases="disturbance"))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0], cases="steps"))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0], cases="disturbance"))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="steps"))
+
+# %%
+parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="disturbance"))
 
 # %% tags=hide-input
 import pandas as pd  # noqa: E402
