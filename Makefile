@@ -49,7 +49,7 @@ NBVAL_FLAGS := --nbval --nbval-current-env --nbval-cell-timeout=600 --nbval-sani
 LINT_DIRS := $(wildcard auvlib tests benchmarks tests_browser _ext tools)
 NOTEBOOKS = $(shell find book -name '*.ipynb' -not -path '*/.ipynb_checkpoints/*' 2>/dev/null)
 # The longest notebooks first, so that the nbval workers finish together; then the rest.
-NBVAL_LONGEST := book/mixed_h2hinf.ipynb book/reproduction.ipynb book/results.ipynb book/robustness.ipynb
+NBVAL_LONGEST := book/robust_vehicle.ipynb book/mixed_h2hinf.ipynb book/reproduction.ipynb book/results.ipynb book/robustness.ipynb
 NBVAL_ORDER = $(wildcard $(NBVAL_LONGEST)) $(filter-out $(NBVAL_LONGEST),$(sort $(NOTEBOOKS)))
 UNIT_TESTS = $(shell find tests -name 'test_*.py' -o -name '*_test.py' 2>/dev/null)
 
