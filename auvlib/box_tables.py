@@ -217,26 +217,29 @@ def fraction_text(x: float) -> str:
 
 
 def binding_text(verdicts, summary, kind: str = "study") -> str:
-    """Which requirement binds where: one sentence per failing case, from the verdicts and the shares
-    (no digits: the shares come from nonlinear runs, the sentence is compared by nbval)."""
+    """Which requirement binds where, from the verdicts and the shares (no digits: the shares come from
+    nonlinear runs, the sentence is compared by nbval)."""
     from .box_study import REQUIREMENTS
 
     s = summary[summary["autopilot"] == kind]
-    parts = []
+    met, pairs, smallest = [], 0, []
     for row in verdicts.to_dict("records"):
-        failing = [r for r in REQUIREMENTS if row.get(r) not in ("✔", "—")]
-        if not failing:
-            continue
         case = s[[_case(a, b) == row["Case"] for a, b in zip(s["step (m)"], s["speed U (m/s)"], strict=True)]]
-        shares = {r: float(case[f"{r} met"].iloc[0]) for r in failing} if len(case) else {}
-        worst = min(shares, key=shares.get) if shares else failing[0]
-        parts.append(f"{row['Case']}: {', '.join(failing)} (the smallest share: {worst})")
-    if not parts:
+        applies = [r for r in REQUIREMENTS if row.get(r) != "—"]
+        pairs += len(applies)
+        met += [f"{r} at {row['Case']}" for r in applies if row[r] == "✔"]
+        failing = [r for r in applies if row[r] != "✔"]
+        if failing and len(case):
+            worst = min(failing, key=lambda r: float(case[f"{r} met"].iloc[0]))
+            smallest.append(f"{row['Case']}: {worst}")
+    if len(met) == pairs:
         return (
             f"The {kind} autopilot meets every requirement over the box in every case: in at least 99 % "
             "of the controllable samples and at every controllable corner."
         )
-    return (
-        f"The {kind} autopilot does not meet the specification over the whole box. Not met, case by "
-        "case: " + "; ".join(parts) + "."
-    )
+    cases_ok = [row["Case"] for row in verdicts.to_dict("records") if all(row[r] in ("✔", "—") for r in REQUIREMENTS)]
+    head = f"The {kind} autopilot meets the specification over the box in "
+    head += f"{len(cases_ok)} of {len(verdicts)} cases" + (f" ({', '.join(cases_ok)})" if cases_ok else "")
+    head += f"; of the {pairs} requirement–case pairs it meets {len(met)}"
+    head += f" ({'; '.join(met)})" if met else ""
+    return head + ". The requirement met by the fewest samples, case by case: " + "; ".join(smallest) + "."

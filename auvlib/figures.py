@@ -1053,7 +1053,7 @@ def box_weight_figure(coverage: dict, title: str = ""):
 
 
 def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = "", bins: int = 40):
-    """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), both autopilots.
+    """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), every autopilot.
 
     ``outcomes``: :func:`auvlib.box_study.requirement_outcomes` rows (controllable samples are drawn;
     reversed ones are left out).  ``limit``: a number, or a column name of per-run limits whose
@@ -1068,12 +1068,14 @@ def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = 
         for j, U in enumerate(speeds):
             ax = axes[i, j]
             g = data[(data["speed"] == U) & (data["step"] == step)]
-            vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in ("study", "pid")}
+            kinds = [k for k in ("study", "robust", "pid") if (g["kind"] == k).any()]
+            vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in kinds}
             finite = np.concatenate([v[np.isfinite(v)] for v in vals.values()] or [np.zeros(1)])
             edges = np.histogram_bin_edges(finite if finite.size else np.zeros(1), bins=bins)
-            for k, color in (("study", "C0"), ("pid", "C1")):
+            colors = {"study": "C0", "robust": "C2", "pid": "C1"}
+            for k in kinds:
                 v = vals[k]
-                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, color=color, alpha=0.55, label=k)
+                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, histtype="step", lw=1.4, color=colors[k], label=k)
             if limit is not None:
                 lim = float(g[limit].min()) if isinstance(limit, str) else float(limit)
                 ax.axvline(lim, color="C3", ls="--", lw=1.2, label="limit")

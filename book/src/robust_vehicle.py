@@ -90,11 +90,11 @@ coverage = box_study.weight_coverage(1.0)
 
 # %%
 #| name: fig-box-weights
-#| caption: The REMUS box's spread against the study design's weights at 1 m/s, for the pitch loop
+#| caption: The REMUS box's spread against the weights of the robust design at 1 m/s, for the pitch loop
 #|   (left) and the depth loop (right). Top, the largest relative deviation of the box's plants from
 #|   the nominal with the design's |W3|/γ′ and |W1|/γ′; bottom, the coverage ratio, ≤ 1 where the
 #|   small-gain bound of the design covers the box.
-fig = figures.box_weight_figure(coverage, "REMUS box against the study design, 1 m/s")
+fig = figures.box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
 
 # %% tags=hide-input
 uncovered = {
@@ -218,22 +218,22 @@ Markdown(box_tables.binding_text(robust_verdicts, summary, "robust"))
 # %%
 #| name: fig-box-settling
 #| caption: Settling time over its limit (the case's cap or 1.5 × the sample's hard-over bound),
-#|   study autopilot and PID, per case; the dashed line is the limit (1). Runs that never settle are
-#|   drawn at the right edge.
+#|   study, robust and PID autopilots, per case; the dashed line is the limit (1). Runs that never
+#|   settle are drawn at the right edge.
 outcomes["settling / limit"] = outcomes["settling_time"] / outcomes["settling limit (s)"]
 fig = figures.box_histograms(outcomes, "settling / limit", "settling / limit", limit=1.0)
 
 # %%
 #| name: fig-box-overshoot
-#| caption: Overshoot (% of the step) over the box, study autopilot and PID, per case; the dashed
-#|   line is the 5 % limit.
+#| caption: Overshoot (% of the step) over the box, study, robust and PID autopilots, per case; the
+#|   dashed line is the 5 % limit. Larger values are drawn at the right edge.
 outcomes["overshoot (%)"] = 100.0 * outcomes["overshoot_frac"]
 fig = figures.box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
 
 # %%
 #| name: fig-box-pitch
-#| caption: Peak |θ| over the box, study autopilot and PID, per case; the dashed line is the 30°
-#|   limit.
+#| caption: Peak |θ| over the box, study, robust and PID autopilots, per case; the dashed line is
+#|   the 30° limit.
 fig = figures.box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
 
 # %% [markdown]
