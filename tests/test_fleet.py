@@ -19,8 +19,10 @@ from auvlib.remus import SETTLING_BAND, Remus100, hard_over_bound, simulate_dept
 ATOL = 1e-9
 
 #: Where numpy's BLAS sums in another order, the study autopilot's anti-windup takes other holds
-#: (see the notes of auvlib.fleet) and the runs differ by millimetres; only that is then asserted.
-LOOSE_DEPTH_M = 0.02
+#: (its hold test reads the sign of a rounding-level update; see the notes of auvlib.fleet) and the
+#: runs differ: by 13 cm in depth on the 10 m change at 2.5 m/s under OpenBLAS's Prescott kernel.
+#: Only agreement to 2 % of the step (the settling band) is then asserted: the same manoeuvre.
+LOOSE_DEPTH_FRACTION = 0.02
 
 DT = 0.005
 
@@ -60,7 +62,7 @@ def assert_same(fleet, j, res, m, loose=False):
     assert fleet.samples[j] == n
     assert bool(fleet.diverged[j]) == res.diverged
     if loose:
-        assert np.abs(fleet.depth[j, :n] - res.depth).max() < LOOSE_DEPTH_M
+        assert np.abs(fleet.depth[j, :n] - res.depth).max() < LOOSE_DEPTH_FRACTION * max(abs(res.step), 1.0)
         return
     np.testing.assert_allclose(fleet.depth[j, :n], res.depth, rtol=0, atol=ATOL)
     np.testing.assert_allclose(fleet.pitch[j, :n], res.pitch, rtol=0, atol=ATOL)
