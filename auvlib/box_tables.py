@@ -117,23 +117,28 @@ def _unstable_count(abscissae, margin: float) -> str:
     return text + (f" ({undecided} undecided)" if undecided else "")
 
 
-def montecarlo_table(summary):
-    """:func:`auvlib.box_study.box_summary` as percentages (measured: nonlinear-run digits, not portable)."""
+def montecarlo_table(summary, part: int | None = None):
+    """:func:`auvlib.box_study.box_summary` as percentages (measured: nonlinear-run digits, not portable).
+
+    ``part`` 1: the first four requirements; 2: the settling requirements, all together and the
+    failing corners (two tables that fit the page); None: everything.
+    """
     from .box_study import REQUIREMENTS
 
     out = pd.DataFrame(
         {
             "Autopilot": summary["autopilot"],
-            "Case": [
-                f"{s:g} m at {u:g} m/s" for s, u in zip(summary["step (m)"], summary["speed U (m/s)"], strict=True)
-            ],
-            "Reversed": [f"{n}" for n in summary["reversed samples"]],
+            "Case": [_case(s, u) for s, u in zip(summary["step (m)"], summary["speed U (m/s)"], strict=True)],
         }
     )
-    for req in REQUIREMENTS:
+    reqs = {1: REQUIREMENTS[:4], 2: REQUIREMENTS[4:], None: REQUIREMENTS}[part]
+    if part in (2, None):
+        out["Reversed samples"] = [f"{n}" for n in summary["reversed samples"]]
+    for req in reqs:
         out[req] = [_pct(x) for x in summary[f"{req} met"]]
-    out["all"] = [_pct(x) for x in summary["all met"]]
-    out["corners failing"] = [str(n) for n in summary["corners failing"]]
+    if part in (2, None):
+        out["all"] = [_pct(x) for x in summary["all met"]]
+        out["corners failing"] = [str(n) for n in summary["corners failing"]]
     return out
 
 

@@ -129,8 +129,10 @@ def _feasible(P, g):
 #: by rounding near γ* (the central controller's fastest pole grows as 1/(γ/γ* − 1) and the
 #: X-Riccati condition estimate reaches 1e-10), so the γ where it changes moves between BLAS
 #: kernels and between equivalent realisations of P. Measured on the paper's problem: 2e-6 between
-#: OpenBLAS kernels, up to 2.6e-5 under orthogonal changes of P's coordinates.
-GAMMA_OPT_ACCURACY = 1e-4
+#: OpenBLAS kernels for the same realisation; under orthogonal changes of P's coordinates up to
+#: 3.3e-5 with the Haswell, Prescott and Sandybridge kernels and 1.15e-4 with SkylakeX (an AMD EPYC
+#: with AVX-512), so the stated accuracy is 3e-4, a margin of about 2.6 over the largest spread seen.
+GAMMA_OPT_ACCURACY = 3e-4
 
 
 def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8) -> float:

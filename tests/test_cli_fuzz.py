@@ -363,6 +363,7 @@ MIN_H2 = ["design", "--method=mixed", "--objective=min-h2", "--gamma-bound=10"]
 ROBUST = ["robust"]
 SWEEP = ["sweep"]
 SIMULATE = ["simulate"]
+BOX = ["simulate", "--samples=2", "--autopilot=pid", "--speed=2.5", "--step=1"]
 
 CHANNELS_OK, CHANNELS_BAD = ["z1", "z2", "z3", " z1 ", "z3 "], ["z4", "Z1", "z", "x", "1", "z1 z2", "z0", "\x00"]
 
@@ -400,6 +401,8 @@ NUMERIC = [
     (SIMULATE, "--noise", bad_float(0.0, 1.0)),
     (SIMULATE, "--duration", bad_float(0.01, 3600.0)),
     (SIMULATE, "--seed", bad_int(0)),
+    (SIMULATE, "--samples", bad_int(1, 10**7)),  # above, the estimate refuses it anyway
+    (BOX, "--workers", bad_int(1, 64)),
 ]
 
 
@@ -425,6 +428,33 @@ OTHER = [
         "--plot",
         st.one_of(bad_output_paths(".png"), st.text(max_size=20).filter(lambda t: not t.lower().endswith(".png"))),
     ),
+    *[
+        (
+            base,
+            "--scheduler",
+            st.one_of(
+                st.text(max_size=30).filter(lambda t: ":" not in t),  # no port
+                st.tuples(
+                    st.sampled_from(["tcp://", "", "tls://"]),
+                    st.sampled_from(["h", "10.0.0.1", "a.b"]),
+                    st.one_of(st.integers(65536, 10**9).map(str), st.sampled_from(["0", "", "x", "-1", "80/x", " 80"])),
+                ).map("{0[0]}{0[1]}:{0[2]}".format),
+                st.sampled_from(
+                    [
+                        "http://h:80",
+                        "://h:80",
+                        "tcp:/h:80",
+                        "tcp://:80",
+                        "tcp://ho st:80",
+                        "tcp://h:80/path",
+                        " ",
+                        "\x00",
+                    ]
+                ),
+            ),
+        )
+        for base in (BOX,)
+    ],
     (
         SWEEP,
         "--scheduler",

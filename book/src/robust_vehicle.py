@@ -12,6 +12,7 @@
 # %% tags=hide-input
 import math
 
+import pandas as pd
 from IPython.display import Markdown
 
 from auvlib import box_study, box_tables, figures, remus
@@ -97,13 +98,10 @@ coverage = box_study.weight_coverage(1.0)
 fig = figures.box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
 
 # %% tags=hide-input
-uncovered = {
-    k: (float(coverage[k]["coverage"].max()), float((coverage[k]["coverage"] > 1).mean()))
-    for k in ("inner", "outer")
-}
+peak = {k: float(coverage[k]["coverage"].max()) for k in ("inner", "outer")}
 Markdown(
-    f"The ratio reaches {uncovered['inner'][0]:.1f} in the pitch loop and "
-    f"{uncovered['outer'][0]:.1f} in the depth loop, between about 0.01 and 1 rad/s: there "
+    f"The ratio reaches {peak['inner']:.1f} in the pitch loop and "
+    f"{peak['outer']:.1f} in the depth loop, between about 0.01 and 1 rad/s: there "
     "the box's fin effectiveness and Munk moment change the plant's gain by factors no complex "
     "disc around the nominal contains while $|T| \\approx 1$. No choice of $W_3$ can fix that "
     "without giving up integral action ($|T(0)| = 1$). The small-gain certificate is therefore "
@@ -166,8 +164,6 @@ parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="st
 parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="disturbance"))
 
 # %% tags=hide-input
-import pandas as pd  # noqa: E402
-
 runs = pd.concat(parts, ignore_index=True)
 outcomes = box_study.requirement_outcomes(runs)
 summary = box_study.box_summary(outcomes)
@@ -186,7 +182,10 @@ summary = box_study.box_summary(outcomes)
 # machines):
 
 # %% tags=nbval-ignore-output
-styled(box_tables.montecarlo_table(summary))
+styled(box_tables.montecarlo_table(summary, part=1))
+
+# %% tags=nbval-ignore-output
+styled(box_tables.montecarlo_table(summary, part=2))
 
 # %% [markdown]
 # The study autopilot against the specification over the box, case by case: ✔ where at least
