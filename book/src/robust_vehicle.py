@@ -41,8 +41,9 @@ held = {
     for k, s in (("with", prestero), ("without", no_munk))
 }
 Markdown(
-    f"The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin holds "
-    f"{held['with']:.0f}° of pitch with it and {held['without']:.0f}° without it "
+    "The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin "
+    f"holds {held['with']:.0f}° of pitch with it and {held['without']:.0f}° "
+    "without it "
     "(`remus.steady_pitch`, the nonlinear steady state)."
 )
 
@@ -102,9 +103,10 @@ peak = {k: float(coverage[k]["coverage"].max()) for k in ("inner", "outer")}
 Markdown(
     f"The ratio reaches {peak['inner']:.1f} in the pitch loop and "
     f"{peak['outer']:.1f} in the depth loop, between about 0.01 and 1 rad/s: there "
-    "the box's fin effectiveness and Munk moment change the plant's gain by factors no complex "
-    "disc around the nominal contains while $|T| \\approx 1$. No choice of $W_3$ can fix that "
-    "without giving up integral action ($|T(0)| = 1$). The small-gain certificate is therefore "
+    "the box's fin effectiveness and Munk moment change the plant's gain by factors "
+    "no complex disc around the nominal contains while $|T| \\approx 1$. No choice "
+    "of $W_3$ can fix that without giving up integral action ($|T(0)| = 1$). The "
+    "small-gain certificate is therefore "
     "too conservative for this box, and the design checks the box's corners directly."
 )
 
@@ -139,29 +141,33 @@ styled(box_tables.design_table())
 # %% tags=hide-input
 parts = []
 
-# %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0], cases="steps"))
+
+def run(speed, cases):
+    return box_study.run_box_montecarlo(samples, seed, speeds=[speed], cases=cases)
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.0], cases="disturbance"))
+parts.append(run(1.0, "steps"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5], cases="steps"))
+parts.append(run(1.0, "disturbance"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[1.5], cases="disturbance"))
+parts.append(run(1.5, "steps"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0], cases="steps"))
+parts.append(run(1.5, "disturbance"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.0], cases="disturbance"))
+parts.append(run(2.0, "steps"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="steps"))
+parts.append(run(2.0, "disturbance"))
 
 # %%
-parts.append(box_study.run_box_montecarlo(samples, seed, speeds=[2.5], cases="disturbance"))
+parts.append(run(2.5, "steps"))
+
+# %%
+parts.append(run(2.5, "disturbance"))
 
 # %% tags=hide-input
 runs = pd.concat(parts, ignore_index=True)
@@ -219,8 +225,9 @@ Markdown(box_tables.binding_text(robust_verdicts, summary, "robust"))
 #| caption: Settling time over its limit (the case's cap or 1.5 × the sample's hard-over bound),
 #|   study, robust and PID autopilots, per case; the dashed line is the limit (1). Runs that never
 #|   settle are drawn at the right edge.
-outcomes["settling / limit"] = outcomes["settling_time"] / outcomes["settling limit (s)"]
-fig = figures.box_histograms(outcomes, "settling / limit", "settling / limit", limit=1.0)
+ratio = outcomes["settling_time"] / outcomes["settling limit (s)"]
+outcomes["settling / limit"] = ratio
+fig = figures.box_histograms(outcomes, "settling / limit", "settling / limit", 1.0)
 
 # %%
 #| name: fig-box-overshoot
