@@ -188,7 +188,8 @@ def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99
 
     ✔ when, among the controllable random samples, the share of ✔ runs is at least ``fraction``
     even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
-    below ``fraction`` even if every undecided run were ✔, or a corner is ✘; undecided otherwise.
+    below ``fraction`` even if every undecided run were ✔, or a corner is not ✔ (✘ or undecided:
+    the corners are a finite set that must each be shown to meet the limit); undecided otherwise.
     """
     from .box_study import REQUIREMENTS
 
@@ -205,10 +206,13 @@ def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99
             n = len(s)
             yes, und = int((s == "✔").sum()), int((s == "undecided").sum())
             low, high = (yes / n, (yes + und) / n) if n else (1.0, 1.0)
-            cv_no, cv_und = bool((v == "✘").any()), bool((v == "undecided").any())
-            if low >= fraction and not cv_no and not cv_und:
+            # every corner must clear the limit by the band: a corner inside the band (undecided) is
+            # not shown to meet it and counts as failing, so a corner that rounding moves between ✘ and
+            # undecided cannot move the case's verdict
+            corners_fail = bool((v != "✔").any())
+            if low >= fraction and not corners_fail:
                 row[req] = "✔"
-            elif high < fraction or cv_no:
+            elif high < fraction or corners_fail:
                 row[req] = "✘"
             else:
                 row[req] = "undecided"

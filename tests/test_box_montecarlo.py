@@ -132,6 +132,9 @@ def test_specification_verdict_rules():
     assert und["overshoot"][0] == "undecided"
     bad_corner = box_tables.specification_verdicts(table(ok, [{"overshoot": "✘"}]))
     assert bad_corner["overshoot"][0] == "✘"
+    # a corner inside the band is not shown to meet the limit: the same verdict as a failing one
+    edge_corner = box_tables.specification_verdicts(table(ok, [{"overshoot": "undecided"}]))
+    assert edge_corner["overshoot"][0] == "✘"
 
 
 def test_dask_cluster_gives_the_local_result():

@@ -197,7 +197,7 @@ styled(box_tables.montecarlo_table(summary, part=2))
 # The study autopilot against the specification over the box, case by case: ✔ where at least
 # 99 % of the controllable samples (counting undecided runs as failures) and every controllable
 # corner meet the requirement, ✘ where fewer do even counting undecided runs as met, or a corner
-# fails:
+# is not shown to meet it (a corner inside the 1 % band counts as failing):
 
 # %%
 verdicts = box_tables.specification_verdicts(outcomes, "study")
