@@ -453,23 +453,8 @@ OTHER = [
                 ),
             ),
         )
-        for base in (BOX,)
+        for base in (SWEEP, BOX)
     ],
-    (
-        SWEEP,
-        "--scheduler",
-        st.one_of(
-            st.text(max_size=30).filter(lambda t: ":" not in t),  # no port
-            st.tuples(
-                st.sampled_from(["tcp://", "", "tls://"]),
-                st.sampled_from(["h", "10.0.0.1", "a.b"]),
-                st.one_of(st.integers(65536, 10**9).map(str), st.sampled_from(["0", "", "x", "-1", "80/x", " 80"])),
-            ).map("{0[0]}{0[1]}:{0[2]}".format),
-            st.sampled_from(
-                ["http://h:80", "://h:80", "tcp:/h:80", "tcp://:80", "tcp://ho st:80", "tcp://h:80/path", " ", "\x00"]
-            ),
-        ),
-    ),
     (
         SIMULATE,
         "--autopilot",
