@@ -18,7 +18,9 @@ limit), so that round-off cannot flip it.
 Samples whose stern plane reverses the steady depth rate
 (:func:`auvlib.remus.control_reversed`) are counted apart: no controller with integral
 action stabilises both them and the nominal vehicle (their hard-over descent, a large-signal
-run, can still reach the new depth, slowly).
+run, can still reach the new depth, slowly).  So are, for the steady error alone, the samples
+that no fin within its limit holds at depth under the moment (:func:`auvlib.remus.depth_hold_trim`,
+column ``no trim under M_d``): there the error grows whatever the controller does.
 """
 
 from __future__ import annotations
@@ -151,7 +153,7 @@ def run_task(task: dict) -> dict:
     """Run one batch (:func:`tasks`) and return its metrics as lists (picklable, for processes and Dask)."""
     from . import fleet
     from .autopilot import make_autopilot
-    from .remus import control_reversed
+    from .remus import control_reversed, depth_hold_trim
     from .remus_box import remus_box
 
     cfg = montecarlo_config()
@@ -175,6 +177,10 @@ def run_task(task: dict) -> dict:
         "index": [i for _, i in task["members"]],
         "reversed": [bool(control_reversed(v)) for v in vehicles],
     }
+    # the fin that holds the depth under the moment: beyond the fin limit no controller removes the error
+    trims = [depth_hold_trim(v, task["disturbance"]) for v in vehicles]
+    out["hold_pitch_deg"] = [math.degrees(t[0]) for t in trims]
+    out["hold_fin_deg"] = [math.degrees(t[1]) for t in trims]
     for name in box.names:
         out[name] = [float(s[name]) for s in samples]
     out["overshoot_frac"] = np.asarray(run.overshoot).tolist()
@@ -291,7 +297,22 @@ def requirement_outcomes(runs):
     cfg = montecarlo_config()
     key = ["kind", "speed", "set", "index"]
     plain = runs[runs["disturbance"] == 0].copy()
-    dist = runs[runs["disturbance"] != 0].set_index(key)["steady_state_error"]
+    disturbed = runs[runs["disturbance"] != 0].set_index(key)
+    dist = disturbed["steady_state_error"]
+    # no trim within the fin limit (or within the pitch limit): the error cannot be removed by any
+    # controller; counted apart like a reversed fin, decided with the verdict band so that round-off
+    # in the trim cannot move a sample across
+    fin_lim = float(cfg["fin_limit_deg"])
+    hold_fin = disturbed["hold_fin_deg"].abs() if "hold_fin_deg" in disturbed else None
+    if hold_fin is not None:
+        hold_pitch = disturbed["hold_pitch_deg"].abs()
+        no_trim = (
+            hold_fin.isna()
+            | (hold_fin > fin_lim * (1.0 + band))
+            | (hold_pitch > float(spec["max_pitch_deg"]) * (1.0 + band))
+        )
+    else:
+        no_trim = pd.Series(False, index=disturbed.index)
     pid = plain[plain["kind"] == "pid"].set_index(["speed", "step", "set", "index"])["settling_time"]
     rows = plain.reset_index(drop=True)
     caps = np.array([settling_cap(s, u) for s, u in zip(rows["step"], rows["speed"], strict=True)])
@@ -311,8 +332,13 @@ def requirement_outcomes(runs):
             abs(100.0 * dist[k]) if float(r.step) == float(cfg["disturbance_step_m"]) and k in dist.index else None
         )
     rows["steady error (cm)"] = e
+    rows["no trim under M_d"] = [
+        x is not None and bool(no_trim.get((r.kind, r.speed, r.set, r.index), False))
+        for x, r in zip(e, rows[key].itertuples(index=False), strict=True)
+    ]
     rows["steady error under M_d"] = [
-        "—" if x is None else verdict(x, spec["max_disturbance_error_cm"], band) for x in e
+        "—" if x is None or impossible else verdict(x, spec["max_disturbance_error_cm"], band)
+        for x, impossible in zip(e, rows["no trim under M_d"], strict=True)
     ]
     settling = _verdict(rows["settling_time"], limit, band)
     # a run that has not settled by its end says nothing against a limit beyond its end
@@ -355,6 +381,8 @@ def box_summary(outcomes):
             "samples": len(s),
             "reversed samples": int(s["reversed"].sum()),
             "reversed corners": int(v["reversed"].sum()),
+            "no trim samples": int((sc["no trim under M_d"]).sum()),
+            "no trim corners": int((vc["no trim under M_d"]).sum()),
         }
         for req in REQUIREMENTS:
             vals = sc[req]
@@ -458,6 +486,8 @@ def box_json(outcomes, args: dict | None = None) -> dict:
                 "samples": r["samples"],
                 "reversed_samples": r["reversed samples"],
                 "reversed_corners": r["reversed corners"],
+                "no_trim_samples": r["no trim samples"],
+                "no_trim_corners": r["no trim corners"],
                 "fractions": {**{req: r[f"{req} met"] for req in REQUIREMENTS}, "all": r["all met"]},
                 "undecided_runs": r["undecided runs"],
                 "corners_failing": r["corners failing"],

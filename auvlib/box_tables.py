@@ -136,6 +136,12 @@ def montecarlo_table(summary, part: int | None = None):
         out["Reversed samples"] = [f"{n}" for n in summary["reversed samples"]]
     for req in reqs:
         out[req] = [_pct(x) for x in summary[f"{req} met"]]
+        if req == "steady error under M_d":
+            # the samples left out of that share: no fin within its limit holds the depth
+            out["no trim under M_d"] = [
+                "—" if math.isnan(x) else str(n)
+                for n, x in zip(summary["no trim samples"], summary[f"{req} met"], strict=True)
+            ]
     if part in (2, None):
         out["all"] = [_pct(x) for x in summary["all met"]]
         out["corners failing"] = [str(n) for n in summary["corners failing"]]

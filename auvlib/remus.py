@@ -61,6 +61,7 @@ __all__ = [
     "RemusParams",
     "compare_with_paper_plant",
     "control_reversed",
+    "depth_hold_trim",
     "depth_rate_per_fin",
     "depth_tf",
     "hard_over_bound",
@@ -935,6 +936,65 @@ def depth_rate_per_fin(vehicle) -> float:
 def control_reversed(vehicle) -> bool:
     """Whether a positive stern plane makes the vehicle rise in steady state (:func:`depth_rate_per_fin` < 0)."""
     return depth_rate_per_fin(vehicle) < 0.0
+
+
+def depth_hold_trim(vehicle, moment: float) -> tuple[float, float]:
+    """Pitch and fin (rad) that hold the vehicle at constant depth under a constant pitch moment.
+
+    The nonlinear steady state with q = 0 and ż = 0: ż = w cos θ − U sin θ = 0 gives
+    w = U tan θ; the heave balance Z = 0 then fixes the fin, δs = −(Z_uw U w + Z_ww w|w|)/(Z_uuδs U²),
+    and the pitch balance M = 0 leaves one equation in θ,
+    ``M_uw U w + M_ww w|w| − z_G W sin θ + M_uuδs U² δs + moment = 0``, solved on (−80°, 80°)
+    (the root nearest level flight).  A depth controller with integral action can only
+    remove the depth error of that moment if ``|δs|`` is within the fin limit: this is the
+    disturbance's counterpart of :func:`hard_over_bound`, a property of the vehicle that no
+    controller changes.  The vehicle must be neutrally buoyant.
+
+    Parameters
+    ----------
+    vehicle : Remus100 or float
+        A vehicle, or a speed (Prestero's vehicle at that speed).
+    moment : float
+        Constant pitch-moment disturbance (N m), positive nose down as the fin's.
+
+    Returns
+    -------
+    (float, float)
+        ``(theta, delta)`` in rad; ``(nan, nan)`` when no steady pitch within ±80° balances
+        the moment.
+
+    Examples
+    --------
+    >>> th, d = depth_hold_trim(1.0, 0.0)
+    >>> th == 0.0 and d == 0.0
+    True
+    """
+    veh = _as_vehicle(vehicle)
+    if veh.net_buoyancy != 0:
+        raise ParameterError("net_buoyancy: depth_hold_trim() needs a neutrally buoyant vehicle")
+    m = _finite_float(moment, "moment", "a pitch moment in N m")
+    c = veh._c
+    zw, zww, zd, mw, mww, bg, md, U = c[4], c[6], c[9], c[11], c[13], c[15], c[16], c[17]
+
+    def fin(w):
+        return -(zw * w + zww * w * np.abs(w)) / zd
+
+    def residual(th):
+        w = U * np.tan(th)
+        return mw * w + mww * w * np.abs(w) - bg * np.sin(th) + md * fin(w) + m
+
+    if m == 0.0:
+        return 0.0, 0.0
+    grid = np.linspace(-math.radians(80.0), math.radians(80.0), 1601)  # 0.1° apart, 0 on the grid
+    f = residual(grid)
+    change = np.flatnonzero(np.sign(f[:-1]) * np.sign(f[1:]) <= 0)
+    if not change.size:
+        return math.nan, math.nan
+    i = change[np.argmin(np.abs(grid[change]))]
+    from scipy.optimize import brentq
+
+    th = float(brentq(residual, grid[i], grid[i + 1], xtol=1e-14)) if f[i] * f[i + 1] < 0 else float(grid[i])
+    return th, float(fin(U * math.tan(th)))
 
 
 # --------------------------------------------------------------------------- steady state, comparison, evidence

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from auvlib import autopilot as ap
-from auvlib import remus
+from auvlib import box_study, box_tables, remus
 from auvlib.errors import ParameterError
 from auvlib.remus_box import remus_box
 
@@ -126,3 +126,60 @@ def test_reversed_corner_is_unstable_with_the_study_loop():
     ev = np.linalg.eigvals(A)
     real_unstable = ev[(ev.real > 1e-6) & (np.abs(ev.imag) < 1e-9)]
     assert real_unstable.size >= 1
+
+
+def test_depth_hold_trim_is_a_steady_state_of_the_model():
+    """The trim zeroes every derivative of the nonlinear model, with the fin and pitch it returns."""
+    box = remus_box()
+    for s in box.samples(20)[:20:4] + box.vertices()[::128]:
+        for U in (1.0, 2.5):
+            v = box.vehicle(s, U)
+            th, d = remus.depth_hold_trim(v, 1.0)
+            if math.isnan(th):
+                continue
+            w = v.speed * math.tan(th)  # the sample flies at its own speed (speed_factor)
+            assert np.max(np.abs(v.derivatives(w, 0.0, 0.0, th, d, 1.0))) < 1e-10
+
+
+def test_depth_hold_trim_is_where_an_integrating_autopilot_ends():
+    """The PID's pure integrators hold a trimmable vehicle at depth at the trim's fin and pitch;
+    a vehicle whose trim needs more fin than the limit is not held (its depth error grows)."""
+    box = remus_box()
+    nominal = box.vehicle(box.nominal(), 1.0)
+    th, d = remus.depth_hold_trim(nominal, 1.0)
+    assert abs(math.degrees(d)) < 15.0
+    run = remus.simulate_depth_change(
+        ap.make_autopilot("pid", speed=1.0), nominal, step=0.0, duration=600.0, disturbance=1.0
+    )
+    assert run.fin[-1] == pytest.approx(d, abs=math.radians(0.05))
+    assert run.pitch[-1] == pytest.approx(th, abs=math.radians(0.05))
+    assert abs(run.depth[-1] - run.reference[-1]) < 1e-3
+    weak = box.vehicle({**box.nominal(), "fin": 0.5, "munk": 0.0}, 1.0)
+    th_w, d_w = remus.depth_hold_trim(weak, 1.0)
+    assert abs(math.degrees(d_w)) > 1.5 * 15.0  # far beyond the limit: no knife edge
+    run = remus.simulate_depth_change(
+        ap.make_autopilot("pid", speed=1.0), weak, step=0.0, duration=600.0, disturbance=1.0
+    )
+    assert abs(run.depth[-1] - run.reference[-1]) > 0.5
+
+
+def test_no_trim_samples_are_counted_apart_from_the_steady_error_share():
+    """In the disturbed case, a sample with no trim within the fin limit has no steady-error verdict,
+    is counted in the summary, and does miss the 1 cm by far in its own run (the bound is right)."""
+    runs = box_study.run_box_montecarlo(samples=40, kinds=("study",), speeds=[1.0], steps=[10.0], vertices=False)
+    out = box_study.requirement_outcomes(runs)
+    band = ap.autopilot_data()["verdict_band"]["relative"]
+    dist = runs[runs["disturbance"] != 0].set_index("index")
+    expect = (dist["hold_fin_deg"].abs() > 15.0 * (1 + band)) | dist["hold_fin_deg"].isna()
+    expect |= dist["hold_pitch_deg"].abs() > 30.0 * (1 + band)
+    got = out.set_index("index")["no trim under M_d"]
+    assert (got == expect.reindex(got.index)).all()
+    assert 0 < int(got.sum()) < len(got)  # both kinds among the 40 at 1 m/s
+    assert set(out[out["no trim under M_d"]]["steady error under M_d"]) == {"—"}
+    assert (out[out["no trim under M_d"]]["steady error (cm)"] > 1.0).all()
+    s = box_study.box_summary(out)
+    controllable = ~out.set_index("index")["reversed"]
+    n_no_trim = int((got & controllable).sum())
+    assert int(s["no trim samples"].iloc[0]) == n_no_trim
+    table = box_tables.montecarlo_table(s, part=1)
+    assert table["no trim under M_d"].iloc[0] == str(n_no_trim)
