@@ -458,9 +458,15 @@ class CascadeAutopilot(Autopilot):
         integral_zone=None,
         speed=1.0,
         zone_closing_speed=0.0,
+        zone_rate_window=None,
+        zone_rate_fraction=1.0,
     ):
         self.outer, self.inner, self.kq = outer, inner, float(kq)
         self.speed, self.zone_closing_speed = float(speed), float(zone_closing_speed)
+        # measured closing: the depth change over the last zone_rate_window s (None: pitch only)
+        self.zone_rate_samples = None if zone_rate_window is None else max(1, round(float(zone_rate_window) / dt))
+        self.zone_rate_time = None if zone_rate_window is None else self.zone_rate_samples * float(dt)
+        self.zone_rate_speed = float(zone_rate_fraction) * self.zone_closing_speed
         self.integral_zone = None if integral_zone is None else float(integral_zone)
         self.pitch_rate_limit = None if pitch_rate_limit is None else float(pitch_rate_limit)
         self._th_ref = 0.0
@@ -480,8 +486,18 @@ class CascadeAutopilot(Autopilot):
             self.trajectory.reset(depth)
         self._u = 0.0
         self._th_ref = 0.0
+        if self.zone_rate_samples is not None:
+            self._depths = [float(depth)] * self.zone_rate_samples  # the last window of measured depths
+            self._k_depth = 0
+        self._depth_rate = 0.0
+        self._held_for = 0  # samples the zone has held the integral action without a break
 
     def step(self, depth_ref, depth, pitch, pitch_rate):
+        if self.zone_rate_samples is not None:
+            old = self._depths[self._k_depth]
+            self._depths[self._k_depth] = depth
+            self._k_depth = self._k_depth + 1 if self._k_depth + 1 < self.zone_rate_samples else 0
+            self._depth_rate = (depth - old) / self.zone_rate_time
         if self.trajectory is not None:
             r, v = self.trajectory(depth_ref)
         else:
@@ -510,11 +526,24 @@ class CascadeAutopilot(Autopilot):
 
         A standing error outside the zone (a disturbance the proportional part cannot remove) is
         therefore still integrated away: only the manoeuvre itself is kept out of the integrator.
+        With ``zone_rate_window``, a hold that has lasted longer than that window goes on only
+        while the measured depth closes too (its change over the window faster than
+        ``zone_rate_fraction`` × ``zone_speed``): a vehicle trimmed nose down against a moment
+        shows a kinematic rate −U sin θ that its heave velocity cancels, and would otherwise hold
+        the integral action, and its depth error, for ever.  The first window of a hold is the
+        kinematic test's alone (the depth answers the fin first the wrong way, and late).
         """
         if self.integral_zone is None or abs(e) <= self.integral_zone:
+            self._held_for = 0
             return False
         closing = -math.copysign(1.0, e) * self.speed * math.sin(pitch)
-        return closing > self.zone_closing_speed
+        if closing <= self.zone_closing_speed:
+            self._held_for = 0
+            return False
+        self._held_for += 1
+        if self.zone_rate_samples is None or self._held_for <= self.zone_rate_samples:
+            return True
+        return math.copysign(1.0, e) * self._depth_rate > self.zone_rate_speed
 
     def describe(self):
         d = super().describe()
@@ -1141,8 +1170,11 @@ def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=N
     return np.array(peaks)
 
 
-def _design_loops(speed: float, servo_tau: float, kq: float):
-    """The two H∞ loops at ``speed`` for rate-damper gain ``kq`` (nominal plant, ``data/autopilot.json`` weights)."""
+def _design_loops(speed: float, servo_tau: float, kq: float, outer_A: float | None = None):
+    """The two H∞ loops at ``speed`` for rate-damper gain ``kq`` (nominal plant, ``data/autopilot.json`` weights).
+
+    ``outer_A``: the depth loop's W1 low-frequency ratio A instead of ``study.outer.A`` (the
+    depth controller's near-integrator sits at −ω_b U A, its DC gain grows as 1/A)."""
     from dataclasses import replace
 
     from .plant import relative_degree
@@ -1155,7 +1187,7 @@ def _design_loops(speed: float, servo_tau: float, kq: float):
     inner = hinf_design(Gi, Wi, backoff=backoff, rtol=1e-5, input_disturbance=float(st["inner"]["input_disturbance"]))
     inner = replace(inner, K=_minimal(inner.K))
     Go = outer_plant(speed, inner.K, servo_tau, kq=kq, reduce_to=st["outer_plant_order"])
-    Wo = _weights(st["outer"], relative_degree(Go), speed)
+    Wo = _weights(st["outer"] if outer_A is None else {**st["outer"], "A": float(outer_A)}, relative_degree(Go), speed)
     outer = hinf_design(Go, Wo, backoff=backoff, rtol=1e-5, input_disturbance=float(st["outer"]["input_disturbance"]))
     outer = replace(outer, K=_minimal(outer.K))
     return inner, outer
@@ -1178,7 +1210,7 @@ def _box_rate_gain(speed: float, servo_tau: float):
     tried, options = [], []
     for c in bd["rate_gain_candidates"]:
         kq = float(c) / speed
-        inner, outer = _design_loops(speed, servo_tau, kq)
+        inner, outer = _design_loops(speed, servo_tau, kq, float(bd["outer_A"]))
         ab = box_stability(speed, inner.K, outer.K, kq, servo_tau)
         worst = float(ab.max()) if ab.size else -math.inf
         stable = worst < -margin
@@ -1407,7 +1439,26 @@ def make_autopilot(
         iz = None if iz is None else float(iz) * speed
         zc = float(st.get("integral_zone_closing", 0.0)) * speed
         info["box_designed"] = d.box_designed
-        cascade = CascadeAutopilot(outer, inner, lim, fin, rate, traj, ff, dt, d.kq, info, prl, iz, speed, zc)
+        bd = st["box_design"]
+        win = float(bd["zone_rate_window_s"]) if d.box_designed else None
+        cascade = CascadeAutopilot(
+            outer,
+            inner,
+            lim,
+            fin,
+            rate,
+            traj,
+            ff,
+            dt,
+            d.kq,
+            info,
+            prl,
+            iz,
+            speed,
+            zc,
+            zone_rate_window=win,
+            zone_rate_fraction=float(bd["zone_rate_fraction"]),
+        )
         cascade.kind = kind
         return cascade
     m = method or "zoh"

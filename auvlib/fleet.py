@@ -82,6 +82,7 @@ _STUDY, _PID = 0, 1
 # float parameters of the study autopilot (index into the kernel's `p`)
 _S_PITCH_LIMIT, _S_FIN_LIMIT, _S_HAS_RATE, _S_DU, _S_KQ, _S_FF, _S_HAS_PRL, _S_DTH = range(8)
 _S_TRAJ, _S_TOFF, _S_TA, _S_TDT, _S_HAS_ZONE, _S_ZONE, _S_SPEED, _S_ZCLOSE = range(8, 16)
+_S_ZRATE_N, _S_ZRATE_T, _S_ZRATE_SPEED = range(16, 19)
 # float parameters of the PID autopilot
 _P_KZ, _P_KZI, _P_KP, _P_KD, _P_KI, _P_TT, _P_PLIM, _P_FLIM, _P_HAS_RATE, _P_DU, _P_DT = range(11)
 # integer description of a DiscreteController (index into `io`/`ii`)
@@ -380,6 +381,12 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
     ua_o, ua_i, cmd, d_new = np.empty(nl), np.empty(nl), np.zeros(nl), np.empty(nl)
     hold = np.zeros(nl, dtype=np.bool_)
     no_hold = np.zeros(nl, dtype=np.bool_)
+    # the last window of measured depths of the integrator zone's closing test (CascadeAutopilot.step)
+    n_zr = int(p[_S_ZRATE_N]) if kind == _STUDY else 0
+    depths = np.full((max(n_zr, 1), nl), z0)
+    k_zr = 0
+    z_rate = np.zeros(nl)
+    held_for = np.zeros(nl, dtype=np.int64)
 
     # metrics
     W = max(1, (n + 1) // 10)
@@ -402,6 +409,12 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
             zm[ln], thm[ln], qm[ln] = z[ln] + 0.0, th[ln] + 0.0, q[ln] + 0.0
         if kind == _STUDY:
             mode = p[_S_TRAJ]
+            if n_zr:
+                for ln in range(nl):
+                    z_old = depths[k_zr, ln]
+                    depths[k_zr, ln] = zm[ln]
+                    z_rate[ln] = (zm[ln] - z_old) / p[_S_ZRATE_T]
+                k_zr = k_zr + 1 if k_zr + 1 < n_zr else 0
             for ln in range(nl):
                 if mode == 2.0:
                     r0 = tr[ln]
@@ -421,6 +434,12 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
                 if p[_S_HAS_ZONE] != 0.0 and not abs(e_r) <= p[_S_ZONE]:
                     closing = -math.copysign(1.0, e_r) * p[_S_SPEED] * math.sin(thm[ln])
                     hold[ln] = closing > p[_S_ZCLOSE]
+                if not hold[ln]:
+                    held_for[ln] = 0
+                else:
+                    held_for[ln] += 1
+                    if n_zr and held_for[ln] > n_zr:
+                        hold[ln] = math.copysign(1.0, e_r) * z_rate[ln] > p[_S_ZRATE_SPEED]
             _dot_lanes(Go, XYo, th_fb)
             for ln in range(nl):
                 t_r = _clip(th_ff[ln] + th_fb[ln], p[_S_PITCH_LIMIT])
@@ -664,7 +683,7 @@ def _design(autopilot, dt):
             raise ParameterError(
                 f"autopilot: trajectory must be an auvlib.autopilot.ReferenceTrajectory, got {_show(tr)}"
             )
-        p = np.zeros(16)
+        p = np.zeros(19)
         p[_S_PITCH_LIMIT], p[_S_FIN_LIMIT] = ap.pitch_limit, ap.fin_limit
         if ap.fin_rate is not None:
             p[_S_HAS_RATE], p[_S_DU] = 1.0, ap.fin_rate * ap.dt
@@ -675,6 +694,9 @@ def _design(autopilot, dt):
         if ap.integral_zone is not None:
             p[_S_HAS_ZONE], p[_S_ZONE] = 1.0, ap.integral_zone
         p[_S_SPEED], p[_S_ZCLOSE] = ap.speed, ap.zone_closing_speed
+        if ap.zone_rate_samples is not None:
+            p[_S_ZRATE_N], p[_S_ZRATE_T] = ap.zone_rate_samples, ap.zone_rate_time
+            p[_S_ZRATE_SPEED] = ap.zone_rate_speed
         return _STUDY, p, _controller_arrays(ap.outer, "outer"), _controller_arrays(ap.inner, "inner")
     if _unmodified(autopilot, PIDAutopilot, "step", "reset"):
         g = autopilot.g

@@ -266,3 +266,28 @@ def test_fin_limit_after_band_counts_only_after_arrival():
             first = int(np.argmax(inside)) if inside.any() else len(e)
             at = np.abs(r.fin[j]) >= v.fin_limit * (1 - 1e-3)
             assert r.fin_limit_after_band_s[j] == _m.fsum(at[first:]) * r.dt
+
+
+def test_robust_zone_release_is_the_one_by_one_run():
+    """The box design's measured-closing test of the integrator zone, batched as one by one, on samples
+    trimmed nose down beyond the kinematic test's threshold under the moment (where it releases the hold)."""
+    from auvlib.remus import depth_hold_trim
+    from auvlib.remus_box import remus_box
+
+    box = remus_box()
+    vs = []
+    for s in box.samples(200):
+        v = box.vehicle(s, 1.0)
+        th, d = depth_hold_trim(v, 1.0)
+        if math.degrees(th) < -3.5 and abs(math.degrees(d)) < 12.0:
+            vs.append(v)
+        if len(vs) == 2:
+            break
+    assert len(vs) == 2
+    run = {"step": 10.0, "duration": 200.0, "disturbance": 1.0}
+    ap = make_autopilot("robust", 1.0, DT)
+    assert ap.zone_rate_samples is not None
+    fleet = simulate_fleet(ap, vs, dt=DT, record_every=1, **run)
+    for j, v in enumerate(vs):
+        res, m = one_by_one("robust", 1.0, v, **run)
+        assert_same(fleet, j, res, m, not matches_numpy_products(ap))

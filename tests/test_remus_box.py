@@ -183,3 +183,35 @@ def test_no_trim_samples_are_counted_apart_from_the_steady_error_share():
     assert int(s["no trim samples"].iloc[0]) == n_no_trim
     table = box_tables.montecarlo_table(s, part=1)
     assert table["no trim under M_d"].iloc[0] == str(n_no_trim)
+
+
+def test_robust_autopilot_holds_the_depth_wherever_a_trim_exists():
+    """Under the 1 N m moment, every sample whose trim needs at most 90 % of the fin limit ends within
+    the 1 cm of the specification (the depth loop's DC gain and the measured-closing zone)."""
+    from auvlib import fleet
+
+    box = remus_box()
+    spec = ap.autopilot_data()["requirements"]
+    band = ap.autopilot_data()["verdict_band"]["relative"]
+    vehicles = []
+    for s in box.samples(80):
+        v = box.vehicle(s, 1.0)
+        th, d = remus.depth_hold_trim(v, 1.0)
+        if not remus.control_reversed(v) and abs(math.degrees(d)) < 0.9 * 15.0:
+            vehicles.append(v)
+    assert len(vehicles) > 30
+    a = ap.make_autopilot("robust", speed=1.0)
+    run = fleet.simulate_fleet(a, vehicles, step=10.0, duration=600.0, disturbance=1.0)
+    err_cm = 100.0 * np.abs(run.steady_state_error)
+    assert np.all(err_cm < spec["max_disturbance_error_cm"] * (1 - band)), np.sort(err_cm)[-5:]
+
+
+def test_robust_depth_loop_dc_gain_holds_the_largest_trim_within_a_centimetre():
+    """K(0) of the box design's depth loop is at least (30° in rad) / 1 cm at every scheduled speed."""
+    import control as ct
+
+    need = math.radians(ap.autopilot_data()["requirements"]["max_pitch_deg"]) / 0.01
+    for U in (1.0, 1.5, 2.0, 2.5):
+        d = ap.study_design(U, box=True)
+        assert abs(float(ct.dcgain(d.outer.K))) > need
+        assert d.outer_verification.norm_within_gamma
