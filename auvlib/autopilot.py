@@ -63,7 +63,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
@@ -80,6 +80,24 @@ def autopilot_data() -> dict:
     """Contents of ``data/autopilot.json``."""
     with open(DATA_DIR / "autopilot.json", encoding="utf-8") as f:
         return json.load(f)
+
+
+def settling_cap(step: float, speed: float) -> float:
+    """Settling-time cap (s) of a depth change at a speed, from ``requirements.settling_limits_s``.
+
+    A listed (step, speed) has its own cap; between two listed speeds of the same step the cap
+    is interpolated log-linearly in U (a settling time falls roughly geometrically with speed:
+    110 s at 1 m/s and 25 s at 2.5 m/s for 10 m), outside them the nearest listed cap holds;
+    a step listed at one speed only keeps that cap at every speed (a faster vehicle only makes
+    it easier).  Raises ParameterError for a step with no cap.
+    """
+    rows = [r for r in autopilot_data()["requirements"]["settling_limits_s"] if float(r["step_m"]) == float(step)]
+    if not rows:
+        raise ParameterError(f"step: no settling cap for a {step:g} m change in data/autopilot.json")
+    pts = sorted((float(r["speed_m_s"]), float(r["limit_s"])) for r in rows)
+    us = np.array([p[0] for p in pts])
+    ls = np.log([p[1] for p in pts])
+    return float(np.exp(np.interp(float(speed), us, ls)))
 
 
 # --------------------------------------------------------------------------- discretisation
@@ -897,6 +915,9 @@ class StudyDesign:
     trajectory_tau, trajectory_offset : float
         :class:`ReferenceTrajectory` time constant (s) and offset (m) at this speed.
     servo_tau : float
+    pitch_ref_rate : float or None
+        Rate limit of θ_ref (rad/s), None for none: ``study.pitch_ref_rate_deg_s``, or the box
+        design's choice.
     """
 
     speed: float
@@ -917,6 +938,7 @@ class StudyDesign:
     rate_gain_tried: tuple = ()
     box_margin: float = 0.0
     box_designed: bool = False
+    pitch_ref_rate: float | None = None
 
     @property
     def box_robust(self) -> bool:
@@ -1175,7 +1197,6 @@ def _design_loops(speed: float, servo_tau: float, kq: float, outer_A: float | No
 
     ``outer_A``: the depth loop's W1 low-frequency ratio A instead of ``study.outer.A`` (the
     depth controller's near-integrator sits at −ω_b U A, its DC gain grows as 1/A)."""
-    from dataclasses import replace
 
     from .plant import relative_degree
     from .synthesis import hinf_design
@@ -1193,21 +1214,89 @@ def _design_loops(speed: float, servo_tau: float, kq: float, outer_A: float | No
     return inner, outer
 
 
+def box_design_vehicles(speed: float) -> list:
+    """The design set of the box design at scheduled ``speed``: the nominal vehicle, the corners of
+    ``study.box_design.design_set.parameters`` (the other box parameters at their nominal values)
+    and ``random_samples`` samples of the whole box drawn with the design set's own ``seed`` (not
+    the Monte Carlo's: the design is then checked on samples it was not chosen on)."""
+    import itertools
+
+    from .remus_box import remus_box
+
+    box = remus_box()
+    ds = autopilot_data()["study"]["box_design"]["design_set"]
+    names = ds["parameters"]
+    nominal = box.nominal()
+    ranges = [(box.parameter(n).low, box.parameter(n).high) for n in names]
+    samples = [nominal] + [{**nominal, **dict(zip(names, c, strict=True))} for c in itertools.product(*ranges)]
+    samples += box.samples(int(ds["random_samples"]), int(ds["seed"]))
+    # a reversed fin is left out, as from the linear check: no controller with integral action flies it
+    return [v for v in (box.vehicle(x, speed) for x in samples) if not _remus().control_reversed(v)]
+
+
+def _design_set_score(design: StudyDesign, vehicles, bounds) -> float:
+    """How far the nonlinear runs of ``design`` on ``vehicles`` miss the specification (0: all met).
+
+    For each depth change of ``study.box_design.design_set`` every run adds, for each requirement,
+    its relative excess over the limit capped at 1: overshoot, max |θ|, time at the fin limit after
+    arrival (windup) and settling time (limit: :func:`settling_cap` or ``bound_factor`` × the
+    run's hard-over bound from ``bounds``, whichever is larger; a run that does not settle adds
+    1).  A sum of bounded excesses, not a count of failures: round-off in one run moves it by
+    round-off only, and no single lost run outweighs the rest.
+    """
+    from .fleet import simulate_fleet
+
+    cfg = autopilot_data()
+    req, ds = cfg["requirements"], cfg["study"]["box_design"]["design_set"]
+    dt = float(ds["dt_s"])
+    ap = _cascade_autopilot(design, dt, default_method("study"), None, _FIN_15, _default_fin_rate(), None, None)
+
+    def excess(value, limit):
+        return np.minimum(1.0, np.maximum(0.0, np.nan_to_num(np.asarray(value, float) / limit - 1.0, posinf=1.0)))
+
+    score = 0.0
+    for step, duration in zip(ds["steps_m"], ds["durations_s"], strict=True):
+        run = simulate_fleet(ap, vehicles, step=float(step), duration=float(duration), dt=dt)
+        limit = np.maximum(settling_cap(float(step), design.speed), float(ds["bound_factor"]) * bounds[float(step)])
+        score += float(
+            np.sum(
+                excess(100.0 * np.asarray(run.overshoot), float(req["max_overshoot_pct"]))
+                + excess(run.max_pitch_deg, float(req["max_pitch_deg"]))
+                + excess(run.fin_limit_after_band_s, float(req["max_fin_limit_after_arrival_s"]))
+                + excess(run.settling_time, limit)
+            )
+        )
+    return score
+
+
 @lru_cache(maxsize=64)
-def _box_rate_gain(speed: float, servo_tau: float):
-    """Rate-damper gain chosen over the coefficient box, with the loops designed for it (multi-model).
+def _box_rate_gain(speed: float, servo_tau: float) -> StudyDesign:
+    """The box design: rate damper and pitch-reference rate chosen over the coefficient box (multi-model).
 
     For every candidate kq = c/U, c in ``study.box_design.rate_gain_candidates``, both H∞ loops
     are designed on the nominal vehicle and the linear cascade is closed around every
     controllable corner of the box.  Among the candidates for which every corner is stable
-    with the margin ``study.box_design.stability_margin_per_s``, the one with the smallest
-    worst input-sensitivity peak over the corners (:func:`box_input_sensitivity`) is taken.
-    Returns ``(kq, inner, outer, abscissae, peaks, tried)``; if no candidate keeps every corner
-    stable, the one with the smallest worst abscissa (``StudyDesign.box_robust`` is then false).
+    with the margin ``study.box_design.stability_margin_per_s``, each is flown with every
+    pitch-reference rate limit of ``pitch_ref_rate_candidates_deg_s`` on the design set
+    (:func:`box_design_vehicles`: the nominal vehicle and the corners of the most influential
+    parameters, with the fin's angle and rate limits), and the pair whose nonlinear runs miss
+    the specification least (:func:`_design_set_score`) is taken; scores within ``score_tie``
+    (relative and absolute) of the best count as equal, and then the smaller worst
+    input-sensitivity peak over the corners (:func:`box_input_sensitivity`), then the order of the
+    lists, decides.  The linear criterion alone chose gains whose fin demand the 20°/s rate
+    limit cannot follow (a pitch limit cycle on the nominal vehicle at 2.5 m/s).  If no
+    candidate keeps every corner stable, the one with the smallest worst abscissa is taken
+    (``StudyDesign.box_robust`` is then false).
     """
+    from .fleet import hard_over_bounds
+
     bd = autopilot_data()["study"]["box_design"]
     margin = float(bd["stability_margin_per_s"])
-    tried, options = [], []
+    vehicles = box_design_vehicles(speed)
+    ds = bd["design_set"]
+    bounds = {float(s): hard_over_bounds(vehicles, float(s), float(ds["dt_s"])) for s in ds["steps_m"]}
+    rates = [None if r is None else math.radians(float(r)) for r in bd["pitch_ref_rate_candidates_deg_s"]]
+    tried, options, order = [], [], 0
     for c in bd["rate_gain_candidates"]:
         kq = float(c) / speed
         inner, outer = _design_loops(speed, servo_tau, kq, float(bd["outer_A"]))
@@ -1216,22 +1305,39 @@ def _box_rate_gain(speed: float, servo_tau: float):
         stable = worst < -margin
         peaks = box_input_sensitivity(speed, inner.K, outer.K, kq, servo_tau) if stable else np.zeros(0)
         peak = float(peaks.max()) if peaks.size else math.inf
-        tried.append({"rate_gain_kq0": float(c), "kq": kq, "worst_abscissa": worst, "worst_peak": peak})
-        options.append((0 if stable else 1, peak if stable else worst, kq, inner, outer, ab, peaks))
-    best = min(options, key=lambda o: (o[0], o[1]))
-    return (*best[2:], tuple(tried))
+        base = _assemble_design(speed, servo_tau, kq, inner, outer, (ab, peaks, ()))
+        for rate in rates if stable else rates[:1]:
+            design = replace(base, pitch_ref_rate=rate)
+            score = _design_set_score(design, vehicles, bounds) if stable else math.inf
+            tried.append(
+                {
+                    "rate_gain_kq0": float(c),
+                    "kq": kq,
+                    "pitch_ref_rate_deg_s": None if rate is None else math.degrees(rate),
+                    "worst_abscissa": worst,
+                    "worst_peak": peak,
+                    "score": score,
+                }
+            )
+            options.append((stable, score, peak, order, worst, design))
+            order += 1
+    stable = [o for o in options if o[0]]
+    if stable:
+        best_score = min(o[1] for o in stable)
+        tie = float(bd["score_tie"])
+        near = [o for o in stable if o[1] <= best_score + tie]
+        best = min(near, key=lambda o: (o[2], o[3]))
+    else:
+        best = min(options, key=lambda o: o[4])
+    return replace(best[5], rate_gain_tried=tuple(tried))
 
 
-@lru_cache(maxsize=64)
-def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> StudyDesign:
+def _assemble_design(speed: float, servo_tau: float, kq: float, inner, outer, box_info=None) -> StudyDesign:
+    """The StudyDesign of two H∞ loops at ``speed``: pitch limit, reference filter, verifications.
+
+    ``box_info``: ``(abscissae, peaks, tried)`` of the box design, or None (the nominal design)."""
     cfg = autopilot_data()
     st = cfg["study"]
-    if box:
-        kq, inner, outer, box_abscissae, box_peaks, kq_tried = _box_rate_gain(speed, servo_tau)
-    else:
-        kq = rate_damping_gain(speed)
-        inner, outer = _design_loops(speed, servo_tau, kq)
-        box_abscissae, box_peaks, kq_tried = np.zeros(0), np.zeros(0), ()
     lim = math.radians(float(st.get("pitch_limit_deg", cfg["pitch_limit_deg"])))
     overshoot = inner_step_overshoot(speed, inner.K, kq, servo_tau)
     if st.get("pitch_peak_deg") is not None:
@@ -1241,6 +1347,7 @@ def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> S
     g = descent_gain(speed, inner.K, kq, servo_tau)
     tr = st["trajectory"]
     tau = float(tr["tau_s"]) / (speed if tr.get("tau_speed_scaled", False) else 1.0)
+    box_abscissae, box_peaks, kq_tried = box_info if box_info is not None else (np.zeros(0), np.zeros(0), ())
     return StudyDesign(
         speed=speed,
         kq=kq,
@@ -1259,8 +1366,18 @@ def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> S
         box_input_peaks=box_peaks,
         rate_gain_tried=kq_tried,
         box_margin=float(st["box_design"]["stability_margin_per_s"]),
-        box_designed=bool(box),
+        box_designed=box_info is not None,
+        pitch_ref_rate=None if st.get("pitch_ref_rate_deg_s") is None else math.radians(st["pitch_ref_rate_deg_s"]),
     )
+
+
+@lru_cache(maxsize=64)
+def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> StudyDesign:
+    if box:
+        return _box_rate_gain(speed, servo_tau)
+    kq = rate_damping_gain(speed)
+    inner, outer = _design_loops(speed, servo_tau, kq)
+    return _assemble_design(speed, servo_tau, kq, inner, outer)
 
 
 def study_design(speed: float = 1.0, servo_tau: float = 0.1, box: bool = False) -> StudyDesign:
@@ -1352,6 +1469,64 @@ def load_controller_file(path):
     return A, B, C, D
 
 
+def _default_fin_rate() -> float:
+    """The REMUS 100 servo's rate limit (rad/s, ``data/remus100.json``)."""
+    return math.radians(float(_remus().remus_data()["actuator"]["fin_rate_deg_s"]["value"]))
+
+
+def _cascade_autopilot(d: StudyDesign, dt, method, anti_windup, fin, rate, pitch_limit_deg, trajectory_tau):
+    """The run-time :class:`CascadeAutopilot` of a StudyDesign (see :func:`make_autopilot`)."""
+    speed = d.speed
+    st = autopilot_data()["study"]
+    aw_in = float(st.get("aw_speed_inner", 0.5))
+    aw_out = float(st.get("aw_speed_outer", 0.1))
+    aw = "conditional" if anti_windup is None else (anti_windup or None)
+    inner = DiscreteController(d.inner.K.A, d.inner.K.B, d.inner.K.C, d.inner.K.D, dt, method, aw, aw_in)
+    zs = st.get("integral_zone_speed")
+    zs = None if zs is None else float(zs)
+    outer = DiscreteController(d.outer.K.A, d.outer.K.B, d.outer.K.C, d.outer.K.D, dt, method, aw, aw_out, zs)
+    lim = d.pitch_limit if pitch_limit_deg is None else math.radians(pitch_limit_deg)
+    tau = d.trajectory_tau if trajectory_tau is None else float(trajectory_tau)
+    traj = ReferenceTrajectory(tau, d.trajectory_offset, dt)
+    lo, hi = specified_speed_range()
+    info = {
+        "inner_gamma": d.inner.gamma,
+        "outer_gamma": d.outer.gamma,
+        "verified": d.verified,
+        "linear_checks_passed": d.linear_checks_passed,
+        "within_specified_speed_range": d.within_specified_speed_range,
+        "specified_speed_min_m_s": lo,
+        "specified_speed_max_m_s": hi,
+        "box_designed": d.box_designed,
+    }
+    ff = d.descent_gain if st["trajectory"].get("feedforward", False) else None
+    prl = d.pitch_ref_rate
+    iz = st.get("integral_zone_m")
+    iz = None if iz is None else float(iz) * speed
+    zc = float(st.get("integral_zone_closing", 0.0)) * speed
+    bd = st["box_design"]
+    cascade = CascadeAutopilot(
+        outer,
+        inner,
+        lim,
+        fin,
+        rate,
+        traj,
+        ff,
+        dt,
+        d.kq,
+        info,
+        prl,
+        iz,
+        speed,
+        zc,
+        zone_rate_window=float(bd["zone_rate_window_s"]) if d.box_designed else None,
+        zone_rate_fraction=float(bd["zone_rate_fraction"]),
+    )
+    cascade.kind = "robust" if d.box_designed else "study"
+    return cascade
+
+
 def make_autopilot(
     kind="study",
     speed: float = 1.0,
@@ -1411,56 +1586,7 @@ def make_autopilot(
         if kind == "pid":
             return PIDAutopilot(pid_gains(speed, pitch_limit_deg), dt, fin, rate)
         d = study_design(speed, servo_tau, box=kind == "robust")
-        st = autopilot_data()["study"]
-        aw_in = float(st.get("aw_speed_inner", 0.5))
-        aw_out = float(st.get("aw_speed_outer", 0.1))
-        aw = "conditional" if anti_windup is None else (anti_windup or None)
-        inner = DiscreteController(d.inner.K.A, d.inner.K.B, d.inner.K.C, d.inner.K.D, dt, m, aw, aw_in)
-        zs = st.get("integral_zone_speed")
-        zs = None if zs is None else float(zs)
-        outer = DiscreteController(d.outer.K.A, d.outer.K.B, d.outer.K.C, d.outer.K.D, dt, m, aw, aw_out, zs)
-        lim = d.pitch_limit if pitch_limit_deg is None else math.radians(pitch_limit_deg)
-        tau = d.trajectory_tau if trajectory_tau is None else float(trajectory_tau)
-        traj = ReferenceTrajectory(tau, d.trajectory_offset, dt)
-        lo, hi = specified_speed_range()
-        info = {
-            "inner_gamma": d.inner.gamma,
-            "outer_gamma": d.outer.gamma,
-            "verified": d.verified,
-            "linear_checks_passed": d.linear_checks_passed,
-            "within_specified_speed_range": d.within_specified_speed_range,
-            "specified_speed_min_m_s": lo,
-            "specified_speed_max_m_s": hi,
-        }
-        ff = d.descent_gain if st["trajectory"].get("feedforward", False) else None
-        prl = st.get("pitch_ref_rate_deg_s")
-        prl = None if prl is None else math.radians(float(prl))
-        iz = st.get("integral_zone_m")
-        iz = None if iz is None else float(iz) * speed
-        zc = float(st.get("integral_zone_closing", 0.0)) * speed
-        info["box_designed"] = d.box_designed
-        bd = st["box_design"]
-        win = float(bd["zone_rate_window_s"]) if d.box_designed else None
-        cascade = CascadeAutopilot(
-            outer,
-            inner,
-            lim,
-            fin,
-            rate,
-            traj,
-            ff,
-            dt,
-            d.kq,
-            info,
-            prl,
-            iz,
-            speed,
-            zc,
-            zone_rate_window=win,
-            zone_rate_fraction=float(bd["zone_rate_fraction"]),
-        )
-        cascade.kind = kind
-        return cascade
+        return _cascade_autopilot(d, dt, m, anti_windup, fin, rate, pitch_limit_deg, trajectory_tau)
     m = method or "zoh"
     if hasattr(kind, "K") and hasattr(kind, "method"):  # a Design
         return DepthErrorAutopilot(kind.K, dt, m, fin, anti_windup, kind=f"design:{kind.method}")

@@ -75,21 +75,10 @@ def _requirements() -> dict:
 
 
 def settling_cap(step: float, speed: float) -> float:
-    """Settling-time cap (s) of a depth change at a speed, from ``requirements.settling_limits_s``.
+    """Settling-time cap (s) of a depth change at a speed: :func:`auvlib.autopilot.settling_cap`."""
+    from .autopilot import settling_cap as cap
 
-    A listed (step, speed) has its own cap; between two listed speeds of the same step the cap
-    is interpolated log-linearly in U (a settling time falls roughly geometrically with speed:
-    110 s at 1 m/s and 25 s at 2.5 m/s for 10 m), outside them the nearest listed cap holds;
-    a step listed at one speed only keeps that cap at every speed (a faster vehicle only makes
-    it easier).  Raises ParameterError for a step with no cap.
-    """
-    rows = [r for r in _requirements()["settling_limits_s"] if float(r["step_m"]) == float(step)]
-    if not rows:
-        raise ParameterError(f"step: no settling cap for a {step:g} m change in data/autopilot.json")
-    pts = sorted((float(r["speed_m_s"]), float(r["limit_s"])) for r in rows)
-    us = np.array([p[0] for p in pts])
-    ls = np.log([p[1] for p in pts])
-    return float(np.exp(np.interp(float(speed), us, ls)))
+    return cap(step, speed)
 
 
 def tasks(
@@ -332,6 +321,11 @@ def requirement_outcomes(runs):
             abs(100.0 * dist[k]) if float(r.step) == float(cfg["disturbance_step_m"]) and k in dist.index else None
         )
     rows["steady error (cm)"] = e
+    hold = disturbed["hold_fin_deg"] if "hold_fin_deg" in disturbed else None
+    rows["hold fin under M_d (deg)"] = [
+        math.nan if x is None or hold is None else float(abs(hold.get((r.kind, r.speed, r.set, r.index), math.nan)))
+        for x, r in zip(e, rows[key].itertuples(index=False), strict=True)
+    ]
     rows["no trim under M_d"] = [
         x is not None and bool(no_trim.get((r.kind, r.speed, r.set, r.index), False))
         for x, r in zip(e, rows[key].itertuples(index=False), strict=True)

@@ -81,6 +81,66 @@ def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
     return pd.DataFrame(rows)
 
 
+def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float | None = None):
+    """Per scheduled speed: the fin that holds the depth under the Monte Carlo's moment
+    (:func:`auvlib.remus.depth_hold_trim`) for Prestero's vehicle, and how many corners and random
+    samples need more than the fin limit (or more than the pitch limit) for it."""
+    from .autopilot import autopilot_data
+    from .box_study import montecarlo_config
+    from .remus import depth_hold_trim
+    from .remus_box import remus_box
+    from .vehicle_tables import verdict_band
+
+    cfg = montecarlo_config()
+    md = float(cfg["disturbance_N_m"]) if moment is None else float(moment)
+    fin_lim, band = float(cfg["fin_limit_deg"]), verdict_band()
+    pitch_lim = float(autopilot_data()["requirements"]["max_pitch_deg"])
+    box = remus_box()
+    corners, drawn = box.vertices(), box.samples(samples)
+
+    def no_trim(s, U):
+        th, d = depth_hold_trim(box.vehicle(s, U), md)
+        return not (abs(math.degrees(d)) <= fin_lim * (1 + band) and abs(math.degrees(th)) <= pitch_lim * (1 + band))
+
+    rows = []
+    for U in speeds:
+        th, d = depth_hold_trim(box.vehicle(box.nominal(), U), md)
+        rows.append(
+            {
+                "U (m/s)": f"{U:g}",
+                "Prestero: fin, pitch (°)": f"{shown(math.degrees(d))}, {shown(math.degrees(th))}",
+                "no trim: corners": f"{sum(no_trim(s, U) for s in corners)} of {len(corners)}",
+                "no trim: samples": f"{sum(no_trim(s, U) for s in drawn)} of {len(drawn)}",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def steady_error_text(outcomes, kind: str) -> str:
+    """Where the steady error under the moment is missed among the trimmable samples: the smallest trim
+    fin of a missing run, per speed (measured values, shown to whole degrees)."""
+    g = outcomes[
+        (outcomes["kind"] == kind)
+        & ~outcomes["reversed"]
+        & ~outcomes["no trim under M_d"]
+        & outcomes["steady error under M_d"].isin(["✔", "✘", "undecided"])
+    ]
+    parts = []
+    for U, h in g.groupby("speed", sort=True):
+        miss = h[h["steady error under M_d"] != "✔"]
+        if len(miss):
+            parts.append(
+                f"at {U:g} m/s {len(miss)} of {len(h)} runs, none with a trim fin below "
+                f"{math.floor(miss['hold fin under M_d (deg)'].min()):.0f}°"
+            )
+        else:
+            parts.append(f"at {U:g} m/s none of {len(h)}")
+    return (
+        f"The {kind} autopilot misses the 1 cm under the moment, among the runs whose fin can hold the "
+        "depth: " + "; ".join(parts) + "."
+    )
+
+
 def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
     """The multi-model choice of the rate damper at each speed (the ``"robust"`` autopilot), against
     the study autopilot's own gain: every candidate's verdict over the box's controllable corners."""
@@ -91,16 +151,21 @@ def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
         nominal = study_design(U)
         ab = box_stability(U, nominal.inner.K, nominal.outer.K, nominal.kq)
         d = study_design(U, box=True)
-        tried = ", ".join(
-            f"{t['rate_gain_kq0']:g}: {'stable' if t['worst_abscissa'] < -d.box_margin else 'unstable'}"
-            for t in d.rate_gain_tried
-        )
+        seen, parts = set(), []
+        for t in d.rate_gain_tried:  # one entry per c (each stable c is tried with several pitch-rate limits)
+            if t["rate_gain_kq0"] not in seen:
+                seen.add(t["rate_gain_kq0"])
+                verdict = "stable" if t["worst_abscissa"] < -d.box_margin else "unstable"
+                parts.append(f"{t['rate_gain_kq0']:g}: {verdict}")
+        tried = ", ".join(parts)
+        rate = "none" if d.pitch_ref_rate is None else f"{math.degrees(d.pitch_ref_rate):g}"
         rows.append(
             {
                 "U (m/s)": f"{U:g}",
                 "study: corners unstable": _unstable_count(ab, d.box_margin),
                 "robust: candidates c (kq = c/U)": tried,
                 "chosen kq (rad per rad/s)": shown(d.kq),
+                "chosen θ_ref rate limit (°/s)": rate,
                 "controllable corners": str(d.box_abscissae.size),
                 "all stable with margin": "yes" if d.box_robust else "no",
                 "design verified": "yes" if d.verified else "no",

@@ -103,9 +103,18 @@ def test_multi_model_design_keeps_every_controllable_corner_stable():
     corners = ap.box_vehicles(1.0, "controllable")
     ab = [ap.cascade_check(1.0, d.inner.K, d.outer.K, d.kq, vehicle=v)["spectral_abscissa"] for v in corners]
     assert max(ab) < -d.box_margin
-    chosen = [t for t in d.rate_gain_tried if t["kq"] == d.kq][0]
+    rate = None if d.pitch_ref_rate is None else math.degrees(d.pitch_ref_rate)
+    chosen = [t for t in d.rate_gain_tried if t["kq"] == d.kq and t["pitch_ref_rate_deg_s"] == rate]
+    assert len(chosen) == 1
+    chosen = chosen[0]
     stable = [t for t in d.rate_gain_tried if t["worst_abscissa"] < -d.box_margin]
-    assert chosen["worst_peak"] == min(t["worst_peak"] for t in stable)
+    # the rule of _box_rate_gain, recomputed from what it tried: the smallest peak among the scores
+    # within the tie of the best
+    tie = ap.autopilot_data()["study"]["box_design"]["score_tie"]
+    best = min(t["score"] for t in stable)
+    near = [t for t in stable if t["score"] <= best * (1 + tie) + tie]
+    assert chosen in near
+    assert chosen["worst_peak"] == min(t["worst_peak"] for t in near)
     # the nominal-only gain of the earlier design (c = 3) leaves corners unstable: the box changed the design
     assert any(t["rate_gain_kq0"] == 3.0 and t["worst_abscissa"] > 0 for t in d.rate_gain_tried)
 
@@ -215,3 +224,47 @@ def test_robust_depth_loop_dc_gain_holds_the_largest_trim_within_a_centimetre():
         d = ap.study_design(U, box=True)
         assert abs(float(ct.dcgain(d.outer.K))) > need
         assert d.outer_verification.norm_within_gamma
+
+
+def test_design_set_is_nominal_corners_and_its_own_samples():
+    """The box design's nonlinear design set: Prestero's vehicle first, then the 32 corners of the five
+    parameters (the others nominal) and the design set's own random samples, less the reversed ones;
+    none of its samples is a sample of the Monte Carlo (another seed)."""
+    import itertools
+
+    box = remus_box()
+    ds = ap.autopilot_data()["study"]["box_design"]["design_set"]
+    names = ds["parameters"]
+    for U in (1.0, 2.5):
+        vs = ap.box_design_vehicles(U)
+        assert vs[0].key == box.vehicle(box.nominal(), U).key
+        assert not any(remus.control_reversed(v) for v in vs)
+        corners = [
+            {**box.nominal(), **dict(zip(names, c, strict=True))}
+            for c in itertools.product(*[(box.parameter(n).low, box.parameter(n).high) for n in names])
+        ]
+        own = box.samples(ds["random_samples"], ds["seed"])
+        expect = [box.vehicle(s, U) for s in [box.nominal(), *corners, *own]]
+        assert [v.key for v in vs] == [v.key for v in expect if not remus.control_reversed(v)]
+    mc = {tuple(sorted(s.items())) for s in box.samples(1000)}
+    assert not any(tuple(sorted(s.items())) in mc for s in box.samples(ds["random_samples"], ds["seed"]))
+
+
+def test_design_set_score_is_zero_only_when_every_run_meets_the_specification():
+    """The score of a design is the sum of bounded excesses: the box design's own score on the nominal
+    vehicle alone is zero exactly when its two nominal runs meet every requirement."""
+    d = ap.study_design(1.5, box=True)
+    ds = ap.autopilot_data()["study"]["box_design"]["design_set"]
+    v = [remus_box().vehicle(remus_box().nominal(), 1.5)]
+    from auvlib.fleet import hard_over_bounds
+
+    bounds = {float(s): hard_over_bounds(v, float(s), float(ds["dt_s"])) for s in ds["steps_m"]}
+    score = ap._design_set_score(d, v, bounds)
+    spec = ap.autopilot_data()["requirements"]
+    a = ap.make_autopilot("robust", speed=1.5)
+    met = True
+    for step, duration in zip(ds["steps_m"], ds["durations_s"], strict=True):
+        m = remus.step_metrics(remus.simulate_depth_change(a, v[0], step=step, duration=duration))
+        met &= 100 * m["overshoot"] <= spec["max_overshoot_pct"] and m["max_pitch_deg"] <= spec["max_pitch_deg"]
+        met &= m["settling_time"] <= max(ap.settling_cap(step, 1.5), ds["bound_factor"] * bounds[float(step)][0])
+    assert (score == 0.0) == met

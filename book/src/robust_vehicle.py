@@ -70,6 +70,24 @@ Markdown(
 styled(box_tables.reversal_table(samples=samples))
 
 # %% [markdown]
+# (sec-hold-trim)=
+# ## Holding depth under the moment
+#
+# The disturbance case adds a constant pitch moment $M_d$ = 1 N m. A controller with integral
+# action can remove its depth error only if a steady state exists with the vehicle at constant
+# depth: $q = 0$ and $\dot z = w\cos\theta - U\sin\theta = 0$, so $w = U\tan\theta$; the heave
+# balance $Z_{uw} U w + Z_{ww} w|w| + Z_{uu\delta_s} U^2 \delta_s = 0$ fixes the fin, and the pitch
+# balance $M_{uw} U w + M_{ww} w|w| - z_G W \sin\theta + M_{uu\delta_s} U^2 \delta_s + M_d = 0$ the
+# pitch. Without the Munk moment the hull cannot trim its pitch against the moment, and the fin
+# alone must hold it: at low speed that needs more than the ±15° the fin has. Such a sample's
+# error grows whatever the controller does; it is a property of the vehicle, the disturbance's
+# counterpart of the hard-over bound. Those samples are counted apart for the steady error (and
+# only for it), as the reversed ones are for everything:
+
+# %%
+styled(box_tables.trim_table(samples=samples))
+
+# %% [markdown]
 # (sec-box-design)=
 # ## A design for the box
 #
@@ -115,11 +133,31 @@ Markdown(
 # H∞ loops cannot choose for themselves is the rate damper's gain $k_q$: it decides how unstable
 # the plant the pitch loop sees is. For each candidate $k_q = c/U$ both H∞ loops are designed on
 # the nominal vehicle and the linear cascade is closed around every controllable corner of the
-# box; among the candidates that keep every corner stable (every pole left of −0.005 1/s), the one
-# with the smallest worst input-sensitivity peak over the corners is taken (a peak $M_s$ guarantees
-# a gain margin of at least $M_s/(M_s - 1)$ and a phase margin of at least
-# $2\arcsin(1/(2M_s))$). The loops, the anti-windup and the reference filter are as before; the
-# autopilot interface is unchanged.
+# box; only the candidates that keep every corner stable (every pole left of −0.005 1/s) go on.
+# Each of them is then flown, with each of three limits of the pitch reference's rate (none,
+# 15°/s, 10°/s), on a design set of the nonlinear vehicle with the fin's angle and rate limits:
+# Prestero's vehicle, the 32 corners of the five parameters that change the loop most (fin
+# effectiveness, Munk moment, $z_G$, servo lag, speed; the others nominal) and 32 random samples
+# of the whole box drawn with a seed of their own, for the 10 m and the 1 m change. Each run adds
+# its excess over each limit of the specification (overshoot, $|\theta|$, windup, settling),
+# relative and capped at 1; the pair with the smallest sum is taken, and pairs within 4 of it
+# (four requirements of one run: the most round-off in one run can move the sum) count as equal,
+# in which case the smaller worst input-sensitivity peak over the corners decides (a peak $M_s$
+# guarantees a gain margin of at least $M_s/(M_s - 1)$ and a phase margin of at least
+# $2\arcsin(1/(2M_s))$). The linear criterion alone had chosen gains at 2.5 m/s whose fin demand
+# the 20°/s servo cannot follow: the pitch of Prestero's own vehicle then cycled between about
+# 16° and 31°.
+#
+# Two further changes serve the steady error. The depth loop's $W_1$ has $A$ = 0.001 instead of
+# 0.01, so that the depth controller's DC gain $K(0)$ exceeds $30° / 1\,\text{cm}$ = 52 rad/m:
+# any trim pitch within the pitch limit is then held with less than the 1 cm. And the integrator
+# zone, which holds the depth loop's integral action while the vehicle closes on its target,
+# judged closing from the pitch alone ($-U\sin\theta$ towards the target); a vehicle trimmed
+# nose down against the moment shows that rate while its heave velocity cancels it, and stood
+# still outside the zone with its integral action held for ever. A hold that has lasted 5 s now
+# goes on only while the measured depth closes too (faster than half the zone's closing speed
+# over the last 5 s). The loops, the anti-windup and the reference filter are otherwise as before;
+# the autopilot interface is unchanged.
 
 # %%
 styled(box_tables.design_table())
@@ -129,8 +167,7 @@ styled(box_tables.design_table())
 # ## Monte Carlo over the box
 #
 # `samples` random samples and the 512 corners of the box, flown by the study autopilot (tuned on
-# Prestero's vehicle), the `robust` autopilot (the same cascade with the rate damper chosen over
-# the box) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
+# Prestero's vehicle), the `robust` autopilot (the design for the box above) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
 # ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
 # moment. The runs are batched: the vehicles of a batch run together in one compiled loop
 # (`auvlib.fleet`), checked against the one-by-one simulation of `auvlib.remus` in
@@ -207,7 +244,7 @@ styled(verdicts)
 Markdown(box_tables.binding_text(verdicts, summary))
 
 # %% [markdown]
-# The same for the `robust` autopilot, the multi-model design over the corners:
+# The same for the `robust` autopilot, the design for the box:
 
 # %%
 robust_verdicts = box_tables.specification_verdicts(outcomes, "robust")
@@ -215,6 +252,19 @@ styled(robust_verdicts)
 
 # %% tags=hide-input
 Markdown(box_tables.binding_text(robust_verdicts, summary, "robust"))
+
+# %% [markdown]
+# Where the steady error is missed although a trim exists (measured, nonlinear runs):
+
+# %% tags=hide-input,nbval-ignore-output
+Markdown(
+    box_tables.steady_error_text(outcomes, "robust")
+    + " "
+    + box_tables.steady_error_text(outcomes, "study")
+    + " A trim that leaves the fin only a degree or two below its limit leaves nothing for the "
+    "10 m change that precedes it: the runs that miss end far from the target, not a few "
+    "centimetres off."
+)
 
 # %% [markdown]
 # The distributions behind the table, for the controllable random samples (reversed samples left
