@@ -116,11 +116,16 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
     return pd.DataFrame(rows)
 
 
-def steady_error_text(outcomes, kind: str) -> str:
-    """Where the steady error under the moment is missed among the trimmable samples: the smallest trim
-    fin of a missing run, per speed (measured values, shown to whole degrees)."""
+def steady_error_text(outcomes, kind: str, near: float = 0.8) -> str:
+    """Where the steady error under the moment is missed among the controllable random samples that have
+    a trim: per speed, how many miss and how many of those need more than ``near`` of the fin limit to
+    trim (measured: nonlinear runs)."""
+    from .box_study import montecarlo_config
+
+    fin_lim = float(montecarlo_config()["fin_limit_deg"])
     g = outcomes[
         (outcomes["kind"] == kind)
+        & (outcomes["set"] == "sample")
         & ~outcomes["reversed"]
         & ~outcomes["no trim under M_d"]
         & outcomes["steady error under M_d"].isin(["✔", "✘", "undecided"])
@@ -128,17 +133,32 @@ def steady_error_text(outcomes, kind: str) -> str:
     parts = []
     for U, h in g.groupby("speed", sort=True):
         miss = h[h["steady error under M_d"] != "✔"]
-        if len(miss):
-            parts.append(
-                f"at {U:g} m/s {len(miss)} of {len(h)} runs, none with a trim fin below "
-                f"{math.floor(miss['hold fin under M_d (deg)'].min()):.0f}°"
-            )
-        else:
-            parts.append(f"at {U:g} m/s none of {len(h)}")
+        close = int((miss["hold fin under M_d (deg)"] > near * fin_lim).sum())
+        parts.append(f"at {U:g} m/s {len(miss)} of {len(h)}, {close} of them trimming beyond {near * fin_lim:g}°")
     return (
-        f"The {kind} autopilot misses the 1 cm under the moment, among the runs whose fin can hold the "
-        "depth: " + "; ".join(parts) + "."
+        f"The {kind} autopilot misses the 1 cm under the moment, among the controllable samples with a "
+        "trim: " + "; ".join(parts) + "."
     )
+
+
+def comparison_text(summary, kind: str = "robust", other: str = "study") -> str:
+    """In which cases ``kind`` meets every requirement in a larger share of the controllable samples than
+    ``other``, and in which a smaller one (measured shares; a difference under one sample is equal)."""
+    s = summary.set_index(["autopilot", "speed U (m/s)", "step (m)"])
+    better, worse = [], []
+    for (a, U, step), r in s.iterrows():
+        if a != kind or (other, U, step) not in s.index:
+            continue
+        d = float(r["all met"]) - float(s.loc[(other, U, step), "all met"])
+        if abs(d) * max(int(r["samples"]), 1) < 1.0:
+            continue
+        (better if d > 0 else worse).append(_case(step, U))
+    text = f"The {kind} autopilot meets every requirement in a larger share of the samples than the {other} one"
+    text += f" in {len(better)} of {len(better) + len(worse)} cases that differ"
+    text += f" ({', '.join(better)})" if better else ""
+    if worse:
+        text += f", and in a smaller share in {', '.join(worse)}"
+    return text + "."
 
 
 def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):

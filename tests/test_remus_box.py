@@ -268,3 +268,27 @@ def test_design_set_score_is_zero_only_when_every_run_meets_the_specification():
         met &= 100 * m["overshoot"] <= spec["max_overshoot_pct"] and m["max_pitch_deg"] <= spec["max_pitch_deg"]
         met &= m["settling_time"] <= max(ap.settling_cap(step, 1.5), ds["bound_factor"] * bounds[float(step)][0])
     assert (score == 0.0) == met
+
+
+def test_steady_error_and_comparison_texts_count_what_the_outcomes_say():
+    """The chapter's sentences: the misses among the trimmable samples, and the cases where one
+    autopilot meets every requirement in a larger share than the other (a synthetic summary)."""
+    import pandas as pd
+
+    runs = box_study.run_box_montecarlo(samples=24, kinds=("study",), speeds=[1.0], steps=[10.0], vertices=False)
+    out = box_study.requirement_outcomes(runs)
+    g = out[~out["reversed"] & ~out["no trim under M_d"]]
+    miss = int((g["steady error under M_d"] != "✔").sum())
+    text = box_tables.steady_error_text(out, "study")
+    assert f"at 1 m/s {miss} of {len(g)}," in text
+    rows = [
+        {"autopilot": k, "speed U (m/s)": 1.0, "step (m)": st, "samples": 100, "all met": v}
+        for k, st, v in (("robust", 10.0, 0.5), ("study", 10.0, 0.4), ("robust", 1.0, 0.2), ("study", 1.0, 0.3))
+    ]
+    rows += [
+        {"autopilot": k, "speed U (m/s)": 2.0, "step (m)": 1.0, "samples": 100, "all met": v}
+        for k, v in (("robust", 0.501), ("study", 0.5))  # less than one sample apart: equal
+    ]
+    c = box_tables.comparison_text(pd.DataFrame(rows))
+    assert "in 1 of 2 cases that differ (10 m at 1 m/s)" in c
+    assert "smaller share in 1 m at 1 m/s." in c

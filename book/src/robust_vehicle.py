@@ -261,10 +261,19 @@ Markdown(
     box_tables.steady_error_text(outcomes, "robust")
     + " "
     + box_tables.steady_error_text(outcomes, "study")
-    + " A trim that leaves the fin only a degree or two below its limit leaves nothing for the "
-    "10 m change that precedes it: the runs that miss end far from the target, not a few "
-    "centimetres off."
+    + " "
+    + box_tables.comparison_text(summary)
 )
+
+# %% [markdown]
+# At 1 m/s most of the misses need nearly the whole fin to trim: the moment leaves little of it for
+# the 10 m change that precedes the hold. At the higher speeds the trim is small, and a miss is a
+# run that never settles at all (the limit cycles counted under windup and overshoot). There the
+# design set chose the 10°/s pitch-reference limit at 2.5 m/s: it removes most pitch and windup
+# failures of the statically unstable corners, but a pitch reference that may turn only 10°/s
+# cannot level the vehicle off in time after a 10 m dive at that speed, and it overshoots. The
+# design set weighs the corners' failures against the interior's overshoots differently from the
+# random samples of the Monte Carlo; neither choice meets the specification there.
 
 # %% [markdown]
 # The distributions behind the table, for the controllable random samples (reversed samples left
