@@ -145,12 +145,12 @@ Markdown(
 # in which case the smaller worst input-sensitivity peak over the corners decides (a peak $M_s$
 # guarantees a gain margin of at least $M_s/(M_s - 1)$ and a phase margin of at least
 # $2\arcsin(1/(2M_s))$). The linear criterion alone had chosen gains at 2.5 m/s whose fin demand
-# the 20°/s servo cannot follow: the pitch of Prestero's own vehicle then cycled between about
-# 16° and 31°.
+# the 20°/s servo cannot follow: the pitch of Prestero's own vehicle then cycled on the 10 m change,
+# beyond the 30° limit.
 #
 # Two further changes serve the steady error. The depth loop's $W_1$ has $A$ = 0.001 instead of
-# 0.01, so that the depth controller's DC gain $K(0)$ exceeds $30° / 1\,\text{cm}$ = 52 rad/m:
-# any trim pitch within the pitch limit is then held with less than the 1 cm. And the integrator
+# 0.01, so that the depth controller's DC gain $K(0)$ exceeds $30°$ of pitch per centimetre of
+# depth error: any trim pitch within the pitch limit is then held with less than the 1 cm. And the integrator
 # zone, which holds the depth loop's integral action while the vehicle closes on its target,
 # judged closing from the pitch alone ($-U\sin\theta$ towards the target); a vehicle trimmed
 # nose down against the moment shows that rate while its heave velocity cancels it, and stood
