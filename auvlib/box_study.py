@@ -40,6 +40,7 @@ __all__ = [
     "REQUIREMENTS",
     "box_summary",
     "montecarlo_config",
+    "no_trim_within_limits",
     "requirement_outcomes",
     "run_box_montecarlo",
     "settling_cap",
@@ -263,6 +264,19 @@ def run_box_montecarlo(
     return pd.concat([pd.DataFrame(r) for r in results], ignore_index=True)
 
 
+def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
+    """Whether no depth-hold trim (:func:`auvlib.remus.depth_hold_trim`, in degrees) lies within the fin
+    limit of the Monte Carlo and the pitch requirement, with the verdict band: a trim beyond a limit by
+    more than the band, or none at all (NaN), cannot be held by any controller."""
+    from .vehicle_tables import verdict_band
+
+    band = verdict_band()
+    fin, pitch = np.abs(np.asarray(hold_fin_deg, float)), np.abs(np.asarray(hold_pitch_deg, float))
+    fin_lim = float(montecarlo_config()["fin_limit_deg"])
+    pitch_lim = float(_requirements()["max_pitch_deg"])
+    return np.isnan(fin) | np.isnan(pitch) | (fin > fin_lim * (1.0 + band)) | (pitch > pitch_lim * (1.0 + band))
+
+
 def _verdict(values, limits, band: float) -> np.ndarray:
     """✔ / ✘ / undecided per run (:func:`auvlib.vehicle_tables.verdict`), vectorised over runs."""
     from .vehicle_tables import verdict
@@ -291,14 +305,9 @@ def requirement_outcomes(runs):
     # no trim within the fin limit (or within the pitch limit): the error cannot be removed by any
     # controller; counted apart like a reversed fin, decided with the verdict band so that round-off
     # in the trim cannot move a sample across
-    fin_lim = float(cfg["fin_limit_deg"])
-    hold_fin = disturbed["hold_fin_deg"].abs() if "hold_fin_deg" in disturbed else None
-    if hold_fin is not None:
-        hold_pitch = disturbed["hold_pitch_deg"].abs()
-        no_trim = (
-            hold_fin.isna()
-            | (hold_fin > fin_lim * (1.0 + band))
-            | (hold_pitch > float(spec["max_pitch_deg"]) * (1.0 + band))
+    if "hold_fin_deg" in disturbed:
+        no_trim = pd.Series(
+            no_trim_within_limits(disturbed["hold_fin_deg"], disturbed["hold_pitch_deg"]), disturbed.index
         )
     else:
         no_trim = pd.Series(False, index=disturbed.index)

@@ -85,22 +85,18 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
     """Per scheduled speed: the fin that holds the depth under the Monte Carlo's moment
     (:func:`auvlib.remus.depth_hold_trim`) for Prestero's vehicle, and how many corners and random
     samples need more than the fin limit (or more than the pitch limit) for it."""
-    from .autopilot import autopilot_data
-    from .box_study import montecarlo_config
+    from .box_study import montecarlo_config, no_trim_within_limits
     from .remus import depth_hold_trim
     from .remus_box import remus_box
-    from .vehicle_tables import verdict_band
 
     cfg = montecarlo_config()
     md = float(cfg["disturbance_N_m"]) if moment is None else float(moment)
-    fin_lim, band = float(cfg["fin_limit_deg"]), verdict_band()
-    pitch_lim = float(autopilot_data()["requirements"]["max_pitch_deg"])
     box = remus_box()
     corners, drawn = box.vertices(), box.samples(samples)
 
     def no_trim(s, U):
         th, d = depth_hold_trim(box.vehicle(s, U), md)
-        return not (abs(math.degrees(d)) <= fin_lim * (1 + band) and abs(math.degrees(th)) <= pitch_lim * (1 + band))
+        return bool(no_trim_within_limits(math.degrees(d), math.degrees(th)))
 
     rows = []
     for U in speeds:
