@@ -1,6 +1,6 @@
 """Benchmark: 1000 nonlinear 300-s depth changes at 200 Hz in one batched run (goal: <= 10 s on 2 cores).
 
-Usage: .venv/bin/python benchmarks/bench_fleet.py [--runs 1000 --kind study --speed 1.0 --step 10
+Usage: .venv/bin/python benchmarks/bench_fleet.py [--runs 1000 --kind study|robust|pid --speed 1.0 --step 10
 --duration 300 --dt 0.005 --serial 3 --threads 2 --cold --strict-timing]
 
 The vehicles are REMUS 100s at ``--speed`` whose fin moment M_uuδs is Prestero's times a
@@ -26,7 +26,7 @@ GOAL_SECONDS = 10.0
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--runs", type=int, default=1000)
-ap.add_argument("--kind", choices=("study", "pid"), default="study")
+ap.add_argument("--kind", choices=("study", "robust", "pid"), default="study")
 ap.add_argument("--speed", type=float, default=1.0)
 ap.add_argument("--step", type=float, default=10.0)
 ap.add_argument("--duration", type=float, default=300.0)
