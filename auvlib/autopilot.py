@@ -1249,7 +1249,8 @@ def _design_set_score(design: StudyDesign, vehicles, bounds) -> float:
     cfg = autopilot_data()
     req, ds = cfg["requirements"], cfg["study"]["box_design"]["design_set"]
     dt = float(ds["dt_s"])
-    ap = _cascade_autopilot(design, dt, default_method("study"), None, _FIN_15, _default_fin_rate(), None, None)
+    fin = math.radians(float(cfg["fin_limit_deg"]))
+    ap = _cascade_autopilot(design, dt, default_method("study"), None, fin, _default_fin_rate(), None, None)
 
     def excess(value, limit):
         return np.minimum(1.0, np.maximum(0.0, np.nan_to_num(np.asarray(value, float) / limit - 1.0, posinf=1.0)))
@@ -1270,7 +1271,7 @@ def _design_set_score(design: StudyDesign, vehicles, bounds) -> float:
 
 
 @lru_cache(maxsize=64)
-def _box_rate_gain(speed: float, servo_tau: float) -> StudyDesign:
+def _box_design(speed: float, servo_tau: float) -> StudyDesign:
     """The box design: rate damper and pitch-reference rate chosen over the coefficient box (multi-model).
 
     For every candidate kq = c/U, c in ``study.box_design.rate_gain_candidates``, both H∞ loops
@@ -1278,12 +1279,12 @@ def _box_rate_gain(speed: float, servo_tau: float) -> StudyDesign:
     controllable corner of the box.  Among the candidates for which every corner is stable
     with the margin ``study.box_design.stability_margin_per_s``, each is flown with every
     pitch-reference rate limit of ``pitch_ref_rate_candidates_deg_s`` on the design set
-    (:func:`box_design_vehicles`: the nominal vehicle and the corners of the most influential
-    parameters, with the fin's angle and rate limits), and the pair whose nonlinear runs miss
-    the specification least (:func:`_design_set_score`) is taken; scores within ``score_tie``
-    (relative and absolute) of the best count as equal, and then the smaller worst
-    input-sensitivity peak over the corners (:func:`box_input_sensitivity`), then the order of the
-    lists, decides.  The linear criterion alone chose gains whose fin demand the 20°/s rate
+    (:func:`box_design_vehicles`: the nominal vehicle, the corners of the most influential
+    parameters and samples of the design set's own seed, with the fin's angle and rate limits),
+    and the pair whose nonlinear runs miss the specification least (:func:`_design_set_score`)
+    is taken; scores within ``score_tie`` (absolute) of the best count as equal, and then the
+    smaller worst input-sensitivity peak over the corners (:func:`box_input_sensitivity`), then
+    the order of the lists, decides.  The linear criterion alone chose gains whose fin demand the 20°/s rate
     limit cannot follow (a pitch limit cycle on the nominal vehicle at 2.5 m/s).  If no
     candidate keeps every corner stable, the one with the smallest worst abscissa is taken
     (``StudyDesign.box_robust`` is then false).
@@ -1374,7 +1375,7 @@ def _assemble_design(speed: float, servo_tau: float, kq: float, inner, outer, bo
 @lru_cache(maxsize=64)
 def _study_design_cached(speed: float, servo_tau: float, box: bool = False) -> StudyDesign:
     if box:
-        return _box_rate_gain(speed, servo_tau)
+        return _box_design(speed, servo_tau)
     kq = rate_damping_gain(speed)
     inner, outer = _design_loops(speed, servo_tau, kq)
     return _assemble_design(speed, servo_tau, kq, inner, outer)
@@ -1390,7 +1391,7 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1, box: bool = False) 
     1. rate damper δ_cmd = u + kq q (pitch rate is measured; the Munk moment makes the nominal
        hull statically unstable): kq = ``study.rate_gain_kq0``/U, tuned on Prestero's vehicle;
        with ``box=True`` (the ``"robust"`` autopilot) kq = c/U with c chosen over the
-       coefficient box (:mod:`auvlib.remus_box`, :func:`_box_rate_gain`): a multi-model choice,
+       coefficient box (:mod:`auvlib.remus_box`, :func:`_box_design`): a multi-model choice,
        the box's controllable corners as design models;
     2. inner H∞ pitch loop u = Ki(s)(θ_ref − θ) on servo lag × damped vehicle, weights
        ``study.inner`` scaled with U (bandwidth ∝ U like the instability); its integral
@@ -1577,8 +1578,9 @@ def make_autopilot(
     fin_limit_deg = check_fin_limit_deg(fin_limit_deg)
     fin = math.radians(float(fin_limit_deg))
     if fin_rate_deg_s is None:  # the REMUS 100 servo's default rate (data/remus100.json)
-        fin_rate_deg_s = _remus().remus_data()["actuator"]["fin_rate_deg_s"]["value"]
-    rate = None if fin_rate_deg_s is None or math.isinf(float(fin_rate_deg_s)) else math.radians(float(fin_rate_deg_s))
+        rate = _default_fin_rate()
+    else:
+        rate = None if math.isinf(float(fin_rate_deg_s)) else math.radians(float(fin_rate_deg_s))
     if isinstance(kind, str) and kind in KINDS:
         m = method or default_method(kind)
         if kind == "paper":

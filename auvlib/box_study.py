@@ -330,15 +330,12 @@ def requirement_outcomes(runs):
             abs(100.0 * dist[k]) if float(r.step) == float(cfg["disturbance_step_m"]) and k in dist.index else None
         )
     rows["steady error (cm)"] = e
-    hold = disturbed["hold_fin_deg"] if "hold_fin_deg" in disturbed else None
-    rows["hold fin under M_d (deg)"] = [
-        math.nan if x is None or hold is None else float(abs(hold.get((r.kind, r.speed, r.set, r.index), math.nan)))
-        for x, r in zip(e, rows[key].itertuples(index=False), strict=True)
-    ]
-    rows["no trim under M_d"] = [
-        x is not None and bool(no_trim.get((r.kind, r.speed, r.set, r.index), False))
-        for x, r in zip(e, rows[key].itertuples(index=False), strict=True)
-    ]
+    # the disturbed run's trim, on the rows that have a steady error (the disturbed case's step)
+    keys = pd.MultiIndex.from_frame(rows[key])
+    has_error = np.array([x is not None for x in e])
+    hold = disturbed["hold_fin_deg"].abs().reindex(keys).to_numpy(float) if "hold_fin_deg" in disturbed else math.nan
+    rows["hold fin under M_d (deg)"] = np.where(has_error, hold, math.nan)
+    rows["no trim under M_d"] = has_error & no_trim.reindex(keys, fill_value=False).to_numpy(bool)
     rows["steady error under M_d"] = [
         "—" if x is None or impossible else verdict(x, spec["max_disturbance_error_cm"], band)
         for x, impossible in zip(e, rows["no trim under M_d"], strict=True)

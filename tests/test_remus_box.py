@@ -108,7 +108,7 @@ def test_multi_model_design_keeps_every_controllable_corner_stable():
     assert len(chosen) == 1
     chosen = chosen[0]
     stable = [t for t in d.rate_gain_tried if t["worst_abscissa"] < -d.box_margin]
-    # the rule of _box_rate_gain, recomputed from what it tried: the smallest peak among the scores
+    # the rule of _box_design, recomputed from what it tried: the smallest peak among the scores
     # within the tie of the best
     tie = ap.autopilot_data()["study"]["box_design"]["score_tie"]
     best = min(t["score"] for t in stable)
