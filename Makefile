@@ -214,7 +214,7 @@ format: $(VENV_STAMP)
 # jupyter-book is held below 2: Jupyter Book 2 is a different (MyST/Node) tool and does not
 # read this _config.yml/_toc.yml.
 LOCK_TOOLS := 'jupyter-book>=1,<2' nbval papermill playwright pytest hypothesis coverage \
-              ruff ipykernel pytest-xdist threadpoolctl
+              ruff ipykernel pytest-xdist threadpoolctl import-linter numpydoc
 LOCK_VENV := $(BUILD_DIR)/lock-venv
 LOCK_FILE ?= requirements.lock
 

@@ -7,7 +7,7 @@ Layers, following the data flow:
 ``uncertainty`` / ``montecarlo`` / ``robust``  →  ``figures``.
 """
 
-from .errors import (
+from .base.errors import (
     AuvlibInputError,
     ExpressionError,
     ParameterError,

@@ -1,7 +1,7 @@
 """Command-line interface: ``python -m auvlib {design,reproduce,robust,sweep,simulate}``.
 
-``simulate`` runs one depth change of the nonlinear REMUS 100 (:mod:`auvlib.remus`) under an
-autopilot of :mod:`auvlib.autopilot` (``paper``, ``study``, ``pid`` or an exported controller
+``simulate`` runs one depth change of the nonlinear REMUS 100 (:mod:`auvlib.vehicle.remus`) under an
+autopilot of :mod:`auvlib.vehicle.autopilot` (``paper``, ``study``, ``pid`` or an exported controller
 file) and prints the step metrics (``--json``: one object with the inputs), optionally a
 PNG of depth, pitch, fin angle and fin rate (``--plot``).
 
@@ -11,7 +11,7 @@ code 2 and one line on stderr naming the argument (the few checks that need a
 design module's own constants, such as the mixed design's pole bound, run
 after that import but still before any solver).  Expressions, numbers, the
 robustness sample count (estimated time and memory, see
-:func:`auvlib.validate.check_robust_budget`) and file paths are all bounded.
+:func:`auvlib.base.validate.check_robust_budget`) and file paths are all bounded.
 
 Exit codes
 ----------
@@ -48,7 +48,7 @@ import math
 import os
 import sys
 
-from .errors import AuvlibInputError, ParameterError, WeightsFileError
+from .base.errors import AuvlibInputError, ParameterError, WeightsFileError
 
 CONVENTION = "u = K e with e = r - z: depth reference minus measured depth (m) in, stern-plane angle (rad) out"
 
@@ -214,7 +214,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 #: Ranges of the ``simulate`` arguments: the speeds the study's designs are made for (and a
-#: margin; the library's own range, :data:`auvlib.validate.AUTOPILOT_SPEED`), depth changes and
+#: margin; the library's own range, :data:`auvlib.base.validate.AUTOPILOT_SPEED`), depth changes and
 #: disturbances a small AUV meets, runs of at most an hour.
 SIM_SPEED = (0.5, 4.0)
 SIM_MAX_STEP = 100.0
@@ -226,8 +226,8 @@ SIM_MAX_FIN = 45.0
 
 def _check_simulate_args(a) -> dict:
     """Every ``simulate`` argument, checked before the vehicle is built or a controller designed."""
-    from .validate import _show, check_count
-    from .validate import check_range as ranged
+    from .base.validate import _show, check_count
+    from .base.validate import check_range as ranged
 
     for name in ("workers", "scheduler", "force"):
         if getattr(a, name) not in (None, False):
@@ -251,7 +251,7 @@ def _check_simulate_args(a) -> dict:
             raise ParameterError("autopilot: the file name contains a NUL character")
         if not os.path.isfile(kind):
             raise ParameterError(f"autopilot: expected paper, study, pid or a controller file; {_show(kind)} is none")
-        from .autopilot import load_controller_file
+        from .vehicle.autopilot import load_controller_file
 
         load_controller_file(kind)  # a malformed file is bad input too, found before any run
     out["autopilot"] = kind
@@ -305,8 +305,8 @@ _SINGLE_RUN_ONLY = ("plot", "noise", "duration", "disturbance", "fin_limit")
 
 def _check_box_args(a) -> dict:
     """Every ``simulate --samples`` argument, and the cost estimate, before any design or run."""
-    from .validate import _show, check_box_budget, check_count
-    from .validate import check_range as ranged
+    from .base.validate import _show, check_box_budget, check_count
+    from .base.validate import check_range as ranged
 
     defaults = {"plot": None, "noise": "0", "duration": "300", "disturbance": "0", "fin_limit": "15"}
     for name in _SINGLE_RUN_ONLY:
@@ -321,7 +321,7 @@ def _check_box_args(a) -> dict:
         raise ParameterError(
             f"autopilot: the Monte Carlo over the box flies study, robust or pid, got {_show(a.autopilot)}"
         )
-    from .box_study import montecarlo_config
+    from .study.box_study import montecarlo_config
 
     cfg = montecarlo_config()
     speeds = list(cfg["speeds_m_s"]) if a.speed is None else [ranged(a.speed, "speed", "a speed in m/s", *SIM_SPEED)]
@@ -348,7 +348,7 @@ def _run_box(a) -> int:
     args = _check_box_args(a)
     from tqdm import tqdm
 
-    from .box_study import box_json, requirement_outcomes, run_box_montecarlo
+    from .study.box_study import box_json, requirement_outcomes, run_box_montecarlo
 
     with tqdm(total=1, file=sys.stderr, unit="run", disable=not sys.stderr.isatty(), leave=False) as bar:
 
@@ -380,8 +380,8 @@ def _run_simulate(a) -> int:
     if a.samples is not None:
         return _run_box(a)
     args = _check_simulate_args(a)
-    from .autopilot import make_autopilot, plot_runs
-    from .remus import Remus100, simulate_depth_change, step_metrics
+    from .vehicle.autopilot import make_autopilot, plot_runs
+    from .vehicle.remus import Remus100, simulate_depth_change, step_metrics
 
     veh = Remus100(speed=args["speed"], fin_limit_deg=args["fin_limit_deg"])
     ap = make_autopilot(
@@ -420,8 +420,8 @@ def _run_simulate(a) -> int:
 
 def _check_design_args(a):
     """Everything that can be checked without python-control."""
-    from .validate import check_backoff, check_shift, check_speed
-    from .weights import _with_defaults, check_weights
+    from .base.validate import check_backoff, check_shift, check_speed
+    from .control.weights import _with_defaults, check_weights
 
     speed = None if a.speed is None else check_speed(a.speed)
     backoff = None if a.backoff is None else check_backoff(a.backoff)
@@ -441,8 +441,8 @@ def _check_design_args(a):
 
 
 def _load_weights(path) -> dict:
-    """:func:`~auvlib.weights.load_weights_file`, with the I/O and decoder errors it lets through as one line."""
-    from .weights import load_weights_file
+    """:func:`~auvlib.control.weights.load_weights_file`, its I/O and decoder errors as one line."""
+    from .control.weights import load_weights_file
 
     try:
         return load_weights_file(path)
@@ -456,7 +456,7 @@ def _load_weights(path) -> dict:
 
 def _check_export_path(path, option: str = "export") -> None:
     """Refuse an export file that cannot be written, before the synthesis rather than after it."""
-    from .validate import _show
+    from .base.validate import _show
 
     if not path.strip():
         raise ParameterError(f"{option}: empty file name")
@@ -484,7 +484,7 @@ def _check_export_path(path, option: str = "export") -> None:
 
 def _check_mixed_args(a):
     """The library's own checks (numpy only), with option names as typed on the command line."""
-    from .validate import check_mixed_arguments
+    from .base.validate import check_mixed_arguments
 
     def chans(raw):
         return tuple(c.strip() for c in raw.split(",") if c.strip())
@@ -513,9 +513,9 @@ def _check_mixed_args(a):
 
 def design_summary(design, speed: float) -> dict:
     """The JSON object printed by ``design --json``."""
-    from .analysis import closed_loop_step, sensitivity_peak, step_metrics
-    from .model import depth_plane_ss
-    from .verify import verify_design
+    from .base.model import depth_plane_ss
+    from .control.analysis import closed_loop_step, sensitivity_peak, step_metrics
+    from .control.verify import verify_design
 
     v = verify_design(design)
     ms, wm = sensitivity_peak(design.plant, design.K) if v.closed_loop_stable else (float("inf"), float("nan"))
@@ -572,11 +572,11 @@ def export_controller(design, path) -> None:
 
 def _run_design(a) -> int:
     speed, backoff, shift, exprs, mixed = _check_design_args(a)
-    from .model import depth_plant
-    from .params import design_speed
-    from .plant import DEFAULT_SHIFT
-    from .synthesis import DEFAULT_BACKOFF, h2_design, hinf_design
-    from .weights import make_weights
+    from .base.model import depth_plant
+    from .base.params import design_speed
+    from .control.plant import DEFAULT_SHIFT
+    from .control.synthesis import DEFAULT_BACKOFF, h2_design, hinf_design
+    from .control.weights import make_weights
 
     U = design_speed() if speed is None else speed
     G = depth_plant(speed=U)
@@ -587,7 +587,7 @@ def _run_design(a) -> int:
     elif a.method == "h2":
         design = h2_design(G, W, shift=eps)
     else:
-        from .mixed import DEFAULT_POLE_BOUND, mixed_design
+        from .control.mixed import DEFAULT_POLE_BOUND, mixed_design
 
         _check_mixed_pole_bound(exprs["W1"], DEFAULT_POLE_BOUND)
         design = mixed_design(G, W, shift=eps, **mixed)
@@ -612,8 +612,8 @@ def _check_mixed_pole_bound(W1, bound: float) -> None:
     """
     import numpy as np
 
-    from .errors import WeightError
-    from .expr import parse_rational
+    from .base.errors import WeightError
+    from .control.expr import parse_rational
 
     _, den = parse_rational(W1, "W1")
     poles = np.roots(den) if den.size > 1 else np.zeros(0)
@@ -662,8 +662,8 @@ def _print_summary(s: dict) -> None:
 
 
 def _run_reproduce(a) -> int:
-    from .reproduce import reproduction_table
-    from .study import paper_parameters
+    from .study.reproduce import reproduction_table
+    from .study.study import paper_parameters
 
     df = reproduction_table(paper_parameters())
     if a.json:
@@ -686,7 +686,7 @@ def _progress_bar(total: int):
 
 def _check_robust_args(a):
     """Sample count, seed and the cost estimate, before any synthesis."""
-    from .validate import check_count, check_robust_budget
+    from .base.validate import check_count, check_robust_budget
 
     n = check_count(a.samples, "samples", 1)
     seed = None if a.seed is None else check_count(a.seed, "seed", 0)
@@ -696,15 +696,15 @@ def _check_robust_args(a):
 
 def _run_robust(a) -> int:
     n, seed = _check_robust_args(a)
-    from .robust import robust_report
-    from .synthesis import h2_design, hinf_design
+    from .control.synthesis import h2_design, hinf_design
+    from .uncertain.robust import robust_report
 
     if a.method == "hinf":
         design = hinf_design()
     elif a.method == "h2":
         design = h2_design()
     else:
-        from .mixed import mixed_design
+        from .control.mixed import mixed_design
 
         design = mixed_design()
     with _progress_bar(n) as bar:
@@ -733,7 +733,7 @@ def _one_line(e: BaseException) -> str:
 
 def _no_controller_error(e: BaseException) -> bool:
     """True for the synthesis modules' "no admissible controller" errors (only if those modules were loaded)."""
-    syn = sys.modules.get("auvlib.synthesis")
+    syn = sys.modules.get("auvlib.control.synthesis")
     return syn is not None and isinstance(e, syn.SynthesisError)
 
 
@@ -750,11 +750,11 @@ def _silence_stdout() -> None:
 
 def _check_sweep_args(a):
     """The grid, the base weights and the execution options, before any synthesis."""
-    from .errors import WeightError
-    from .params import default_weight_expressions
-    from .sweep import SweepPoint, grid, parse_axis
-    from .validate import check_count, check_speed
-    from .weights import check_weights
+    from .base.errors import WeightError
+    from .base.params import default_weight_expressions
+    from .base.validate import check_count, check_speed
+    from .control.weights import check_weights
+    from .study.sweep import SweepPoint, grid, parse_axis
 
     base = dict(default_weight_expressions())
     if a.weights is not None:
@@ -777,7 +777,7 @@ def _check_sweep_args(a):
             raise WeightError(f"{name}-scale: {scale:g} × {name} gives {e}") from None
     workers = None if a.workers is None else check_count(a.workers, "workers", 1)
     if workers is not None and workers > 64:
-        from .validate import _show
+        from .base.validate import _show
 
         raise ParameterError(f"workers: at most 64, got {_show(a.workers)}")
     if a.scheduler is not None:
@@ -795,7 +795,7 @@ def _check_scheduler(address: str) -> None:
     """Refuse a scheduler address that cannot be one, before Dask tries (and fails, or waits 30 s) to connect."""
     import re
 
-    from .validate import _show
+    from .base.validate import _show
 
     if not address.strip():
         raise ParameterError("scheduler: empty address")
@@ -808,7 +808,7 @@ def _run_sweep(a) -> int:
     points, base, workers = _check_sweep_args(a)
     from tqdm import tqdm
 
-    from .sweep import run_sweep
+    from .study.sweep import run_sweep
 
     with tqdm(total=len(points), file=sys.stderr, unit="design", disable=not sys.stderr.isatty(), leave=False) as bar:
         df = run_sweep(

@@ -8,8 +8,8 @@ import statistics
 import time
 import warnings
 
-from auvlib.synthesis import hinf_design
-from auvlib.verify import verify_design
+from auvlib.control.synthesis import hinf_design
+from auvlib.control.verify import verify_design
 
 
 def one():

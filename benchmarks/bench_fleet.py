@@ -7,8 +7,8 @@ The vehicles are REMUS 100s at ``--speed`` whose fin moment M_uuδs is Prestero'
 factor drawn uniformly from [0.5, 1.2] (``--seed``).  Prints, in a table: the first call of
 the compiled kernels (numba compiling them, or loading them from its cache; ``--cold``
 forces a compile into a temporary cache), the batched run of all ``--runs`` vehicles
-(:func:`auvlib.fleet.simulate_fleet`, compile excluded), ``--serial`` one-by-one runs
-(:func:`auvlib.remus.simulate_depth_change` + ``step_metrics``) and their time scaled to
+(:func:`auvlib.vehicle.fleet.simulate_fleet`, compile excluded), ``--serial`` one-by-one runs
+(:func:`auvlib.vehicle.remus.simulate_depth_change` + ``step_metrics``) and their time scaled to
 ``--runs``, and the speed-up.  The one-by-one runs' metrics are compared with the batched
 ones (exit status 1 if they differ beyond 1e-9); with ``--strict-timing`` the status is
 also 1 if the batched run misses the goal (by default timings are only reported: the
@@ -44,9 +44,9 @@ if a.cold:  # before numba is imported: its cache directory is read once
 import numba  # noqa: E402
 import numpy as np  # noqa: E402
 
-from auvlib.autopilot import make_autopilot  # noqa: E402
-from auvlib.fleet import METRIC_KEYS, matches_numpy_products, simulate_fleet  # noqa: E402
-from auvlib.remus import Remus100, remus_params, simulate_depth_change, step_metrics  # noqa: E402
+from auvlib.vehicle.autopilot import make_autopilot  # noqa: E402
+from auvlib.vehicle.fleet import METRIC_KEYS, matches_numpy_products, simulate_fleet  # noqa: E402
+from auvlib.vehicle.remus import Remus100, remus_params, simulate_depth_change, step_metrics  # noqa: E402
 
 if a.threads:
     numba.set_num_threads(a.threads)
@@ -105,7 +105,7 @@ print(
 exact = matches_numpy_products(autopilot)
 print(
     f"one-by-one vs batched metrics ({k} runs): largest difference {worst:.3g}"
-    + ("" if exact else " (numpy's BLAS sums the controller products in another order: see auvlib.fleet)")
+    + ("" if exact else " (numpy's BLAS sums the controller products in another order: see auvlib.vehicle.fleet)")
 )
 status = 0
 if exact and worst > 1e-9:

@@ -1,4 +1,4 @@
-"""Time mixed H2/H∞ LMI designs of the paper's problem (auvlib.mixed.mixed_design).
+"""Time mixed H2/H∞ LMI designs of the paper's problem (auvlib.control.mixed.mixed_design).
 
 Run: ``PYTHONPATH=. .venv/bin/python benchmarks/bench_mixed.py [repeats]``.  Each
 design includes building the plant, all LMI passes (Clarabel via cvxpy), the
@@ -12,7 +12,7 @@ import sys
 import time
 import warnings
 
-from auvlib.mixed import MATLAB_PARTITIONS, _df_problem, mixed_design
+from auvlib.control.mixed import MATLAB_PARTITIONS, _df_problem, mixed_design
 
 CASES = [
     ("pure H-inf, all outputs", {"h2_channels": ()}),

@@ -1,12 +1,12 @@
-"""Benchmark: batched Monte Carlo (auvlib.montecarlo) versus a per-sample python-control loop.
+"""Benchmark: batched Monte Carlo (auvlib.uncertain.montecarlo) versus a per-sample python-control loop.
 
 Both analyse the same random plants of the Section-6 box with the paper's H∞
 controller: a unit depth step on 0–30 s (dt = 0.01 s) and ‖S‖∞.
 
-* batched: :func:`auvlib.montecarlo.monte_carlo` on all ``--samples`` plants
+* batched: :func:`auvlib.uncertain.montecarlo.monte_carlo` on all ``--samples`` plants
   (also computes θ, u, ‖T‖∞, stability and the step metrics);
 * loop: for each plant ``control.step_response(control.feedback(G*K, 1), T=t)``
-  and ``auvlib.norms.hinf_norm`` of S from :func:`auvlib.loops.loop_functions`,
+  and ``auvlib.control.norms.hinf_norm`` of S from :func:`auvlib.control.loops.loop_functions`,
   on the first ``--subset`` plants only; its time is extrapolated linearly
   (per sample × ``--samples``), which the output says.
 
@@ -16,7 +16,7 @@ disagree beyond ``--step-tol`` / ``--norm-tol``.  With ``--strict-timing``
 it also exits 1 if the goals (< 2 s for the batched run, ≥ 20× faster) are
 missed; by default timings are only reported (the machine may be shared).
 
-With ``--expm`` it only compares :func:`auvlib.montecarlo.batched_expm` with
+With ``--expm`` it only compares :func:`auvlib.uncertain.montecarlo.batched_expm` with
 ``scipy.linalg.expm`` on the stacks the Monte Carlo exponentiates (one
 500-sample chunk of closed-loop matrices at both step sizes) and on 10 000
 random 8×8 matrices: the measurement behind keeping ``batched_expm``.
@@ -37,8 +37,10 @@ import control as ct
 import numpy as np
 import scipy.linalg as la
 
-from auvlib.loops import loop_functions
-from auvlib.montecarlo import (
+from auvlib.control.loops import loop_functions
+from auvlib.control.norms import hinf_norm
+from auvlib.control.synthesis import hinf_design
+from auvlib.uncertain.montecarlo import (
     DT,
     FINE_WINDOW,
     batched_expm,
@@ -47,9 +49,7 @@ from auvlib.montecarlo import (
     monte_carlo,
     step_time_grid,
 )
-from auvlib.norms import hinf_norm
-from auvlib.synthesis import hinf_design
-from auvlib.uncertainty import perturbed_plant, sample_factors
+from auvlib.uncertain.uncertainty import perturbed_plant, sample_factors
 
 GOAL_SECONDS = 2.0
 GOAL_RATIO = 20.0

@@ -9,7 +9,7 @@ import argparse
 import statistics
 import time
 
-from auvlib.remus import Remus100, simulate_depth_change, step_metrics
+from auvlib.vehicle.remus import Remus100, simulate_depth_change, step_metrics
 
 
 class PD:

@@ -8,7 +8,7 @@ were verified.
 import argparse
 import time
 
-from auvlib.sweep import grid, parse_axis, run_sweep
+from auvlib.study.sweep import grid, parse_axis, run_sweep
 
 ap = argparse.ArgumentParser()
 ap.add_argument("--n1", type=int, default=40)

@@ -21,14 +21,14 @@ def references():
 
 @pytest.fixture(scope="session")
 def paper():
-    from auvlib.params import paper_values
+    from auvlib.base.params import paper_values
 
     return {k: v["value"] for k, v in paper_values().items()}
 
 
 @pytest.fixture(scope="session")
 def hinf():
-    from auvlib.synthesis import hinf_design
+    from auvlib.control.synthesis import hinf_design
 
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
@@ -37,7 +37,7 @@ def hinf():
 
 @pytest.fixture(scope="session")
 def h2():
-    from auvlib.synthesis import h2_design
+    from auvlib.control.synthesis import h2_design
 
     return h2_design()
 

@@ -1,12 +1,12 @@
-"""The depth autopilots of auvlib.autopilot on the nonlinear REMUS 100: designs, discretisation, runs."""
+"""The depth autopilots of auvlib.vehicle.autopilot on the nonlinear REMUS 100: designs, discretisation, runs."""
 
 import math
 
 import numpy as np
 import pytest
 
-from auvlib import autopilot as ap
-from auvlib.errors import ParameterError
+from auvlib.base.errors import ParameterError
+from auvlib.vehicle import autopilot as ap
 
 
 @pytest.fixture(scope="module")
@@ -287,7 +287,7 @@ def test_design_and_file_autopilots_run(tmp_path):
     import json
 
     from auvlib.cli import export_controller
-    from auvlib.study import hinf_design_for, paper_parameters
+    from auvlib.study.study import hinf_design_for, paper_parameters
 
     d = hinf_design_for(paper_parameters())
     f = tmp_path / "K.json"
@@ -316,7 +316,7 @@ def test_why_the_paper_controller_fails():
 
 
 def test_the_same_controllers_wind_up_without_anti_windup():
-    from auvlib.remus import Remus100, simulate_depth_change, step_metrics
+    from auvlib.vehicle.remus import Remus100, simulate_depth_change, step_metrics
 
     a = ap.make_autopilot("study", speed=1.0, anti_windup=False)
     m = step_metrics(simulate_depth_change(a, vehicle=Remus100(speed=1.0), step=10.0))

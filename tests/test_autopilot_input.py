@@ -3,7 +3,7 @@
 ``make_autopilot("pid", speed=-1)`` used to return negative gains (the PID gains are
 scheduled as (U₀/U)² and 1/U) and ``speed=0`` a ZeroDivisionError; the study's design
 scales its weights with U.  Every entry point now checks speed, sample time and fin limit
-with the checks of :mod:`auvlib.validate`, whose messages are those of ``python -m auvlib
+with the checks of :mod:`auvlib.base.validate`, whose messages are those of ``python -m auvlib
 simulate``.  The designs are replaced by stand-ins that fail if reached, so that a check
 that comes too late (after a design) fails here too.
 """
@@ -12,11 +12,11 @@ import math
 
 import pytest
 
-import auvlib.autopilot as ap
+import auvlib.base.validate as validate
 import auvlib.cli as cli
-import auvlib.synthesis
-import auvlib.validate as validate
-from auvlib.errors import ParameterError
+import auvlib.control.synthesis
+import auvlib.vehicle.autopilot as ap
+from auvlib.base.errors import ParameterError
 
 BAD_SPEEDS = [-1.0, 0.0, -0.0, 0.49, 4.01, 25.0, float("nan"), float("inf"), -float("inf"), 10**400, "fast", None]
 BAD_POSITIVE = [0.0, -0.005, float("nan"), float("inf"), "", None]
@@ -32,7 +32,7 @@ def no_design(monkeypatch):
     monkeypatch.setattr(ap, "_pid_inner_tuning", reached)
     monkeypatch.setattr(ap, "_study_design_cached", reached)
     monkeypatch.setattr(ap, "paper_controller", reached)
-    monkeypatch.setattr(auvlib.synthesis, "hinf_design", reached)
+    monkeypatch.setattr(auvlib.control.synthesis, "hinf_design", reached)
 
 
 def _message(call):

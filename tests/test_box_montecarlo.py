@@ -14,10 +14,12 @@ import sys
 import numpy as np
 import pytest
 
-from auvlib import autopilot as ap
-from auvlib import box_study, box_tables, fleet, remus
-from auvlib.errors import ParameterError
-from auvlib.remus_box import remus_box
+from auvlib.base.errors import ParameterError
+from auvlib.book import box_tables
+from auvlib.study import box_study
+from auvlib.vehicle import autopilot as ap
+from auvlib.vehicle import fleet, remus
+from auvlib.vehicle.remus_box import remus_box
 
 SAMPLES = 6
 

@@ -11,9 +11,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from auvlib import autopilot as ap
-from auvlib import box_study, remus
-from auvlib.remus_box import remus_box
+from auvlib.study import box_study
+from auvlib.vehicle import autopilot as ap
+from auvlib.vehicle import remus
+from auvlib.vehicle.remus_box import remus_box
 
 
 @pytest.fixture(scope="module")

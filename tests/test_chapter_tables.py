@@ -1,13 +1,15 @@
-"""Tests of auvlib.chapter_tables: the tables of the modelling, uncertainty, H∞-theory and
+"""Tests of auvlib.book.chapter_tables: the tables of the modelling, uncertainty, H∞-theory and
 robustness chapters (values, columns, and the digits they print)."""
 
 import numpy as np
 import pytest
 
-from auvlib import chapter_tables as ct_tables
-from auvlib import model, params, theory, uncertainty
-from auvlib.norms import hinf_norm
-from auvlib.tables import styled
+from auvlib.base import model, params
+from auvlib.book import chapter_tables as ct_tables
+from auvlib.book.tables import styled
+from auvlib.control import theory
+from auvlib.control.norms import hinf_norm
+from auvlib.uncertain import uncertainty
 
 
 def _no_code_names(df):
@@ -239,7 +241,7 @@ def test_robustness_checks():
 
 
 def test_mu_feature_table_lists_notches_and_corners():
-    from auvlib.chapter_tables import mu_feature_table
+    from auvlib.book.chapter_tables import mu_feature_table
 
     features = {
         "K": {
@@ -256,8 +258,8 @@ def test_mu_feature_table_lists_notches_and_corners():
 
 
 def test_worst_case_search_table_reads_both_searches():
-    from auvlib.chapter_tables import worst_case_search_table
-    from auvlib.digits import shown
+    from auvlib.base.digits import shown
+    from auvlib.book.chapter_tables import worst_case_search_table
 
     sampled = {"samples": 2000, "worst_sensitivity_peak": 1.957, "worst_sensitivity_frequency": 13.44}
     worst = {"peak": 1.970, "frequency": 13.5, "factors": {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25}}

@@ -33,7 +33,7 @@ def test_design_json(paper):
         assert key in out
     assert out["closed_loop_stable"] is True and out["verified"] is True
     assert (out["stability"], out["norm_check"], out["verification"]) == ("yes", "yes", "verified")
-    from auvlib.synthesis import GAMMA_OPT_ACCURACY, hinf_design
+    from auvlib.control.synthesis import GAMMA_OPT_ACCURACY, hinf_design
 
     assert out["gamma_opt"] == pytest.approx(hinf_design().gamma_opt, rel=GAMMA_OPT_ACCURACY)
     assert abs(out["gamma"] / paper["hinf_gamma"] - 1) < 5e-3
@@ -47,12 +47,12 @@ def test_design_h2_json(paper):
 
 
 def test_changed_weights_change_gamma_consistently():
-    from auvlib.synthesis import hinf_design
-    from auvlib.weights import make_weights
+    from auvlib.control.synthesis import hinf_design
+    from auvlib.control.weights import make_weights
 
     p, _ = run("design", "--W2", "0.01", "--speed", "2", "--json")
     out = json.loads(p.stdout)
-    from auvlib.model import depth_plant
+    from auvlib.base.model import depth_plant
 
     d = hinf_design(depth_plant(speed=2.0), make_weights(W2="0.01"))
     assert out["gamma_opt"] == pytest.approx(d.gamma_opt, rel=1e-9)
@@ -72,8 +72,8 @@ def test_weights_file_and_export(tmp_path):
     # the exported controller stabilises the exact plant (checked from the file alone)
     import control as ct
 
-    from auvlib.loops import loop_functions
-    from auvlib.model import depth_plant
+    from auvlib.base.model import depth_plant
+    from auvlib.control.loops import loop_functions
 
     assert loop_functions(depth_plant(), ct.ss(A, B, C, D)).stable
 
@@ -136,9 +136,9 @@ def test_bad_weights_file(tmp_path, content, fragment):
 
 
 def test_library_raises_value_errors_with_same_messages():
-    from auvlib.errors import AuvlibInputError
-    from auvlib.synthesis import hinf_design
-    from auvlib.weights import make_weights
+    from auvlib.base.errors import AuvlibInputError
+    from auvlib.control.synthesis import hinf_design
+    from auvlib.control.weights import make_weights
 
     with pytest.raises(ValueError, match="^W2: must be nonzero"):
         make_weights(W2="0")
@@ -149,8 +149,8 @@ def test_library_raises_value_errors_with_same_messages():
 def test_discrete_plant_rejected():
     import control as ct
 
-    from auvlib.errors import PlantError
-    from auvlib.synthesis import hinf_design
+    from auvlib.base.errors import PlantError
+    from auvlib.control.synthesis import hinf_design
 
     with pytest.raises(PlantError, match="^plant: must be continuous-time"):
         hinf_design(ct.tf([1], [1, 0.5], 0.1))
@@ -308,7 +308,7 @@ def test_expression_limits(expr, fragment):
 
 
 def test_expression_limits_leave_ordinary_expressions():
-    from auvlib.expr import MAX_DEGREE, MAX_NESTING, parse_rational
+    from auvlib.control.expr import MAX_DEGREE, MAX_NESTING, parse_rational
 
     deep = "(" * MAX_NESTING + "s+1" + ")" * MAX_NESTING
     assert np.array_equal(parse_rational(deep)[0], parse_rational("s+1")[0])
@@ -334,8 +334,8 @@ def test_absurd_speed_rejected(speed):
 
 
 def test_speed_bound_is_inclusive():
-    from auvlib.errors import ParameterError
-    from auvlib.validate import MAX_SPEED, check_speed
+    from auvlib.base.errors import ParameterError
+    from auvlib.base.validate import MAX_SPEED, check_speed
 
     assert check_speed(MAX_SPEED) == MAX_SPEED
     with pytest.raises(ParameterError, match="^speed: must be at most"):
@@ -388,8 +388,8 @@ def test_weights_file_decoder_limits(capsys, tmp_path, content, fragment):
 
 
 def test_robust_budget_estimate():
-    from auvlib.errors import ParameterError
-    from auvlib.validate import (
+    from auvlib.base.errors import ParameterError
+    from auvlib.base.validate import (
         ROBUST_MAX_SECONDS,
         ROBUST_SECONDS_PER_SAMPLE,
         check_robust_budget,
@@ -467,7 +467,7 @@ def test_traceback_on_request(capsys, monkeypatch):
 
 def test_synthesis_error_is_no_controller(capsys, monkeypatch):
     import auvlib.cli as cli
-    from auvlib.synthesis import InfeasibleError
+    from auvlib.control.synthesis import InfeasibleError
 
     def fail(a):
         raise InfeasibleError("gamma_bound: no controller achieves it")

@@ -300,23 +300,23 @@ def no_solver(monkeypatch):
     def reached(*args, **kwargs):
         raise AssertionError("validation let this input through to a solver")
 
-    import auvlib.autopilot
-    import auvlib.mixed
-    import auvlib.remus
-    import auvlib.reproduce
-    import auvlib.robust
-    import auvlib.sweep
-    import auvlib.synthesis
+    import auvlib.control.mixed
+    import auvlib.control.synthesis
+    import auvlib.study.reproduce
+    import auvlib.study.sweep
+    import auvlib.uncertain.robust
+    import auvlib.vehicle.autopilot
+    import auvlib.vehicle.remus
 
     for mod, name in (
-        (auvlib.synthesis, "hinf_design"),
-        (auvlib.synthesis, "h2_design"),
-        (auvlib.mixed, "mixed_design"),
-        (auvlib.robust, "robust_report"),
-        (auvlib.reproduce, "reproduction_table"),
-        (auvlib.sweep, "run_sweep"),
-        (auvlib.autopilot, "make_autopilot"),
-        (auvlib.remus, "simulate_depth_change"),
+        (auvlib.control.synthesis, "hinf_design"),
+        (auvlib.control.synthesis, "h2_design"),
+        (auvlib.control.mixed, "mixed_design"),
+        (auvlib.uncertain.robust, "robust_report"),
+        (auvlib.study.reproduce, "reproduction_table"),
+        (auvlib.study.sweep, "run_sweep"),
+        (auvlib.vehicle.autopilot, "make_autopilot"),
+        (auvlib.vehicle.remus, "simulate_depth_change"),
         (cli, "export_controller"),
     ):
         monkeypatch.setattr(mod, name, reached)

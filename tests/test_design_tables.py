@@ -1,14 +1,15 @@
-"""Tables of the mixed-sensitivity, results and beyond chapters (auvlib.design_tables, analysis)."""
+"""Tables of the mixed-sensitivity, results and beyond chapters (auvlib.book.design_tables, analysis)."""
 
 import numpy as np
 import pytest
 
-from auvlib import analysis, design_tables
-from auvlib.analysis import REDUCTION_METHODS
-from auvlib.digits import shown
-from auvlib.loops import loop_functions
-from auvlib.study import hinf_design_for, paper_parameters
-from auvlib.verify import verify_design
+from auvlib.base.digits import shown
+from auvlib.book import design_tables
+from auvlib.control import analysis
+from auvlib.control.analysis import REDUCTION_METHODS
+from auvlib.control.loops import loop_functions
+from auvlib.control.verify import verify_design
+from auvlib.study.study import hinf_design_for, paper_parameters
 
 
 @pytest.fixture(scope="module")

@@ -1,10 +1,10 @@
-"""auvlib.digits: the one helper through which chapters print machine-dependent numbers."""
+"""auvlib.base.digits: the one helper through which chapters print machine-dependent numbers."""
 
 import math
 
 import pytest
 
-from auvlib.digits import ACCURACY, bound, shown, sig
+from auvlib.base.digits import ACCURACY, bound, shown, sig
 
 
 @pytest.mark.parametrize("kind", sorted(ACCURACY))

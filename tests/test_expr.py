@@ -3,8 +3,8 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from auvlib.errors import ExpressionError
-from auvlib.expr import format_tf, parse_rational, parse_tf
+from auvlib.base.errors import ExpressionError
+from auvlib.control.expr import format_tf, parse_rational, parse_tf
 
 
 @pytest.mark.parametrize(

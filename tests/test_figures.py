@@ -1,4 +1,4 @@
-"""The figures a reader sees (auvlib.figures): axes, limit lines, legends, zoom panels, size and sharpness.
+"""The figures a reader sees (auvlib.book.figures): axes, limit lines, legends, zoom panels, size and sharpness.
 
 Small inputs: a lead controller on the exact plant (fin peak 57°, within ten times the
 25° limit: linear fin axis) and the paper's H∞ design (tens of thousands of degrees:
@@ -21,9 +21,9 @@ import pytest  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from auvlib import analysis, figures, robust  # noqa: E402
-from auvlib.model import depth_plane_ss  # noqa: E402
-from auvlib.simulate import simulate_loop  # noqa: E402
-from auvlib.uncertainty import sample_factors, vertex_factors  # noqa: E402
+from auvlib.base.model import depth_plane_ss  # noqa: E402
+from auvlib.control.simulate import simulate_loop  # noqa: E402
+from auvlib.uncertain.uncertainty import sample_factors, vertex_factors  # noqa: E402
 
 #: Width (CSS px) of a cell output in the book's content column at a 1280-px viewport.
 CONTENT_PX = 688
@@ -155,8 +155,8 @@ def _figures(lead, lead_step, paper_step, limited_step, factors, hinf):
 
 
 def _loops(K):
-    from auvlib.loops import loop_functions
-    from auvlib.model import depth_plant
+    from auvlib.base.model import depth_plant
+    from auvlib.control.loops import loop_functions
 
     L = loop_functions(depth_plant(), K)
     return {"σ(S)": L.S, "σ(T)": L.T}
@@ -352,7 +352,7 @@ def test_mu_figure_band_and_features(mu_paper, hinf):
 def test_vehicle_runs_figure_draws_the_limits():
     import math
 
-    from auvlib import remus
+    from auvlib.vehicle import remus
 
     class Hold:
         def reset(self, depth, pitch):

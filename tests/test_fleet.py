@@ -1,4 +1,4 @@
-"""Tests of auvlib.fleet: batched REMUS 100 runs against the one-by-one simulation and its metrics."""
+"""Tests of auvlib.vehicle.fleet: batched REMUS 100 runs against the one-by-one simulation and its metrics."""
 
 import math
 
@@ -7,10 +7,10 @@ import pytest
 
 pytest.importorskip("numba")
 
-from auvlib.autopilot import PIDAutopilot, make_autopilot  # noqa: E402
-from auvlib.errors import ParameterError  # noqa: E402
-from auvlib.fleet import METRIC_KEYS, hard_over_bounds, matches_numpy_products, simulate_fleet  # noqa: E402
-from auvlib.remus import SETTLING_BAND, Remus100, hard_over_bound, simulate_depth_change, step_metrics  # noqa: E402
+from auvlib.base.errors import ParameterError  # noqa: E402
+from auvlib.vehicle.autopilot import PIDAutopilot, make_autopilot  # noqa: E402
+from auvlib.vehicle.fleet import METRIC_KEYS, hard_over_bounds, matches_numpy_products, simulate_fleet  # noqa: E402
+from auvlib.vehicle.remus import SETTLING_BAND, Remus100, hard_over_bound, simulate_depth_change, step_metrics  # noqa: E402
 
 #: Largest difference asserted between a batched run and its one-by-one run: depth (m), pitch and
 #: fin angle (rad), and every metric but the settling time, in its own unit.  The kernel repeats the
@@ -19,7 +19,7 @@ from auvlib.remus import SETTLING_BAND, Remus100, hard_over_bound, simulate_dept
 ATOL = 1e-9
 
 #: Where numpy's BLAS sums in another order, the study autopilot's anti-windup takes other holds
-#: (its hold test reads the sign of a rounding-level update; see the notes of auvlib.fleet) and the
+#: (its hold test reads the sign of a rounding-level update; see the notes of auvlib.vehicle.fleet) and the
 #: runs differ: by 13 cm in depth on the 10 m change at 2.5 m/s under OpenBLAS's Prescott kernel.
 #: Only agreement to 2 % of the step (the settling band) is then asserted: the same manoeuvre.
 LOOSE_DEPTH_FRACTION = 0.02
@@ -252,9 +252,9 @@ def test_fin_limit_after_band_counts_only_after_arrival():
     """The windup metric from a recorded run: samples at the fin limit after the first entry into the band."""
     import math as _m
 
-    from auvlib import autopilot as _ap
-    from auvlib import fleet as _fleet
-    from auvlib.remus import SETTLING_BAND, Remus100
+    from auvlib.vehicle import autopilot as _ap
+    from auvlib.vehicle import fleet as _fleet
+    from auvlib.vehicle.remus import SETTLING_BAND, Remus100
 
     vehicles = [Remus100(1.0), Remus100(2.5, servo_tau=0.2, params={"Muuds": -3.0})]
     for kind in ("study", "pid"):
@@ -271,8 +271,8 @@ def test_fin_limit_after_band_counts_only_after_arrival():
 def test_robust_zone_release_is_the_one_by_one_run():
     """The box design's measured-closing test of the integrator zone, batched as one by one, on samples
     trimmed nose down beyond the kinematic test's threshold under the moment (where it releases the hold)."""
-    from auvlib.remus import depth_hold_trim
-    from auvlib.remus_box import remus_box
+    from auvlib.vehicle.remus import depth_hold_trim
+    from auvlib.vehicle.remus_box import remus_box
 
     box = remus_box()
     vs = []

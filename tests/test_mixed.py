@@ -1,7 +1,7 @@
-"""Tests of auvlib.mixed: LMI mixed H2/H∞ synthesis against the Riccati routines.
+"""Tests of auvlib.control.mixed: LMI mixed H2/H∞ synthesis against the Riccati routines.
 
 No number computed by the study is typed in here: every reference comes from
-the SLICOT-based routines of auvlib.synthesis or from data/paper_values.json.
+the SLICOT-based routines of auvlib.control.synthesis or from data/paper_values.json.
 """
 
 from __future__ import annotations
@@ -17,9 +17,10 @@ import slycot
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from auvlib import mixed
-from auvlib.errors import ParameterError, WeightError
-from auvlib.mixed import (
+from auvlib.base.errors import ParameterError, WeightError
+from auvlib.base.params import paper_values
+from auvlib.control import mixed
+from auvlib.control.mixed import (
     BOUND_RTOL,
     CHANNELS,
     MATLAB_PARTITIONS,
@@ -32,9 +33,8 @@ from auvlib.mixed import (
     summarise_paper_search,
     textbook_problem,
 )
-from auvlib.params import paper_values
-from auvlib.synthesis import InfeasibleError, h2_design, hinf_design, hinf_gamma_opt, prepare
-from auvlib.verify import verify_design
+from auvlib.control.synthesis import InfeasibleError, h2_design, hinf_design, hinf_gamma_opt, prepare
+from auvlib.control.verify import verify_design
 
 RTOL = 1e-4  # required agreement of LMI and Riccati optima
 

@@ -1,7 +1,7 @@
-"""The tables of the mixed H2/H∞ chapter (auvlib.mixed_tables): columns and values.
+"""The tables of the mixed H2/H∞ chapter (auvlib.book.mixed_tables): columns and values.
 
 The search and validation inputs are small hand-made stand-ins with the columns and keys
-that :func:`auvlib.mixed.paper_mixed_search` and :func:`auvlib.mixed.lmi_validation`
+that :func:`auvlib.control.mixed.paper_mixed_search` and :func:`auvlib.control.mixed.lmi_validation`
 return, so that the tests check the tables and not the (slow) synthesis. Their numbers are
 made up (not the study's results); the paper's come from ``data/``.
 """
@@ -10,10 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from auvlib import analysis, mixed_tables
-from auvlib.model import depth_plane_ss
-from auvlib.params import paper_values
-from auvlib.study import PAPER, h2_design_for, hinf_design_for, paper_parameters
+from auvlib.base.model import depth_plane_ss
+from auvlib.base.params import paper_values
+from auvlib.book import mixed_tables
+from auvlib.control import analysis
+from auvlib.study.study import PAPER, h2_design_for, hinf_design_for, paper_parameters
 
 NU_P = paper_values()["mixed_h2_norm"]["value"]
 GAMMA_P = paper_values()["mixed_hinf_norm"]["value"]

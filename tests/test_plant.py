@@ -4,9 +4,9 @@ import control as ct
 import numpy as np
 import pytest
 
-from auvlib.model import depth_plant
-from auvlib.plant import mixed_sensitivity_plant
-from auvlib.weights import make_weights
+from auvlib.base.model import depth_plant
+from auvlib.control.plant import mixed_sensitivity_plant
+from auvlib.control.weights import make_weights
 
 W = np.logspace(-3, 3, 37)
 

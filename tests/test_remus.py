@@ -1,13 +1,13 @@
-"""Tests of auvlib.remus: the nonlinear REMUS 100 depth-plane model, its linearisation and the bounds."""
+"""Tests of auvlib.vehicle.remus: the nonlinear REMUS 100 depth-plane model, its linearisation and the bounds."""
 
 import math
 
 import numpy as np
 import pytest
 
-from auvlib.errors import ParameterError
-from auvlib.params import table1_params
-from auvlib.remus import (
+from auvlib.base.errors import ParameterError
+from auvlib.base.params import table1_params
+from auvlib.vehicle.remus import (
     Remus100,
     compare_with_paper_plant,
     hard_over_bound,
@@ -126,7 +126,7 @@ def test_open_loop_is_unstable_with_prestero_coefficients():
 
 
 def _small_step_mismatch(fin_deg, duration=5.0):
-    from auvlib.remus import small_signal_check
+    from auvlib.vehicle.remus import small_signal_check
 
     c = small_signal_check(fin_deg=fin_deg, speed=1.0, duration=duration)
     return c["depth_mismatch"], c["pitch_mismatch"]
@@ -360,7 +360,7 @@ def test_divergence_ends_the_run_cleanly():
 
 
 def test_small_signal_check_of_the_library_scales_with_the_step():
-    from auvlib.remus import small_signal_check
+    from auvlib.vehicle.remus import small_signal_check
 
     a, b = small_signal_check(0.01), small_signal_check(0.05)
     assert a["depth_mismatch"] <= 0.02 and a["pitch_mismatch"] <= 0.02

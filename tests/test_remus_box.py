@@ -7,10 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from auvlib import autopilot as ap
-from auvlib import box_study, box_tables, remus
-from auvlib.errors import ParameterError
-from auvlib.remus_box import remus_box
+from auvlib.base.errors import ParameterError
+from auvlib.book import box_tables
+from auvlib.study import box_study
+from auvlib.vehicle import autopilot as ap
+from auvlib.vehicle import remus
+from auvlib.vehicle.remus_box import remus_box
 
 BOX = remus_box()
 
@@ -197,7 +199,7 @@ def test_no_trim_samples_are_counted_apart_from_the_steady_error_share():
 def test_robust_autopilot_holds_the_depth_wherever_a_trim_exists():
     """Under the 1 N m moment, every sample whose trim needs at most 90 % of the fin limit ends within
     the 1 cm of the specification (the depth loop's DC gain and the measured-closing zone)."""
-    from auvlib import fleet
+    from auvlib.vehicle import fleet
 
     box = remus_box()
     spec = ap.autopilot_data()["requirements"]
@@ -256,7 +258,7 @@ def test_design_set_score_is_zero_only_when_every_run_meets_the_specification():
     d = ap.study_design(1.5, box=True)
     ds = ap.autopilot_data()["study"]["box_design"]["design_set"]
     v = [remus_box().vehicle(remus_box().nominal(), 1.5)]
-    from auvlib.fleet import hard_over_bounds
+    from auvlib.vehicle.fleet import hard_over_bounds
 
     bounds = {float(s): hard_over_bounds(v, float(s), float(ds["dt_s"])) for s in ds["steps_m"]}
     score = ap._design_set_score(d, v, bounds)

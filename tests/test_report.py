@@ -8,10 +8,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from auvlib import errata, reproduce
-from auvlib.params import paper_values
-from auvlib.study import paper_parameters
-from auvlib.tables import math_html, styled
+from auvlib.base.params import paper_values
+from auvlib.book.tables import math_html, styled
+from auvlib.study import errata, reproduce
+from auvlib.study.study import paper_parameters
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
@@ -371,8 +371,8 @@ def test_headline_findings_follow_the_core_numbers(monkeypatch, measured):
 
 
 def test_a_variant_is_judged_on_its_own_design(monkeypatch):
-    from auvlib import robust
-    from auvlib.study import StudyParameters
+    from auvlib.study.study import StudyParameters
+    from auvlib.uncertain import robust
 
     study = StudyParameters.from_values(backoff=1.02, speed=1.5)
     core = reproduce.core_measurements(study)
@@ -401,7 +401,7 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
 
 def test_rows_for_a_chapter_are_the_reports_rows():
     """The chapters' conclusion sentences (rows_for) are the report's, measured on less."""
-    from auvlib.reproduce import rows_for
+    from auvlib.study.reproduce import rows_for
 
     keys = [
         "sensitivity_peak_frequency",

@@ -19,7 +19,7 @@ from pathlib import Path
 import nbformat
 import pytest
 
-from auvlib.digits import shown
+from auvlib.base.digits import shown
 
 ROOT = Path(__file__).resolve().parents[1]
 RERUN = [sys.executable, str(ROOT / "tools" / "rerun.py")]
@@ -160,7 +160,7 @@ def test_a_rerun_folder_is_marked_and_may_be_rebuilt(tmp_path, monkeypatch, caps
 
 
 def test_banners_of_a_partial_rerun():
-    from auvlib.study import StudyParameters
+    from auvlib.study.study import StudyParameters
 
     study = StudyParameters.from_values(W2="0.01")
     pages = ["book/intro", "book/modelling", "book/results", "book/beyond", "book/robustness", "book/comparison"]

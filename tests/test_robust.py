@@ -1,4 +1,4 @@
-"""Tests of auvlib.montecarlo and auvlib.robust (Section 6, Figs 3, 5–7)."""
+"""Tests of auvlib.uncertain.montecarlo and auvlib.uncertain.robust (Section 6, Figs 3, 5–7)."""
 
 import json
 import math
@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 import scipy.linalg as la
 
-from auvlib.analysis import step_metrics
-from auvlib.loops import loop_functions
-from auvlib.montecarlo import (
+from auvlib.control.analysis import step_metrics
+from auvlib.control.loops import loop_functions
+from auvlib.control.norms import freqresp_matrix, hinf_norm
+from auvlib.control.synthesis import hinf_design
+from auvlib.uncertain.montecarlo import (
     FINE_WINDOW,
     batch_poles,
     batched_expm,
@@ -18,8 +20,7 @@ from auvlib.montecarlo import (
     monte_carlo,
     prepare_controller,
 )
-from auvlib.norms import freqresp_matrix, hinf_norm
-from auvlib.robust import (
+from auvlib.uncertain.robust import (
     _affine_terms,
     _close_upper,
     _min_inf_norm,
@@ -34,8 +35,7 @@ from auvlib.robust import (
     unstable_certificate,
     vertex_analysis,
 )
-from auvlib.synthesis import hinf_design
-from auvlib.uncertainty import perturbed_pitch_tf, perturbed_plant, sample_factors, uncertainty_box
+from auvlib.uncertain.uncertainty import perturbed_pitch_tf, perturbed_plant, sample_factors, uncertainty_box
 
 
 @pytest.fixture(scope="module")

@@ -1,12 +1,12 @@
-"""auvlib.study: one parameter set for every chapter, checked like the command line."""
+"""auvlib.study.study: one parameter set for every chapter, checked like the command line."""
 
 import json
 
 import pytest
 
-from auvlib.errors import AuvlibInputError
-from auvlib.params import study_defaults
-from auvlib.study import (
+from auvlib.base.errors import AuvlibInputError
+from auvlib.base.params import study_defaults
+from auvlib.study.study import (
     PAPER,
     PARAMETER_NAMES,
     StudyParameters,

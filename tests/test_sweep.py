@@ -7,8 +7,8 @@ import numpy as np
 import pytest
 
 from auvlib import cli
-from auvlib.errors import AuvlibInputError
-from auvlib.sweep import COLUMNS, grid, parse_axis, run_sweep
+from auvlib.base.errors import AuvlibInputError
+from auvlib.study.sweep import COLUMNS, grid, parse_axis, run_sweep
 
 REQUIRED = (
     "W1_scale",
@@ -80,10 +80,10 @@ def test_two_by_two_matches_design_command(small, capsys):
 
 
 def test_margin_matches_zero_exclusion(small):
-    from auvlib.model import depth_plant
-    from auvlib.robust import zero_exclusion_margin
-    from auvlib.synthesis import hinf_design
-    from auvlib.weights import make_weights
+    from auvlib.base.model import depth_plant
+    from auvlib.control.synthesis import hinf_design
+    from auvlib.control.weights import make_weights
+    from auvlib.uncertain.robust import zero_exclusion_margin
 
     row = small.iloc[3]
     d = hinf_design(depth_plant(), make_weights(row["W1"], repr(float(row["W2"]))))
@@ -100,9 +100,9 @@ def test_failures_are_rows(capsys):
     above the largest γ the search tries, so the row fails on every machine (a scale that is merely
     large, such as 1e6 on W1, gives a design whose slow pole sits within round-off of zero).
     """
-    from auvlib.params import study_defaults
-    from auvlib.synthesis import hinf_gamma_opt
-    from auvlib.weights import make_weights
+    from auvlib.base.params import study_defaults
+    from auvlib.control.synthesis import hinf_gamma_opt
+    from auvlib.control.weights import make_weights
 
     scale = 1e14
     base = study_defaults()

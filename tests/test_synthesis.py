@@ -10,10 +10,10 @@ import slycot
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from auvlib.model import depth_plant
-from auvlib.norms import h2_norm, h2_norm_impulse, hinf_norm, hinf_norm_sweep
-from auvlib.plant import JomegaAxisWarning, mixed_sensitivity_plant, regularise
-from auvlib.synthesis import (
+from auvlib.base.model import depth_plant
+from auvlib.control.norms import h2_norm, h2_norm_impulse, hinf_norm, hinf_norm_sweep
+from auvlib.control.plant import JomegaAxisWarning, mixed_sensitivity_plant, regularise
+from auvlib.control.synthesis import (
     InfeasibleError,
     central_controller,
     h2_design,
@@ -22,8 +22,8 @@ from auvlib.synthesis import (
     hinf_gamma_opt,
     prepare,
 )
-from auvlib.verify import verify_design
-from auvlib.weights import make_weights, validate_weights
+from auvlib.control.verify import verify_design
+from auvlib.control.weights import make_weights, validate_weights
 
 warnings.simplefilter("ignore", JomegaAxisWarning)
 
@@ -53,7 +53,7 @@ def test_paper_controller_verified_on_exact_plant(hinf):
 
 
 def test_gamma_converges_as_shift_goes_to_zero():
-    from auvlib.synthesis import gamma_versus_shift
+    from auvlib.control.synthesis import gamma_versus_shift
 
     g = dict(gamma_versus_shift(shifts=(1e-2, 1e-3, 1e-4)))
     vals = np.array(list(g.values()))
@@ -74,7 +74,7 @@ def test_at_optimum_controller_is_unusable(hinf):
     grows by about ten per decade of δ; what happens closer to γ_opt is decided by round-off
     (stable on one BLAS kernel, unstable on another), so it is not asserted.
     """
-    from auvlib.loops import loop_functions
+    from auvlib.control.loops import loop_functions
 
     deltas = (1e-1, 1e-2, 1e-3)
     fast = []
@@ -113,7 +113,7 @@ def test_h2_norm_impulse_resolves_the_stiff_hinf_loop(hinf):
 
 @pytest.mark.parametrize("wn, zeta", [(1.0, 0.1), (30.0, 0.05), (0.01, 0.7)])
 def test_h2_norm_impulse_closed_form(wn, zeta):
-    from auvlib import theory
+    from auvlib.control import theory
 
     assert h2_norm_impulse(theory.second_order(wn, zeta)) == pytest.approx(theory.second_order_h2(wn, zeta), rel=1e-6)
 
@@ -146,7 +146,7 @@ def test_proper_weights_match_python_control_mixsyn():
 
 def test_skogestad_postlethwaite_reference(references):
     ref = references["skogestad_postlethwaite_2_11"]
-    from auvlib.expr import parse_tf
+    from auvlib.control.expr import parse_tf
 
     G = parse_tf(ref["plant"])
     W = validate_weights(ref["W1"], ref["W2"], ref["W3"])
@@ -214,7 +214,7 @@ def test_hinf_norm_agrees_with_sweep(a, b, c):
 
 
 def test_h2_design_rejects_biproper_W1():
-    from auvlib.errors import WeightError
+    from auvlib.base.errors import WeightError
 
     with pytest.raises(WeightError, match="^W1:"):
         h2_design(weights=make_weights(W1="(s+1)/(s+2)"))
@@ -222,7 +222,7 @@ def test_h2_design_rejects_biproper_W1():
 
 def test_feasibility_is_monotone_on_a_plant_with_sensor_noise():
     """A lightly damped closed-loop pole near the axis must not be taken for a Hamiltonian crossing."""
-    from auvlib.synthesis import _feasible
+    from auvlib.control.synthesis import _feasible
 
     _, _, P, _ = prepare()
     A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
@@ -241,7 +241,7 @@ def test_reduced_controller_norm_matches_dense_sweep(hinf, method):
     """Regression: a low-frequency peak (near-cancelled slow modes) once escaped the Hamiltonian test."""
     import copy
 
-    from auvlib.analysis import reduce_controller
+    from auvlib.control.analysis import reduce_controller
 
     d = copy.copy(hinf)
     d.K = reduce_controller(hinf.K, 4, method)
@@ -261,7 +261,7 @@ def test_input_disturbance_channel():
         s = 1j * w
         g, w1, w3 = Greg(s), W.W1(s), W.W3(s)
         np.testing.assert_allclose(P(s)[:, 1], 0.5 * np.array([-w1 * g, 0, w3 * g, -g]), rtol=1e-8, atol=1e-12)
-    from auvlib.better import disturbance_design
+    from auvlib.study.better import disturbance_design
 
     d = disturbance_design()
     v = verify_design(d)
@@ -270,7 +270,7 @@ def test_input_disturbance_channel():
 
 def test_linear_simulation_path_matches_the_saturating_loop(hinf):
     """Without a fin limit simulate_loop takes a one-matrix recursion; it must equal the general loop."""
-    from auvlib.simulate import simulate_loop
+    from auvlib.control.simulate import simulate_loop
 
     kw = {"reference": 1.0, "input_disturbance": 0.01, "t_final": 10.0}
     fast = simulate_loop(hinf.K, **kw)
@@ -281,7 +281,7 @@ def test_linear_simulation_path_matches_the_saturating_loop(hinf):
 
 def test_gamma_opt_is_reproducible_to_its_stated_accuracy(hinf):
     """Equivalent realisations of P round differently: γ_opt agrees to GAMMA_OPT_ACCURACY."""
-    from auvlib.synthesis import GAMMA_OPT_ACCURACY, hinf_gamma_opt
+    from auvlib.control.synthesis import GAMMA_OPT_ACCURACY, hinf_gamma_opt
 
     P = hinf.P
     found = []

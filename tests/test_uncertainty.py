@@ -1,14 +1,14 @@
-"""Tests of auvlib.uncertainty: the Section-6 box, perturbed plants and the LFT."""
+"""Tests of auvlib.uncertain.uncertainty: the Section-6 box, perturbed plants and the LFT."""
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from auvlib.errors import ParameterError
-from auvlib.model import depth_plane_ss, depth_plant, pitch_tf
-from auvlib.params import model_data, table1_params
-from auvlib.uncertainty import (
+from auvlib.base.errors import ParameterError
+from auvlib.base.model import depth_plane_ss, depth_plant, pitch_tf
+from auvlib.base.params import model_data, table1_params
+from auvlib.uncertain.uncertainty import (
     PARAMETER_NAMES,
     as_factor_array,
     close_delta,

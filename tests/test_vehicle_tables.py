@@ -1,7 +1,7 @@
-"""Tables of the chapter Beyond the paper (auvlib.vehicle_tables)."""
+"""Tables of the chapter Beyond the paper (auvlib.book.vehicle_tables)."""
 
-from auvlib import vehicle_tables
-from auvlib.remus import remus_data
+from auvlib.book import vehicle_tables
+from auvlib.vehicle.remus import remus_data
 
 
 def test_coefficient_table_is_the_data_file():
@@ -22,8 +22,8 @@ def test_plant_comparison_has_the_four_speeds():
 
 
 def test_mdelta_table_reads_the_evidence():
-    from auvlib.digits import shown
-    from auvlib.remus import mdelta_evidence
+    from auvlib.base.digits import shown
+    from auvlib.vehicle.remus import mdelta_evidence
 
     e = mdelta_evidence()
     t = vehicle_tables.mdelta_table(e)
@@ -98,7 +98,7 @@ def test_run_tables_and_requirements_read_the_runs():
 
 
 def test_verdict_band():
-    from auvlib.vehicle_tables import verdict
+    from auvlib.book.vehicle_tables import verdict
 
     assert verdict(38.0, 40.0, 0.01) == "✔" and verdict(42.0, 40.0, 0.01) == "✘"
     assert verdict(40.3, 40.0, 0.01) == "undecided" and verdict(float("inf"), 40.0, 0.01) == "✘"

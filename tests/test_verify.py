@@ -6,8 +6,8 @@ import control as ct
 import numpy as np
 import pytest
 
-from auvlib.loops import loop_functions
-from auvlib.verify import (
+from auvlib.control.loops import loop_functions
+from auvlib.control.verify import (
     NORM_ACCURACY,
     NORM_RTOL,
     below_decision,
@@ -77,7 +77,7 @@ def test_with_norm_decides_again(hinf):
 @pytest.mark.parametrize("backoff", [1.005, 1.1])
 def test_verdict_does_not_depend_on_the_realisation(hinf, backoff):
     """An orthogonal change of the controller's coordinates (another rounding) gives the same verdicts."""
-    from auvlib.synthesis import hinf_design
+    from auvlib.control.synthesis import hinf_design
 
     d = hinf if backoff == 1.005 else hinf_design(backoff=backoff)
     T = np.linalg.qr(np.random.default_rng(3).standard_normal((d.K.nstates, d.K.nstates)))[0]

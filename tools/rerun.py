@@ -4,7 +4,7 @@ Usage: python tools/rerun.py NAME [--W1 EXPR] [--W2 EXPR] [--W3 EXPR] [--speed U
                                   [--fin-limit DEG] [--params FILE.json] [--jobs N]
 
 1. The parameters are checked first, with the checks and messages of ``python -m auvlib
-   design`` (``auvlib.study.StudyParameters.from_values``): bad input exits 2 with one line
+   design`` (``auvlib.study.study.StudyParameters.from_values``): bad input exits 2 with one line
    naming the parameter, and nothing is written.
 2. The chapters whose content depends on the design (``DESIGN_CHAPTERS``) and the
    comparison page are executed with papermill into ``_build/rerun/NAME/book/``, in
@@ -66,8 +66,8 @@ def _parse(argv):
 
 def check(a):
     """The parameters as a StudyParameters, or one line on stderr and exit 2."""
-    from auvlib.errors import AuvlibInputError
-    from auvlib.study import StudyParameters, load_parameters_file
+    from auvlib.base.errors import AuvlibInputError
+    from auvlib.study.study import StudyParameters, load_parameters_file
 
     try:
         if not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,63}", a.name or ""):
@@ -145,7 +145,7 @@ def page_banners(study, name: str, executed, pages) -> dict[str, str]:
 
     Parameters
     ----------
-    study : auvlib.study.StudyParameters
+    study : auvlib.study.study.StudyParameters
         The variant's parameters.
     name : str
         The variant's NAME.

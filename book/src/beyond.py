@@ -12,13 +12,15 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib import analysis, autopilot, figures, remus, simulate, vehicle_tables
-from auvlib.better import better_design, disturbance_design, prefiltered_step
-from auvlib.digits import shown
-from auvlib.reproduce import core_results
-from auvlib.study import PAPER, StudyParameters
-from auvlib.tables import styled
-from auvlib.verify import verify_design
+from auvlib.control import analysis, simulate
+from auvlib.vehicle import autopilot, remus
+from auvlib.book import figures, vehicle_tables
+from auvlib.study.better import better_design, disturbance_design, prefiltered_step
+from auvlib.base.digits import shown
+from auvlib.study.reproduce import core_results
+from auvlib.study.study import PAPER, StudyParameters
+from auvlib.book.tables import styled
+from auvlib.control.verify import verify_design
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -199,7 +201,7 @@ Markdown(
 #
 # The paper's Table 1 ($I_{yy} = 3.45$ kg m², $M_{\dot q} = -4.88$ kg m²) matches the REMUS 100 of
 # Prestero {cite}`prestero_2001`, the vehicle Fossen's handbook {cite}`fossen_2011` also describes.
-# `auvlib.remus` models its depth plane at a constant forward speed $U$: heave velocity $w$, pitch rate
+# `auvlib.vehicle.remus` models its depth plane at a constant forward speed $U$: heave velocity $w$, pitch rate
 # $q$, depth $z$ (positive down) and pitch $\theta$ (positive nose up), with the origin at the centre of
 # buoyancy and $x_G = 0$:
 #
@@ -293,7 +295,7 @@ Markdown(evidence["verdict"])
 # (sec-autopilots)=
 # ## Depth autopilots for the vehicle
 #
-# `auvlib.autopilot` gives every controller one small interface, so that any simulator can drive
+# `auvlib.vehicle.autopilot` gives every controller one small interface, so that any simulator can drive
 # it step by step (pure numpy, no global state):
 #
 # ```python

@@ -10,9 +10,10 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib import figures, uncertainty
-from auvlib.params import model_data
-from auvlib.study import (
+from auvlib.book import figures
+from auvlib.uncertain import uncertainty
+from auvlib.base.params import model_data
+from auvlib.study.study import (
     PAPER,
     StudyParameters,
     comparison_table,
@@ -20,7 +21,7 @@ from auvlib.study import (
     hinf_design_for,
     paper_parameters,
 )
-from auvlib.tables import styled
+from auvlib.book.tables import styled
 
 # %% tags=parameters
 W1 = PAPER.W1

@@ -21,8 +21,8 @@
 # with a row for every claim of Section 6 and the errata, is the {doc}`reproduction report <reproduction>`:
 
 # %% tags=hide-input
-from auvlib.reproduce import headline_table, styled_report
-from auvlib.study import paper_parameters
+from auvlib.study.reproduce import headline_table, styled_report
+from auvlib.study.study import paper_parameters
 
 styled_report(headline_table(paper_parameters()))
 
@@ -37,7 +37,7 @@ styled_report(headline_table(paper_parameters()))
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.reproduce import headline_findings
+from auvlib.study.reproduce import headline_findings
 
 Markdown(headline_findings(paper_parameters()))
 

@@ -8,7 +8,7 @@
 # weighted closed loop $[W_1 S;\ W_2 KS;\ W_3 T]$ (eq. 17) enter the H2 and which the H∞ criterion, nor what
 # was minimised.
 #
-# This chapter builds a mixed H2/H∞ synthesis with those choices explicit (`auvlib.mixed`), checks it against
+# This chapter builds a mixed H2/H∞ synthesis with those choices explicit (`auvlib.control.mixed`), checks it against
 # the Riccati solutions where the answer is known, searches the plausible readings of the paper's design for
 # the one closest to its numbers, and draws Fig. 10 with that controller. The result, argued at the end: the
 # paper's norms are not a Pareto-optimal pair for any reading, and its 1.5 m settling value is impossible for
@@ -19,13 +19,15 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib import analysis, figures, mixed, mixed_tables, params
-from auvlib.digits import shown
-from auvlib.model import depth_plane_ss
-from auvlib.reproduce import rows_for
-from auvlib.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
-from auvlib.verdict import Status
-from auvlib.tables import styled
+from auvlib.control import analysis, mixed
+from auvlib.book import figures, mixed_tables
+from auvlib.base import params
+from auvlib.base.digits import shown
+from auvlib.base.model import depth_plane_ss
+from auvlib.study.reproduce import rows_for
+from auvlib.study.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
+from auvlib.base.verdict import Status
+from auvlib.book.tables import styled
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -139,7 +141,7 @@ styled(mixed_tables.plain_lmi_table(val))
 
 # %% [markdown]
 # Two properties of this plant cause the stall, and each has a remedy (details in the docstring of
-# `auvlib.mixed`):
+# `auvlib.control.mixed`):
 #
 # 1. **Disturbance feedforward.** The measurement is $y = r - Gu$: $D_{yw} = 1$ is invertible and
 #    $A - B_w D_{yw}^{-1} C_y$ has the (stable) poles of the regularised plant and of $W_1$. This is the
@@ -165,7 +167,7 @@ styled(mixed_tables.plain_lmi_table(val))
 #
 # In addition the control input is rescaled to a unit control weight and the state coordinates are re-centred
 # after each solve (at most a few solves). Every controller is accepted only after its closed-loop norms are
-# recomputed independently (`auvlib.norms`) and found within the LMI bounds with a stable loop.
+# recomputed independently (`auvlib.control.norms`) and found within the LMI bounds with a stable loop.
 
 # %%
 Markdown(f"The pole disk has the radius $\\rho = {mixed.DEFAULT_POLE_BOUND:g}$ rad/s.")

@@ -23,14 +23,15 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib import design_tables, diagrams, figures, params
-from auvlib.analysis import REDUCTION_METHODS, hankel_singular_values
-from auvlib.digits import shown
-from auvlib.loops import loop_functions
-from auvlib.study import PAPER, StudyParameters, hinf_design_for
-from auvlib.sweep import grid, parse_axis, run_sweep
-from auvlib.tables import styled
-from auvlib.verify import verify_design
+from auvlib.book import design_tables, diagrams, figures
+from auvlib.base import params
+from auvlib.control.analysis import REDUCTION_METHODS, hankel_singular_values
+from auvlib.base.digits import shown
+from auvlib.control.loops import loop_functions
+from auvlib.study.study import PAPER, StudyParameters, hinf_design_for
+from auvlib.study.sweep import grid, parse_axis, run_sweep
+from auvlib.book.tables import styled
+from auvlib.control.verify import verify_design
 
 # %%
 #| name: fig-loop
@@ -151,7 +152,7 @@ styled(design_tables.condition_table(design))
 # (sec-verification)=
 # ## Verification on the exact plant
 #
-# `auvlib.verify.verify_design` closes the controller around the *exact* plant (integrator at $s = 0$),
+# `auvlib.control.verify.verify_design` closes the controller around the *exact* plant (integrator at $s = 0$),
 # checks internal stability through $S$, $T$, $KS$ and $GS$, and recomputes the weighted norm with the
 # Hamiltonian method — nothing from the synthesis is reused.
 
@@ -213,7 +214,7 @@ Markdown(
 )
 
 # %% [markdown]
-# Each method in `auvlib.analysis.REDUCTION_METHODS` reduces $K$ to that order; the reduced controller is then
+# Each method in `auvlib.control.analysis.REDUCTION_METHODS` reduces $K$ to that order; the reduced controller is then
 # closed around the exact plant and the weighted norm of eq. 17 recomputed.
 
 # %%
@@ -255,7 +256,7 @@ styled(table[["Method", "$D_K$ (rad/m)", "Zeros (rad/s)"]], wrap=("Zeros (rad/s)
 # ## The design space: trading W1 against W2
 #
 # The same design, verified on the exact plant, for a grid of weights around this chapter's: $W_1$ multiplied
-# by a factor from 1/4 to 4 and the constant $W_2$ from a tenth to ten times its value (`auvlib.sweep`, also on
+# by a factor from 1/4 to 4 and the constant $W_2$ from a tenth to ten times its value (`auvlib.study.sweep`, also on
 # the command line as `python -m auvlib sweep`). The steps, $\|S\|_\infty$ and robust margins of all the
 # designs are analysed together.
 

@@ -42,9 +42,11 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib import chapter_tables, errata, figures, model, params
-from auvlib.digits import shown
-from auvlib.tables import styled
+from auvlib.book import chapter_tables, figures
+from auvlib.study import errata
+from auvlib.base import model, params
+from auvlib.base.digits import shown
+from auvlib.book.tables import styled
 
 styled(chapter_tables.table1())
 
@@ -118,7 +120,7 @@ fig = figures.bode_magnitude(
 # %% [markdown]
 # The speed enters only through the kinematic gain $U$ of eq. 10 (the paper keeps the
 # hydrodynamic coefficients fixed), so the magnitude shifts by $20\log_{10}U$ dB.
-# `auvlib.model.depth_plant(speed=U)` and `python -m auvlib design --speed U` take any
+# `auvlib.base.model.depth_plant(speed=U)` and `python -m auvlib design --speed U` take any
 # $0 < U \le 20$ m/s (above that the model, and the numbers, mean nothing for an AUV);
 # the study uses $U = 1$ m/s as the paper does (the speed is one of the parameters of
 # {ref}`sec-parameters`).

@@ -12,16 +12,16 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib import errata
-from auvlib.reproduce import (
+from auvlib.study import errata
+from auvlib.study.reproduce import (
     report_explanations,
     report_table,
     status_legend,
     styled_report,
     tolerance_table,
 )
-from auvlib.study import PAPER, StudyParameters
-from auvlib.tables import styled
+from auvlib.study.study import PAPER, StudyParameters
+from auvlib.book.tables import styled
 
 Markdown(status_legend())
 

@@ -12,13 +12,15 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib import analysis, chapter_tables, figures, robust, uncertainty
-from auvlib.digits import shown
-from auvlib.loops import loop_functions
-from auvlib.params import model_data, paper_values
-from auvlib.reproduce import core_results, rows_for
-from auvlib.study import PAPER, StudyParameters
-from auvlib.tables import styled
+from auvlib.control import analysis
+from auvlib.book import chapter_tables, figures
+from auvlib.uncertain import robust, uncertainty
+from auvlib.base.digits import shown
+from auvlib.control.loops import loop_functions
+from auvlib.base.params import model_data, paper_values
+from auvlib.study.reproduce import core_results, rows_for
+from auvlib.study.study import PAPER, StudyParameters
+from auvlib.book.tables import styled
 
 
 # %% [markdown]

@@ -15,9 +15,11 @@ import math
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib import box_study, box_tables, figures, remus
-from auvlib.remus_box import remus_box
-from auvlib.tables import styled
+from auvlib.study import box_study
+from auvlib.book import box_tables, figures
+from auvlib.vehicle import remus
+from auvlib.vehicle.remus_box import remus_box
+from auvlib.book.tables import styled
 
 # %% tags=parameters
 samples = 1000
@@ -170,7 +172,7 @@ styled(box_tables.design_table())
 # Prestero's vehicle), the `robust` autopilot (the design for the box above) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
 # ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
 # moment. The runs are batched: the vehicles of a batch run together in one compiled loop
-# (`auvlib.fleet`), checked against the one-by-one simulation of `auvlib.remus` in
+# (`auvlib.vehicle.fleet`), checked against the one-by-one simulation of `auvlib.vehicle.remus` in
 # `tests/test_fleet.py`. The same runs are on the command line:
 # `python -m auvlib simulate --samples 1000 --json` (with `--workers N` or `--scheduler ADDRESS`).
 # Two cells per speed (the depth changes, then the disturbed change):

@@ -8,7 +8,7 @@
 #
 # * **exact vertices** of the uncertainty box and **Monte Carlo** over 2000 samples
 #   (batched: every sample's closed loop, step response and sensitivity peak computed
-#   together, `auvlib.montecarlo`);
+#   together, `auvlib.uncertain.montecarlo`);
 # * the **worst case by optimisation** over the box, not only by sampling;
 # * a **guaranteed robust-stability margin** from the structured singular value: the
 #   uncertain loop is written as an LFT $M$–$\Delta$ with
@@ -25,16 +25,17 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib import chapter_tables, figures, robust
-from auvlib.params import model_data
-from auvlib.study import (
+from auvlib.book import chapter_tables, figures
+from auvlib.uncertain import robust
+from auvlib.base.params import model_data
+from auvlib.study.study import (
     PAPER,
     StudyParameters,
     h2_design_for,
     hinf_design_for,
     mixed_design_for,
 )
-from auvlib.tables import styled
+from auvlib.book.tables import styled
 
 
 # %% tags=parameters

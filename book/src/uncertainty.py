@@ -17,10 +17,11 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib import chapter_tables, diagrams, figures, uncertainty
-from auvlib.digits import shown
-from auvlib.params import model_data
-from auvlib.tables import styled
+from auvlib.book import chapter_tables, diagrams, figures
+from auvlib.uncertain import uncertainty
+from auvlib.base.digits import shown
+from auvlib.base.params import model_data
+from auvlib.book.tables import styled
 
 styled(chapter_tables.uncertainty_table())
 

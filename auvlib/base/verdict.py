@@ -1,0 +1,113 @@
+"""The reproduction report's vocabulary and the rules that decide a verdict from numbers.
+
+A status is never typed: :mod:`auvlib.study.reproduce` decides it from the measured value, the
+paper's value and a tolerance kept in ``data/`` (each with its reason), with the functions
+here. Every yes/no is decided with a margin: a measured value within the margin of its
+threshold is *undecided* (``None``), because a round-off difference between machines could
+flip it, and the report says so instead of guessing.
+"""
+
+from __future__ import annotations
+
+import math
+from enum import StrEnum
+
+
+class Status(StrEnum):
+    """Status of a row of the reproduction report.
+
+    The badges are three: ✔ the number or the reading of the claim holds; ≈ it differs
+    within an explained, stated band (or, for :attr:`UNDECIDED`, the measured value is
+    within round-off of the threshold); ✘ it does not hold.
+    """
+
+    REPRODUCED = "reproduced"
+    EXPLAINED = "explained"
+    NOT_REPRODUCED = "not reproduced"
+    UNDECIDED = "undecided"
+
+    @property
+    def symbol(self) -> str:
+        """The badge: ✔, ≈ or ✘ (an undecided row shares the middle badge)."""
+        return _SYMBOL[self]
+
+    @property
+    def badge(self) -> str:
+        """Symbol and word, as the report's Status column shows them."""
+        return f"{self.symbol} {self.value}"
+
+
+_SYMBOL = {
+    Status.REPRODUCED: "✔",
+    Status.EXPLAINED: "≈",
+    Status.NOT_REPRODUCED: "✘",
+    Status.UNDECIDED: "≈",
+}
+
+#: The badge symbols and their background colours in the HTML report.
+BADGE_COLOURS = {"✔": "#d4edda", "≈": "#fff3cd", "✘": "#f8d7da"}
+
+
+def below(value: float, threshold: float, margin: float) -> bool | None:
+    """Whether ``value`` lies below ``threshold``, decided with ``margin``.
+
+    Returns
+    -------
+    bool or None
+        True when ``value < threshold - margin``, False when ``value > threshold +
+        margin``, None (undecided) within the margin or when ``value`` is NaN.
+
+    Examples
+    --------
+    >>> below(0.885, 1.0, 1e-4), below(1.2, 1.0, 1e-4), below(1.00001, 1.0, 1e-4)
+    (True, False, None)
+    """
+    value, threshold, margin = float(value), float(threshold), abs(float(margin))
+    if math.isnan(value):
+        return None
+    if value < threshold - margin:
+        return True
+    if value > threshold + margin:
+        return False
+    return None
+
+
+def both(*answers: bool | None) -> bool | None:
+    """Conjunction of decided answers: False if any is False, None if any is undecided."""
+    if any(a is False for a in answers):
+        return False
+    if any(a is None for a in answers):
+        return None
+    return True
+
+
+def status_of(holds: bool | None, explained: bool | None = False) -> Status:
+    """Status of a row whose rule is ``holds``; ``explained``: the row's explained band holds.
+
+    ``holds`` True gives ✔; otherwise an explained band that holds gives ≈ explained; an
+    undecided ``holds`` (or band) gives ≈ undecided; anything else ✘.
+    """
+    if holds is True:
+        return Status.REPRODUCED
+    if holds is None:
+        return Status.UNDECIDED
+    if explained is True:
+        return Status.EXPLAINED
+    if explained is None:
+        return Status.UNDECIDED
+    return Status.NOT_REPRODUCED
+
+
+def relative_difference(paper: float, measured: float) -> float:
+    """``|measured − paper| / |paper|`` (NaN when the paper gives no value or zero)."""
+    if paper is None or not paper or math.isnan(float(paper)):
+        return float("nan")
+    return abs(float(measured) - float(paper)) / abs(float(paper))
+
+
+def frequency_factor(paper: float, measured: float) -> float:
+    """The factor ≥ 1 by which a measured frequency differs from the paper's (NaN without one)."""
+    if paper is None or not paper or not measured or not math.isfinite(float(measured)):
+        return float("nan")
+    r = float(measured) / float(paper)
+    return max(r, 1 / r) if r > 0 else float("nan")

@@ -1,0 +1,652 @@
+"""The tables of the modelling, uncertainty, H∞-theory and robustness chapters.
+
+Each function returns a :class:`pandas.DataFrame` with the headers the book shows (the
+paper's symbols in ``$...$``, units in the header) and every computed number already
+formatted by :func:`auvlib.base.digits.shown` or :func:`auvlib.base.digits.bound`, so that the text
+a chapter prints is the same under every OpenBLAS kernel. The chapters present them with
+:func:`auvlib.book.tables.styled`.
+
+Values read from ``data/`` (Table 1 as printed, the uncertainty ranges, the γ ratios and
+shifts a chapter chooses) are inputs, not computations: they are written as the data
+give them (``g`` format).
+"""
+
+from __future__ import annotations
+
+import re
+
+import numpy as np
+import pandas as pd
+
+from ..base.digits import bound, shown
+
+#: Table 1 symbol (``data/table1.csv``) -> the symbol as the paper means it.
+SYMBOLS = {
+    "Iyy": r"$I_{yy}$",
+    "Mqdot": r"$M_{\dot q}$",
+    "Mq": r"$M_q$",
+    "Mtheta": r"$M_\theta$",
+    "Mdelta": r"$M_{\delta_s}$",
+}
+
+#: Labels printed in Table 1 -> the same label in math.
+_PRINTED_LABELS = {"Iyy": r"$I_{yy}$", "M_q": r"$M_q$", "M_theta": r"$M_\theta$", "M_delta_s": r"$M_{\delta_s}$"}
+
+#: Code names in the notes of ``data/table1.csv`` -> math (longest first).
+_PROSE = (
+    ("M_delta_s", r"$M_{\delta_s}$"),
+    ("M_qdot", r"$M_{\dot q}$"),
+    ("M_theta", r"$M_\theta$"),
+    ("M_q", r"$M_q$"),
+    ("Iyy", r"$I_{yy}$"),
+)
+
+
+def _yes(flag) -> str:
+    return "yes" if bool(flag) else "no"
+
+
+def units(text: str) -> str:
+    """Units as the book prints them: ``"kg m^2/s"`` -> ``"kg m²/s"``.
+
+    >>> units("kg m^2/s^2")
+    'kg m²/s²'
+    """
+    return text.replace("^2", "²").replace("^3", "³")
+
+
+def _minus(text: str) -> str:
+    """Typographic minus signs before numbers and in `` - `` (prose only)."""
+    text = re.sub(r"(?<![\w.])-(?=\d)", "−", text)
+    return text.replace(" - ", " − ")
+
+
+def prose(text: str) -> str:
+    """A note of ``data/table1.csv`` with the code names written as the paper's symbols.
+
+    >>> prose('Printed as "M_q"; the units (kg m^2) make it M_qdot')
+    'Printed as “$M_q$”; the units (kg m²) make it $M_{\\\\dot q}$'
+    """
+    text = re.sub(r"\s*\(see corrected_value\)", "", text)
+    text = re.sub(r'"([^"]*)"', r"“\1”", text)
+    for name, math in _PROSE:
+        text = re.sub(rf"(?<![\w$]){re.escape(name)}(?![\w])", lambda _m, s=math: s, text)
+    text = re.sub(r"\bB = ", "$B_1$ = ", text)
+    return _minus(units(text))
+
+
+# --------------------------------------------------------------------------- modelling
+
+
+def table1() -> pd.DataFrame:
+    """Table 1 of the paper as printed, with the symbol each row means and the study's notes.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Parameter`` (the symbol as eq. 5 uses it), ``Printed as`` (the paper's
+        label), ``Value`` (as printed), ``Units``, ``Description``, ``Used here`` (the value
+        the study uses, after the corrections of ``data/model.json``) and ``Note`` (the
+        erratum, if any).
+    """
+    from ..base.params import table1_params, table1_rows
+
+    used = table1_params()
+    rows = []
+    for r in table1_rows():
+        description = re.sub(r"\s+M_\w+$", "", r["description"])
+        rows.append(
+            {
+                "Parameter": SYMBOLS[r["symbol"]],
+                "Printed as": _PRINTED_LABELS.get(r["paper_label"], r["paper_label"]),
+                "Value": _minus(r["value"]),
+                "Units": units(r["units"]),
+                "Description": description,
+                "Used here": _minus(f"{getattr(used, r['symbol']):g}"),
+                "Note": prose(r["erratum"]) if r["erratum"] else "",
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def state_space_comparison(table1_ss, eq7_ss) -> pd.DataFrame:
+    """The non-zero entries of eq. 6's A and B from Table 1 next to those printed in eq. 7.
+
+    Parameters
+    ----------
+    table1_ss : control.StateSpace
+        Eq. 6 evaluated with Table 1 (:func:`auvlib.base.model.depth_plane_ss`).
+    eq7_ss : control.StateSpace
+        The matrices printed in eq. 7 (:func:`auvlib.base.model.eq7_printed_ss`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Entry``, ``Table 1`` (computed, four digits) and ``Eq. 7 (printed)``.
+    """
+    A1, A7 = np.asarray(table1_ss.A, float), np.asarray(eq7_ss.A, float)
+    B1, B7 = np.asarray(table1_ss.B, float).ravel(), np.asarray(eq7_ss.B, float).ravel()
+    rows = []
+    for i, j in zip(*np.nonzero((A1 != 0) | (A7 != 0)), strict=True):
+        rows.append((f"$A_{{{i + 1}{j + 1}}}$", A1[i, j], A7[i, j]))
+    for i in np.flatnonzero((B1 != 0) | (B7 != 0)):
+        rows.append((f"$B_{i + 1}$", B1[i], B7[i]))
+    return pd.DataFrame(
+        [(name, _minus(shown(a)), _minus(f"{b:g}")) for name, a, b in rows],
+        columns=["Entry", "Table 1", "Eq. 7 (printed)"],
+    )
+
+
+# ------------------------------------------------------------------------- uncertainty
+
+
+def uncertainty_table() -> pd.DataFrame:
+    """The Section-6 uncertainty box: nominal value, relative range and the values it spans.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Parameter``, ``Description``, ``Nominal``, ``Units``, ``Range``
+        (±r %), ``Lowest value``, ``Highest value``.
+    """
+    from ..base.params import table1_rows
+    from ..uncertain.uncertainty import uncertain_parameters
+
+    unit = {r["symbol"]: units(r["units"]) for r in table1_rows()}
+    rows = []
+    for p in uncertain_parameters():
+        lo, hi = sorted(p.value_range)
+        rows.append(
+            {
+                "Parameter": SYMBOLS[p.name],
+                "Description": re.sub(r"\s*(M_\w+)?,\s*\+/-.*$", "", p.description),
+                "Nominal": _minus(f"{p.nominal:g}"),
+                "Units": unit[p.name],
+                "Range": f"±{100 * p.relative_range:g} %",
+                "Lowest value": _minus(shown(lo)),
+                "Highest value": _minus(shown(hi)),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def factor_table(factors, label: str = "Vertex") -> pd.DataFrame:
+    """Perturbations as the parameter values they give, one row each.
+
+    Parameters
+    ----------
+    factors : array_like, shape (n, 3)
+        Multiplicative factors on (M_δs, M_q̇, M_θ), as :func:`auvlib.uncertain.uncertainty.vertex_factors`.
+    label : str
+        Header of the numbering column.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``label`` (1…n) and one per parameter, e.g. ``$M_{\\delta_s}$ (kg m²/s²)``.
+    """
+    from ..base.params import table1_rows
+    from ..uncertain.uncertainty import uncertain_parameters
+
+    unit = {r["symbol"]: units(r["units"]) for r in table1_rows()}
+    f = np.atleast_2d(np.asarray(factors, float))
+    table = {label: list(range(1, f.shape[0] + 1))}
+    for k, p in enumerate(uncertain_parameters()):
+        table[f"{SYMBOLS[p.name]} ({unit[p.name]})"] = [_minus(shown(p.nominal * x)) for x in f[:, k]]
+    return pd.DataFrame(table)
+
+
+# -------------------------------------------------------------------------- H∞ theory
+
+
+def hinf_norm_table(systems: dict) -> pd.DataFrame:
+    """‖G‖∞ by the Hamiltonian iteration and by a frequency sweep, for ``{label: system}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``System``, ``$\\|G\\|_\\infty$ (Hamiltonian)``, ``$\\|G\\|_\\infty$ (sweep)``,
+        ``Relative difference`` (below 1e-6 shown as a bound).
+    """
+    from ..control.norms import hinf_norm, hinf_norm_sweep
+
+    rows = []
+    for name, sys in systems.items():
+        n_ham, n_sw = hinf_norm(sys)[0], hinf_norm_sweep(sys)[0]
+        rel = abs(n_ham - n_sw) / n_ham
+        rows.append((name, shown(n_ham), shown(n_sw), shown(rel, "fast") if rel >= 1e-6 else bound(rel, 1e-6)))
+    return pd.DataFrame(
+        rows,
+        columns=["System", r"$\|G\|_\infty$ (Hamiltonian)", r"$\|G\|_\infty$ (sweep)", "Relative difference"],
+    )
+
+
+def crossings_table(sys, levels: dict) -> pd.DataFrame:
+    """The imaginary eigenvalues jω of H(γ) for each level, and σ_max(G(jω))/γ there.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+    levels : dict
+        ``{label: γ}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Level``, ``γ``, ``Crossings ω (rad/s)``, ``$\\sigma_{\\max}/\\gamma$ there``
+        ("none" when H(γ) has no imaginary eigenvalue).
+    """
+    from ..control.theory import imaginary_axis_crossings, sigma_max
+
+    rows = []
+    for label, g in levels.items():
+        w = imaginary_axis_crossings(sys, g)
+        ratio = sigma_max(sys, w) / g if w.size else []
+        rows.append(
+            (
+                label,
+                shown(g),
+                ", ".join(shown(x) for x in w) or "none",
+                ", ".join(shown(x) for x in ratio) or "—",
+            )
+        )
+    return pd.DataFrame(rows, columns=["Level", "γ", "Crossings ω (rad/s)", r"$\sigma_{\max}/\gamma$ there"])
+
+
+def hamiltonian_test_table(sys, norm: float, ratios) -> pd.DataFrame:
+    """The yes/no answer of the Hamiltonian test on both sides of ``norm`` = ‖sys‖∞.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``$\\gamma/\\|G\\|_\\infty$``, ``$H(\\gamma)$ has $j\\omega$ eigenvalues``,
+        ``$\\|G\\|_\\infty < \\gamma$``.
+    """
+    from ..control.theory import imaginary_axis_crossings
+
+    rows = [(f"{r:g}", _yes(imaginary_axis_crossings(sys, r * norm).size > 0), _yes(norm < r * norm)) for r in ratios]
+    return pd.DataFrame(
+        rows,
+        columns=[r"$\gamma/\|G\|_\infty$", r"$H(\gamma)$ has $j\omega$ eigenvalues", r"$\|G\|_\infty < \gamma$"],
+    )
+
+
+def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
+    """Finite-horizon energy gains over ‖G‖∞, one column per system.
+
+    Parameters
+    ----------
+    periods : sequence of int
+        Horizon in periods of the peak frequency.
+    columns : dict
+        ``{header: (ratios, kind)}``, ``kind`` a key of :data:`auvlib.base.digits.ACCURACY`.
+    """
+    table = {"Horizon (periods)": [int(p) for p in periods]}
+    for header, (ratios, kind) in columns.items():
+        if len(ratios) != len(periods):
+            raise ValueError(f"{header}: {len(ratios)} values for {len(periods)} horizons")
+        table[header] = [shown(x, kind) for x in ratios]
+    return pd.DataFrame(table)
+
+
+def h2_norm_table(systems: dict, closed_forms: dict | None = None) -> pd.DataFrame:
+    """‖G‖₂ three ways: closed form (where known), Lyapunov (Gramian) and impulse energy.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``System``, ``Closed form``, ``Lyapunov``, ``Impulse energy``.
+    """
+    from ..control.norms import h2_norm, h2_norm_impulse
+
+    closed_forms = closed_forms or {}
+    rows = []
+    for name, sys in systems.items():
+        cf = closed_forms.get(name)
+        rows.append((name, "—" if cf is None else shown(cf), shown(h2_norm(sys)), shown(h2_norm_impulse(sys))))
+    return pd.DataFrame(rows, columns=["System", "Closed form", "Lyapunov", "Impulse energy"])
+
+
+#: The three weighted channels of eq. 17, and the digits their H2 norms support (KS
+#: carries the controller's fast pole).
+CHANNELS = ((r"$W_1 S$", "robust"), (r"$W_2 KS$", "controller"), (r"$W_3 T$", "robust"))
+
+
+def channel_table(CL, share) -> pd.DataFrame:
+    """Per channel of the closed loop r → [W1 S; W2 KS; W3 T]: worst-case energy share and H2 norm.
+
+    Parameters
+    ----------
+    CL : control.StateSpace
+        The closed loop with one input and the three outputs of eq. 17.
+    share : array_like
+        ``|u_i|²`` of the left singular vector at the peak frequency (sums to one).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Channel``, ``Share of the worst-case output energy``, ``$\\|\\cdot\\|_2$``.
+    """
+    from ..control.norms import h2_norm
+
+    share = np.asarray(share, float)
+    if share.size != CL.noutputs or CL.noutputs != len(CHANNELS):
+        raise ValueError(f"expected {len(CHANNELS)} outputs and shares, got {CL.noutputs} and {share.size}")
+    rows = [
+        (name, shown(s, "fast"), shown(h2_norm(CL[i, 0]), kind))
+        for i, ((name, kind), s) in enumerate(zip(CHANNELS, share, strict=True))
+    ]
+    return pd.DataFrame(rows, columns=["Channel", "Share of the worst-case output energy", r"$\|\cdot\|_2$"])
+
+
+def gamma_level_table(design, ratios) -> pd.DataFrame:
+    """The raw central controller for γ around γ_opt, closed around the exact plant.
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+    ratios : sequence of float
+        γ/γ_opt.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``$\\gamma/\\gamma_\\mathrm{opt}$``, ``Accepted by hinf_controller``,
+        ``Fastest pole of K (rad/s)``, ``Loop stable``, ``$\\|CL\\|_\\infty/\\gamma$``.
+    """
+    import dataclasses
+
+    from ..control.synthesis import InfeasibleError, central_controller, hinf_controller
+    from ..control.verify import verify_design
+
+    rows = []
+    for r in ratios:
+        g = r * design.gamma_opt
+        K, _ = central_controller(design.P, g)
+        v = verify_design(dataclasses.replace(design, K=K, gamma=g))
+        try:
+            hinf_controller(design.P, g)
+            accepted = True
+        except InfeasibleError:
+            accepted = False
+        rows.append(
+            (
+                f"{r:g}",
+                _yes(accepted),
+                shown(v.controller_fastest_pole, "fast"),
+                _yes(v.closed_loop_stable),
+                shown(v.hinf_norm / g) if v.closed_loop_stable else "∞",
+            )
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            r"$\gamma/\gamma_\mathrm{opt}$",
+            "Accepted by hinf_controller",
+            "Fastest pole of $K$ (rad/s)",
+            "Loop stable",
+            r"$\|CL\|_\infty/\gamma$",
+        ],
+    )
+
+
+def output_injection_table(plants: dict) -> pd.DataFrame:
+    """Eigenvalues of A − B1 D21⁻¹ C2 (SLICOT's assumption A4) for ``{label: generalised plant}``."""
+    from ..control.theory import format_roots, output_injection_poles
+
+    rows = [(label, _minus(format_roots(output_injection_poles(P)))) for label, P in plants.items()]
+    return pd.DataFrame(rows, columns=["Generalised plant", r"Eigenvalues of $A - B_1 D_{21}^{-1} C_2$"])
+
+
+def gamma_shift_table(gamma_by_shift, reference: float = 1e-4) -> pd.DataFrame:
+    """γ_opt against the shift ε of the integrator, relative to γ_opt at ``reference``.
+
+    Parameters
+    ----------
+    gamma_by_shift : sequence of (ε, γ_opt)
+        As :func:`auvlib.control.synthesis.gamma_versus_shift` returns.
+    reference : float
+        The ε the changes are relative to (one of the shifts).
+    """
+    gv = [(float(e), float(g)) for e, g in gamma_by_shift]
+    g_ref = dict(gv)[reference]
+    rows = []
+    for eps, g in gv:
+        rel = abs(g - g_ref) / g_ref
+        rows.append((f"{eps:g}", shown(g), shown(rel, "fast") if rel >= 1e-4 else bound(rel, 1e-4)))
+    return pd.DataFrame(
+        rows,
+        columns=["Shift ε (rad/s)", r"$\gamma_\mathrm{opt}$", f"Relative change from ε = {reference:.0e}"],
+    )
+
+
+# ------------------------------------------------------------------------- robustness
+
+
+def _factors(d: dict, kind: str) -> list[str]:
+    from ..uncertain.uncertainty import PARAMETER_NAMES
+
+    return [_minus(shown(d[name], kind)) for name in PARAMETER_NAMES]
+
+
+def _factor_headers(what: str) -> list[str]:
+    from ..uncertain.uncertainty import PARAMETER_NAMES
+
+    return [f"{SYMBOLS[name]} {what}" for name in PARAMETER_NAMES]
+
+
+def stability_table(reports: dict) -> pd.DataFrame:
+    """Stable samples and stable vertices of the box, per controller.
+
+    Parameters
+    ----------
+    reports : dict
+        ``{controller: auvlib.uncertain.robust.robust_report(...)}``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Controller``, ``Stable samples``, ``Stable vertices``, ``Nominal $\\|S\\|_\\infty$``,
+        ``Worst $\\|S\\|_\\infty$ at a vertex``.
+    """
+    rows = []
+    for name, r in reports.items():
+        n = int(r["samples"])
+        stable = int(round(r["stable_fraction"] * n))
+        vertices = r["vertices"]
+        rows.append(
+            (
+                name,
+                f"{stable} of {n}",
+                f"{sum(bool(v['stable']) for v in vertices)} of {len(vertices)}",
+                shown(r["nominal_sensitivity_peak"]),
+                shown(r["vertex_worst_sensitivity_peak"]),
+            )
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "Controller",
+            "Stable samples",
+            "Stable vertices",
+            r"Nominal $\|S\|_\infty$",
+            r"Worst $\|S\|_\infty$ at a vertex",
+        ],
+    )
+
+
+def worst_sensitivity_table(reports: dict) -> pd.DataFrame:
+    """Worst ‖S‖∞ over the box: the largest of the samples, and the optimised worst case with its factors.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Controller``, ``Sampled worst $\\|S\\|_\\infty$``, ``Optimised worst
+        $\\|S\\|_\\infty$``, ``at ω (rad/s)`` and the factor on each uncertain parameter.
+    """
+    rows = []
+    for name, r in reports.items():
+        rows.append(
+            (
+                name,
+                shown(r["worst_sensitivity_peak"]),
+                shown(r["optimised_worst_sensitivity_peak"]),
+                shown(r["optimised_worst_sensitivity_frequency"], "controller"),
+                *_factors(r["optimised_worst_parameters"], "controller"),
+            )
+        )
+    return pd.DataFrame(
+        rows,
+        columns=[
+            "Controller",
+            r"Sampled worst $\|S\|_\infty$",
+            r"Optimised worst $\|S\|_\infty$",
+            "at ω (rad/s)",
+            *_factor_headers("factor"),
+        ],
+    )
+
+
+def worst_case_search_table(sampled: dict, worst: dict):
+    """The worst |S| peak of one loop over the uncertainty box, sampled and optimised (Fig. 7).
+
+    Parameters
+    ----------
+    sampled : dict
+        :func:`auvlib.uncertain.robust.summarise` of a Monte Carlo run.
+    worst : dict
+        :func:`auvlib.uncertain.robust.optimise_worst_sensitivity` (``peak``, ``frequency``,
+        ``factors``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Search``, ``$\\|S\\|_\\infty$``, ``at ω (rad/s)`` and the factors on
+        $M_{\\delta_s}$, $M_q$, $M_\\theta$ where the optimum is reached.
+    """
+    factors = dict(zip(_factor_headers("factor"), _factors(worst["factors"], "controller"), strict=True))
+    return pd.DataFrame(
+        [
+            {
+                "Search": f"largest of {sampled['samples']} samples",
+                "$\\|S\\|_\\infty$": shown(sampled["worst_sensitivity_peak"]),
+                "at ω (rad/s)": shown(sampled["worst_sensitivity_frequency"]),
+                **{k: "—" for k in factors},
+            },
+            {
+                "Search": "optimised over the box",
+                "$\\|S\\|_\\infty$": shown(worst["peak"]),
+                "at ω (rad/s)": shown(worst["frequency"]),
+                **factors,
+            },
+        ]
+    )
+
+
+def margin_table(reports: dict) -> pd.DataFrame:
+    """Robust-stability margins (scalings of the box) and the destabilising perturbation.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Controller``, ``μ margin $k_m$``, ``Exact margin``, ``Destabilising scale``
+        and the destabilising factor on each uncertain parameter.
+    """
+    rows = []
+    for name, r in reports.items():
+        rows.append(
+            (
+                name,
+                shown(r["robust_stability_margin"]),
+                shown(r["exact_stability_margin"]),
+                shown(r["destabilising_scale"]),
+                *_factors(r["destabilising_parameters"], "controller"),
+            )
+        )
+    return pd.DataFrame(
+        rows,
+        columns=["Controller", "μ margin $k_m$", "Exact margin", "Destabilising scale", *_factor_headers("factor")],
+    )
+
+
+def robustness_checks(reports: dict) -> dict:
+    """The two consistency checks of the robustness chapter, over all controllers.
+
+    Returns
+    -------
+    dict
+        ``optimised_not_below_sampled`` (the optimised worst ‖S‖∞ is at least the sampled
+        one, to 1e-9 relative) and ``margin_bracketed`` (μ margin ≤ destabilising scale, to
+        1e-6 relative), each true only if it holds for every controller; ``all_stable``
+        (every sample and every vertex stable with every controller), ``samples`` and
+        ``vertices`` (the fewest of each over the reports).
+    """
+    opt = all(
+        r["optimised_worst_sensitivity_peak"] >= r["worst_sensitivity_peak"] * (1 - 1e-9) for r in reports.values()
+    )
+    bracket = all(r["robust_stability_margin"] <= r["destabilising_scale"] * (1 + 1e-6) for r in reports.values())
+    stable = all(r["stable_fraction"] == 1.0 and r["vertices_stable"] for r in reports.values())
+    return {
+        "optimised_not_below_sampled": bool(opt),
+        "margin_bracketed": bool(bracket),
+        "all_stable": bool(stable),
+        "samples": min(int(r["samples"]) for r in reports.values()),
+        "vertices": min(len(r["vertices"]) for r in reports.values()),
+    }
+
+
+__all__ = [
+    "CHANNELS",
+    "SYMBOLS",
+    "channel_table",
+    "crossings_table",
+    "factor_table",
+    "gamma_level_table",
+    "gamma_shift_table",
+    "h2_norm_table",
+    "hamiltonian_test_table",
+    "hinf_norm_table",
+    "margin_table",
+    "output_injection_table",
+    "prose",
+    "robustness_checks",
+    "stability_table",
+    "state_space_comparison",
+    "table1",
+    "uncertainty_table",
+    "units",
+    "worst_case_search_table",
+    "worst_sensitivity_table",
+]
+
+
+def mu_feature_table(features: dict):
+    """Where the real μ of each loop peaks, its notches and corners (:func:`~auvlib.book.figures.mu_features`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``max μ``, ``at ω (rad/s)``, ``μ = 0 at ω (rad/s)`` (where
+        Re K(jω) = 0), ``corners (rad/s)`` (where the worst-case parameter set changes)
+        and ``bound switches (rad/s)`` (where the plotted bound changes from complex to real μ).
+    """
+    import pandas as pd
+
+    from ..base.digits import shown
+
+    def freqs(values):
+        return ", ".join(shown(w, "controller") for w in values) if values else "—"
+
+    rows = []
+    for label, f in features.items():
+        rows.append(
+            {
+                "Controller": label,
+                "max μ": shown(f["mu_peak"], "controller"),
+                "at ω (rad/s)": shown(f["mu_peak_frequency"], "controller"),
+                "μ = 0 at ω (rad/s)": freqs(f["notches"] or []),
+                "corners (rad/s)": freqs([c["frequency"] for c in f["cusps"] or []]),
+                "bound switches (rad/s)": freqs(f["bound_switches"]),
+            }
+        )
+    return pd.DataFrame(rows)

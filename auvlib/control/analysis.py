@@ -1,0 +1,221 @@
+"""Analysis of a designed loop: sensitivity peaks, step metrics, reduction.
+
+All functions take the plant ``G`` and controller ``K`` as python-control
+objects, with the loop convention of :mod:`auvlib.control.loops` (e = r − z, u = K e).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import control as ct
+import numpy as np
+import scipy.linalg as la
+
+from ..base.model import depth_plane_ss
+from .loops import loop_functions
+from .norms import freqresp_matrix, hinf_norm
+
+
+def sensitivity_peak(G, K):
+    """‖S‖∞ = max_ω |1/(1+G K)| and the frequency (rad/s) where it occurs (Figs 6–7)."""
+    return hinf_norm(loop_functions(G, K).S)
+
+
+def loop_peaks(G, K) -> dict:
+    """H∞ norms and peak frequencies of S, T, KS and GS."""
+    L = loop_functions(G, K)
+    out = {}
+    for name in ("S", "T", "KS", "GS"):
+        v, w = hinf_norm(getattr(L, name))
+        out[name] = (v, w)
+    return out
+
+
+def singular_values(sys, omega) -> np.ndarray:
+    """Singular values of ``sys(jω)``, shape (len(ω), min(p, m)) (Fig. 8)."""
+    return np.linalg.svd(freqresp_matrix(sys, omega), compute_uv=False)
+
+
+def magnitude(sys, omega) -> np.ndarray:
+    """|sys(jω)| of a SISO system."""
+    return np.abs(freqresp_matrix(sys, omega)[:, 0, 0])
+
+
+@dataclass(frozen=True)
+class StepMetrics:
+    """Unit-step metrics of the depth loop.
+
+    Attributes
+    ----------
+    overshoot : float
+        Percent above the final reference (0 if none).
+    settling_time : float
+        Last time (s) the response is outside ±2 % of the reference
+        (``inf`` if it has not settled by the end of the horizon).
+    rise_time : float
+        10 %–90 % rise time (s), ``nan`` if 90 % is never reached.
+    final_value : float
+        Response at the end of the horizon (e.g. 30 s), in m per m.
+    peak_control : float
+        max |u| over the horizon (fin angle, rad per m of step).
+    """
+
+    overshoot: float
+    settling_time: float
+    rise_time: float
+    final_value: float
+    peak_control: float
+
+    def asdict(self) -> dict:
+        return asdict(self)
+
+
+def step_metrics(t, y, u=None, reference: float = 1.0, band: float = 0.02) -> StepMetrics:
+    """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``."""
+    t, y = np.asarray(t, float), np.asarray(y, float)
+    r = float(reference)
+    over = max(0.0, (np.max(y) - r) / abs(r) * 100.0)
+    outside = np.nonzero(np.abs(y - r) > band * abs(r))[0]
+    if outside.size == 0:
+        ts = 0.0
+    elif outside[-1] == t.size - 1:
+        ts = float("inf")
+    else:
+        ts = float(t[outside[-1] + 1])
+    i10 = np.nonzero(y >= 0.1 * r)[0]
+    i90 = np.nonzero(y >= 0.9 * r)[0]
+    tr = float(t[i90[0]] - t[i10[0]]) if i90.size and i10.size else float("nan")
+    pu = float(np.max(np.abs(u))) if u is not None else float("nan")
+    return StepMetrics(over, ts, tr, float(y[-1]), pu)
+
+
+def closed_loop_step(
+    K, plant_ss: ct.StateSpace | None = None, t_final: float = 30.0, n: int = 3001, amplitude: float = 1.0
+):
+    """Step in the depth reference through the loop of eq. 15.
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        Controller, u = K (r − z).
+    plant_ss : control.StateSpace, optional
+        Depth-plane model with outputs ``[z, θ]``; default
+        :func:`auvlib.base.model.depth_plane_ss` (the design plant).
+    t_final, n : float, int
+        Horizon (s) and number of samples.
+    amplitude : float
+        Step size in metres.
+
+    Returns
+    -------
+    dict
+        ``t`` (s), ``z`` (m), ``theta`` (rad), ``u`` (rad, fin angle).
+    """
+    Gp = depth_plane_ss() if plant_ss is None else plant_ss
+    A, B, C = np.asarray(Gp.A), np.asarray(Gp.B), np.asarray(Gp.C)
+    Ak, Bk, Ck, Dk = (np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D))
+    cz, cth = C[0:1], C[1:2]
+    nk = Ak.shape[0]
+    # x = [plant, controller]; u = Ck xk + Dk (r - cz x)
+    Acl = np.block([[A - B @ Dk @ cz, B @ Ck], [-Bk @ cz, Ak]])
+    Bcl = np.vstack([B @ Dk, Bk])
+    Ccl = np.vstack(
+        [np.hstack([cz, np.zeros((1, nk))]), np.hstack([cth, np.zeros((1, nk))]), np.hstack([-Dk @ cz, Ck])]
+    )
+    Dcl = np.vstack([[0.0], [0.0], Dk])
+    t = np.linspace(0.0, t_final, n)
+    resp = ct.forced_response(ct.ss(Acl, Bcl, Ccl, Dcl), t, amplitude * np.ones_like(t))
+    y = np.atleast_2d(resp.outputs)
+    return {"t": t, "z": y[0], "theta": y[1], "u": y[2]}
+
+
+REDUCTION_METHODS = ("balanced-truncation", "balanced-residualisation", "modal-residualisation")
+
+
+def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-truncation") -> ct.StateSpace:
+    """Reduce a stable controller to ``order`` states.
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        Stable controller.
+    order : int
+        Number of states kept.
+    method : str
+        ``"balanced-truncation"`` (error ‖K − K_r‖∞ at most twice the sum of
+        the discarded Hankel singular values), ``"balanced-residualisation"``
+        (singular perturbation in balanced coordinates: the DC gain is kept) or
+        ``"modal-residualisation"`` (the fastest modes are set to steady
+        state: what remains of the paper's "fourth-order controller" once the
+        fast pole of a near-optimal γ (it moves out as γ → γ_opt) is removed).
+
+    Returns
+    -------
+    control.StateSpace
+    """
+    if method not in REDUCTION_METHODS:
+        raise ValueError(f"method: must be one of {REDUCTION_METHODS}, got {method!r}")
+    if method == "balanced-truncation":
+        return ct.balred(K, order, method="truncate")
+    if method == "balanced-residualisation":
+        return ct.balred(K, order, method="matchdc")
+    A, B, C, D = (np.asarray(M, float) for M in (K.A, K.B, K.C, K.D))
+    mags = np.sort(np.abs(np.linalg.eigvals(A)))
+    if not 0 <= order < A.shape[0]:
+        raise ValueError(f"order: must be between 0 and {A.shape[0] - 1}, got {order}")
+    if order and np.isclose(mags[order - 1], mags[order]):
+        raise ValueError(f"order: {order} would split a complex pole pair")
+    cut = 0.5 * (mags[order - 1] + mags[order]) if order else 0.0
+    T, Z, k = la.schur(A, output="real", sort=lambda x, y: abs(x + 1j * y) < cut)
+    A2, B2, C2 = Z.T @ A @ Z, Z.T @ B, C @ Z
+    # decouple slow and fast blocks (A2 is block upper triangular)
+    X = la.solve_sylvester(A2[:k, :k], -A2[k:, k:], -A2[:k, k:])
+    Tm = np.eye(A.shape[0])
+    Tm[:k, k:] = X
+    Ti = np.linalg.inv(Tm)
+    A3, B3, C3 = Ti @ A2 @ Tm, Ti @ B2, C2 @ Tm
+    a22, b2, c2 = A3[k:, k:], B3[k:], C3[:, k:]
+    return ct.ss(A3[:k, :k], B3[:k], C3[:, :k], D - c2 @ np.linalg.solve(a22, b2))
+
+
+def hankel_singular_values(K: ct.StateSpace) -> np.ndarray:
+    """Hankel singular values of a stable system, largest first."""
+    return np.asarray(ct.hsvd(K), float)
+
+
+def step_table(steps: dict, reference: float = 1.0):
+    """Step metrics of several loops as the book shows them (Figs 4, 9, 10 and the designs).
+
+    Parameters
+    ----------
+    steps : dict
+        Label → response as returned by :func:`closed_loop_step` or
+        :func:`auvlib.control.simulate.simulate_loop` (keys ``t``, ``z``, ``u``).
+    reference : float
+        Step size (m).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``Overshoot (%)``, ``2 % settling (s)`` ("not settled" when the
+        response leaves the band at the end), ``z at the end (m)``, ``Peak |δs| (°)``;
+        digits from :func:`auvlib.base.digits.shown`.
+    """
+    import pandas as pd
+
+    from ..base.digits import shown
+
+    rows = []
+    for label, s in steps.items():
+        m = step_metrics(s["t"], s["z"], s["u"], reference=reference)
+        rows.append(
+            {
+                "Controller": label,
+                "Overshoot (%)": shown(m.overshoot),
+                "2 % settling (s)": "not settled" if np.isinf(m.settling_time) else shown(m.settling_time),
+                "z at the end (m)": shown(m.final_value),
+                "Peak |δs| (°)": shown(np.degrees(m.peak_control)),
+            }
+        )
+    return pd.DataFrame(rows)

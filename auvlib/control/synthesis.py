@@ -1,0 +1,350 @@
+"""H∞ and H2 synthesis for the mixed-sensitivity problem (paper Sections 4–6).
+
+Thin wrappers over SLICOT (via slycot): ``sb10fd`` gives the central H∞
+controller for a given γ and ``sb10hd`` the H2 (LQG) controller.  γ_opt is
+found by bisection on a feasibility test that checks the controller returned
+for each γ (closed loop stable, ‖CL‖∞ < γ), because ``sb10fd`` alone does not
+reject every γ below the optimum.  Every design is then verified on the exact,
+unregularised plant by :func:`auvlib.control.verify.verify_design`.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import NamedTuple
+
+import control as ct
+import numpy as np
+import slycot
+
+from ..base.errors import PlantError, WeightError
+from ..base.params import study_defaults
+from ..base.validate import check_backoff, check_shift
+from .norms import h2_norm, hinf_norm_below
+from .plant import DEFAULT_SHIFT, check_plant, mixed_sensitivity_plant, regularise, relative_degree
+from .weights import Weights, make_weights
+
+#: Default back-off factor γ = 1.005 γ_opt (``data/weights.json``).  At γ_opt the central controller
+#: has a pole that runs off to −∞ (about −3e7 rad/s at 1 + 1e-7) and its
+#: closed loop is numerically unstable; 0.5 % above the optimum the fastest
+#: controller pole is about −900 rad/s and the loop is well conditioned.  0.5 %
+#: is also the accuracy of a γ-iteration with MATLAB's default tolerance
+#: (hinfsyn stops within 1 % and reports the last feasible γ), which is why the
+#: paper's γ is about this much above γ_opt (see the reproduction chapter).
+DEFAULT_BACKOFF = float(study_defaults()["backoff"])
+
+
+class SynthesisError(RuntimeError):
+    """A synthesis routine found no admissible controller."""
+
+
+class InfeasibleError(SynthesisError):
+    """No stabilising controller achieves the requested γ."""
+
+
+def _parts(P: ct.StateSpace):
+    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
+    return P.nstates, B.shape[1], C.shape[0], A, B, C, D
+
+
+class _Realisation(NamedTuple):
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+
+
+def _closed_loop(P, K):
+    """w → z of the loop u = K e (one measurement, one control, D22 = 0); plain arrays, for speed."""
+    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
+    if D[-1, -1] != 0.0:
+        return P.lft(K, 1, 1)
+    Ak, Bk, Ck, Dk = (np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D))
+    B1, B2, C1, C2 = B[:, :-1], B[:, -1:], C[:-1], C[-1:]
+    D11, D12, D21 = D[:-1, :-1], D[:-1, -1:], D[-1:, :-1]
+    Acl = np.block([[A + B2 @ Dk @ C2, B2 @ Ck], [Bk @ C2, Ak]])
+    Bcl = np.vstack([B1 + B2 @ Dk @ D21, Bk @ D21])
+    Ccl = np.hstack([C1 + D12 @ Dk @ C2, D12 @ Ck])
+    return _Realisation(Acl, Bcl, Ccl, D11 + D12 @ Dk @ D21)
+
+
+def central_controller(P: ct.StateSpace, gamma: float):
+    """Raw SLICOT ``sb10fd`` central controller for γ, *without* the closed-loop check.
+
+    Used to show what happens at γ_opt; use :func:`hinf_controller` for design.
+
+    Raises
+    ------
+    InfeasibleError
+        If SLICOT reports no solution for this γ.
+    """
+    n, m, p, A, B, C, D = _parts(P)
+    try:
+        Ak, Bk, Ck, Dk, rcond = slycot.sb10fd(n, m, p, 1, 1, float(gamma), A, B, C, D)
+    except (slycot.exceptions.SlycotError, ValueError, ArithmeticError) as e:
+        raise InfeasibleError(f"γ = {gamma:.6g}: no H∞ controller ({type(e).__name__})") from None
+    return ct.ss(Ak, Bk, Ck, Dk), np.asarray(rcond, float)
+
+
+def hinf_controller(P: ct.StateSpace, gamma: float):
+    """Central H∞ controller of P for a given γ (SLICOT ``sb10fd``), checked.
+
+    Parameters
+    ----------
+    P : control.StateSpace
+        Generalised plant, one measurement and one control (last input and
+        output), no jω-axis poles.
+    gamma : float
+        Performance level γ > 0.
+
+    Returns
+    -------
+    (control.StateSpace, numpy.ndarray)
+        Controller K (u = K e) and SLICOT's reciprocal condition numbers
+        (control transformation, measurement transformation, X- and
+        Y-Riccati equations).
+
+    Raises
+    ------
+    InfeasibleError
+        If SLICOT finds no solution, or the returned controller does not
+        stabilise P or does not achieve ‖CL‖∞ < γ.
+    """
+    K, rcond = central_controller(P, gamma)
+    if not np.all(np.isfinite(K.A)) or not hinf_norm_below(_closed_loop(P, K), gamma):
+        raise InfeasibleError(f"γ = {gamma:.6g}: controller does not achieve ‖CL‖∞ < γ with a stable loop")
+    return K, rcond
+
+
+def _feasible(P, g):
+    try:
+        hinf_controller(P, g)
+        return True
+    except InfeasibleError:
+        return False
+
+
+#: Relative accuracy of :func:`hinf_gamma_opt` whatever its ``rtol``: the feasibility test is decided
+#: by rounding near γ* (the central controller's fastest pole grows as 1/(γ/γ* − 1) and the
+#: X-Riccati condition estimate reaches 1e-10), so the γ where it changes moves between BLAS
+#: kernels and between equivalent realisations of P. Measured on the paper's problem: 2e-6 between
+#: OpenBLAS kernels for the same realisation; under orthogonal changes of P's coordinates up to
+#: 3.3e-5 with the Haswell, Prescott and Sandybridge kernels and 1.15e-4 with SkylakeX (an AMD EPYC
+#: with AVX-512), so the stated accuracy is 3e-4, a margin of about 2.6 over the largest spread seen.
+GAMMA_OPT_ACCURACY = 3e-4
+
+
+def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8) -> float:
+    """Optimal H∞ level γ_opt of P by bisection on :func:`hinf_controller`.
+
+    Returns the smallest γ found feasible.  ``rtol`` is the width of the bisection's final
+    bracket around the γ at which the floating-point feasibility test changes; that γ lies
+    above the infimum γ* (not attained by a usable controller) by rounding-dependent amounts,
+    so the result is accurate only to :data:`GAMMA_OPT_ACCURACY` (relative), not to ``rtol``.
+    It is never below γ* by more than the test's 1 % norm slack allows, since below γ* SLICOT
+    finds no controller or the one it returns fails the closed-loop check.
+
+    Raises
+    ------
+    SynthesisError
+        If no γ up to ``gamma_max`` is feasible (no stabilising controller).
+    """
+    hi = 1.0
+    while not _feasible(P, hi):
+        hi *= 4.0
+        if hi > gamma_max:
+            raise SynthesisError(f"no stabilising H∞ controller found for γ up to {gamma_max:g}")
+    lo = hi / 4.0
+    while _feasible(P, lo):
+        hi, lo = lo, lo / 4.0
+        if lo < 1e-12:
+            return hi
+    while hi / lo - 1.0 > rtol:
+        mid = math.sqrt(lo * hi)
+        if _feasible(P, mid):
+            hi = mid
+        else:
+            lo = mid
+    return hi
+
+
+@dataclass
+class Design:
+    """A synthesised controller with everything needed to check it.
+
+    Attributes
+    ----------
+    method : str
+        ``"hinf"``, ``"h2"`` or ``"mixed"``.
+    plant : control.TransferFunction
+        Exact plant G (with its integrator), used for verification.
+    weights : Weights
+    shift : float
+        jω-axis shift ε used for synthesis (rad/s).
+    P : control.StateSpace
+        Regularised generalised plant the controller was synthesised on.
+    P_exact : control.StateSpace
+        Generalised plant of the exact plant, for verification.
+    K : control.StateSpace
+        Controller, u = K e with e = r − z.
+    gamma_opt, gamma, backoff : float or None
+        H∞ designs: optimum, level used, and their ratio.
+    rcond : numpy.ndarray or None
+        SLICOT reciprocal condition numbers of the last synthesis step.
+    info : dict
+        Method-specific extras (e.g. LMI bounds).
+    """
+
+    method: str
+    plant: ct.TransferFunction
+    weights: Weights
+    shift: float
+    P: ct.StateSpace
+    P_exact: ct.StateSpace
+    K: ct.StateSpace
+    gamma_opt: float | None = None
+    gamma: float | None = None
+    backoff: float | None = None
+    rcond: np.ndarray | None = None
+    info: dict = field(default_factory=dict)
+
+    @property
+    def controller_order(self) -> int:
+        """Number of controller states."""
+        return self.K.nstates
+
+
+def prepare(
+    G=None,
+    weights: Weights | None = None,
+    shift: float = DEFAULT_SHIFT,
+    warn: bool = False,
+    input_disturbance: float = 0.0,
+):
+    """Validate inputs and build the regularised and exact generalised plants.
+
+    Returns
+    -------
+    (G, weights, P, P_exact)
+    """
+    from ..base.model import depth_plant
+
+    shift = check_shift(shift)
+    G = check_plant(depth_plant() if G is None else G)
+    if relative_degree(G) < 1:
+        raise PlantError("plant: must be strictly proper for synthesis (D22 = 0)")
+    if weights is None:
+        weights = make_weights(plant_relative_degree=relative_degree(G))
+    if not isinstance(weights, Weights):
+        raise WeightError(f"weights: expected an auvlib.control.weights.Weights, got {type(weights).__name__}")
+    Greg, _ = regularise(G, shift, warn=warn)
+    P = mixed_sensitivity_plant(Greg, weights, input_disturbance=input_disturbance)
+    P_exact = mixed_sensitivity_plant(G, weights, input_disturbance=input_disturbance)
+    return G, weights, P, P_exact
+
+
+def hinf_design(
+    G=None,
+    weights: Weights | None = None,
+    backoff: float = DEFAULT_BACKOFF,
+    shift: float = DEFAULT_SHIFT,
+    rtol: float = 1e-7,
+    input_disturbance: float = 0.0,
+) -> Design:
+    """Mixed-sensitivity H∞ design (eq. 16–18).
+
+    Parameters
+    ----------
+    G : control.TransferFunction, optional
+        Plant; default the paper's depth plant (eq. 9 × eq. 11, U = 1 m/s).
+    weights : Weights, optional
+        Default eq. 18.
+    backoff : float
+        γ = backoff·γ_opt, >= 1; see :data:`DEFAULT_BACKOFF`.
+    shift : float
+        jω-axis shift ε for synthesis (rad/s).
+    rtol : float
+        Relative tolerance of the γ_opt bisection.
+    input_disturbance : float
+        Weight of an extra fin-disturbance input (see
+        :func:`auvlib.control.plant.mixed_sensitivity_plant`); 0 is the paper's problem.
+
+    Returns
+    -------
+    Design
+
+    Raises
+    ------
+    ParameterError, WeightError, PlantError
+        On bad input, before any solver runs.
+    SynthesisError
+        If no stabilising controller exists.
+
+    Examples
+    --------
+    >>> d = hinf_design()
+    >>> round(d.gamma_opt, 3), d.controller_order
+    (0.881, 5)
+    """
+    backoff = check_backoff(backoff)
+    G, weights, P, P_exact = prepare(G, weights, shift, input_disturbance=input_disturbance)
+    g_opt = hinf_gamma_opt(P, rtol=rtol)
+    gamma = g_opt * backoff
+    K, rcond = hinf_controller(P, gamma)
+    return Design("hinf", G, weights, shift, P, P_exact, K, g_opt, gamma, backoff, rcond)
+
+
+def h2_design(G=None, weights: Weights | None = None, shift: float = DEFAULT_SHIFT) -> Design:
+    """H2 (LQG) design on the same generalised plant (SLICOT ``sb10hd``).
+
+    The H2 norm of the closed loop is finite only if D11 = 0, i.e. W1 is
+    strictly proper.
+
+    Raises
+    ------
+    WeightError
+        If W1 is not strictly proper.
+    SynthesisError
+        If SLICOT finds no H2 controller.
+    """
+    G, weights, P, P_exact = prepare(G, weights, shift)
+    n, m, p, A, B, C, D = _parts(P)
+    if np.any(np.abs(D[:-1, :1]) > 0):
+        raise WeightError("W1: must be strictly proper for the H2 design (D11 ≠ 0 makes the H2 norm infinite)")
+    try:
+        Ak, Bk, Ck, Dk, rcond = slycot.sb10hd(n, m, p, 1, 1, A, B, C, D)
+    except (slycot.exceptions.SlycotError, ValueError, ArithmeticError) as e:
+        raise SynthesisError(f"no H2 controller ({type(e).__name__}: {e})") from None
+    K = ct.ss(Ak, Bk, Ck, Dk)
+    d = Design("h2", G, weights, shift, P, P_exact, K, rcond=np.asarray(rcond, float))
+    d.info["h2_norm_regularised"] = h2_norm(_closed_loop(P, K))
+    return d
+
+
+def gamma_versus_shift(G=None, weights: Weights | None = None, shifts=(1e-1, 1e-2, 1e-3, 1e-4, 1e-5)):
+    """γ_opt for a sequence of jω-axis shifts ε, showing convergence as ε → 0.
+
+    Returns
+    -------
+    list of (float, float)
+        ``(ε, γ_opt(ε))`` pairs.
+    """
+    out = []
+    for eps in shifts:
+        _, _, P, _ = prepare(G, weights, eps)
+        out.append((float(eps), hinf_gamma_opt(P)))
+    return out
+
+
+__all__ = [
+    "Design",
+    "hinf_design",
+    "h2_design",
+    "hinf_controller",
+    "hinf_gamma_opt",
+    "gamma_versus_shift",
+    "SynthesisError",
+    "InfeasibleError",
+    "DEFAULT_BACKOFF",
+]

@@ -1,0 +1,847 @@
+"""Batched closed-loop Monte Carlo analysis (paper Section 6, Figs 3, 5, 6, 7, 11).
+
+One controller K (u = K e, e = r − z) and N perturbed plants
+(:mod:`auvlib.uncertain.uncertainty`) are analysed *together*: every step below works
+on arrays with the sample index as the leading axis, with no Python loop over
+samples.
+
+* Closed-loop state matrices: one ``(N, n, n)`` array, plant states
+  ``[q, z, θ]`` first, then the controller states (as in
+  :func:`auvlib.control.analysis.closed_loop_step`).
+* Stability: batched ``numpy.linalg.eigvals``.
+* Unit step in the depth reference on a fixed grid (default 0–30 s, dt = 0.01
+  s): exact (zero-order-hold, exact for a step) discretisation by a batched
+  matrix exponential of ``[[A, B], [0, 0]]·dt`` (:func:`batched_expm`, the
+  Padé scaling-and-squaring algorithm of ``scipy.linalg.expm`` vectorised
+  over the stack; ``scipy.linalg.expm`` accepts the stack too but loops
+  over it in Python, 1.5–2× slower here).  The recursion ``x_{k+1} = Φ x_k + Γ`` is evaluated for all samples
+  at once in blocks of ``m`` steps, ``y_{bm+j} = (C_a P^{bm}) (P^j e)``, where
+  both factors are built by doubling; this is the same recursion with
+  ~2 log2(m) batched matrix products instead of one per time step.
+  The fin command ``u`` has a fast initial transient (the controller pole
+  near −900 rad/s of the H∞ design), so its peak is also searched on a fine
+  grid over the first ``fine_window`` seconds.
+* ‖S‖∞ and ‖T‖∞: S = 1/(1 + G K) with the perturbed G(jω) evaluated in
+  closed form and K(jω) from a Hessenberg form of K (the controller is
+  the same for every sample, so its frequency response is computed once on
+  the sweep grid; at other frequencies by a vectorised Hessenberg solve).
+  The sweep uses a log grid plus, per sample, the moduli and imaginary
+  parts of its closed-loop poles (where lightly damped peaks are); each
+  sample's peak is then refined by golden-section search in
+  log ω.  The refined value is cross-checked against a batched solve of
+  ``(jω I − A_i)`` with the closed-loop state-space matrices
+  (``info["S_statespace_mismatch"]``).  For unstable samples ‖S‖∞ = ∞.
+
+The loop convention and step metrics follow :mod:`auvlib.control.loops` and
+:func:`auvlib.control.analysis.step_metrics` (overshoot and 2 % settling relative to
+the reference, settling = ∞ if not settled within the horizon).  With the
+paper's H∞ controller the depth settles within 1 s at about 0.93 m per m
+and then creeps to 1 with the slow closed-loop pole (≈ −9e-5 rad/s), so the
+2 % settling time to the reference is ∞ on a 30-s horizon;
+``settling_time_final`` (±2 % of the 30-s value) describes the visible
+transient of Figs 3–5.
+
+Accuracy: against per-sample python-control (``step_response`` of the
+feedback loop, :func:`auvlib.control.norms.hinf_norm` of S) the step responses agree
+to ~1e-9 and ‖S‖∞ to ~1e-10 relative (``benchmarks/bench_montecarlo.py``).
+The slow pole itself is ill-conditioned: eigenvalue solvers place it only to
+~1e-7 absolute, which never changes its sign inside the box.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field
+
+import control as ct
+import numpy as np
+import pandas as pd
+import scipy.linalg as la
+
+from ..base.errors import ParameterError
+from ..base.model import check_speed
+from ..base.params import design_speed
+from .uncertainty import PARAMETER_NAMES, as_factor_array, plant_coefficients
+
+#: Outputs of the simulated closed loop, in row order.
+OUTPUTS = ("z", "theta", "u")
+
+#: Default step-response grid: 0–30 s (the horizon of Figs 3–5), 3001 points.
+T_FINAL = 30.0
+DT = 0.01
+
+#: Default fine grid for the initial fin-command transient: (window in s, steps).
+FINE_WINDOW = (0.05, 1000)
+
+#: Default log sweep grid for the sensitivity peaks (rad/s).
+SWEEP_DECADES = (-6.0, 6.0)
+SWEEP_POINTS_PER_DECADE = 30
+
+#: Columns of the per-sample DataFrame, after the factor columns.
+METRIC_COLUMNS = (
+    "stable",
+    "spectral_abscissa",
+    "S_peak",
+    "S_freq",
+    "T_peak",
+    "T_freq",
+    "peak_z",
+    "overshoot",
+    "settling_time",
+    "settling_time_final",
+    "rise_time",
+    "final_value",
+    "peak_u",
+    "peak_theta",
+)
+
+
+def _as_ss(K) -> ct.StateSpace:
+    if isinstance(K, ct.StateSpace):
+        Ks = K
+    elif isinstance(K, ct.TransferFunction):
+        Ks = ct.ss(K)
+    elif hasattr(K, "K") and isinstance(K.K, (ct.StateSpace, ct.TransferFunction)):
+        return _as_ss(K.K)
+    else:
+        raise ParameterError(
+            f"K: expected a python-control StateSpace/TransferFunction or a Design, got {type(K).__name__}"
+        )
+    if not Ks.isctime() or Ks.ninputs != 1 or Ks.noutputs != 1:
+        raise ParameterError("K: must be a continuous-time SISO controller")
+    return Ks
+
+
+@dataclass(frozen=True)
+class ControllerModel:
+    """A SISO controller prepared for batched use.
+
+    The realisation is kept as given (no balancing: for the H∞ controller,
+    whose entries reach ~1e6, diagonal balancing made the low-frequency
+    response *less* accurate).  An orthogonal Hessenberg form
+    ``H = Qᵀ A Q`` is kept for evaluating K(jω) on arrays of frequencies by
+    a vectorised LU with partial pivoting — the algorithm of
+    :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
+
+    Attributes
+    ----------
+    A, B, C, D : numpy.ndarray
+        Realisation (n_K, n_K), (n_K,), (n_K,), scalar D as float.
+    H, Bh, Ch : numpy.ndarray
+        Hessenberg form and transformed B, C.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: float
+    H: np.ndarray
+    Bh: np.ndarray
+    Ch: np.ndarray
+
+    @property
+    def nstates(self) -> int:
+        return self.A.shape[0]
+
+    def freqresp(self, omega) -> np.ndarray:
+        """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
+        w = np.asarray(omega, float)
+        n = self.nstates
+        if n == 0:
+            return np.full(w.shape, self.D, complex)
+        s = (1j * w).reshape(-1)
+        # sI − H for every frequency: (n, n, P); partial pivoting on a Hessenberg
+        # matrix only ever compares rows k and k + 1
+        M = np.empty((n, n, s.size), complex)
+        M[:] = -self.H[:, :, None]
+        M[np.arange(n), np.arange(n)] += s
+        r = np.empty((n, s.size), complex)
+        r[:] = self.Bh[:, None]
+        for k in range(n - 1):
+            sw = np.abs(M[k + 1, k]) > np.abs(M[k, k])
+            top, bot = M[k, k:].copy(), M[k + 1, k:]
+            M[k, k:] = np.where(sw, bot, top)
+            M[k + 1, k:] = np.where(sw, top, bot)
+            rt = r[k].copy()
+            r[k] = np.where(sw, r[k + 1], rt)
+            r[k + 1] = np.where(sw, rt, r[k + 1])
+            f = M[k + 1, k] / M[k, k]
+            M[k + 1, k + 1 :] -= f * M[k, k + 1 :]
+            r[k + 1] -= f * r[k]
+        x = np.empty_like(r)
+        for i in range(n - 1, -1, -1):
+            acc = r[i].copy()
+            for j in range(i + 1, n):  # fixed order: results independent of P
+                acc -= M[i, j] * x[j]
+            x[i] = acc / M[i, i]
+        out = np.full(s.shape, self.D, complex)
+        for i in range(n):
+            out += self.Ch[i] * x[i]
+        out = out.reshape(w.shape)
+        return out
+
+
+def prepare_controller(K) -> ControllerModel:
+    """Prepare a SISO controller (realisation and Hessenberg form) for batched use.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction or Design
+        Controller (u = K e); a :class:`~auvlib.control.synthesis.Design` is accepted,
+        and a :class:`ControllerModel` is returned as it is.
+    """
+    if isinstance(K, ControllerModel):
+        return K
+    Ks = _as_ss(K)
+    A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (Ks.A, Ks.B, Ks.C, Ks.D))
+    n = Ks.nstates
+    if n:
+        H, Q = la.hessenberg(A, calc_q=True)
+        Bh, Ch = (Q.T @ B)[:, 0], (C @ Q)[0]
+    else:
+        A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
+        H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
+    return ControllerModel(A.copy(), B[:, 0].copy(), C[0].copy(), float(D[0, 0]), H, Bh, Ch)
+
+
+@dataclass(frozen=True)
+class ClosedLoopBatch:
+    """Closed-loop matrices of N perturbed loops with one controller.
+
+    Attributes
+    ----------
+    A : numpy.ndarray
+        (N, n, n) state matrices, n = 3 + n_K; plant states ``[q, z, θ]`` first.
+    B : numpy.ndarray
+        (N, n) input vectors (reference r).
+    C : numpy.ndarray
+        (3, n) output rows for ``z``, ``θ``, ``u`` (the same for every sample).
+    D : numpy.ndarray
+        (3,) feedthrough of ``z``, ``θ``, ``u``.
+    b, a1, a0 : numpy.ndarray
+        (N,) plant coefficients (see :func:`auvlib.uncertain.uncertainty.plant_coefficients`).
+    speed : float
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    b: np.ndarray
+    a1: np.ndarray
+    a0: np.ndarray
+    speed: float
+
+    @property
+    def n(self) -> int:
+        """Closed-loop state dimension 3 + n_K."""
+        return self.A.shape[1]
+
+    @property
+    def size(self) -> int:
+        """Number of samples N."""
+        return self.A.shape[0]
+
+    def __getitem__(self, idx) -> ClosedLoopBatch:
+        return ClosedLoopBatch(
+            self.A[idx], self.B[idx], self.C, self.D, self.b[idx], self.a1[idx], self.a0[idx], self.speed
+        )
+
+
+def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedLoopBatch:
+    """Build the N closed-loop state matrices of ``e = r − z``, ``u = K e`` at once.
+
+    Parameters
+    ----------
+    K : control.StateSpace, ControllerModel or Design
+    factors : array (N, 3) or list of dicts, optional
+        Perturbations; ``None`` is the nominal plant.
+    speed : float, optional
+        Forward speed U (m/s), default the design speed.
+    coefficients : tuple of arrays, optional
+        ``(b, a1, a0)`` instead of ``factors``.
+
+    Returns
+    -------
+    ClosedLoopBatch
+    """
+    Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
+    U = check_speed(design_speed() if speed is None else speed)
+    if coefficients is None:
+        f = np.atleast_2d(as_factor_array(factors))
+        b, a1, a0 = plant_coefficients(f)
+    else:
+        b, a1, a0 = (np.atleast_1d(np.asarray(c, float)) for c in coefficients)
+    N, nk = b.shape[0], Km.nstates
+    n = 3 + nk
+    A = np.zeros((N, n, n))
+    A[:, 0, 0] = -a1
+    A[:, 0, 1] = -b * Km.D  # u = C_K x_K + D_K (r − z)
+    A[:, 0, 2] = -a0
+    A[:, 0, 3:] = b[:, None] * Km.C[None, :]
+    A[:, 1, 2] = -U
+    A[:, 2, 0] = 1.0
+    A[:, 3:, 1] = -Km.B[None, :]
+    A[:, 3:, 3:] = Km.A[None]
+    B = np.zeros((N, n))
+    B[:, 0] = b * Km.D
+    B[:, 3:] = Km.B[None, :]
+    C = np.zeros((3, n))
+    C[0, 1] = 1.0
+    C[1, 2] = 1.0
+    C[2, 1] = -Km.D
+    C[2, 3:] = Km.C
+    D = np.array([0.0, 0.0, Km.D])
+    return ClosedLoopBatch(A, B, C, D, b, a1, a0, U)
+
+
+def batch_poles(A) -> np.ndarray:
+    """Eigenvalues of a stack of state matrices, shape (N, n)."""
+    return np.linalg.eigvals(np.asarray(A, float))
+
+
+_PADE13 = (
+    64764752532480000.0,
+    32382376266240000.0,
+    7771770303897600.0,
+    1187353796428800.0,
+    129060195264000.0,
+    10559470521600.0,
+    670442572800.0,
+    33522128640.0,
+    1323241920.0,
+    40840800.0,
+    960960.0,
+    16380.0,
+    182.0,
+    1.0,
+)
+_THETA13 = 5.371920351148152
+
+
+def batched_expm(M) -> np.ndarray:
+    """Matrix exponential of a stack of matrices (..., n, n).
+
+    Scaling and squaring with the degree-13 Padé approximant (Higham 2005;
+    scaling chosen from norms of matrix powers as in Al-Mohy & Higham 2009,
+    the algorithm behind ``scipy.linalg.expm``), vectorised over the stack; each
+    matrix gets its own scaling, so a result does not depend on the stack.
+
+    Kept instead of ``scipy.linalg.expm`` (scipy 1.17 accepts (..., n, n) but
+    runs its Python loop per matrix) because it is faster on this problem,
+    measured on the 2-core study machine (minimum of 15 interleaved runs;
+    ``benchmarks/bench_montecarlo.py --expm`` repeats it): a 500-sample chunk
+    of 9×9 closed-loop matrices takes 5.1 ms against 9.3 ms (dt = 0.01 s)
+    and 5.1 ms against 7.5 ms (fine grid, dt = 5e-5 s); 10 000 random 8×8
+    matrices 70 ms against 147 ms; :func:`monte_carlo` on 10 000 samples
+    1.30 s against 1.57 s.  The two agree to 4e-13 relative at dt = 0.01 s
+    (``tests/test_robust.py`` checks 1e-9).
+    """
+    A = np.asarray(M, float)
+    n = A.shape[-1]
+    if A.size == 0:
+        return A.copy()
+
+    # scaling from η = max(‖A⁸‖^(1/8), ‖A¹⁰‖^(1/10)) ≤ ‖A‖ (Al-Mohy & Higham 2009): avoids
+    # over-scaling non-normal matrices (the H∞ controller realisation has entries ~1e6)
+    def n1(X):
+        return np.max(np.sum(np.abs(X), axis=-2), axis=-1)
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        P2 = A @ A
+        P4 = P2 @ P2
+        P8 = P4 @ P4
+        eta = np.maximum(n1(P8) ** (1 / 8), n1(P8 @ P2) ** (1 / 10))
+    eta = np.minimum(eta, n1(A))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        s = np.where(eta > _THETA13, np.ceil(np.log2(eta / _THETA13)), 0.0)
+    if not np.all(np.isfinite(s)):
+        bad = ~np.isfinite(s)
+        s = np.where(bad, 0.0, s)
+        A = np.where(bad[..., None, None], np.nan, A)
+    s = s.astype(int)
+    A = A / np.exp2(s)[..., None, None]
+    b = _PADE13
+    eye = np.broadcast_to(np.eye(n), A.shape)
+    A2 = A @ A
+    A4 = A2 @ A2
+    A6 = A2 @ A4
+    U = A @ (A6 @ (b[13] * A6 + b[11] * A4 + b[9] * A2) + b[7] * A6 + b[5] * A4 + b[3] * A2 + b[1] * eye)
+    V = A6 @ (b[12] * A6 + b[10] * A4 + b[8] * A2) + b[6] * A6 + b[4] * A4 + b[2] * A2 + b[0] * eye
+    R = np.linalg.solve(V - U, V + U)
+    smax = int(np.max(s)) if s.size else 0
+    for k in range(smax):
+        more = s > k
+        R = np.where(more[..., None, None], R @ R, R)
+    return R
+
+
+def _augmented_power_tables(A, B, Ca, Da, dt, nsteps, block):
+    """Outputs ``y_k = C x_k + D`` for k = 0..nsteps of the ZOH-exact step recursion.
+
+    Returns an array (N, p, nsteps + 1).
+    """
+    N, n = B.shape
+    p = Ca.shape[0]
+    M = np.zeros((N, n + 1, n + 1))
+    M[:, :n, :n] = A * dt
+    M[:, :n, n] = B * dt
+    with np.errstate(over="ignore", invalid="ignore"):
+        P = batched_expm(M)  # [[Φ, Γ], [0, 1]]
+        m = 1
+        while m < block and m < nsteps + 1:
+            m *= 2
+        # X0[:, :, j] = P^j e, j < m (doubling)
+        X0 = np.zeros((N, n + 1, m))
+        X0[:, n, 0] = 1.0
+        Pk, k = P, 1
+        while k < m:
+            X0[:, :, k : 2 * k] = Pk @ X0[:, :, :k]
+            Pk = Pk @ Pk
+            k *= 2
+        Pm = Pk  # P^m
+        nb = -(-(nsteps + 1) // m)
+        # Q[:, :, b] = C_a P^(b m), b < nb (doubling); layout (N, p, nb, n+1) so that
+        # the product below is already in time order
+        Q = np.empty((N, p, nb, n + 1))
+        Q[:, :, 0, :n] = Ca
+        Q[:, :, 0, n] = Da
+        Pb, k = Pm, 1
+        while k < nb:
+            kk = min(k, nb - k)
+            Q[:, :, k : k + kk] = Q[:, :, :kk] @ Pb[:, None]
+            Pb = Pb @ Pb
+            k *= 2
+        Y = (Q.reshape(N, p * nb, n + 1) @ X0).reshape(N, p, nb * m)
+    return Y[:, :, : nsteps + 1]
+
+
+def step_time_grid(t_final: float = T_FINAL, dt: float = DT) -> np.ndarray:
+    """The fixed time grid ``0, dt, ..., t_final`` (s)."""
+    t_final, dt = float(t_final), float(dt)
+    if not (math.isfinite(t_final) and math.isfinite(dt) and t_final > 0 and dt > 0):
+        raise ParameterError("t_final, dt: must be finite and > 0")
+    nsteps = int(round(t_final / dt))
+    if abs(nsteps * dt - t_final) > 1e-9 * t_final:
+        raise ParameterError(f"t_final: must be a whole number of steps dt={dt}, got {t_final}")
+    return np.arange(nsteps + 1) * dt
+
+
+def step_outputs(
+    batch: ClosedLoopBatch, t_final: float = T_FINAL, dt: float = DT, block: int = 64
+) -> tuple[np.ndarray, np.ndarray]:
+    """Unit-step responses ``z``, ``θ``, ``u`` of all samples on the fixed grid.
+
+    Returns
+    -------
+    (numpy.ndarray, numpy.ndarray)
+        Time grid (T,) and outputs (N, 3, T) in :data:`OUTPUTS` order.
+    """
+    t = step_time_grid(t_final, dt)
+    Y = _augmented_power_tables(batch.A, batch.B, batch.C, batch.D, dt, t.size - 1, block)
+    return t, Y
+
+
+def _last_true(mask):
+    """Index of the last True in each row (−1 if none)."""
+    T = mask.shape[1]
+    rev = mask[:, ::-1]
+    k = np.argmax(rev, axis=1)
+    return np.where(rev[np.arange(mask.shape[0]), k], T - 1 - k, -1)
+
+
+def _step_metrics(t, Y, reference=1.0, band=0.02):
+    """Step metrics of :func:`auvlib.control.analysis.step_metrics`, for all rows at once.
+
+    Also the settling time to ±2 % of the value at the end of the horizon
+    (``settling_time_final``), ``peak_z`` and ``peak_theta``.
+    """
+    z, th, u = Y[:, 0], Y[:, 1], Y[:, 2]
+    N, T = z.shape
+    r = float(reference)
+    with np.errstate(invalid="ignore", over="ignore"):
+        peak_z = np.max(z, axis=1)
+        finite = np.isfinite(peak_z) & np.isfinite(np.min(z, axis=1))
+        over = np.maximum(0.0, (peak_z - r) / abs(r) * 100.0)
+        zf = z[:, -1].copy()
+        tmp = np.empty_like(z)
+
+        def settle(target):
+            np.subtract(z, target[:, None], out=tmp)
+            np.abs(tmp, out=tmp)
+            last = _last_true(tmp > (band * np.abs(target))[:, None])
+            ts = np.where(last < 0, 0.0, t[np.clip(last + 1, 0, T - 1)])
+            ts = np.where(last == T - 1, np.inf, ts)
+            return np.where(finite, ts, np.nan)
+
+        ts = settle(np.full(N, r))
+        ts_final = settle(zf)
+        a10 = z >= 0.1 * r
+        i10 = np.argmax(a10, axis=1)
+        a90 = z >= 0.9 * r
+        i90 = np.argmax(a90, axis=1)
+        ok = a10[np.arange(N), i10] & a90[np.arange(N), i90]
+        tr = np.where(ok, t[i90] - t[i10], np.nan)
+        peak_u = np.maximum(np.max(u, axis=1), -np.min(u, axis=1))
+        peak_th = np.maximum(np.max(th, axis=1), -np.min(th, axis=1))
+    return {
+        "peak_z": peak_z,
+        "overshoot": over,
+        "settling_time": ts,
+        "settling_time_final": ts_final,
+        "rise_time": tr,
+        "final_value": zf,
+        "peak_u": peak_u,
+        "peak_theta": peak_th,
+    }
+
+
+def _sweep_grid(decades=SWEEP_DECADES, ppd=SWEEP_POINTS_PER_DECADE):
+    lo, hi = decades
+    return np.logspace(lo, hi, int(round((hi - lo) * ppd)) + 1)
+
+
+def _loop_mags2(Kr, Ki, w, g, a1, a0):
+    """|S|² and |T|² of the loops with G = g/(s(s² + a1 s + a0)) at s = jω (broadcasting).
+
+    With d(jω) = jω((jω)² + a1 jω + a0): S = d/(d + g K), T = g K/(d + g K).
+    """
+    w2 = w * w
+    dr = -a1 * w2
+    di = w * (a0 - w2)
+    nr = dr + g * Kr
+    ni = di + g * Ki
+    den = nr * nr + ni * ni
+    S2 = (dr * dr + di * di) / den
+    T2 = (g * g) * (Kr * Kr + Ki * Ki) / den
+    return S2, T2
+
+
+_GOLD = (math.sqrt(5.0) - 1.0) / 2.0
+
+
+def _golden_max(fun, lo, hi, iters=32):
+    """Vectorised golden-section maximisation of ``fun`` on ``[lo, hi]`` (elementwise arrays).
+
+    Returns the best point seen and its value.
+
+    Kept instead of ``scipy.optimize.minimize_scalar(method="bounded")``, which is scalar: one
+    search per sample and loop function (2 × 500 per chunk) took 2.2 s against 15 ms for this
+    vectorised search (34 evaluations of ``fun`` on all 1000 intervals at once), 150× slower, for
+    the same peaks (to 6e-13 relative, neither method higher throughout).
+    """
+    a, b = lo.copy(), hi.copy()
+    c = b - _GOLD * (b - a)
+    d = a + _GOLD * (b - a)
+    fc, fd = fun(c), fun(d)
+    for _ in range(iters):
+        left = fc >= fd  # maximum in [a, d]: d <- c; else in [c, b]: c <- d
+        a = np.where(left, a, c)
+        b = np.where(left, d, b)
+        xnew = np.where(left, b - _GOLD * (b - a), a + _GOLD * (b - a))
+        fnew = fun(xnew)
+        c, d, fc, fd = (
+            np.where(left, xnew, d),
+            np.where(left, c, xnew),
+            np.where(left, fnew, fd),
+            np.where(left, fc, fnew),
+        )
+    better = fc >= fd
+    return np.where(better, c, d), np.where(better, fc, fd)
+
+
+def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=True):
+    """‖S‖∞, ‖T‖∞ and their frequencies for every sample (Figs 6–7).
+
+    Parameters
+    ----------
+    K : ControllerModel, control.StateSpace or Design
+    batch : ClosedLoopBatch
+    poles : numpy.ndarray, optional
+        (N, n) closed-loop poles (computed if omitted); unstable samples get
+        ‖S‖∞ = ‖T‖∞ = ∞ and NaN frequencies.
+    grid : numpy.ndarray, optional
+        Sweep grid (rad/s); default 30 points per decade from 1e-6 to 1e6.
+    check : bool
+        Cross-check |S| at the refined peak against a batched solve with the
+        closed-loop state-space matrices.
+
+    Returns
+    -------
+    dict
+        ``S_peak, S_freq, T_peak, T_freq`` (N,) arrays and ``S_statespace_mismatch``
+        (max relative difference, NaN if not checked).
+
+    Notes
+    -----
+    The sweep grid is completed, per sample, by the moduli and imaginary
+    parts of the closed-loop poles.  The best of these points brackets the
+    peak between its grid neighbours (or ± one grid ratio around a pole
+    frequency), and a golden-section search in log ω refines it.  A peak at
+    the upper end of the grid means the supremum is approached as ω → ∞.
+    """
+    Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
+    w = _sweep_grid() if grid is None else np.sort(np.asarray(grid, float))
+    if poles is None:
+        poles = batch_poles(batch.A)
+    N = batch.b.shape[0]
+    F = w.size
+    idx = np.arange(N)
+    stable = np.max(poles.real, axis=1) < 0
+    g = -batch.speed * batch.b
+    a1, a0 = batch.a1, batch.a0
+    Kg = Km.freqresp(w)
+    cand = np.concatenate([np.abs(poles), np.abs(poles.imag)], axis=1)
+    cand = np.clip(cand, w[0], w[-1])
+    Kc = Km.freqresp(cand)
+    ratio = math.sqrt(w[-1] / w[0]) ** (2.0 / max(F - 1, 1))
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        Sg, Tg = _loop_mags2(Kg.real[None], Kg.imag[None], w[None], g[:, None], a1[:, None], a0[:, None])
+        Sc, Tc = _loop_mags2(Kc.real, Kc.imag, cand, g[:, None], a1[:, None], a0[:, None])
+    los, his = [], []
+    for mg, mc in ((Sg, Sc), (Tg, Tc)):
+        mg = np.where(np.isfinite(mg), mg, -np.inf)
+        mc = np.where(np.isfinite(mc), mc, -np.inf)
+        k = np.argmax(mg, axis=1)
+        j = np.argmax(mc, axis=1)
+        use_c = mc[idx, j] > mg[idx, k]
+        lo = np.where(use_c, cand[idx, j] / ratio, w[np.maximum(k - 1, 0)])
+        hi = np.where(use_c, cand[idx, j] * ratio, w[np.minimum(k + 1, F - 1)])
+        los.append(np.log(lo))
+        his.append(np.log(hi))
+    # refine S (first N entries) and T (last N) together
+    gg, aa1, aa0 = (np.concatenate([v, v]) for v in (g, a1, a0))
+    isS = np.concatenate([np.ones(N, bool), np.zeros(N, bool)])
+
+    def fun(x):
+        ww = np.exp(x)
+        Kw = Km.freqresp(ww)
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            S2, T2 = _loop_mags2(Kw.real, Kw.imag, ww, gg, aa1, aa0)
+        v = np.where(isS, S2, T2)
+        return np.where(np.isfinite(v), v, -np.inf)
+
+    x, f2 = _golden_max(fun, np.concatenate(los), np.concatenate(his))
+    peak = np.sqrt(np.maximum(f2, 0.0))
+    freq = np.exp(x)
+    out = {
+        "S_peak": np.where(stable, peak[:N], np.inf),
+        "S_freq": np.where(stable, freq[:N], np.nan),
+        "T_peak": np.where(stable, peak[N:], np.inf),
+        "T_freq": np.where(stable, freq[N:], np.nan),
+        "S_statespace_mismatch": float("nan"),
+    }
+    if check and np.any(stable):
+        sel = np.nonzero(stable)[0]
+        ws = out["S_freq"][sel]
+        Ai = batch.A[sel]
+        n = Ai.shape[1]
+        M = 1j * ws[:, None, None] * np.eye(n)[None] - Ai
+        xs = np.linalg.solve(M, batch.B[sel][:, :, None].astype(complex))[:, :, 0]
+        S_ss = 1.0 - (xs @ batch.C[0] + batch.D[0])  # e = r − z
+        ref = out["S_peak"][sel]
+        out["S_statespace_mismatch"] = float(np.max(np.abs(np.abs(S_ss) - ref) / ref))
+    return out
+
+
+@dataclass
+class MonteCarloResult:
+    """Per-sample results of :func:`monte_carlo`.
+
+    Attributes
+    ----------
+    factors : numpy.ndarray
+        (N, 3) multiplicative factors, columns :data:`~auvlib.uncertain.uncertainty.PARAMETER_NAMES`.
+    frame : pandas.DataFrame
+        One row per sample: factor columns then :data:`METRIC_COLUMNS`.
+    t : numpy.ndarray
+        Step-response time grid (s).
+    trajectories : dict or None
+        ``{"z", "theta", "u"}`` arrays (N, T) if ``store=True``.
+    info : dict
+        Timings (s) and numerical cross-checks.
+    """
+
+    factors: np.ndarray
+    frame: pd.DataFrame
+    t: np.ndarray
+    trajectories: dict | None = None
+    info: dict = field(default_factory=dict)
+
+    @property
+    def stable_fraction(self) -> float:
+        return float(self.frame["stable"].mean()) if len(self.frame) else float("nan")
+
+
+def _analyse_chunk(Km, f, speed, t, dt, fine_window, check, store):
+    tm = {}
+    t0 = time.perf_counter()
+    batch = closed_loop_batch(Km, f, speed)
+    t1 = time.perf_counter()
+    poles = batch_poles(batch.A)
+    t2 = time.perf_counter()
+    Y = _augmented_power_tables(batch.A, batch.B, batch.C, batch.D, dt, t.size - 1, 64)
+    met = _step_metrics(t, Y)
+    t3 = time.perf_counter()
+    if fine_window is not None:
+        tw, nf = fine_window
+        Yf = _augmented_power_tables(batch.A, batch.B, batch.C[2:3], batch.D[2:3], float(tw) / int(nf), int(nf), 64)
+        with np.errstate(invalid="ignore"):
+            met["peak_u"] = np.fmax(met["peak_u"], np.max(np.abs(Yf[:, 0]), axis=1))
+    t4 = time.perf_counter()
+    sp = sensitivity_peaks(Km, batch, poles=poles, check=check)
+    t5 = time.perf_counter()
+    sa = np.max(poles.real, axis=1)
+    res = {
+        "stable": sa < 0,
+        "spectral_abscissa": sa,
+        **met,
+        **{k: sp[k] for k in ("S_peak", "S_freq", "T_peak", "T_freq")},
+    }
+    for k, v in zip(
+        ("build", "poles", "step", "fine", "sweep"), (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4), strict=True
+    ):
+        tm[k] = v
+    return res, sp["S_statespace_mismatch"], (Y if store else None), tm
+
+
+def default_workers() -> int:
+    """Threads used by :func:`monte_carlo` by default.
+
+    2 (on a machine with ≥ 2 CPUs) only if OpenBLAS is limited to one thread
+    (``OPENBLAS_NUM_THREADS=1`` or ``OMP_NUM_THREADS=1`` in the environment),
+    otherwise 1: the stacked matrix products call OpenBLAS, whose own threads
+    oversubscribe the cores when two chunks run at once, which measured
+    slower than one thread on the 2-core study machine.
+    """
+    one_blas = "1" in (os.environ.get("OPENBLAS_NUM_THREADS"), os.environ.get("OMP_NUM_THREADS"))
+    return max(1, min(2, os.cpu_count() or 1)) if one_blas else 1
+
+
+def monte_carlo(
+    K,
+    factors=None,
+    speed=None,
+    t_final: float = T_FINAL,
+    dt: float = DT,
+    fine_window=FINE_WINDOW,
+    store: bool = False,
+    chunk: int = 500,
+    progress=None,
+    check: bool = True,
+    workers: int | None = None,
+) -> MonteCarloResult:
+    """Batched step response, ‖S‖∞/‖T‖∞ and stability of N perturbed loops.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction or Design
+        Controller, u = K (r − z).
+    factors : array (N, 3) or list of dicts, optional
+        Perturbations (e.g. :func:`auvlib.uncertain.uncertainty.sample_factors`); ``None``
+        is the nominal plant only.
+    speed : float, optional
+        Forward speed U (m/s).
+    t_final, dt : float
+        Step-response grid (default 0–30 s in 0.01 s steps, Figs 3–5).
+    fine_window : (float, int) or None
+        Window (s) and number of steps of the fine grid on which the initial
+        fin-command peak is also searched; ``None`` to skip.
+    store : bool
+        Keep the trajectories ``z, θ, u`` (N × T × 3 floats: use for tens or
+        hundreds of samples, e.g. the 20 of Fig. 3).
+    chunk : int
+        Samples processed together (bounds memory: chunk·3·T floats).
+    progress : callable, optional
+        ``progress(done, total)`` after each chunk (called from the calling thread).
+    check : bool
+        Cross-check ‖S‖∞ against a state-space solve (see :func:`sensitivity_peaks`).
+    workers : int, optional
+        Threads working on chunks concurrently (numpy releases the GIL in the
+        heavy kernels); default :func:`default_workers`.  Results do not
+        depend on it (nor on ``chunk``: every kernel works sample by sample).
+
+    Returns
+    -------
+    MonteCarloResult
+    """
+    Km = prepare_controller(K)
+    f = np.atleast_2d(as_factor_array(factors))
+    N = f.shape[0]
+    t = step_time_grid(t_final, dt)
+    chunk = max(1, int(chunk))
+    workers = default_workers() if workers is None else max(1, int(workers))
+    cols = {c: np.empty(N) for c in METRIC_COLUMNS}
+    cols["stable"] = np.empty(N, bool)
+    traj = {k: np.empty((N, t.size)) for k in OUTPUTS} if store else None
+    timings = {"build": 0.0, "poles": 0.0, "step": 0.0, "fine": 0.0, "sweep": 0.0}
+    mismatch = 0.0
+    slices = [slice(s0, min(N, s0 + chunk)) for s0 in range(0, N, chunk)]
+    t_start = time.perf_counter()
+
+    def run(sl):
+        return sl, _analyse_chunk(Km, f[sl], speed, t, dt, fine_window, check, store)
+
+    def collect(sl, out, done):
+        nonlocal mismatch
+        res, mm, Y, tm = out
+        if np.isfinite(mm):
+            mismatch = max(mismatch, mm)
+        for k, v in res.items():
+            cols[k][sl] = v
+        if store:
+            for i, k in enumerate(OUTPUTS):
+                traj[k][sl] = Y[:, i]
+        for k, v in tm.items():
+            timings[k] += v
+        if progress is not None:
+            progress(done, N)
+
+    done = 0
+    if workers == 1 or len(slices) == 1:
+        for sl in slices:
+            _, out = run(sl)
+            done += sl.stop - sl.start
+            collect(sl, out, done)
+    else:
+        with ThreadPoolExecutor(max_workers=workers) as ex:
+            futures = [ex.submit(run, sl) for sl in slices]
+            for fut in as_completed(futures):
+                sl, out = fut.result()
+                done += sl.stop - sl.start
+                collect(sl, out, done)
+    frame = pd.DataFrame({**{n: f[:, i] for i, n in enumerate(PARAMETER_NAMES)}, **cols})
+    info = {
+        "timings": timings,
+        "wall_time": time.perf_counter() - t_start,
+        "workers": workers,
+        "S_statespace_mismatch": mismatch if check else float("nan"),
+        "controller_states": Km.nstates,
+        "dt": float(dt),
+        "t_final": float(t_final),
+        "fine_window": fine_window,
+    }
+    return MonteCarloResult(f, frame, t, traj, info)
+
+
+__all__ = [
+    "ControllerModel",
+    "prepare_controller",
+    "ClosedLoopBatch",
+    "closed_loop_batch",
+    "batch_poles",
+    "step_time_grid",
+    "step_outputs",
+    "sensitivity_peaks",
+    "MonteCarloResult",
+    "monte_carlo",
+    "batched_expm",
+    "default_workers",
+    "OUTPUTS",
+    "METRIC_COLUMNS",
+    "T_FINAL",
+    "DT",
+]
