@@ -140,6 +140,7 @@ test: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
 
 lint-check: $(VENV_STAMP)
 	$(BIN)/ruff check $(LINT_DIRS)
+	$(BIN)/lint-imports --no-cache
 
 unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
@@ -201,6 +202,7 @@ sysdeps-test:
 lint: $(VENV_STAMP)
 	$(BIN)/ruff check $(LINT_DIRS)
 	$(BIN)/ruff format --check $(LINT_DIRS)
+	$(BIN)/lint-imports --no-cache
 
 format: $(VENV_STAMP)
 	$(BIN)/ruff check --fix $(LINT_DIRS)

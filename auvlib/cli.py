@@ -380,7 +380,8 @@ def _run_simulate(a) -> int:
     if a.samples is not None:
         return _run_box(a)
     args = _check_simulate_args(a)
-    from .vehicle.autopilot import make_autopilot, plot_runs
+    from .book.figures import plot_runs
+    from .vehicle.autopilot import make_autopilot
     from .vehicle.remus import Remus100, simulate_depth_change, step_metrics
 
     veh = Remus100(speed=args["speed"], fin_limit_deg=args["fin_limit_deg"])

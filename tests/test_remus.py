@@ -7,12 +7,11 @@ import pytest
 
 from auvlib.base.errors import ParameterError
 from auvlib.base.params import table1_params
+from auvlib.study.remus_paper import compare_with_paper_plant, mdelta_evidence
 from auvlib.vehicle.remus import (
     Remus100,
-    compare_with_paper_plant,
     hard_over_bound,
     linearise,
-    mdelta_evidence,
     remus_data,
     remus_params,
     simulate_depth_change,

@@ -9,7 +9,7 @@ import pandas as pd
 import pytest
 
 from auvlib.base.params import paper_values
-from auvlib.book.tables import math_html, styled
+from auvlib.book.tables import math_html, styled, styled_report
 from auvlib.study import errata, reproduce
 from auvlib.study.study import paper_parameters
 
@@ -79,7 +79,7 @@ def test_direction_reversals_and_local_maxima():
 
 
 def test_styled_report_has_no_index_badges_and_links(report):
-    html = reproduce.styled_report(report).to_html()
+    html = styled_report(report).to_html()
     assert 'href="mixed_sensitivity.html#sec-gamma"' in html
     assert "#d4edda" in html and "#f8d7da" in html
     assert "row_heading" not in html  # no index column

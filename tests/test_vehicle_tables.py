@@ -1,6 +1,7 @@
 """Tables of the chapter Beyond the paper (auvlib.book.vehicle_tables)."""
 
 from auvlib.book import vehicle_tables
+from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle.remus import remus_data
 
 
@@ -23,7 +24,7 @@ def test_plant_comparison_has_the_four_speeds():
 
 def test_mdelta_table_reads_the_evidence():
     from auvlib.base.digits import shown
-    from auvlib.vehicle.remus import mdelta_evidence
+    from auvlib.study.remus_paper import mdelta_evidence
 
     e = mdelta_evidence()
     t = vehicle_tables.mdelta_table(e)
@@ -85,7 +86,7 @@ def test_run_tables_and_requirements_read_the_runs():
     assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than pid"] == "—"
     assert "meets its specification" in vehicle_tables.requirements_summary(v)
     # within the band of its limit a verdict is undecided, beyond it ✘; the summary names what fails
-    band = vehicle_tables.verdict_band()
+    band = ap.verdict_band()
     edge = df.assign(**{"overshoot (%)": [5.0 * (1 + band / 2), 0.5]})
     assert vehicle_tables.requirements_table(vehicle_tables.requirement_verdicts(edge))["study"].iloc[0] == "undecided"
     bad = vehicle_tables.requirement_verdicts(df.assign(**{"overshoot (%)": [6.0, 0.5]}))
@@ -98,7 +99,7 @@ def test_run_tables_and_requirements_read_the_runs():
 
 
 def test_verdict_band():
-    from auvlib.book.vehicle_tables import verdict
+    from auvlib.base.verdict import verdict
 
     assert verdict(38.0, 40.0, 0.01) == "✔" and verdict(42.0, 40.0, 0.01) == "✘"
     assert verdict(40.3, 40.0, 0.01) == "undecided" and verdict(float("inf"), 40.0, 0.01) == "✘"

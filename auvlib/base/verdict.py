@@ -111,3 +111,22 @@ def frequency_factor(paper: float, measured: float) -> float:
         return float("nan")
     r = float(measured) / float(paper)
     return max(r, 1 / r) if r > 0 else float("nan")
+
+
+def verdict(value: float, limit: float, band: float) -> str:
+    """✔, ✘ or "undecided": ``value`` against the upper ``limit``, with a relative ``band``.
+
+    ✔ when ``value`` clears the limit by more than ``band·|limit|``, ✘ when it exceeds it by
+    more than that (an infinite value, a run that never settles, is ✘), "undecided" in
+    between: there a round-off difference between machines could flip the answer.
+
+    Examples
+    --------
+    >>> verdict(38.0, 40.0, 0.01), verdict(40.2, 40.0, 0.01), verdict(41.0, 40.0, 0.01)
+    ('✔', 'undecided', '✘')
+    """
+    if value is None:
+        return "undecided"
+    if math.isinf(limit) and limit > 0:
+        return "✔" if not math.isinf(value) else "undecided"
+    return {True: "✔", False: "✘", None: "undecided"}[below(value, limit, band * abs(limit))]

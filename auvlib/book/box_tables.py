@@ -20,7 +20,6 @@ __all__ = [
     "fraction_text",
     "montecarlo_table",
     "reversal_table",
-    "specification_verdicts",
     "worst_table",
 ]
 
@@ -267,43 +266,6 @@ def worst_table(outcomes):
                     "U": f"{r['speed'] * r['speed_factor']:.2f} m/s" if "speed_factor" in r else "",
                 }
             )
-    return pd.DataFrame(rows)
-
-
-def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99):
-    """Point by point whether ``kind`` meets the specification over the box: per case and requirement.
-
-    ✔ when, among the controllable random samples, the share of ✔ runs is at least ``fraction``
-    even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
-    below ``fraction`` even if every undecided run were ✔, or a corner is not ✔ (✘ or undecided:
-    the corners are a finite set that must each be shown to meet the limit); undecided otherwise.
-    """
-    from ..study.box_study import REQUIREMENTS
-
-    rows = []
-    g0 = outcomes[(outcomes["kind"] == kind) & ~outcomes["reversed"]]
-    for (U, step), g in g0.groupby(["speed", "step"], sort=False):
-        row = {"Case": f"{step:g} m at {U:g} m/s"}
-        for req in REQUIREMENTS:
-            s = g[(g["set"] == "sample") & (g[req] != "—")][req]
-            v = g[(g["set"] == "vertex") & (g[req] != "—")][req]
-            if s.empty and v.empty:
-                row[req] = "—"
-                continue
-            n = len(s)
-            yes, und = int((s == "✔").sum()), int((s == "undecided").sum())
-            low, high = (yes / n, (yes + und) / n) if n else (1.0, 1.0)
-            # every corner must clear the limit by the band: a corner inside the band (undecided) is
-            # not shown to meet it and counts as failing, so a corner that rounding moves between ✘ and
-            # undecided cannot move the case's verdict
-            corners_fail = bool((v != "✔").any())
-            if low >= fraction and not corners_fail:
-                row[req] = "✔"
-            elif high < fraction or corners_fail:
-                row[req] = "✘"
-            else:
-                row[req] = "undecided"
-        rows.append(row)
     return pd.DataFrame(rows)
 
 

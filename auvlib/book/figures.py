@@ -1088,3 +1088,22 @@ def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = 
         fig.suptitle(title)
     _legend_below(fig, axes)
     return fig
+
+
+def plot_runs(runs: dict, path=None):
+    """Depth, pitch, fin angle and fin rate of runs (:func:`vehicle_runs_figure`).
+
+    ``runs`` maps a label to a :class:`auvlib.vehicle.remus.DepthRun`; with ``path`` the figure is
+    written there (PNG, Agg backend) and closed.
+    """
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig = vehicle_runs_figure(runs)
+    if path is not None:
+        fig.savefig(path)
+        plt.close(fig)
+    return fig

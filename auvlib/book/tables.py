@@ -10,6 +10,8 @@ from __future__ import annotations
 import hashlib
 import re
 
+from auvlib.base.verdict import BADGE_COLOURS
+
 _INLINE_MATH = re.compile(r"\$([^$]+)\$")
 
 
@@ -63,3 +65,17 @@ def styled(table, formats: dict | None = None, wrap: tuple | None = None):
     if nowrap:
         style = style.set_properties(subset=nowrap, **{"white-space": "nowrap"})
     return style.set_table_attributes('class="study-table"')
+
+
+def styled_report(table):
+    """Style :func:`report_table` for HTML: no index, status badges, links to the sections."""
+    from ..book.tables import styled
+
+    links = [f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]]
+    shown_table = table.assign(**{"Computed in": links})
+    if "Where" in shown_table:  # the paper's place under the claim, to keep the table narrow
+        shown_table["Claim"] = [
+            f'{c}<br><span style="font-size: 85%; color: #555">{w}</span>'
+            for c, w in zip(shown_table["Claim"], shown_table.pop("Where"), strict=True)
+        ]
+    return styled(shown_table).map(lambda s: f"background-color: {BADGE_COLOURS[s[0]]}", subset=["Status"])

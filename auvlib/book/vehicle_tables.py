@@ -13,7 +13,8 @@ import re
 import pandas as pd
 
 from ..base.digits import shown
-from ..base.verdict import below
+from ..base.verdict import verdict
+from ..vehicle.autopilot import verdict_band
 
 _TEX = {
     "Iyy": "I_{yy}",
@@ -120,7 +121,7 @@ def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 
     roots : pandas.DataFrame
         Poles and zeros of z/δs of both models.
     """
-    from ..vehicle.remus import compare_with_paper_plant
+    from ..study.remus_paper import compare_with_paper_plant
 
     df = compare_with_paper_plant(speeds, fin_limit_deg=fin_limit_deg)
 
@@ -320,32 +321,6 @@ def requirements() -> dict:
     from ..vehicle.autopilot import autopilot_data
 
     return autopilot_data()["requirements"]
-
-
-def verdict_band() -> float:
-    """Relative band within which a requirement verdict is undecided (``data/autopilot.json``)."""
-    from ..vehicle.autopilot import autopilot_data
-
-    return float(autopilot_data()["verdict_band"]["relative"])
-
-
-def verdict(value: float, limit: float, band: float) -> str:
-    """✔, ✘ or "undecided": ``value`` against the upper ``limit``, with a relative ``band``.
-
-    ✔ when ``value`` clears the limit by more than ``band·|limit|``, ✘ when it exceeds it by
-    more than that (an infinite value, a run that never settles, is ✘), "undecided" in
-    between: there a round-off difference between machines could flip the answer.
-
-    Examples
-    --------
-    >>> verdict(38.0, 40.0, 0.01), verdict(40.2, 40.0, 0.01), verdict(41.0, 40.0, 0.01)
-    ('✔', 'undecided', '✘')
-    """
-    if value is None:
-        return "undecided"
-    if math.isinf(limit) and limit > 0:
-        return "✔" if not math.isinf(value) else "undecided"
-    return {True: "✔", False: "✘", None: "undecided"}[below(value, limit, band * abs(limit))]
 
 
 def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid"):

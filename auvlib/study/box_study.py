@@ -31,6 +31,7 @@ import os
 from functools import cache
 
 import numpy as np
+import pandas as pd
 
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
@@ -38,6 +39,7 @@ from ..base.validate import check_count
 
 __all__ = [
     "REQUIREMENTS",
+    "specification_verdicts",
     "box_summary",
     "montecarlo_config",
     "no_trim_within_limits",
@@ -268,7 +270,7 @@ def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
     """Whether no depth-hold trim (:func:`auvlib.vehicle.remus.depth_hold_trim`, in degrees) lies within the fin
     limit of the Monte Carlo and the pitch requirement, with the verdict band: a trim beyond a limit by
     more than the band, or none at all (NaN), cannot be held by any controller."""
-    from ..book.vehicle_tables import verdict_band
+    from ..vehicle.autopilot import verdict_band
 
     band = verdict_band()
     fin, pitch = np.abs(np.asarray(hold_fin_deg, float)), np.abs(np.asarray(hold_pitch_deg, float))
@@ -279,7 +281,7 @@ def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
 
 def _verdict(values, limits, band: float) -> np.ndarray:
     """✔ / ✘ / undecided per run (:func:`auvlib.book.vehicle_tables.verdict`), vectorised over runs."""
-    from ..book.vehicle_tables import verdict
+    from ..base.verdict import verdict
 
     return np.array([verdict(float(v), float(lim), band) for v, lim in zip(values, limits, strict=True)], dtype=object)
 
@@ -293,7 +295,8 @@ def requirement_outcomes(runs):
     """
     import pandas as pd
 
-    from ..book.vehicle_tables import verdict, verdict_band
+    from ..base.verdict import verdict
+    from ..vehicle.autopilot import verdict_band
 
     spec = _requirements()
     band = verdict_band()
@@ -473,7 +476,6 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
 
 def box_json(outcomes, args: dict | None = None) -> dict:
     """The object ``simulate --samples --json`` prints: per autopilot and case, the fractions and worst cases."""
-    from ..book.box_tables import specification_verdicts
 
     summary = box_summary(outcomes)
     cases = []
@@ -504,3 +506,40 @@ def box_json(outcomes, args: dict | None = None) -> dict:
         verdicts = specification_verdicts(outcomes, "study")
         out["study_meets_specification"] = verdicts.to_dict(orient="records")
     return out
+
+
+def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99):
+    """Point by point whether ``kind`` meets the specification over the box: per case and requirement.
+
+    ✔ when, among the controllable random samples, the share of ✔ runs is at least ``fraction``
+    even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
+    below ``fraction`` even if every undecided run were ✔, or a corner is not ✔ (✘ or undecided:
+    the corners are a finite set that must each be shown to meet the limit); undecided otherwise.
+    """
+    from ..study.box_study import REQUIREMENTS
+
+    rows = []
+    g0 = outcomes[(outcomes["kind"] == kind) & ~outcomes["reversed"]]
+    for (U, step), g in g0.groupby(["speed", "step"], sort=False):
+        row = {"Case": f"{step:g} m at {U:g} m/s"}
+        for req in REQUIREMENTS:
+            s = g[(g["set"] == "sample") & (g[req] != "—")][req]
+            v = g[(g["set"] == "vertex") & (g[req] != "—")][req]
+            if s.empty and v.empty:
+                row[req] = "—"
+                continue
+            n = len(s)
+            yes, und = int((s == "✔").sum()), int((s == "undecided").sum())
+            low, high = (yes / n, (yes + und) / n) if n else (1.0, 1.0)
+            # every corner must clear the limit by the band: a corner inside the band (undecided) is
+            # not shown to meet it and counts as failing, so a corner that rounding moves between ✘ and
+            # undecided cannot move the case's verdict
+            corners_fail = bool((v != "✔").any())
+            if low >= fraction and not corners_fail:
+                row[req] = "✔"
+            elif high < fraction or corners_fail:
+                row[req] = "✘"
+            else:
+                row[req] = "undecided"
+        rows.append(row)
+    return pd.DataFrame(rows)

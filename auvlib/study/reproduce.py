@@ -23,7 +23,7 @@ from functools import cache
 
 from ..base.digits import shown
 from ..base.params import _read_json, paper_values
-from ..base.verdict import BADGE_COLOURS, Status, below, both, frequency_factor, relative_difference, status_of
+from ..base.verdict import Status, below, both, frequency_factor, relative_difference, status_of
 from .study import StudyParameters
 
 # --------------------------------------------------------------------------- tolerances
@@ -1175,20 +1175,6 @@ def report_table(study: StudyParameters):
     import pandas as pd
 
     return pd.DataFrame([display_row(r) for r in rows_from_measurements(measurements(study))])
-
-
-def styled_report(table):
-    """Style :func:`report_table` for HTML: no index, status badges, links to the sections."""
-    from ..book.tables import styled
-
-    links = [f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]]
-    shown_table = table.assign(**{"Computed in": links})
-    if "Where" in shown_table:  # the paper's place under the claim, to keep the table narrow
-        shown_table["Claim"] = [
-            f'{c}<br><span style="font-size: 85%; color: #555">{w}</span>'
-            for c, w in zip(shown_table["Claim"], shown_table.pop("Where"), strict=True)
-        ]
-    return styled(shown_table).map(lambda s: f"background-color: {BADGE_COLOURS[s[0]]}", subset=["Status"])
 
 
 def explanations_from_rows(rows: list[dict]) -> str:

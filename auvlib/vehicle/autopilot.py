@@ -67,6 +67,7 @@ from dataclasses import dataclass, field, replace
 from functools import lru_cache
 
 import numpy as np
+import pandas as pd
 import scipy.linalg as la
 
 from ..base.errors import ParameterError
@@ -1612,27 +1613,6 @@ def make_autopilot(
 # --------------------------------------------------------------------------- plots
 
 
-def plot_runs(runs: dict, path=None):
-    """Depth, pitch, fin angle and fin rate of runs (:func:`auvlib.book.figures.vehicle_runs_figure`).
-
-    ``runs`` maps a label to a :class:`auvlib.vehicle.remus.DepthRun`; with ``path`` the figure is
-    written there (PNG, Agg backend) and closed.
-    """
-    import matplotlib
-
-    if path is not None:
-        matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    from ..book.figures import vehicle_runs_figure
-
-    fig = vehicle_runs_figure(runs)
-    if path is not None:
-        fig.savefig(path)
-        plt.close(fig)
-    return fig
-
-
 # --------------------------------------------------------------------------- tables for the chapter
 
 
@@ -1707,7 +1687,6 @@ def compare_autopilots(kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps
     of the step; the hard-over bound is :func:`auvlib.vehicle.remus.hard_over_bound`, the settling
     time no controller with the same fin can beat).
     """
-    import pandas as pd
 
     rows = []
     for U in speeds:
@@ -1724,7 +1703,6 @@ def disturbance_table(kinds=("study", "pid", "paper"), speeds=(1.0, 2.5), moment
     ``steady-state error (cm)`` is the mean of r − z over the last 30 s of a 300-s run with a
     ``step``-m depth change (the disturbance acts during the manoeuvre and after it).
     """
-    import pandas as pd
 
     rows = []
     for U in speeds:
@@ -1749,7 +1727,6 @@ def disturbance_table(kinds=("study", "pid", "paper"), speeds=(1.0, 2.5), moment
 
 def noise_table(kinds=("study", "pid", "paper"), speeds=(1.0, 2.5), sd=0.01, duration=120.0, seed=1):
     """Fin activity caused by white depth-sensor noise of standard deviation ``sd`` (m), holding depth."""
-    import pandas as pd
 
     rows = []
     for U in speeds:
@@ -1797,7 +1774,6 @@ def sample_time_table(dt: float = 0.005, speeds=(1.0, 2.5)):
     1 rad/s and up to 10 rad/s (the loops cross over at 0.1–3 rad/s), and where the Tustin
     map sends the fastest pole (negative: a sign-alternating mode at 200 Hz).
     """
-    import pandas as pd
 
     rows = []
     lo, hi = np.logspace(-3, 0, 60), np.logspace(-3, 1, 80)
@@ -1847,7 +1823,6 @@ def robust_stability_table(speeds=(1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 3.
     models (negative: all stable), the smallest fin-loop phase margin and the largest
     input-sensitivity peak; plus the verification of both syntheses.
     """
-    import pandas as pd
 
     rows = []
     for U in speeds:
@@ -1878,7 +1853,6 @@ def robust_stability_table(speeds=(1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 3.0, 3.
 
 def robust_nonlinear_table(speeds=(1.0, 2.5), step=10.0, kinds=("study",)):
     """Nonlinear runs at the nominal point and the 8 box vertices: worst metrics per speed (DataFrame)."""
-    import pandas as pd
 
     remus = _remus()
     rows = []
@@ -1922,3 +1896,10 @@ def depth_error_loop_check(K, speed: float, servo_tau: float = 0.1) -> dict:
         "stable": bool(np.max(ev.real) < 0),
         "peak_fin_per_m_rad": float(np.nanmax(np.abs(u))) if np.all(np.isfinite(u)) else math.inf,
     }
+
+
+def verdict_band() -> float:
+    """Relative band within which a requirement verdict is undecided (``data/autopilot.json``)."""
+    from ..vehicle.autopilot import autopilot_data
+
+    return float(autopilot_data()["verdict_band"]["relative"])

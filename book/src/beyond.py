@@ -15,6 +15,7 @@ from IPython.display import Markdown
 from auvlib.control import analysis, simulate
 from auvlib.vehicle import autopilot, remus
 from auvlib.book import figures, vehicle_tables
+from auvlib.study import remus_paper
 from auvlib.study.better import better_design, disturbance_design, prefiltered_step
 from auvlib.base.digits import shown
 from auvlib.study.reproduce import core_results
@@ -285,7 +286,7 @@ styled(roots)
 # <sec-errata>` of the reproduction report). Which one is the slip? The REMUS 100 gives evidence:
 
 # %%
-evidence = remus.mdelta_evidence()
+evidence = remus_paper.mdelta_evidence()
 styled(vehicle_tables.mdelta_table(evidence))
 
 # %% tags=hide-input

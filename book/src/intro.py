@@ -21,7 +21,8 @@
 # with a row for every claim of Section 6 and the errata, is the {doc}`reproduction report <reproduction>`:
 
 # %% tags=hide-input
-from auvlib.study.reproduce import headline_table, styled_report
+from auvlib.study.reproduce import headline_table
+from auvlib.book.tables import styled_report
 from auvlib.study.study import paper_parameters
 
 styled_report(headline_table(paper_parameters()))

@@ -239,7 +239,7 @@ styled(box_tables.montecarlo_table(summary, part=2))
 # is not shown to meet it (a corner inside the 1 % band counts as failing):
 
 # %%
-verdicts = box_tables.specification_verdicts(outcomes, "study")
+verdicts = box_study.specification_verdicts(outcomes, "study")
 styled(verdicts)
 
 # %% tags=hide-input
@@ -249,7 +249,7 @@ Markdown(box_tables.binding_text(verdicts, summary))
 # The same for the `robust` autopilot, the design for the box:
 
 # %%
-robust_verdicts = box_tables.specification_verdicts(outcomes, "robust")
+robust_verdicts = box_study.specification_verdicts(outcomes, "robust")
 styled(robust_verdicts)
 
 # %% tags=hide-input
