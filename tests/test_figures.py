@@ -20,9 +20,11 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
-from auvlib import analysis, figures, robust  # noqa: E402
 from auvlib.base.model import depth_plane_ss  # noqa: E402
+from auvlib.book import figures  # noqa: E402
+from auvlib.control import analysis  # noqa: E402
 from auvlib.control.simulate import simulate_loop  # noqa: E402
+from auvlib.uncertain import robust  # noqa: E402
 from auvlib.uncertain.uncertainty import sample_factors, vertex_factors  # noqa: E402
 
 #: Width (CSS px) of a cell output in the book's content column at a 1280-px viewport.
