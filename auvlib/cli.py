@@ -382,7 +382,8 @@ def _run_simulate(a) -> int:
     args = _check_simulate_args(a)
     from .book.figures import plot_runs
     from .vehicle.autopilot import make_autopilot
-    from .vehicle.remus import Remus100, simulate_depth_change, step_metrics
+    from .vehicle.depth_run import simulate_depth_change, step_metrics
+    from .vehicle.remus import Remus100
 
     veh = Remus100(speed=args["speed"], fin_limit_deg=args["fin_limit_deg"])
     ap = make_autopilot(

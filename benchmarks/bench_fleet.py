@@ -45,8 +45,9 @@ import numba  # noqa: E402
 import numpy as np  # noqa: E402
 
 from auvlib.vehicle.autopilot import make_autopilot  # noqa: E402
+from auvlib.vehicle.depth_run import simulate_depth_change, step_metrics  # noqa: E402
 from auvlib.vehicle.fleet import METRIC_KEYS, matches_numpy_products, simulate_fleet  # noqa: E402
-from auvlib.vehicle.remus import Remus100, remus_params, simulate_depth_change, step_metrics  # noqa: E402
+from auvlib.vehicle.remus import Remus100, remus_params  # noqa: E402
 
 if a.threads:
     numba.set_num_threads(a.threads)

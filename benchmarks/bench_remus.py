@@ -9,7 +9,8 @@ import argparse
 import statistics
 import time
 
-from auvlib.vehicle.remus import Remus100, simulate_depth_change, step_metrics
+from auvlib.vehicle.depth_run import simulate_depth_change, step_metrics
+from auvlib.vehicle.remus import Remus100
 
 
 class PD:

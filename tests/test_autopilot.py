@@ -6,7 +6,9 @@ import numpy as np
 import pytest
 
 from auvlib.base.errors import ParameterError
+from auvlib.study import autopilot_study
 from auvlib.vehicle import autopilot as ap
+from auvlib.vehicle import cascade, controllers, specification
 
 
 @pytest.fixture(scope="module")
@@ -31,14 +33,14 @@ def test_study_design_is_verified(U):
         assert v.hinf_norm <= des.gamma * (1 + 1e-3)
     assert d.cascade["stable"] and d.cascade["spectral_abscissa"] < -0.05
     assert d.linear_checks_passed
-    lo, hi = ap.specified_speed_range()
+    lo, hi = specification.specified_speed_range()
     assert d.verified == (lo <= U <= hi)
     # scheduled: the rate damper and the weights follow U
     assert d.kq == pytest.approx(3.0 / U)
 
 
 def test_study_robust_stability_over_the_box():
-    t = ap.robust_stability_table(speeds=(1.0, 1.5, 2.0, 2.5, 3.0, 4.0))
+    t = autopilot_study.robust_stability_table(speeds=(1.0, 1.5, 2.0, 2.5, 3.0, 4.0))
     assert t["all 9 models stable"].all()
     assert t["syntheses verified"].all()
     assert (t["worst spectral abscissa over vertices (1/s)"] < -0.05).all()
@@ -49,7 +51,7 @@ def test_study_robust_stability_over_the_box():
 
 
 def test_box_vertices_are_the_paper_box():
-    v = ap.box_vertices()
+    v = autopilot_study.box_vertices()
     assert len(v) == 8
     f = np.array([[d["Mdelta"], d["Mqdot"], d["Mtheta"]] for d in v])
     assert sorted(set(np.round(f[:, 0], 6))) == [0.8, 1.2]
@@ -59,7 +61,7 @@ def test_box_vertices_are_the_paper_box():
 
 def test_pid_gains_place_the_inner_poles():
     g = ap.pid_gains(1.5)
-    ev = ap.pid_inner_poles(1.5, g.kp, g.kd, g.ki)
+    ev = cascade.pid_inner_poles(1.5, g.kp, g.kd, g.ki)
     wn, z = 1.5, 0.8
     target = complex(-z * wn, wn * math.sqrt(1 - z * z))
     assert np.min(np.abs(ev - target)) < 0.01
@@ -78,19 +80,19 @@ def test_tustin_and_zoh_against_the_continuous_controller():
     w = np.logspace(-3, 0, 40)
     d = ap.study_design(1.0)
     for K in (d.inner.K, d.outer.K):
-        assert ap.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "tustin", w).max() < 1e-4
-        assert ap.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "zoh", w).max() < 0.01
+        assert controllers.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "tustin", w).max() < 1e-4
+        assert controllers.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "zoh", w).max() < 0.01
     Kp = ap.paper_controller()
     # the paper's controller: Tustin is exact to 1e-5 at low frequency, ZOH at 200 Hz is 50 % off,
     # because its -876 rad/s pole (|p| dt = 4.4) carries a large residue that cancels at low frequency
-    assert ap.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "tustin", w).max() < 1e-5
-    assert ap.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "zoh", w).max() > 0.3
-    assert ap.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 2e-4, "zoh", w).max() < 0.05
-    assert ap.required_sample_time(Kp.A) < 3e-4 < 0.005 < ap.required_sample_time(d.inner.K.A)
+    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "tustin", w).max() < 1e-5
+    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "zoh", w).max() > 0.3
+    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 2e-4, "zoh", w).max() < 0.05
+    assert controllers.required_sample_time(Kp.A) < 3e-4 < 0.005 < controllers.required_sample_time(d.inner.K.A)
 
 
 def test_sample_time_table():
-    t = ap.sample_time_table()
+    t = autopilot_study.sample_time_table()
     paper = t.iloc[0]
     assert paper["fastest pole |p| (rad/s)"] == pytest.approx(875.8, rel=1e-3)
     assert paper["Tustin image of fastest pole"] < 0  # sign-alternating mode at 200 Hz
@@ -107,12 +109,13 @@ def test_split_slow_modes_keeps_the_transfer_function():
     d = ap.study_design(1.0)
     K = d.outer.K
     A, B, C = (np.asarray(M, float) for M in (K.A, K.B, K.C))
-    A2, B2, C2, k = ap.split_slow_modes(A, B, C, 0.05)
+    A2, B2, C2, k = controllers.split_slow_modes(A, B, C, 0.05)
     assert k == 1 and np.allclose(A2[:k, k:], 0) and np.allclose(A2[k:, :k], 0)
     w = np.logspace(-3, 1, 20)
     D = np.asarray(K.D, float)
     assert np.allclose(
-        ap.continuous_frequency_response(A2, B2, C2, D, w), ap.continuous_frequency_response(A, B, C, D, w)
+        controllers.continuous_frequency_response(A2, B2, C2, D, w),
+        controllers.continuous_frequency_response(A, B, C, D, w),
     )
 
 
@@ -121,12 +124,12 @@ def test_split_slow_modes_keeps_the_transfer_function():
 
 def test_conditional_integration_holds_an_integrator_in_saturation():
     # K = 1/s + 1 with the output clipped: the integrator must not grow while the clip is active
-    c = ap.DiscreteController([[0.0]], [[1.0]], [[1.0]], [[1.0]], 0.01, "tustin", "conditional", 0.3)
+    c = controllers.DiscreteController([[0.0]], [[1.0]], [[1.0]], [[1.0]], 0.01, "tustin", "conditional", 0.3)
     for _ in range(1000):
         u = c.output(5.0)
         c.update(min(u, 1.0))
     assert c.x[0] < 0.06  # held; without anti-windup it would be 50
-    raw = ap.DiscreteController([[0.0]], [[1.0]], [[1.0]], [[1.0]], 0.01, "tustin", None)
+    raw = controllers.DiscreteController([[0.0]], [[1.0]], [[1.0]], [[1.0]], 0.01, "tustin", None)
     for _ in range(1000):
         raw.output(5.0)
         raw.update(1.0)
@@ -150,7 +153,7 @@ def test_no_windup_on_the_nonlinear_vehicle(runs):
 
 
 def _settling_limit(U, step):
-    spec = ap.autopilot_data()["requirements"]
+    spec = specification.autopilot_data()["requirements"]
     return next((x["limit_s"] for x in spec["settling_limits_s"] if (x["speed_m_s"], x["step_m"]) == (U, step)), None)
 
 
@@ -161,8 +164,8 @@ DESIGN_MARGIN = 0.9
 @pytest.mark.parametrize("U, step", [(1.0, 10.0), (2.5, 10.0), (1.0, 1.0), (2.5, 1.0)])
 def test_study_meets_the_specification(runs, U, step):
     # every limit of data/autopilot.json with 10 % margin, and earlier than the PID run of this session
-    spec = ap.autopilot_data()["requirements"]
-    band = ap.autopilot_data()["verdict_band"]["relative"]
+    spec = specification.autopilot_data()["requirements"]
+    band = specification.autopilot_data()["verdict_band"]["relative"]
     _, m = runs["study", U, step]
     _, mp = runs["pid", U, step]
     assert not m["diverged"]
@@ -202,9 +205,9 @@ def test_paper_controller_fails_on_the_vehicle(runs, U):
 @pytest.mark.parametrize("U", [1.5, 2.0, 3.0])
 def test_study_no_later_than_pid_between_and_above(U):
     # inside the specified speed range: the limits with 10 % margin, and earlier than the PID by the band
-    spec = ap.autopilot_data()["requirements"]
-    band = ap.autopilot_data()["verdict_band"]["relative"]
-    lo, hi = ap.specified_speed_range()
+    spec = specification.autopilot_data()["requirements"]
+    band = specification.autopilot_data()["verdict_band"]["relative"]
+    lo, hi = specification.specified_speed_range()
     assert lo <= U <= hi
     for st in (1.0, 10.0):
         _, m = ap.run_autopilot("study", speed=U, step=st)
@@ -217,11 +220,11 @@ def test_study_no_later_than_pid_between_and_above(U):
 def test_study_at_4_m_s_is_outside_the_specified_range():
     # the limit of the design: at 4 m/s every linear check passes, but the 10 m dive overshoots and
     # pitches beyond 30°, so 4 m/s lies outside the stated range and the design is not called verified
-    spec = ap.autopilot_data()["requirements"]
+    spec = specification.autopilot_data()["requirements"]
     _, m = ap.run_autopilot("study", speed=4.0, step=10.0)
     assert not m["diverged"]
     assert 100.0 * m["overshoot"] > spec["max_overshoot_pct"] or m["max_pitch_deg"] > spec["max_pitch_deg"]
-    lo, hi = ap.specified_speed_range()
+    lo, hi = specification.specified_speed_range()
     assert not lo <= 4.0 <= hi
     d = ap.study_design(4.0)
     assert d.linear_checks_passed and not d.within_specified_speed_range and not d.verified
@@ -231,7 +234,7 @@ def test_study_at_4_m_s_is_outside_the_specified_range():
 
 
 def test_disturbance_rejection():
-    spec = ap.autopilot_data()["requirements"]
+    spec = specification.autopilot_data()["requirements"]
     for U in (1.0, 2.5):
         res, m = ap.run_autopilot("study", speed=U, step=10.0, disturbance=1.0)
         # the 1 cm requirement with 10 % margin, in m
@@ -242,14 +245,14 @@ def test_disturbance_rejection():
 
 
 def test_noise_fin_rms():
-    t = ap.noise_table(kinds=("study",), speeds=(1.0,), sd=0.01, duration=60.0)
+    t = autopilot_study.noise_table(kinds=("study",), speeds=(1.0,), sd=0.01, duration=60.0)
     row = t.iloc[0]
     assert 0.01 < row["fin RMS (deg)"] < 1.0
     assert row["depth RMS (cm)"] < 1.0 and not row["diverged"]
 
 
 def test_vertex_runs_stay_within_the_specification():
-    t = ap.robust_nonlinear_table(speeds=(1.0,), step=10.0)
+    t = autopilot_study.robust_nonlinear_table(speeds=(1.0,), step=10.0)
     row = t.iloc[0]
     assert not row["any diverged"]
     assert row["worst max |θ| (deg)"] <= 30.0
@@ -257,7 +260,7 @@ def test_vertex_runs_stay_within_the_specification():
 
 
 def test_compare_autopilots_table():
-    t = ap.compare_autopilots(kinds=("pid",), speeds=(2.5,), steps=(1.0,), duration=100.0)
+    t = autopilot_study.compare_autopilots(kinds=("pid",), speeds=(2.5,), steps=(1.0,), duration=100.0)
     assert list(t.columns[:3]) == ["autopilot", "speed U (m/s)", "step (m)"]
     assert "hard-over bound (s)" in t.columns and t.index.tolist() == [0]
 
@@ -303,12 +306,12 @@ def test_design_and_file_autopilots_run(tmp_path):
 
 def test_why_the_paper_controller_fails():
     K = ap.paper_controller()
-    c1 = ap.depth_error_loop_check(K, 1.0)
+    c1 = cascade.depth_error_loop_check(K, 1.0)
     # small-signal loop stable at 1 m/s, but it commands ~600 rad of fin per metre of step:
     # the 15° fin saturates from 0.4 mm of error on
     assert c1["stable"] and c1["peak_fin_per_m_rad"] > 300
     # at 2.5 m/s (fin lift ∝ U², Munk moment ∝ U²) the small-signal loop is unstable
-    assert not ap.depth_error_loop_check(K, 2.5)["stable"]
+    assert not cascade.depth_error_loop_check(K, 2.5)["stable"]
     # no integral action: a zero at -1e-4 rad/s makes K a differentiator below 1 rad/s
     import control as ct
 
@@ -316,7 +319,8 @@ def test_why_the_paper_controller_fails():
 
 
 def test_the_same_controllers_wind_up_without_anti_windup():
-    from auvlib.vehicle.remus import Remus100, simulate_depth_change, step_metrics
+    from auvlib.vehicle.depth_run import simulate_depth_change, step_metrics
+    from auvlib.vehicle.remus import Remus100
 
     a = ap.make_autopilot("study", speed=1.0, anti_windup=False)
     m = step_metrics(simulate_depth_change(a, vehicle=Remus100(speed=1.0), step=10.0))

@@ -17,6 +17,7 @@ import auvlib.cli as cli
 import auvlib.control.synthesis
 import auvlib.vehicle.autopilot as ap
 from auvlib.base.errors import ParameterError
+from auvlib.vehicle import cascade, hinf_autopilot
 
 BAD_SPEEDS = [-1.0, 0.0, -0.0, 0.49, 4.01, 25.0, float("nan"), float("inf"), -float("inf"), 10**400, "fast", None]
 BAD_POSITIVE = [0.0, -0.005, float("nan"), float("inf"), "", None]
@@ -29,8 +30,8 @@ def no_design(monkeypatch):
     def reached(*args, **kwargs):
         raise AssertionError("a design ran before the arguments were checked")
 
-    monkeypatch.setattr(ap, "_pid_inner_tuning", reached)
-    monkeypatch.setattr(ap, "_study_design_cached", reached)
+    monkeypatch.setattr(cascade, "_pid_inner_tuning", reached)
+    monkeypatch.setattr(hinf_autopilot, "_study_design_cached", reached)
     monkeypatch.setattr(ap, "paper_controller", reached)
     monkeypatch.setattr(auvlib.control.synthesis, "hinf_design", reached)
 

@@ -17,7 +17,7 @@ import pytest
 from auvlib.base.errors import ParameterError
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import fleet, remus
+from auvlib.vehicle import depth_run, fleet, remus, remus_linear, specification
 from auvlib.vehicle.remus_box import remus_box
 
 SAMPLES = 6
@@ -46,13 +46,13 @@ def test_every_member_flown_once_per_case(runs):
 
 
 def test_a_run_is_the_one_by_one_simulation(runs):
-    """A random sample's metrics equal those of remus.simulate_depth_change on the same vehicle."""
+    """A random sample's metrics equal those of depth_run.simulate_depth_change on the same vehicle."""
     box = remus_box()
     s = box.samples(SAMPLES)[2]
     row = runs[(runs["kind"] == "study") & (runs["set"] == "sample") & (runs["index"] == 2) & (runs["step"] == 1.0)]
     v = box.vehicle(s, 1.0)
     a = ap.make_autopilot("study", speed=1.0)
-    m = remus.step_metrics(remus.simulate_depth_change(a, v, step=1.0, duration=150.0))
+    m = depth_run.step_metrics(depth_run.simulate_depth_change(a, v, step=1.0, duration=150.0))
     r = row.iloc[0]
     assert r["settling_lower_bound"] == pytest.approx(m["settling_lower_bound"], rel=1e-9)
     if not fleet.matches_numpy_products(a):
@@ -64,13 +64,13 @@ def test_a_run_is_the_one_by_one_simulation(runs):
     assert r["overshoot_frac"] == pytest.approx(m["overshoot"], abs=1e-9)
     assert r["max_pitch_deg"] == pytest.approx(m["max_pitch_deg"], abs=1e-7)
     assert abs(r["settling_time"] - m["settling_time"]) <= 0.005 + 1e-9
-    assert bool(r["reversed"]) == remus.control_reversed(v)
+    assert bool(r["reversed"]) == remus_linear.control_reversed(v)
 
 
 def test_outcomes_follow_the_limits(outcomes):
     """Every verdict recomputed from its value, limit and the band; limits as the specification says."""
-    spec = ap.autopilot_data()["requirements"]
-    band = ap.autopilot_data()["verdict_band"]["relative"]
+    spec = specification.autopilot_data()["requirements"]
+    band = specification.autopilot_data()["verdict_band"]["relative"]
     cfg = box_study.montecarlo_config()
     for r in outcomes.to_dict("records"):
         limit = max(box_study.settling_cap(r["step"], r["speed"]), cfg["bound_factor"] * r["settling_lower_bound"])

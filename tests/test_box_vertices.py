@@ -13,7 +13,7 @@ import pytest
 
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import remus
+from auvlib.vehicle import box_design, depth_run
 from auvlib.vehicle.remus_box import remus_box
 
 
@@ -28,7 +28,7 @@ def corners_1m_at_1p5():
 def test_robust_autopilot_meets_at_every_controllable_corner(corners_1m_at_1p5, requirement):
     """1 m at 1.5 m/s: every controllable corner meets the requirement with the band to spare."""
     g = corners_1m_at_1p5[corners_1m_at_1p5["kind"] == "robust"]
-    assert len(g) == len(ap.box_vehicles(1.5, "controllable"))
+    assert len(g) == len(box_design.box_vehicles(1.5, "controllable"))
     assert (g[requirement] == "✔").all(), g[g[requirement] != "✔"][["index", requirement]].head()
 
 
@@ -45,16 +45,16 @@ def test_study_autopilot_loses_a_linearly_unstable_corner_that_the_robust_one_ke
     robust autopilot, designed over the corners, settles there within it."""
     box = remus_box()
     d = ap.study_design(1.0)
-    corners = ap.box_vehicles(1.0, "controllable")
-    ab = ap.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
+    corners = box_design.box_vehicles(1.0, "controllable")
+    ab = box_design.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
     worst = corners[int(np.argmax(ab))]
     assert ab.max() > 0.01  # unstable with margin
     spec_cap = box_study.settling_cap(10.0, 1.0)
-    limit = max(spec_cap, 1.5 * remus.hard_over_bound(worst, 10.0))
+    limit = max(spec_cap, 1.5 * depth_run.hard_over_bound(worst, 10.0))
     results = {}
     for kind in ("study", "robust"):
         a = ap.make_autopilot(kind, speed=1.0)
-        results[kind] = remus.step_metrics(remus.simulate_depth_change(a, worst, step=10.0, duration=300.0))
+        results[kind] = depth_run.step_metrics(depth_run.simulate_depth_change(a, worst, step=10.0, duration=300.0))
     assert results["study"]["settling_time"] > 1.01 * limit
     assert results["robust"]["settling_time"] < 0.99 * limit
     assert box.check_sample(box.nominal())  # the box itself unchanged by the runs

@@ -42,7 +42,7 @@ def simulate(*args, timeout=120):
 
 @pytest.mark.parametrize("speed", ["1", "2.5"])
 def test_study_acceptance(speed):
-    from auvlib.vehicle.autopilot import autopilot_data
+    from auvlib.vehicle.specification import autopilot_data
 
     data = autopilot_data()
     spec, band = data["requirements"], data["verdict_band"]["relative"]
@@ -65,7 +65,7 @@ def test_study_acceptance(speed):
 
 
 def test_study_outside_the_specified_speed_range():
-    from auvlib.vehicle.autopilot import specified_speed_range
+    from auvlib.vehicle.specification import specified_speed_range
 
     lo, hi = specified_speed_range()
     assert hi < 4.0

@@ -26,6 +26,7 @@ from auvlib.control import analysis  # noqa: E402
 from auvlib.control.simulate import simulate_loop  # noqa: E402
 from auvlib.uncertain import robust  # noqa: E402
 from auvlib.uncertain.uncertainty import sample_factors, vertex_factors  # noqa: E402
+from auvlib.vehicle import depth_run
 
 #: Width (CSS px) of a cell output in the book's content column at a 1280-px viewport.
 CONTENT_PX = 688
@@ -363,7 +364,7 @@ def test_vehicle_runs_figure_draws_the_limits():
         def step(self, depth_ref, depth, pitch, pitch_rate):
             return math.radians(30.0)  # beyond the limit: clipped by the servo
 
-    run = remus.simulate_depth_change(Hold(), vehicle=remus.Remus100(1.0), step=1.0, duration=3.0)
+    run = depth_run.simulate_depth_change(Hold(), vehicle=remus.Remus100(1.0), step=1.0, duration=3.0)
     fig = figures.vehicle_runs_figure({"hold": run})
     axes = fig.axes
     assert len(axes) == 4

@@ -8,9 +8,11 @@ import pytest
 pytest.importorskip("numba")
 
 from auvlib.base.errors import ParameterError  # noqa: E402
-from auvlib.vehicle.autopilot import PIDAutopilot, make_autopilot  # noqa: E402
+from auvlib.vehicle.autopilot import make_autopilot
+from auvlib.vehicle.controllers import PIDAutopilot
+from auvlib.vehicle.depth_run import hard_over_bound, simulate_depth_change, step_metrics
 from auvlib.vehicle.fleet import METRIC_KEYS, hard_over_bounds, matches_numpy_products, simulate_fleet  # noqa: E402
-from auvlib.vehicle.remus import SETTLING_BAND, Remus100, hard_over_bound, simulate_depth_change, step_metrics  # noqa: E402
+from auvlib.vehicle.remus import SETTLING_BAND, Remus100
 
 #: Largest difference asserted between a batched run and its one-by-one run: depth (m), pitch and
 #: fin angle (rad), and every metric but the settling time, in its own unit.  The kernel repeats the
@@ -271,8 +273,8 @@ def test_fin_limit_after_band_counts_only_after_arrival():
 def test_robust_zone_release_is_the_one_by_one_run():
     """The box design's measured-closing test of the integrator zone, batched as one by one, on samples
     trimmed nose down beyond the kinematic test's threshold under the moment (where it releases the hold)."""
-    from auvlib.vehicle.remus import depth_hold_trim
     from auvlib.vehicle.remus_box import remus_box
+    from auvlib.vehicle.remus_linear import depth_hold_trim
 
     box = remus_box()
     vs = []

@@ -8,16 +8,9 @@ import pytest
 from auvlib.base.errors import ParameterError
 from auvlib.base.params import table1_params
 from auvlib.study.remus_paper import compare_with_paper_plant, mdelta_evidence
-from auvlib.vehicle.remus import (
-    Remus100,
-    hard_over_bound,
-    linearise,
-    remus_data,
-    remus_params,
-    simulate_depth_change,
-    steady_pitch,
-    step_metrics,
-)
+from auvlib.vehicle.depth_run import hard_over_bound, simulate_depth_change, step_metrics
+from auvlib.vehicle.remus import Remus100, remus_data, remus_params
+from auvlib.vehicle.remus_linear import linearise, steady_pitch
 
 
 class Const:
@@ -125,7 +118,7 @@ def test_open_loop_is_unstable_with_prestero_coefficients():
 
 
 def _small_step_mismatch(fin_deg, duration=5.0):
-    from auvlib.vehicle.remus import small_signal_check
+    from auvlib.vehicle.remus_linear import small_signal_check
 
     c = small_signal_check(fin_deg=fin_deg, speed=1.0, duration=duration)
     return c["depth_mismatch"], c["pitch_mismatch"]
@@ -359,7 +352,7 @@ def test_divergence_ends_the_run_cleanly():
 
 
 def test_small_signal_check_of_the_library_scales_with_the_step():
-    from auvlib.vehicle.remus import small_signal_check
+    from auvlib.vehicle.remus_linear import small_signal_check
 
     a, b = small_signal_check(0.01), small_signal_check(0.05)
     assert a["depth_mismatch"] <= 0.02 and a["pitch_mismatch"] <= 0.02

@@ -11,7 +11,7 @@ from auvlib.base.errors import ParameterError
 from auvlib.book import box_tables
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import remus
+from auvlib.vehicle import box_design, cascade, depth_run, remus, remus_linear, specification
 from auvlib.vehicle.remus_box import remus_box
 
 BOX = remus_box()
@@ -77,24 +77,24 @@ def test_depth_rate_per_fin_is_the_linearisation_s_steady_state():
     for s in [BOX.nominal(), *BOX.vertices()[::37]]:
         for U in (1.0, 2.5):
             v = BOX.vehicle(s, U)
-            lin = remus.linearise(v)
+            lin = remus_linear.linearise(v)
             A, B = np.asarray(lin.A), np.asarray(lin.B)
             keep = [0, 1, 3]  # w, q, θ (z does not feed back)
             x = np.linalg.solve(A[np.ix_(keep, keep)], -B[keep, 0])
-            assert remus.depth_rate_per_fin(v) == pytest.approx(x[0] - v.speed * x[2], rel=1e-9)
+            assert remus_linear.depth_rate_per_fin(v) == pytest.approx(x[0] - v.speed * x[2], rel=1e-9)
 
 
 def test_reversed_corners_exist_and_are_far_from_the_knife_edge():
     """Prestero's vehicle is not reversed, some corners at 1 m/s are, and every corner's hard-over
     descent (a large-signal run, where the cross-flow terms act) is no faster than the nominal's."""
-    assert not remus.control_reversed(1.0)
-    reversed_ = [s for s in BOX.vertices() if remus.control_reversed(BOX.vehicle(s, 1.0))]
+    assert not remus_linear.control_reversed(1.0)
+    reversed_ = [s for s in BOX.vertices() if remus_linear.control_reversed(BOX.vehicle(s, 1.0))]
     assert reversed_
     # far from the knife edge: no corner has |ż/δs| within 1 % of the nominal's of zero
-    gains = [abs(remus.depth_rate_per_fin(BOX.vehicle(s, 1.0))) for s in BOX.vertices()]
-    assert min(gains) > 0.01 * remus.depth_rate_per_fin(1.0)
-    nominal = remus.hard_over_bound(1.0, 10.0)
-    assert all(remus.hard_over_bound(BOX.vehicle(s, 1.0), 10.0) > nominal for s in reversed_[::16])
+    gains = [abs(remus_linear.depth_rate_per_fin(BOX.vehicle(s, 1.0))) for s in BOX.vertices()]
+    assert min(gains) > 0.01 * remus_linear.depth_rate_per_fin(1.0)
+    nominal = depth_run.hard_over_bound(1.0, 10.0)
+    assert all(depth_run.hard_over_bound(BOX.vehicle(s, 1.0), 10.0) > nominal for s in reversed_[::16])
 
 
 def test_multi_model_design_keeps_every_controllable_corner_stable():
@@ -102,8 +102,8 @@ def test_multi_model_design_keeps_every_controllable_corner_stable():
     here independently of the choice (eigenvalues of the closed loop on each corner's linearisation)."""
     d = ap.study_design(1.0, box=True)
     assert d.box_robust and d.verified
-    corners = ap.box_vehicles(1.0, "controllable")
-    ab = [ap.cascade_check(1.0, d.inner.K, d.outer.K, d.kq, vehicle=v)["spectral_abscissa"] for v in corners]
+    corners = box_design.box_vehicles(1.0, "controllable")
+    ab = [cascade.cascade_check(1.0, d.inner.K, d.outer.K, d.kq, vehicle=v)["spectral_abscissa"] for v in corners]
     assert max(ab) < -d.box_margin
     rate = None if d.pitch_ref_rate is None else math.degrees(d.pitch_ref_rate)
     chosen = [t for t in d.rate_gain_tried if t["kq"] == d.kq and t["pitch_ref_rate_deg_s"] == rate]
@@ -112,7 +112,7 @@ def test_multi_model_design_keeps_every_controllable_corner_stable():
     stable = [t for t in d.rate_gain_tried if t["worst_abscissa"] < -d.box_margin]
     # the rule of _box_design, recomputed from what it tried: the smallest peak among the scores
     # within the tie of the best
-    tie = ap.autopilot_data()["study"]["box_design"]["score_tie"]
+    tie = specification.autopilot_data()["study"]["box_design"]["score_tie"]
     best = min(t["score"] for t in stable)
     near = [t for t in stable if t["score"] <= best * (1 + tie) + tie]
     assert chosen in near
@@ -125,15 +125,15 @@ def test_nominal_study_design_is_not_box_robust():
     """The study autopilot tuned on Prestero's vehicle leaves controllable corners unstable at 1 m/s."""
     d = ap.study_design(1.0)
     assert not d.box_designed and d.verified
-    ab = ap.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
+    ab = box_design.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
     assert ab.max() > 0.01
 
 
 def test_reversed_corner_is_unstable_with_the_study_loop():
     """The proof's consequence, checked on one reversed corner: the cascade has a real unstable pole."""
     d = ap.study_design(1.0, box=True)
-    rev = [v for v in ap.box_vehicles(1.0) if remus.control_reversed(v)][0]
-    A = ap.cascade_closed_loop(1.0, d.inner.K, d.outer.K, d.kq, vehicle=rev)[0]
+    rev = [v for v in box_design.box_vehicles(1.0) if remus_linear.control_reversed(v)][0]
+    A = cascade.cascade_closed_loop(1.0, d.inner.K, d.outer.K, d.kq, vehicle=rev)[0]
     ev = np.linalg.eigvals(A)
     real_unstable = ev[(ev.real > 1e-6) & (np.abs(ev.imag) < 1e-9)]
     assert real_unstable.size >= 1
@@ -145,7 +145,7 @@ def test_depth_hold_trim_is_a_steady_state_of_the_model():
     for s in box.samples(20)[:20:4] + box.vertices()[::128]:
         for U in (1.0, 2.5):
             v = box.vehicle(s, U)
-            th, d = remus.depth_hold_trim(v, 1.0)
+            th, d = remus_linear.depth_hold_trim(v, 1.0)
             if math.isnan(th):
                 continue
             w = v.speed * math.tan(th)  # the sample flies at its own speed (speed_factor)
@@ -157,18 +157,18 @@ def test_depth_hold_trim_is_where_an_integrating_autopilot_ends():
     a vehicle whose trim needs more fin than the limit is not held (its depth error grows)."""
     box = remus_box()
     nominal = box.vehicle(box.nominal(), 1.0)
-    th, d = remus.depth_hold_trim(nominal, 1.0)
+    th, d = remus_linear.depth_hold_trim(nominal, 1.0)
     assert abs(math.degrees(d)) < 15.0
-    run = remus.simulate_depth_change(
+    run = depth_run.simulate_depth_change(
         ap.make_autopilot("pid", speed=1.0), nominal, step=0.0, duration=600.0, disturbance=1.0
     )
     assert run.fin[-1] == pytest.approx(d, abs=math.radians(0.05))
     assert run.pitch[-1] == pytest.approx(th, abs=math.radians(0.05))
     assert abs(run.depth[-1] - run.reference[-1]) < 1e-3
     weak = box.vehicle({**box.nominal(), "fin": 0.5, "munk": 0.0}, 1.0)
-    th_w, d_w = remus.depth_hold_trim(weak, 1.0)
+    th_w, d_w = remus_linear.depth_hold_trim(weak, 1.0)
     assert abs(math.degrees(d_w)) > 1.5 * 15.0  # far beyond the limit: no knife edge
-    run = remus.simulate_depth_change(
+    run = depth_run.simulate_depth_change(
         ap.make_autopilot("pid", speed=1.0), weak, step=0.0, duration=600.0, disturbance=1.0
     )
     assert abs(run.depth[-1] - run.reference[-1]) > 0.5
@@ -179,7 +179,7 @@ def test_no_trim_samples_are_counted_apart_from_the_steady_error_share():
     is counted in the summary, and does miss the 1 cm by far in its own run (the bound is right)."""
     runs = box_study.run_box_montecarlo(samples=40, kinds=("study",), speeds=[1.0], steps=[10.0], vertices=False)
     out = box_study.requirement_outcomes(runs)
-    band = ap.autopilot_data()["verdict_band"]["relative"]
+    band = specification.autopilot_data()["verdict_band"]["relative"]
     dist = runs[runs["disturbance"] != 0].set_index("index")
     expect = (dist["hold_fin_deg"].abs() > 15.0 * (1 + band)) | dist["hold_fin_deg"].isna()
     expect |= dist["hold_pitch_deg"].abs() > 30.0 * (1 + band)
@@ -202,13 +202,13 @@ def test_robust_autopilot_holds_the_depth_wherever_a_trim_exists():
     from auvlib.vehicle import fleet
 
     box = remus_box()
-    spec = ap.autopilot_data()["requirements"]
-    band = ap.autopilot_data()["verdict_band"]["relative"]
+    spec = specification.autopilot_data()["requirements"]
+    band = specification.autopilot_data()["verdict_band"]["relative"]
     vehicles = []
     for s in box.samples(80):
         v = box.vehicle(s, 1.0)
-        th, d = remus.depth_hold_trim(v, 1.0)
-        if not remus.control_reversed(v) and abs(math.degrees(d)) < 0.9 * 15.0:
+        th, d = remus_linear.depth_hold_trim(v, 1.0)
+        if not remus_linear.control_reversed(v) and abs(math.degrees(d)) < 0.9 * 15.0:
             vehicles.append(v)
     assert len(vehicles) > 30
     a = ap.make_autopilot("robust", speed=1.0)
@@ -221,7 +221,7 @@ def test_robust_depth_loop_dc_gain_holds_the_largest_trim_within_a_centimetre():
     """K(0) of the box design's depth loop is at least (30° in rad) / 1 cm at every scheduled speed."""
     import control as ct
 
-    need = math.radians(ap.autopilot_data()["requirements"]["max_pitch_deg"]) / 0.01
+    need = math.radians(specification.autopilot_data()["requirements"]["max_pitch_deg"]) / 0.01
     for U in (1.0, 1.5, 2.0, 2.5):
         d = ap.study_design(U, box=True)
         assert abs(float(ct.dcgain(d.outer.K))) > need
@@ -235,19 +235,19 @@ def test_design_set_is_nominal_corners_and_its_own_samples():
     import itertools
 
     box = remus_box()
-    ds = ap.autopilot_data()["study"]["box_design"]["design_set"]
+    ds = specification.autopilot_data()["study"]["box_design"]["design_set"]
     names = ds["parameters"]
     for U in (1.0, 2.5):
-        vs = ap.box_design_vehicles(U)
+        vs = box_design.box_design_vehicles(U)
         assert vs[0].key == box.vehicle(box.nominal(), U).key
-        assert not any(remus.control_reversed(v) for v in vs)
+        assert not any(remus_linear.control_reversed(v) for v in vs)
         corners = [
             {**box.nominal(), **dict(zip(names, c, strict=True))}
             for c in itertools.product(*[(box.parameter(n).low, box.parameter(n).high) for n in names])
         ]
         own = box.samples(ds["random_samples"], ds["seed"])
         expect = [box.vehicle(s, U) for s in [box.nominal(), *corners, *own]]
-        assert [v.key for v in vs] == [v.key for v in expect if not remus.control_reversed(v)]
+        assert [v.key for v in vs] == [v.key for v in expect if not remus_linear.control_reversed(v)]
     mc = {tuple(sorted(s.items())) for s in box.samples(1000)}
     assert not any(tuple(sorted(s.items())) in mc for s in box.samples(ds["random_samples"], ds["seed"]))
 
@@ -256,19 +256,21 @@ def test_design_set_score_is_zero_only_when_every_run_meets_the_specification():
     """The score of a design is the sum of bounded excesses: the box design's own score on the nominal
     vehicle alone is zero exactly when its two nominal runs meet every requirement."""
     d = ap.study_design(1.5, box=True)
-    ds = ap.autopilot_data()["study"]["box_design"]["design_set"]
+    ds = specification.autopilot_data()["study"]["box_design"]["design_set"]
     v = [remus_box().vehicle(remus_box().nominal(), 1.5)]
     from auvlib.vehicle.fleet import hard_over_bounds
 
     bounds = {float(s): hard_over_bounds(v, float(s), float(ds["dt_s"])) for s in ds["steps_m"]}
-    score = ap._design_set_score(d, v, bounds)
-    spec = ap.autopilot_data()["requirements"]
+    score = box_design._design_set_score(d, v, bounds)
+    spec = specification.autopilot_data()["requirements"]
     a = ap.make_autopilot("robust", speed=1.5)
     met = True
     for step, duration in zip(ds["steps_m"], ds["durations_s"], strict=True):
-        m = remus.step_metrics(remus.simulate_depth_change(a, v[0], step=step, duration=duration))
+        m = depth_run.step_metrics(depth_run.simulate_depth_change(a, v[0], step=step, duration=duration))
         met &= 100 * m["overshoot"] <= spec["max_overshoot_pct"] and m["max_pitch_deg"] <= spec["max_pitch_deg"]
-        met &= m["settling_time"] <= max(ap.settling_cap(step, 1.5), ds["bound_factor"] * bounds[float(step)][0])
+        met &= m["settling_time"] <= max(
+            specification.settling_cap(step, 1.5), ds["bound_factor"] * bounds[float(step)][0]
+        )
     assert (score == 0.0) == met
 
 

@@ -1,7 +1,7 @@
 """Tables of the chapter Beyond the paper (auvlib.book.vehicle_tables)."""
 
 from auvlib.book import vehicle_tables
-from auvlib.vehicle import autopilot as ap
+from auvlib.vehicle import specification
 from auvlib.vehicle.remus import remus_data
 
 
@@ -86,7 +86,7 @@ def test_run_tables_and_requirements_read_the_runs():
     assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than pid"] == "—"
     assert "meets its specification" in vehicle_tables.requirements_summary(v)
     # within the band of its limit a verdict is undecided, beyond it ✘; the summary names what fails
-    band = ap.verdict_band()
+    band = specification.verdict_band()
     edge = df.assign(**{"overshoot (%)": [5.0 * (1 + band / 2), 0.5]})
     assert vehicle_tables.requirements_table(vehicle_tables.requirement_verdicts(edge))["study"].iloc[0] == "undecided"
     bad = vehicle_tables.requirement_verdicts(df.assign(**{"overshoot (%)": [6.0, 0.5]}))

@@ -60,8 +60,8 @@ def box_parameter_table():
 
 def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
     """Per scheduled speed: how many corners and random samples of the box reverse the stern plane."""
-    from ..vehicle.remus import control_reversed, depth_rate_per_fin
     from ..vehicle.remus_box import remus_box
+    from ..vehicle.remus_linear import control_reversed, depth_rate_per_fin
 
     box = remus_box()
     corners, drawn = box.vertices(), box.samples(samples)
@@ -85,8 +85,8 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
     (:func:`auvlib.vehicle.remus.depth_hold_trim`) for Prestero's vehicle, and how many corners and random
     samples need more than the fin limit (or more than the pitch limit) for it."""
     from ..study.box_study import montecarlo_config, no_trim_within_limits
-    from ..vehicle.remus import depth_hold_trim
     from ..vehicle.remus_box import remus_box
+    from ..vehicle.remus_linear import depth_hold_trim
 
     cfg = montecarlo_config()
     md = float(cfg["disturbance_N_m"]) if moment is None else float(moment)
@@ -159,7 +159,8 @@ def comparison_text(summary, kind: str = "robust", other: str = "study") -> str:
 def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
     """The multi-model choice of the rate damper at each speed (the ``"robust"`` autopilot), against
     the study autopilot's own gain: every candidate's verdict over the box's controllable corners."""
-    from ..vehicle.autopilot import box_stability, study_design
+    from ..vehicle.box_design import box_stability
+    from ..vehicle.hinf_autopilot import study_design
 
     rows = []
     for U in speeds:

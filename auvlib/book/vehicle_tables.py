@@ -14,7 +14,7 @@ import pandas as pd
 
 from ..base.digits import shown
 from ..base.verdict import verdict
-from ..vehicle.autopilot import verdict_band
+from ..vehicle.specification import verdict_band
 
 _TEX = {
     "Iyy": "I_{yy}",
@@ -294,7 +294,7 @@ def disturbance_display(df):
 
 def runs_table(runs: dict):
     """Metrics of runs on the REMUS 100 (label → :class:`auvlib.vehicle.remus.DepthRun`), as :func:`run_table`."""
-    from ..vehicle.remus import step_metrics
+    from ..vehicle.depth_run import step_metrics
 
     rows = []
     for label, r in runs.items():
@@ -318,7 +318,7 @@ def runs_table(runs: dict):
 
 def requirements() -> dict:
     """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``)."""
-    from ..vehicle.autopilot import autopilot_data
+    from ..vehicle.specification import autopilot_data
 
     return autopilot_data()["requirements"]
 

@@ -36,6 +36,7 @@ import pandas as pd
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
 from ..base.validate import check_count
+from ..vehicle import box_design, cascade
 
 __all__ = [
     "REQUIREMENTS",
@@ -72,14 +73,14 @@ def montecarlo_config() -> dict:
 
 
 def _requirements() -> dict:
-    from ..vehicle.autopilot import autopilot_data
+    from ..vehicle.specification import autopilot_data
 
     return autopilot_data()["requirements"]
 
 
 def settling_cap(step: float, speed: float) -> float:
     """Settling-time cap (s) of a depth change at a speed: :func:`auvlib.vehicle.autopilot.settling_cap`."""
-    from ..vehicle.autopilot import settling_cap as cap
+    from ..vehicle.specification import settling_cap as cap
 
     return cap(step, speed)
 
@@ -145,8 +146,8 @@ def run_task(task: dict) -> dict:
     """Run one batch (:func:`tasks`) and return its metrics as lists (picklable, for processes and Dask)."""
     from ..vehicle import fleet
     from ..vehicle.autopilot import make_autopilot
-    from ..vehicle.remus import control_reversed, depth_hold_trim
     from ..vehicle.remus_box import remus_box
+    from ..vehicle.remus_linear import control_reversed, depth_hold_trim
 
     cfg = montecarlo_config()
     box = remus_box()
@@ -270,7 +271,7 @@ def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
     """Whether no depth-hold trim (:func:`auvlib.vehicle.remus.depth_hold_trim`, in degrees) lies within the fin
     limit of the Monte Carlo and the pitch requirement, with the verdict band: a trim beyond a limit by
     more than the band, or none at all (NaN), cannot be held by any controller."""
-    from ..vehicle.autopilot import verdict_band
+    from ..vehicle.specification import verdict_band
 
     band = verdict_band()
     fin, pitch = np.abs(np.asarray(hold_fin_deg, float)), np.abs(np.asarray(hold_pitch_deg, float))
@@ -296,7 +297,7 @@ def requirement_outcomes(runs):
     import pandas as pd
 
     from ..base.verdict import verdict
-    from ..vehicle.autopilot import verdict_band
+    from ..vehicle.specification import verdict_band
 
     spec = _requirements()
     band = verdict_band()
@@ -419,11 +420,10 @@ def _frequency_response(A, B, c, omega) -> np.ndarray:
 
 def _loop_plants(design, vehicle=None):
     """(inner plant u → θ, outer plant θ_ref → z) of the study cascade on ``vehicle`` as (A, B, c) triples."""
-    from ..vehicle import autopilot as ap
 
-    A, B, C = ap.vehicle_linear_model(design.speed, design.servo_tau, vehicle=vehicle)
+    A, B, C = cascade.vehicle_linear_model(design.speed, design.servo_tau, vehicle=vehicle)
     Ad = A + B @ (design.kq * C[2:3])
-    Acl, Bcl, Ccl = ap._close_inner(Ad, B, C, design.inner.K)
+    Acl, Bcl, Ccl = cascade._close_inner(Ad, B, C, design.inner.K)
     return (Ad, B, C[1]), (Acl, Bcl, Ccl[0])
 
 
@@ -444,13 +444,13 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
         (|W3|/γ'), ``W1`` (|W1|/γ'), ``coverage`` (the ratio), ``gamma`` (γ').
     """
     from ..vehicle import autopilot as ap
-    from ..vehicle.remus import control_reversed
     from ..vehicle.remus_box import remus_box
+    from ..vehicle.remus_linear import control_reversed
 
     omega = np.logspace(-3, 2, 400) if omega is None else np.asarray(omega, float)
     d = ap.study_design(speed, box=box)
     rbox = remus_box()
-    vehicles = ap.box_vehicles(speed, "controllable")
+    vehicles = box_design.box_vehicles(speed, "controllable")
     vehicles += [v for v in (rbox.vehicle(s, speed) for s in rbox.samples(samples)) if not control_reversed(v)]
     nominal = _loop_plants(d)
     perturbed = [_loop_plants(d, v) for v in vehicles]

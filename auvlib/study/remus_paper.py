@@ -11,15 +11,9 @@ import math
 
 import numpy as np
 
-from ..vehicle.remus import (
-    Remus100,
-    _check_fin_limit,
-    depth_tf,
-    hard_over_bound,
-    linearise,
-    remus_params,
-    steady_pitch,
-)
+from ..vehicle.depth_run import hard_over_bound
+from ..vehicle.remus import Remus100, _check_fin_limit, remus_params
+from ..vehicle.remus_linear import depth_tf, linearise, steady_pitch
 
 __all__ = ["compare_with_paper_plant", "mdelta_evidence"]
 

@@ -54,8 +54,9 @@ from numba.extending import intrinsic
 
 from ..base.errors import ParameterError
 from ..base.validate import _show
-from .autopilot import CascadeAutopilot, DiscreteController, PIDAutopilot, ReferenceTrajectory
-from .remus import _MAX_SAMPLES, _MAX_STEP_M, MAX_PITCH, SETTLING_BAND, Remus100, _check_run, _finite_float, _positive
+from .controllers import CascadeAutopilot, DiscreteController, PIDAutopilot, ReferenceTrajectory
+from .depth_run import _check_run
+from .remus import _MAX_SAMPLES, _MAX_STEP_M, MAX_PITCH, SETTLING_BAND, Remus100, _finite_float, _positive
 
 __all__ = ["METRIC_KEYS", "FleetRun", "hard_over_bounds", "matches_numpy_products", "simulate_fleet"]
 

@@ -22,6 +22,11 @@ from auvlib.study.reproduce import core_results
 from auvlib.study.study import PAPER, StudyParameters
 from auvlib.book.tables import styled
 from auvlib.control.verify import verify_design
+from auvlib.study import autopilot_study
+from auvlib.vehicle import cascade
+from auvlib.vehicle import specification
+from auvlib.vehicle import depth_run
+from auvlib.vehicle import remus_linear
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -230,13 +235,13 @@ styled(vehicle_tables.coefficient_table())
 styled(vehicle_tables.actuator_table())
 
 # %% [markdown]
-# The model is checked against its own small-signal linearisation (`remus.linearise`, the analytic
+# The model is checked against its own small-signal linearisation (`remus_linear.linearise`, the analytic
 # Jacobian at level trim): a small fin step held from trim, with the nonlinear model's actual fin angle
 # driving the linear one.
 
 # %% tags=hide-input
-small = remus.small_signal_check(fin_deg=0.01)
-larger = remus.small_signal_check(fin_deg=0.05)
+small = remus_linear.small_signal_check(fin_deg=0.01)
+larger = remus_linear.small_signal_check(fin_deg=0.05)
 dz = shown(100 * small["depth_mismatch"], "fast")
 dtheta = shown(100 * small["pitch_mismatch"], "fast")
 Markdown(
@@ -351,8 +356,8 @@ styled(vehicle_tables.runs_table(runs_1))
 
 # %% tags=hide-input
 paper_K = autopilot.paper_controller()
-loop_1 = autopilot.depth_error_loop_check(paper_K, speed=1.0)
-loop_25 = autopilot.depth_error_loop_check(paper_K, speed=2.5)
+loop_1 = cascade.depth_error_loop_check(paper_K, speed=1.0)
+loop_25 = cascade.depth_error_loop_check(paper_K, speed=2.5)
 fin_per_m = shown(loop_1["peak_fin_per_m_rad"], "fast")
 Markdown(
     f"The paper's controller asks for {fin_per_m} rad of fin per metre of depth "
@@ -377,7 +382,7 @@ Markdown(
 # a controller needs follows from its fastest pole; at 200 Hz:
 
 # %%
-styled(vehicle_tables.sample_time_display(autopilot.sample_time_table(dt=0.005)))
+styled(vehicle_tables.sample_time_display(autopilot_study.sample_time_table(dt=0.005)))
 
 # %% [markdown]
 # The study's controllers are slow (their fastest poles are a few to tens of rad/s) and either
@@ -400,7 +405,7 @@ styled(vehicle_tables.sample_time_display(autopilot.sample_time_table(dt=0.005))
 #|   vehicle.
 veh = remus.Remus100(1.0)
 windup_runs = {
-    label: remus.simulate_depth_change(
+    label: depth_run.simulate_depth_change(
         autopilot.make_autopilot("study", speed=1.0, anti_windup=aw),
         vehicle=veh,
         step=10.0,
@@ -427,16 +432,16 @@ styled(vehicle_tables.runs_table(windup_runs))
 # Each settling time is read against the hard-over bound of the same vehicle, speed and step.
 
 # %% tags=nbval-ignore-output
-compared = autopilot.compare_autopilots(
+compared = autopilot_study.compare_autopilots(
     kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps=(1.0, 10.0)
 )
 styled(vehicle_tables.run_table(compared))
 
 # %% tags=nbval-ignore-output
-between = autopilot.compare_autopilots(
+between = autopilot_study.compare_autopilots(
     kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(1.0, 10.0)
 )
-outside = autopilot.compare_autopilots(
+outside = autopilot_study.compare_autopilots(
     kinds=("study", "pid"), speeds=(3.5, 4.0), steps=(10.0,)
 )
 styled(vehicle_tables.run_table(pd.concat([between, outside])))
@@ -459,7 +464,7 @@ styled(vehicle_tables.run_table(pd.concat([between, outside])))
 # on round-off. The verdicts (compared by nbval):
 
 # %%
-disturbed = autopilot.disturbance_table(moments=(0.5, 1.0))
+disturbed = autopilot_study.disturbance_table(moments=(0.5, 1.0))
 verdicts = vehicle_tables.requirement_verdicts(
     pd.concat([compared, between]), disturbed=disturbed
 )
@@ -472,7 +477,7 @@ styled(vehicle_tables.requirements_table(verdicts))
 styled(vehicle_tables.requirements_measured(verdicts))
 
 # %% tags=hide-input
-speed_lo, speed_hi = autopilot.specified_speed_range()
+speed_lo, speed_hi = specification.specified_speed_range()
 Markdown(
     vehicle_tables.requirements_summary(verdicts)
     + f" The speed range in which it does so on the nonlinear model is {speed_lo:g} to "
@@ -512,7 +517,7 @@ styled(vehicle_tables.disturbance_display(disturbed))
 # Holding depth with white depth-sensor noise of 1 cm standard deviation at 200 Hz, 120 s:
 
 # %% tags=nbval-ignore-output
-noise = autopilot.noise_table(sd=0.01)
+noise = autopilot_study.noise_table(sd=0.01)
 styled(vehicle_tables.noise_display(noise))
 
 # %% tags=hide-input
@@ -532,12 +537,12 @@ Markdown(
 # speed):
 
 # %%
-styled(vehicle_tables.robust_display(autopilot.robust_stability_table()))
+styled(vehicle_tables.robust_display(autopilot_study.robust_stability_table()))
 
 # %% tags=nbval-ignore-output
 styled(
     vehicle_tables.robust_nonlinear_display(
-        autopilot.robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
+        autopilot_study.robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
     )
 )
 

@@ -20,6 +20,7 @@ from auvlib.book import box_tables, figures
 from auvlib.vehicle import remus
 from auvlib.vehicle.remus_box import remus_box
 from auvlib.book.tables import styled
+from auvlib.vehicle import remus_linear
 
 # %% tags=parameters
 samples = 1000
@@ -39,14 +40,14 @@ box = remus_box()
 prestero = box.nominal()
 no_munk = dict(prestero, munk=0.0)
 held = {
-    k: math.degrees(abs(remus.steady_pitch(box.vehicle(s, 1.0), 15.0)))
+    k: math.degrees(abs(remus_linear.steady_pitch(box.vehicle(s, 1.0), 15.0)))
     for k, s in (("with", prestero), ("without", no_munk))
 }
 Markdown(
     "The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin "
     f"holds {held['with']:.0f}° of pitch with it and {held['without']:.0f}° "
     "without it "
-    "(`remus.steady_pitch`, the nonlinear steady state)."
+    "(`remus_linear.steady_pitch`, the nonlinear steady state)."
 )
 
 # %% [markdown]
