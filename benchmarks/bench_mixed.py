@@ -12,7 +12,9 @@ import sys
 import time
 import warnings
 
-from auvlib.control.mixed import MATLAB_PARTITIONS, _df_problem, mixed_design
+from auvlib.control.lmi_passes import _df_problem
+from auvlib.control.mixed import mixed_design
+from auvlib.study.mixed_search import MATLAB_PARTITIONS
 
 CASES = [
     ("pure H-inf, all outputs", {"h2_channels": ()}),

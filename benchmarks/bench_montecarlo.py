@@ -40,15 +40,8 @@ import scipy.linalg as la
 from auvlib.control.loops import loop_functions
 from auvlib.control.norms import hinf_norm
 from auvlib.control.synthesis import hinf_design
-from auvlib.uncertain.montecarlo import (
-    DT,
-    FINE_WINDOW,
-    batched_expm,
-    closed_loop_batch,
-    default_workers,
-    monte_carlo,
-    step_time_grid,
-)
+from auvlib.uncertain.loop_batch import closed_loop_batch
+from auvlib.uncertain.montecarlo import DT, FINE_WINDOW, batched_expm, default_workers, monte_carlo, step_time_grid
 from auvlib.uncertain.uncertainty import perturbed_plant, sample_factors
 
 GOAL_SECONDS = 2.0

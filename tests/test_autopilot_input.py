@@ -17,6 +17,7 @@ import auvlib.cli as cli
 import auvlib.control.synthesis
 import auvlib.vehicle.autopilot as ap
 from auvlib.base.errors import ParameterError
+from auvlib.cli import checks
 from auvlib.vehicle import cascade, hinf_autopilot
 
 BAD_SPEEDS = [-1.0, 0.0, -0.0, 0.49, 4.01, 25.0, float("nan"), float("inf"), -float("inf"), 10**400, "fast", None]
@@ -96,7 +97,7 @@ def test_library_and_cli_use_the_same_words(capsys, no_design):
             == err.removeprefix("error: ").partition(", got")[0]
         )
     assert validate.AUTOPILOT_SPEED == cli.SIM_SPEED
-    assert validate.MAX_FIN_LIMIT_DEG == cli.SIM_MAX_FIN
+    assert validate.MAX_FIN_LIMIT_DEG == checks.SIM_MAX_FIN
 
 
 @pytest.mark.parametrize("speed", [validate.AUTOPILOT_SPEED[0], 1.0, validate.AUTOPILOT_SPEED[1]])

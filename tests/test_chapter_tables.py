@@ -6,6 +6,7 @@ import pytest
 
 from auvlib.base import model, params
 from auvlib.book import chapter_tables as ct_tables
+from auvlib.book import robustness_tables
 from auvlib.book.tables import styled
 from auvlib.control import theory
 from auvlib.control.norms import hinf_norm
@@ -196,11 +197,11 @@ def _report(scale, optimised=2.0, negative=False):
 
 def test_robustness_tables():
     reports = {"H∞": _report(4.3391, negative=True), "H2": _report(2.4286)}
-    s = ct_tables.stability_table(reports)
+    s = robustness_tables.stability_table(reports)
     assert s.columns[:3].tolist() == ["Controller", "Stable samples", "Stable vertices"]
     assert s.iloc[0].tolist() == ["H∞", "2000 of 2000", "7 of 8", "1.500", "1.900"]
 
-    w = ct_tables.worst_sensitivity_table(reports)
+    w = robustness_tables.worst_sensitivity_table(reports)
     assert w.columns.tolist() == [
         "Controller",
         r"Sampled worst $\|S\|_\infty$",
@@ -212,7 +213,7 @@ def test_robustness_tables():
     ]
     assert w.iloc[0].tolist() == ["H∞", "1.957", "2.000", "13.5", "1.20", "0.750", "1.25"]
 
-    m = ct_tables.margin_table(reports)
+    m = robustness_tables.margin_table(reports)
     assert m.columns[:4].tolist() == ["Controller", "μ margin $k_m$", "Exact margin", "Destabilising scale"]
     assert m.iloc[0].tolist() == ["H∞", "4.339", "4.339", "4.339", "1.87", "−0.0847", "2.08"]
     assert m.iloc[1, 1] == "2.429"
@@ -223,7 +224,7 @@ def test_robustness_tables():
 
 def test_robustness_checks():
     good = {"a": _report(2.0)}
-    assert ct_tables.robustness_checks(good) == {
+    assert robustness_tables.robustness_checks(good) == {
         "optimised_not_below_sampled": True,
         "margin_bracketed": True,
         "all_stable": False,  # one vertex of _report is unstable
@@ -232,16 +233,16 @@ def test_robustness_checks():
     }
     bad = {"a": _report(2.0), "b": _report(2.0, optimised=1.0)}
     bad["b"]["destabilising_scale"] = 1.0
-    checks = ct_tables.robustness_checks(bad)
+    checks = robustness_tables.robustness_checks(bad)
     assert not checks["optimised_not_below_sampled"] and not checks["margin_bracketed"]
     stable = _report(2.0)
     stable["vertices"] = [{"stable": True}] * 8
     stable["vertices_stable"] = True
-    assert ct_tables.robustness_checks({"a": stable})["all_stable"]
+    assert robustness_tables.robustness_checks({"a": stable})["all_stable"]
 
 
 def test_mu_feature_table_lists_notches_and_corners():
-    from auvlib.book.chapter_tables import mu_feature_table
+    from auvlib.book.robustness_tables import mu_feature_table
 
     features = {
         "K": {
@@ -259,7 +260,7 @@ def test_mu_feature_table_lists_notches_and_corners():
 
 def test_worst_case_search_table_reads_both_searches():
     from auvlib.base.digits import shown
-    from auvlib.book.chapter_tables import worst_case_search_table
+    from auvlib.book.robustness_tables import worst_case_search_table
 
     sampled = {"samples": 2000, "worst_sensitivity_peak": 1.957, "worst_sensitivity_frequency": 13.44}
     worst = {"peak": 1.970, "frequency": 13.5, "factors": {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25}}

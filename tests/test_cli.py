@@ -277,7 +277,7 @@ def test_summary_rounds_the_sensitivity_row(capsys):
 
 
 def test_summary_rows_for_unstable_and_infinite_frequency():
-    from auvlib.cli import _sensitivity_row
+    from auvlib.cli.summaries import _sensitivity_row
 
     assert _sensitivity_row({"sensitivity_peak": None, "sensitivity_peak_frequency": None}).startswith("inf")
     assert _sensitivity_row({"sensitivity_peak": 1.23456789, "sensitivity_peak_frequency": None}) == (

@@ -21,10 +21,18 @@ import pytest  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 from auvlib.base.model import depth_plane_ss  # noqa: E402
-from auvlib.book import figures  # noqa: E402
+from auvlib.book import (
+    figures,  # noqa: E402
+    mixed_figures,
+    mu_figures,
+    theory_figures,
+    vehicle_figures,
+)
 from auvlib.control import analysis  # noqa: E402
 from auvlib.control.simulate import simulate_loop  # noqa: E402
-from auvlib.uncertain import robust  # noqa: E402
+from auvlib.uncertain import (
+    mu,  # noqa: E402
+)
 from auvlib.uncertain.uncertainty import sample_factors, vertex_factors  # noqa: E402
 from auvlib.vehicle import depth_run
 
@@ -145,15 +153,15 @@ def _figures(lead, lead_step, paper_step, limited_step, factors, hinf):
         "closed_loop_step_figure (fin limited)": figures.closed_loop_step_figure(
             {"H∞, fin limited": limited_step}, "limited", fin_limit=np.radians(LIMIT_DEG)
         ),
-        "mixed_step_figure": figures.mixed_step_figure(
+        "mixed_step_figure": mixed_figures.mixed_step_figure(
             {"lead": lead_step, "H∞": paper_step}, claimed=1.5, title="Fig. 10", suptitle="mixed"
         ),
         "uncertain_closed_loop_steps": figures.uncertain_closed_loop_steps(lead, samples, vertices),
         "sensitivity_magnitudes": figures.sensitivity_magnitudes(
             lead, samples, vertices, worst=list(vertices[0]), mark=100.0, title="Fig. 7"
         ),
-        "singular_value_plot": figures.singular_value_plot(_loops(lead)),
-        "disturbance_figure": figures.disturbance_figure({"lead": lead_step}),
+        "singular_value_plot": theory_figures.singular_value_plot(_loops(lead)),
+        "disturbance_figure": vehicle_figures.disturbance_figure({"lead": lead_step}),
     }
 
 
@@ -176,7 +184,7 @@ def all_figures(lead, lead_step, paper_step, limited_step, factors, hinf):
 @pytest.fixture(scope="module")
 def mu_paper(hinf):
     grid = np.concatenate([[0.0], np.logspace(-8.0, 5.0, 261)])
-    return {"H∞": robust.mu_analysis(hinf.K, omega=grid)}
+    return {"H∞": mu.mu_analysis(hinf.K, omega=grid)}
 
 
 # ----------------------------------------------------------------------------- fin axes
@@ -219,9 +227,9 @@ def test_applied_fin_limit_is_labelled(limited_step):
 
 
 def test_mixed_step_fin_axis_and_old_keyword(lead_step, paper_step):
-    fig = figures.mixed_step_figure({"lead": lead_step}, claimed=1.5)
+    fig = mixed_figures.mixed_step_figure({"lead": lead_step}, claimed=1.5)
     assert all(ax.get_yscale() == "linear" for ax in _fin_axes(fig))
-    fig = figures.mixed_step_figure({"lead": lead_step, "H∞": paper_step}, fin_t_max=3.0)
+    fig = mixed_figures.mixed_step_figure({"lead": lead_step, "H∞": paper_step}, fin_t_max=3.0)
     assert all(ax.get_yscale() == "symlog" for ax in _fin_axes(fig))
     assert fig.axes[0].get_xlim() == pytest.approx((0.0, 3.0))
 
@@ -262,7 +270,7 @@ def test_overlap_check_can_fail():
 def drawn(all_figures, mu_paper, hinf):
     """Per figure (drawn once): the lines under a legend, and the displayed width of its PNG (CSS px)."""
     figs = dict(all_figures)
-    figs["mu_figure"] = figures.mu_figure(mu_paper, controllers={"H∞": hinf.K})
+    figs["mu_figure"] = mu_figures.mu_figure(mu_paper, controllers={"H∞": hinf.K})
     out = {}
     for name, fig in figs.items():
         hits = legend_overlaps(fig)  # draws the figure
@@ -327,14 +335,14 @@ def test_log_magnitude_not_db(all_figures, name):
 
 
 def test_mu_figure_band_and_features(mu_paper, hinf):
-    fig = figures.mu_figure(mu_paper)
+    fig = mu_figures.mu_figure(mu_paper)
     (ax,) = fig.axes
     assert ax.get_xlim() == pytest.approx(figures.MU_BAND)
     for ln in ax.get_lines():
         x = np.asarray(ln.get_xdata(), float)
         if x.size > 2:
             assert x.min() >= figures.MU_BAND[0] and x.max() <= figures.MU_BAND[1]
-    fig = figures.mu_figure(mu_paper, controllers={"H∞": hinf.K}, band=(1e-1, 1e2))
+    fig = mu_figures.mu_figure(mu_paper, controllers={"H∞": hinf.K}, band=(1e-1, 1e2))
     assert fig.axes[0].get_xlim() == pytest.approx((1e-1, 1e2))
     f = fig.mu_features["H∞"]
     # notches: μ = 0 where Re K(jω) = 0
@@ -365,7 +373,7 @@ def test_vehicle_runs_figure_draws_the_limits():
             return math.radians(30.0)  # beyond the limit: clipped by the servo
 
     run = depth_run.simulate_depth_change(Hold(), vehicle=remus.Remus100(1.0), step=1.0, duration=3.0)
-    fig = figures.vehicle_runs_figure({"hold": run})
+    fig = vehicle_figures.vehicle_runs_figure({"hold": run})
     axes = fig.axes
     assert len(axes) == 4
     fin_lines = [ln.get_ydata()[0] for ln in axes[2].get_lines()[1:]]

@@ -19,22 +19,12 @@ from hypothesis import strategies as st
 
 from auvlib.base.errors import ParameterError, WeightError
 from auvlib.base.params import paper_values
-from auvlib.control import mixed
-from auvlib.control.mixed import (
-    BOUND_RTOL,
-    CHANNELS,
-    MATLAB_PARTITIONS,
-    closed_loop_norms,
-    lmi_synthesis,
-    mixed_design,
-    paper_mixed_search,
-    pareto_front,
-    step_value,
-    summarise_paper_search,
-    textbook_problem,
-)
+from auvlib.control import lmi, lmi_passes, mixed
+from auvlib.control.lmi import BOUND_RTOL, closed_loop_norms, lmi_synthesis
+from auvlib.control.mixed import CHANNELS, mixed_design, step_value, textbook_problem
 from auvlib.control.synthesis import InfeasibleError, h2_design, hinf_design, hinf_gamma_opt, prepare
 from auvlib.control.verify import verify_design
+from auvlib.study.mixed_search import MATLAB_PARTITIONS, paper_mixed_search, pareto_front, summarise_paper_search
 
 RTOL = 1e-4  # required agreement of LMI and Riccati optima
 
@@ -155,7 +145,7 @@ def _noisy_plant(sigma):
 
 def test_full_formulation_on_non_df_plant():
     Pn = _noisy_plant(1.0)
-    assert not mixed.has_df_structure(Pn)
+    assert not lmi.has_df_structure(Pn)
     g_ric = hinf_gamma_opt(Pn)
     r = lmi_synthesis(Pn, [0, 1, 2], [])
     assert r.formulation == "full" and r.pole_bound is None
@@ -251,15 +241,15 @@ def test_pareto_front_is_monotone(pure_paper):
 
 def test_problems_are_dpp_and_cached():
     mixed_design(hinf_channels=("z1",), h2_channels=("z3",))
-    before = mixed._df_problem.cache_info().hits
+    before = lmi_passes._df_problem.cache_info().hits
     mixed_design(hinf_channels=("z1",), h2_channels=("z3",), alpha=2.0)
-    assert mixed._df_problem.cache_info().hits > before
+    assert lmi_passes._df_problem.cache_info().hits > before
     # (n, nu, nw, nz∞, nz2, F_w mode, nθ, objective, α term, γ bound, pole disk)
     for key in [
         (5, 1, 1, 1, 1, "free", 0, "weighted", True, False, True),
         (5, 1, 1, 3, 3, "fixed", 0, "min_h2", False, True, True),
     ]:
-        assert mixed._df_problem(*key)[0].is_dcp(dpp=True)
+        assert lmi_passes._df_problem(*key)[0].is_dcp(dpp=True)
 
 
 def test_pole_bound_must_contain_open_loop_modes():

@@ -8,9 +8,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from auvlib.base import verdict
 from auvlib.base.params import paper_values
+from auvlib.book import report_tables
 from auvlib.book.tables import math_html, styled, styled_report
-from auvlib.study import errata, reproduce
+from auvlib.study import errata, report_rows, reproduce
 from auvlib.study.study import paper_parameters
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
@@ -18,18 +20,18 @@ BOOK = Path(__file__).resolve().parents[1] / "book"
 
 @pytest.fixture(scope="module")
 def report():
-    return reproduce.report_table(paper_parameters())
+    return report_tables.report_table(paper_parameters())
 
 
 def test_a_row_for_every_claim_of_section_6(report):
     claims = reproduce.claims()
     numbered = [k for k in paper_values()]
-    rows = reproduce.report_rows(paper_parameters())
+    rows = report_rows.report_rows(paper_parameters())
     assert sorted(rows["key"]) == sorted(numbered + list(claims))
     assert len(report) == len(numbered) + len(claims)
     for key, claim in claims.items():
         assert f"“{claim['quote']}”" in set(report["Claim"]), key
-    assert set(report["Status"]) <= {s.badge for s in reproduce.Status}
+    assert set(report["Status"]) <= {s.badge for s in verdict.Status}
     assert {s[0] for s in report["Status"]} <= {"✔", "≈", "✘"}
     assert report["Unit"].str.len().min() > 0
 
@@ -46,7 +48,7 @@ def test_gamma_opt_row_and_values(report):
     row = report.set_index("Claim")
     first = report.iloc[0]
     core = reproduce.core_measurements(paper_parameters())
-    assert first["Paper"] == "—" and first["Status"] == reproduce.gamma_opt_row(core)["status"].badge
+    assert first["Paper"] == "—" and first["Status"] == report_rows.gamma_opt_row(core)["status"].badge
     gamma_opt = float(first["This study"])
     gamma = float(report.iloc[1]["This study"])
     assert gamma_opt < gamma < paper_values()["hinf_gamma"]["value"] * 1.005
@@ -87,7 +89,7 @@ def test_styled_report_has_no_index_badges_and_links(report):
 
 
 def test_explanations_are_prose_with_links():
-    md = reproduce.report_explanations(paper_parameters())
+    md = report_tables.report_explanations(paper_parameters())
     paragraphs = md.split("\n\n")
     assert len(paragraphs) == len(reproduce.ROW_ORDER)
     assert all(re.search(r"\{ref\}`[\w ]+ <sec-[\w-]+>`", p) for p in paragraphs)
@@ -103,7 +105,7 @@ def test_errata_in_one_form():
 
 
 def test_headline_table_is_the_short_report():
-    t = reproduce.headline_table(paper_parameters())
+    t = report_tables.headline_table(paper_parameters())
     assert t.iloc[0]["Claim"].startswith("Optimal level")
     assert list(t.columns) == ["Claim", "Paper", "This study", "Unit", "Difference", "Status", "Computed in"]
     assert (t["Status"].str[0].isin(["✔", "≈", "✘"])).all()
@@ -123,7 +125,7 @@ def test_math_in_tables_is_typeset():
 # measurements, measured in this process, with one number changed) and checks that the status
 # and the sentence follow the number, by the rule and tolerance kept in data/.
 
-Status = reproduce.Status
+Status = verdict.Status
 
 
 @pytest.fixture(scope="module")
@@ -132,7 +134,7 @@ def measured():
 
 
 def _rows(m):
-    return {r["key"]: r for r in reproduce.rows_from_measurements(m)}
+    return {r["key"]: r for r in report_rows.rows_from_measurements(m)}
 
 
 def _with(m, path, value):
@@ -178,7 +180,7 @@ def _gamma_opt_cases():
 
 @pytest.mark.parametrize("gamma_opt, status, words", _gamma_opt_cases())
 def test_gamma_opt_verdict_follows_the_measured_optimum(measured, gamma_opt, status, words):
-    row = reproduce.gamma_opt_row({**measured["core"], "gamma_opt": gamma_opt})
+    row = report_rows.gamma_opt_row({**measured["core"], "gamma_opt": gamma_opt})
     assert row["status"] is status
     assert words in row["explanation"]
     assert reproduce.shown(gamma_opt) in row["explanation"]
@@ -206,7 +208,7 @@ def test_numbered_rows_follow_the_relative_tolerance(measured, key, path, value,
     row = _rows(_with(measured, path, value))[key]
     assert row["status"] is status
     assert words in row["explanation"]
-    shown_difference = reproduce.display_row(row)["Difference"]
+    shown_difference = report_tables.display_row(row)["Difference"]
     assert shown_difference == f"{reproduce.relative_difference(paper_values()[key]['value'], value):.2%}"
 
 
@@ -223,7 +225,7 @@ def test_controller_order_verdict(measured):
     assert violated["status"] is Status.NOT_REPRODUCED and "eq. 16 violated" in violated["explanation"]
     far = _rows({**measured, "core": {**reducible, "central_order": paper + band + 1}})["hinf_controller_order"]
     assert far["status"] is Status.NOT_REPRODUCED
-    assert reproduce.display_row(far)["Difference"].startswith(f"+{band + 1} (central)")
+    assert report_tables.display_row(far)["Difference"].startswith(f"+{band + 1} (central)")
 
 
 @pytest.mark.parametrize(
@@ -256,7 +258,7 @@ def test_frequency_rows_say_where_the_peak_is(measured, key, path):
     for r, w, side in ((far_below, paper / near**2, "below"), (far_above, paper * near**2, "above")):
         assert r["status"] is Status.NOT_REPRODUCED
         assert f"near {reproduce.decade(w)} rad/s" in r["explanation"] and side in r["explanation"]
-        difference = reproduce.display_row(r)["Difference"]
+        difference = report_tables.display_row(r)["Difference"]
         assert "%" not in difference
         assert difference == ("÷" if side == "below" else "×") + reproduce.shown(near**2, "fast")
     assert edge["status"] is Status.UNDECIDED and "undecided" in edge["explanation"]
@@ -363,11 +365,11 @@ def test_claim_verdicts_and_sentences_follow_the_measurements(measured, key, cha
 def test_headline_findings_follow_the_core_numbers(monkeypatch, measured):
     paper_w = paper_values()["sensitivity_peak_frequency"]["value"]
     study = paper_parameters()
-    found = reproduce.headline_findings(study)
+    found = report_tables.headline_findings(study)
     assert f"near {reproduce.decade(measured['core']['sensitivity_peak_frequency'])} rad/s" in found
     moved = {**measured["core"], "sensitivity_peak_frequency": paper_w}
     monkeypatch.setattr(reproduce, "core_measurements", lambda s: moved)
-    assert "“near 10² rad/s” reproduces" in reproduce.headline_findings(study)
+    assert "“near 10² rad/s” reproduces" in report_tables.headline_findings(study)
 
 
 def test_a_variant_is_judged_on_its_own_design(monkeypatch):
@@ -377,7 +379,7 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
     study = StudyParameters.from_values(backoff=1.02, speed=1.5)
     core = reproduce.core_measurements(study)
     assert core["gamma"] == pytest.approx(study.backoff * core["gamma_opt"])
-    row = {r["key"]: r for r in reproduce.numbered_rows({"core": core})}["hinf_gamma"]
+    row = {r["key"]: r for r in report_rows.numbered_rows({"core": core})}["hinf_gamma"]
     assert row["measured"] == core["gamma"]
     assert f"{study.backoff:g}·γ_opt" in row["explanation"]
     # the uncertainty analysis runs at the variant's speed, with the variant's controller
@@ -401,7 +403,7 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
 
 def test_rows_for_a_chapter_are_the_reports_rows():
     """The chapters' conclusion sentences (rows_for) are the report's, measured on less."""
-    from auvlib.study.reproduce import rows_for
+    from auvlib.study.report_rows import rows_for
 
     keys = [
         "sensitivity_peak_frequency",
@@ -414,7 +416,7 @@ def test_rows_for_a_chapter_are_the_reports_rows():
     ]
     study = paper_parameters()
     rows = rows_for(study, keys)
-    full = reproduce.report_rows(study).set_index("key")
+    full = report_rows.report_rows(study).set_index("key")
     for k in keys:
         assert rows[k]["status"] == full.loc[k, "status"], k
         assert rows[k]["explanation"] == full.loc[k, "explanation"], k

@@ -12,29 +12,17 @@ from auvlib.control.analysis import step_metrics
 from auvlib.control.loops import loop_functions
 from auvlib.control.norms import freqresp_matrix, hinf_norm
 from auvlib.control.synthesis import hinf_design
-from auvlib.uncertain.montecarlo import (
-    FINE_WINDOW,
-    batch_poles,
-    batched_expm,
-    closed_loop_batch,
-    monte_carlo,
-    prepare_controller,
-)
-from auvlib.uncertain.robust import (
+from auvlib.uncertain.loop_batch import batch_poles, closed_loop_batch, prepare_controller
+from auvlib.uncertain.margins import (
     _affine_terms,
-    _close_upper,
     _min_inf_norm,
-    closed_loop_lft,
-    mu_bounds,
-    mu_grid,
-    optimise_worst_sensitivity,
-    robust_report,
     spectral_abscissa,
     stability_margin,
-    summarise,
     unstable_certificate,
-    vertex_analysis,
 )
+from auvlib.uncertain.montecarlo import FINE_WINDOW, batched_expm, monte_carlo
+from auvlib.uncertain.mu import _close_upper, closed_loop_lft, mu_bounds, mu_grid
+from auvlib.uncertain.robust import optimise_worst_sensitivity, robust_report, summarise, vertex_analysis
 from auvlib.uncertain.uncertainty import perturbed_pitch_tf, perturbed_plant, sample_factors, uncertainty_box
 
 

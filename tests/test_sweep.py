@@ -83,7 +83,7 @@ def test_margin_matches_zero_exclusion(small):
     from auvlib.base.model import depth_plant
     from auvlib.control.synthesis import hinf_design
     from auvlib.control.weights import make_weights
-    from auvlib.uncertain.robust import zero_exclusion_margin
+    from auvlib.uncertain.margins import zero_exclusion_margin
 
     row = small.iloc[3]
     d = hinf_design(depth_plant(), make_weights(row["W1"], repr(float(row["W2"]))))

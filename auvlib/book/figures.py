@@ -124,80 +124,6 @@ def _legend_below(fig, axes, ncols=None, **kw):
     return fig.legend(handles, labels, loc="outside lower center", ncols=ncols, **kw)
 
 
-def _fin_limit_deg(fin_limit, limit_deg):
-    """(limit in degrees, applied?) from an applied limit in rad or a reference limit in degrees."""
-    if fin_limit is not None:
-        return float(np.degrees(fin_limit)), True
-    if limit_deg is None:
-        from ..base.params import study_defaults
-
-        limit_deg = float(study_defaults()["fin_limit_deg"])
-    return float(limit_deg), False
-
-
-def _fin_axes(axes, u_deg, limit_deg: float, applied: bool):
-    """Fin-angle axes: limit lines, linear unless the command exceeds :data:`SYMLOG_ABOVE` × the limit.
-
-    Returns ``"linear"`` or ``"symlog"``.
-    """
-    lo = min(float(np.min(u)) for u in u_deg)
-    hi = max(float(np.max(u)) for u in u_deg)
-    peak = max(abs(lo), abs(hi))
-    label = f"fin limit ±{limit_deg:g}°" + (" (applied)" if applied else " (not applied in this loop)")
-    for ax in axes:
-        for sgn in (1, -1):
-            ax.axhline(sgn * limit_deg, color="C3", ls="--", lw=1.0, label=label if sgn > 0 else None, zorder=1.5)
-    if peak <= SYMLOG_ABOVE * limit_deg:
-        top = 1.15 * max(hi, limit_deg)
-        bottom = 1.15 * min(lo, -limit_deg)
-        for ax in axes:
-            ax.set_ylim(bottom, top)
-            ax.set_ylabel("fin angle δs (deg)")
-        return "linear"
-    from matplotlib.ticker import FixedLocator, NullLocator
-
-    # the first labelled decade at least ~0.8 decade above the limit, so that its label clears "±limit"
-    k_lo = math.ceil(math.log10(6.0 * limit_deg))
-    k_hi = math.ceil(math.log10(peak))
-    decades = list(range(k_lo, k_hi + 1))
-    if len(decades) > 3:  # at most three labelled decades per sign, the largest included
-        decades = decades[::-1][::2][::-1]
-    ticks = [0.0, limit_deg, -limit_deg]
-    for k in decades:
-        for sgn in (1, -1):
-            v = sgn * 10.0**k
-            if (sgn > 0 and hi > limit_deg) or (sgn < 0 and lo < -limit_deg) or abs(v) <= 10 * limit_deg:
-                ticks.append(v)
-    ticks = sorted(set(ticks))
-
-    def fmt(v):
-        if v == 0 or abs(v) == limit_deg:
-            return f"{v:+g}".replace("-", "−") if v else "0"
-        k = round(math.log10(abs(v)))
-        return ("−" if v < 0 else "") + f"$10^{{{k}}}$"
-
-    top = max(hi, limit_deg) * (3.0 if hi > limit_deg else 1.4)
-    bottom = min(lo, -limit_deg) * (3.0 if lo < -limit_deg else 1.4)
-    for ax in axes:
-        ax.set_yscale("symlog", linthresh=limit_deg, linscale=1.0)
-        ax.set_ylim(bottom, top)
-        ax.yaxis.set_major_locator(FixedLocator(ticks))
-        ax.set_yticklabels([fmt(v) for v in ticks])
-        ax.yaxis.set_minor_locator(NullLocator())
-        ax.set_ylabel("fin angle δs (deg, symlog)")
-    return "symlog"
-
-
-def _time_columns(axes_row, t_end, zoom):
-    """x-limits of a (zoom, full) pair of step panels; shades the zoomed window on the full one."""
-    if zoom is None:
-        axes_row[0].set_xlim(0.0, t_end)
-        return
-    axes_row[0].set_xlim(0.0, zoom)
-    axes_row[1].set_xlim(0.0, t_end)
-    axes_row[1].axvspan(0.0, zoom, color="0.5", alpha=0.12, lw=0)
-
-
 def _step_panels(
     responses: dict,
     *,
@@ -409,84 +335,7 @@ def sensitivity_magnitudes(
     return fig
 
 
-def _jw_label(label: str) -> str:
-    """'σ(S)' → 'σ(S(jω))'; other labels unchanged."""
-    if label.endswith(")") and "(jω)" not in label and "(" in label:
-        return label[:-1] + "(jω))"
-    return label
-
-
-def singular_value_plot(loops: dict, omega=None, title: str = "Fig. 8 — singular values of S and T"):
-    """Fig. 8: σ(S(jω)) and σ(T(jω)) for ``{label: system}``, absolute gain on log-log axes like Figs 6–7."""
-    from ..control.analysis import singular_values
-
-    omega = np.logspace(-3, 3, 1200) if omega is None else omega
-    fig, ax = _figure(height=3.6)
-    labels = [_jw_label(lab) for lab in loops]
-    for label, sys in zip(labels, loops.values(), strict=True):
-        sv = singular_values(sys, omega)
-        ax.loglog(omega, sv[:, 0], lw=1.4, label=label)
-    _unit_line(ax, "σ = 1")
-    ax.set(
-        xlabel="frequency ω (rad/s)",
-        ylabel=", ".join(labels) + " (gain)",
-        title=title,
-        xlim=(omega[0], omega[-1]),
-    )
-    _legend_below(fig, ax)
-    return fig
-
-
 # --- H∞ theory and mixed-sensitivity chapters (eq. 12–18) ----------------------------------------------
-
-
-def _panels(n: int, height: float = 3.6, width: float = FIG_WIDTH, sharex: bool = False):
-    """``n`` side-by-side panels, each in its own subfigure so that each can have its own legend below it."""
-    _style()
-    fig = plt.figure(figsize=(min(width, FIG_WIDTH), height), layout="constrained")
-    subfigs = fig.subfigures(1, n, squeeze=False)[0]
-    axes = [sf.subplots() for sf in subfigs]
-    if sharex:
-        for ax in axes[1:]:
-            ax.sharex(axes[0])
-    return fig, list(subfigs), axes
-
-
-def _panel_legend(subfig, ax, ncols=1):
-    handles, labels = _unique_handles(ax)
-    if handles:
-        subfig.legend(handles, labels, loc="outside lower center", ncols=ncols)
-
-
-def sigma_level_sets(panels: dict, title: str = ""):
-    """σ_max(G(jω)) with γ levels and the Hamiltonian's imaginary-axis crossings (eq. 14).
-
-    ``panels`` maps a panel title to a dict with ``sys``, ``levels`` (``{label:
-    γ}``) and optionally ``omega`` and ``ylim``.  Each level is a horizontal
-    line, and the frequencies in the plotted range where H(γ) has an
-    eigenvalue jω (from :func:`auvlib.control.theory.imaginary_axis_crossings`) are
-    circles on it.  Linear gain axis, so that nearby levels stay apart.
-    """
-    from ..control.theory import imaginary_axis_crossings, sigma_max
-
-    fig, subfigs, axes = _panels(len(panels), height=3.9)
-    for sf, ax, (label, p) in zip(subfigs, axes, panels.items(), strict=True):
-        omega = p.get("omega", np.logspace(-2, 2, 1500))
-        sys = p["sys"]
-        ax.semilogx(omega, sigma_max(sys, omega), "k", lw=1.5, label=r"$\sigma_{\max}(G(j\omega))$")
-        for i, (lev_label, g) in enumerate(p["levels"].items()):
-            w = imaginary_axis_crossings(sys, g)
-            w = w[(w >= omega[0]) & (w <= omega[-1])]
-            ax.axhline(g, color=f"C{i}", ls="--", lw=1.1, label=f"{lev_label}: {w.size} crossing(s)")
-            if w.size:
-                ax.plot(w, np.full(w.size, g), "o", color=f"C{i}", ms=7, mfc="none", mew=1.5)
-        if "ylim" in p:
-            ax.set_ylim(*p["ylim"])
-        ax.set(xlabel="frequency ω (rad/s)", ylabel="σ_max (gain)", title=label, xlim=(omega[0], omega[-1]))
-        _panel_legend(sf, ax)
-    if title:
-        fig.suptitle(title)
-    return fig
 
 
 def worst_case_input_figure(response: dict, curves: dict, title: str = ""):
@@ -599,130 +448,6 @@ def reduced_controller_figure(K, reduced: dict, closed_loops: dict, gamma: float
 # --- mixed H2/H∞ chapter (Section 6, Fig. 10) ------------------------------------------------------
 
 
-def mixed_step_figure(
-    responses: dict,
-    claimed: float | None = None,
-    title: str = "",
-    claimed_label: str = "",
-    suptitle: str = "",
-    fin_t_max: float | None = None,
-    zoom: float | None = ZOOM,
-    limit_deg: float | None = None,
-):
-    """Fig. 10: unit depth steps of several controllers, with the paper's claimed settling value.
-
-    ``responses`` maps a label to a dict with ``t``, ``z``, ``u`` (from
-    :func:`auvlib.control.analysis.closed_loop_step`).  Layout as
-    :func:`closed_loop_step_figure`: depth (top) with the 1 m reference and,
-    if given, a dashed line at ``claimed`` (m); fin angle in degrees (bottom)
-    with the stern-plane limit ``limit_deg`` (default 25°, not applied);
-    first ``zoom`` seconds left, all right.  ``fin_t_max`` is the old name of
-    ``zoom`` (used if given).  ``title`` and ``suptitle`` are joined into the
-    figure title.
-    """
-    if fin_t_max is not None:
-        zoom = fin_t_max
-    top = max(float(np.max(r["z"])) for r in responses.values())
-    extra = []
-    if claimed is not None:
-        extra.append(
-            (
-                claimed,
-                {
-                    "color": "C3",
-                    "ls": "--",
-                    "lw": 1.6,
-                    "label": claimed_label or f"paper's settling value ({claimed:g} m)",
-                },
-            )
-        )
-    fig, axes = _step_panels(
-        responses,
-        show_pitch=False,
-        fin_limit=None,
-        limit_deg=limit_deg,
-        zoom=zoom,
-        extra_depth_lines=extra,
-        depth_ylim=(0.0, 1.12 * max(top, claimed or 0.0)),
-    )
-    heading = "\n".join(s for s in (title, suptitle) if s)
-    if heading:
-        fig.suptitle(heading)
-    _legend_below(fig, axes, ncols=2)
-    return fig
-
-
-def long_time_step_figure(curves: dict, claimed: float | None = None, title: str = ""):
-    """Unit depth step on a logarithmic time axis, out to where the slow closed-loop mode has settled.
-
-    ``curves`` maps a label to ``(t, z)`` arrays (e.g. from
-    :func:`auvlib.control.mixed.step_value` on a log-spaced time grid).
-    """
-    fig, ax = _figure(height=3.9)
-    for i, (label, (t, z)) in enumerate(curves.items()):
-        ax.semilogx(t, z, color=f"C{i}", lw=1.3 if i == 0 else 1.0, label=label)
-    ax.axhline(1.0, color="0.35", ls=":", lw=1.1, label="reference 1 m")
-    if claimed is not None:
-        ax.axhline(claimed, color="C3", ls="--", lw=1.2, label=f"paper's settling value ({claimed:g} m)")
-    ax.axvline(30.0, color="0.4", ls="-.", lw=0.9, label="end of Fig. 10 (30 s)")
-    t_all = np.concatenate([np.asarray(t, float) for t, _ in curves.values()])
-    ax.set(xlabel="time (s, log scale)", ylabel="depth z (m, down)", title=title, xlim=(t_all.min(), t_all.max()))
-    _legend_below(fig, ax, ncols=2)
-    return fig
-
-
-def pareto_figure(fronts: dict, paper_point=None, title: str = "", xlim=None, ylim=None):
-    """H2-versus-H∞ trade-off curves (LMI fronts) with the paper's (γ, ν) point.
-
-    Parameters
-    ----------
-    fronts : dict
-        ``{label: entry}``; ``entry`` has ``front`` (a DataFrame from
-        :func:`auvlib.control.mixed.pareto_front`) and optionally ``h2_floor`` (the
-        pure-H2 optimum of the H2 channel, drawn as a dotted horizontal line)
-        and ``gamma_floor`` (the pure-H∞ optimum of the H∞ channel, a dotted
-        vertical line).  The front is the LMI bound ``h2_bound`` against the
-        imposed ``gamma_limit`` (solid); the recomputed norms of the same
-        controllers (``hinf_norm``, ``h2_norm``) are the small open circles.
-    paper_point : (float, float), optional
-        The paper's (‖T∞‖∞, ‖T2‖2), drawn as a star.
-    """
-    fig, ax = _figure(height=4.9)
-    for i, (label, e) in enumerate(fronts.items()):
-        f = e["front"]
-        ok = f[f["status"] == "ok"]
-        c = f"C{i}"
-        ax.loglog(ok["gamma_limit"], ok["h2_bound"], "-", color=c, lw=1.5, marker=".", ms=5, label=label)
-        ax.loglog(ok["hinf_norm"], ok["h2_norm"], "o", color=c, ms=3.5, mfc="none", mew=0.8)
-        if e.get("h2_floor") is not None:
-            ax.axhline(e["h2_floor"], color=c, ls=":", lw=1.0)
-        if e.get("gamma_floor") is not None:
-            ax.axvline(e["gamma_floor"], color=c, ls=":", lw=1.0)
-    ax.plot([], [], "o", color="0.3", ms=3.5, mfc="none", mew=0.8, label="recomputed norms of those controllers")
-    ax.plot([], [], ":", color="0.3", lw=1.0, label="pure-H∞ / pure-H2 optimum of the channel")
-    if paper_point is not None:
-        ax.plot(*paper_point, "*", color="k", ms=13, label=f"paper (γ = {paper_point[0]:g}, ν = {paper_point[1]:g})")
-    if xlim is not None:
-        ax.set_xlim(*xlim)
-    if ylim is not None:
-        ax.set_ylim(*ylim)
-    from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullFormatter
-
-    for axis, (lo, hi) in ((ax.xaxis, ax.get_xlim()), (ax.yaxis, ax.get_ylim())):
-        decades = 10.0 ** np.arange(np.floor(np.log10(lo)), np.ceil(np.log10(hi)) + 1)
-        ticks = [t for t in np.outer(decades, (1.0, 2.0, 3.0, 5.0)).ravel() if lo <= t <= hi]
-        axis.set_major_locator(FixedLocator(ticks))
-        axis.set_major_formatter(FormatStrFormatter("%g"))
-        axis.set_minor_formatter(NullFormatter())
-    ax.set(
-        xlabel="H∞ bound γ on ‖T∞‖∞ (gain)",
-        ylabel="H2 norm ν of T2 (LMI bound)",
-        title=title,
-    )
-    _legend_below(fig, ax, ncols=2)
-    return fig
-
-
 # --- robustness chapter: μ over frequency -------------------------------------------------------------
 
 #: Default frequency band (rad/s) of :func:`mu_figure`: two decades below the slowest μ feature of the
@@ -730,380 +455,93 @@ def pareto_figure(fronts: dict, paper_point=None, title: str = "", xlim=None, yl
 MU_BAND = (1e-2, 1e3)
 
 
-def _switches(mask_or_pattern, w):
-    """Geometric midpoints of the grid intervals where a per-frequency pattern changes."""
-    p = list(mask_or_pattern)
-    return [float(np.sqrt(w[k - 1] * w[k])) for k in range(1, len(p)) if p[k] != p[k - 1]]
+def _fin_limit_deg(fin_limit, limit_deg):
+    """(limit in degrees, applied?) from an applied limit in rad or a reference limit in degrees."""
+    if fin_limit is not None:
+        return float(np.degrees(fin_limit)), True
+    if limit_deg is None:
+        from ..base.params import study_defaults
+
+        limit_deg = float(study_defaults()["fin_limit_deg"])
+    return float(limit_deg), False
 
 
-def _re_k(x, Km):
-    return float(np.real(np.asarray(Km.freqresp(np.array([x])), complex).ravel()[0]))
+def _fin_axes(axes, u_deg, limit_deg: float, applied: bool):
+    """Fin-angle axes: limit lines, linear unless the command exceeds :data:`SYMLOG_ABOVE` × the limit.
 
-
-def mu_features(analyses: dict, controllers: dict | None = None, speed=None, band=MU_BAND, n: int = 1001) -> dict:
-    """What makes the μ curves of :func:`mu_figure` jump, per label of ``analyses``.
-
-    The uncertainty enters the loop affinely: 1 + G K = 0 ⇔ q(jω, δ) = q0 + δ1 q1 + δ2 q2 + δ3 q3 = 0
-    (:func:`auvlib.uncertain.robust.zero_exclusion_margin`), with q1 ∝ K(jω) (fin moment) and q2 ∝ (jω)³ (added
-    mass), q3 ∝ jω (hydrostatic moment) purely imaginary.  For real δ both Re q = 0 and Im q = 0 must
-    hold, and the exact real μ is 1/min ‖δ‖∞ over those solutions.  Hence:
-
-    * ``notches``: frequencies where Re K(jω) = 0.  There only q0 has a real part, no real δ can cancel
-      it, and μ = 0; nearby μ dives towards 0 and, on the high side, climbs steeply to its peak.
-    * ``cusps``: frequencies where the smallest destabilising δ changes which parameters sit at their
-      bound ±α (``before``/``after``, parameter names).  μ is continuous there but not smooth; the
-      μ peak is such a cusp (a corner of the box is the worst case).
-    * ``bound_switches``: frequencies where :func:`auvlib.uncertain.robust.mu_bounds`' ``bound`` array switches
-      between the complex-μ bound (used where it already lies below the largest real bound found) and
-      the real-μ bound: steps of the *bound array*, not of μ, and the jumps of the old figure.
-
-    ``notches``, ``cusps``, ``omega`` and ``mu_exact`` need ``controllers`` (same labels as
-    ``analyses``) and ``speed``; without them they are ``None``.
+    Returns ``"linear"`` or ``"symlog"``.
     """
-    band = (float(band[0]), float(band[1]))
-    out = {}
-    for label, m in analyses.items():
-        f = {
-            "mu_peak": float(m["mu_peak"]),
-            "mu_peak_frequency": float(m["mu_peak_frequency"]),
-            "margin": float(m["margin"]),
-            "bound_switches": [],
-            "notches": None,
-            "cusps": None,
-            "omega": None,
-            "mu_exact": None,
-        }
-        g = m.get("grid")
-        if g is not None:
-            w = np.asarray(g["omega"], float)
-            keep = (w >= band[0]) & (w <= band[1])
-            f["bound_switches"] = _switches(np.isnan(np.asarray(g["mu_real"], float)[keep]), w[keep])
-        K = (controllers or {}).get(label)
-        if K is not None:
-            from scipy.optimize import brentq
+    lo = min(float(np.min(u)) for u in u_deg)
+    hi = max(float(np.max(u)) for u in u_deg)
+    peak = max(abs(lo), abs(hi))
+    label = f"fin limit ±{limit_deg:g}°" + (" (applied)" if applied else " (not applied in this loop)")
+    for ax in axes:
+        for sgn in (1, -1):
+            ax.axhline(sgn * limit_deg, color="C3", ls="--", lw=1.0, label=label if sgn > 0 else None, zorder=1.5)
+    if peak <= SYMLOG_ABOVE * limit_deg:
+        top = 1.15 * max(hi, limit_deg)
+        bottom = 1.15 * min(lo, -limit_deg)
+        for ax in axes:
+            ax.set_ylim(bottom, top)
+            ax.set_ylabel("fin angle δs (deg)")
+        return "linear"
+    from matplotlib.ticker import FixedLocator, NullLocator
 
-            from ..uncertain import robust
-            from ..uncertain.uncertainty import uncertainty_box
+    # the first labelled decade at least ~0.8 decade above the limit, so that its label clears "±limit"
+    k_lo = math.ceil(math.log10(6.0 * limit_deg))
+    k_hi = math.ceil(math.log10(peak))
+    decades = list(range(k_lo, k_hi + 1))
+    if len(decades) > 3:  # at most three labelled decades per sign, the largest included
+        decades = decades[::-1][::2][::-1]
+    ticks = [0.0, limit_deg, -limit_deg]
+    for k in decades:
+        for sgn in (1, -1):
+            v = sgn * 10.0**k
+            if (sgn > 0 and hi > limit_deg) or (sgn < 0 and lo < -limit_deg) or abs(v) <= 10 * limit_deg:
+                ticks.append(v)
+    ticks = sorted(set(ticks))
 
-            Km = robust._controller(K)
-            U = robust._speed(speed)
-            w = np.geomspace(band[0], band[1], n)
-            # real μ has cusp-like peaks that a grid only approaches: add the refined peak of the μ bound
-            wp = float(m["mu_peak_frequency"])
-            if np.isfinite(wp) and band[0] <= wp <= band[1]:
-                w = np.unique(np.append(w, wp))
-            q0, Q = robust._affine_terms(Km, U, w)
-            alpha, delta = robust._min_inf_norm(q0, Q)
-            with np.errstate(divide="ignore"):
-                mu = np.where(np.isfinite(alpha), 1.0 / alpha, 0.0)
-            reK = np.real(np.asarray(Km.freqresp(w), complex)).ravel()
-            notches = []
-            for k in np.nonzero(np.sign(reK[1:]) != np.sign(reK[:-1]))[0]:
-                notches.append(float(brentq(_re_k, w[k], w[k + 1], args=(Km,), xtol=1e-12, rtol=1e-10)))
-            names = uncertainty_box().names
-            with np.errstate(invalid="ignore"):
-                active = np.abs(delta) >= alpha[:, None] * (1 - 1e-6)
-            pattern = [tuple(bool(a) for a in row) for row in active]
-            cusps = []
-            for k in range(1, w.size):
-                if pattern[k] != pattern[k - 1] and np.isfinite(alpha[k]) and np.isfinite(alpha[k - 1]):
-                    cusps.append(
-                        {
-                            "frequency": float(np.sqrt(w[k - 1] * w[k])),
-                            "before": [nm for nm, a in zip(names, pattern[k - 1], strict=True) if a],
-                            "after": [nm for nm, a in zip(names, pattern[k], strict=True) if a],
-                            "mu": float(max(mu[k - 1], mu[k])),
-                        }
-                    )
-            f.update(notches=notches, cusps=cusps, omega=w, mu_exact=mu)
-        out[label] = f
-    return out
+    def fmt(v):
+        if v == 0 or abs(v) == limit_deg:
+            return f"{v:+g}".replace("-", "−") if v else "0"
+        k = round(math.log10(abs(v)))
+        return ("−" if v < 0 else "") + f"$10^{{{k}}}$"
+
+    top = max(hi, limit_deg) * (3.0 if hi > limit_deg else 1.4)
+    bottom = min(lo, -limit_deg) * (3.0 if lo < -limit_deg else 1.4)
+    for ax in axes:
+        ax.set_yscale("symlog", linthresh=limit_deg, linscale=1.0)
+        ax.set_ylim(bottom, top)
+        ax.yaxis.set_major_locator(FixedLocator(ticks))
+        ax.set_yticklabels([fmt(v) for v in ticks])
+        ax.yaxis.set_minor_locator(NullLocator())
+        ax.set_ylabel("fin angle δs (deg, symlog)")
+    return "symlog"
 
 
-def mu_figure(
-    analyses: dict,
-    title: str = "Structured singular value of the uncertain loop",
-    controllers: dict | None = None,
-    speed=None,
-    band=MU_BAND,
-):
-    """μ of the uncertain loop over ``band`` (rad/s) for ``{label: robust.mu_analysis(...)}``; 1/μ is the box margin.
-
-    Drawn per loop: the real-μ upper bound (D,G scalings) where :func:`auvlib.uncertain.robust.mu_bounds`
-    computed it (near the peaks; open circles if ``controllers`` is given, else a solid line) and the
-    complex-μ upper bound (dotted), as separate curves.  With ``controllers`` (the same labels →
-    controller, and ``speed``) also the exact real μ from zero exclusion (solid) and its notches to 0
-    (triangles).  ``fig.mu_features`` holds :func:`mu_features` (notch, cusp and bound-switch
-    frequencies) for the text.
-    """
-    feats = mu_features(analyses, controllers, speed, band)
-    fig, ax = _figure(height=4.9 if controllers else 4.4)
-    lo, hi = band
-    ymax = 1.05
-    flags = {"real": False, "complex": False, "notch": False}
-    for i, (label, m) in enumerate(analyses.items()):
-        c = f"C{i}"
-        fe = feats[label]
-        g = m["grid"]
-        if g is None:
-            continue
-        w = np.asarray(g["omega"], float)
-        keep = (w >= lo) & (w <= hi)
-        w = w[keep]
-        mur = np.asarray(g["mu_real"], float)[keep]
-        muc = np.asarray(g["mu_complex"], float)[keep]
-        ax.semilogx(w, muc, color=c, ls=":", lw=1.0)
-        flags["complex"] = True
-        peak_label = f"{label}: peak {m['mu_peak']:.3g} → margin {m['margin']:.3g}"
-        if fe["mu_exact"] is not None:
-            ax.semilogx(fe["omega"], fe["mu_exact"], color=c, lw=1.5, label=peak_label)
-            ax.semilogx(w, mur, "o", color=c, ms=3, mfc="none", mew=0.7)
-            for wn in fe["notches"]:
-                ax.plot([wn], [0.0], "^", color=c, ms=6, clip_on=False, zorder=3)
-            flags["notch"] = flags["notch"] or bool(fe["notches"])
-        else:
-            ax.semilogx(w, mur, color=c, lw=1.5, label=peak_label)
-        flags["real"] = True
-        wp = m["mu_peak_frequency"]
-        if np.isfinite(wp) and lo <= wp <= hi:
-            ax.plot([wp], [m["mu_peak"]], "*", color=c, ms=9, mec="k", mew=0.5)
-        ymax = max(ymax, 1.1 * float(np.nanmax(muc)), 1.1 * float(m["mu_peak"]))
-    ax.axhline(1.0, color="k", ls="--", lw=0.9, label="μ = 1 (the paper's box itself)")
-    if controllers:
-        ax.plot([], [], color="0.3", lw=1.5, label="solid: exact real μ (zero exclusion)")
-        ax.plot([], [], "o", color="0.3", ms=3, mfc="none", mew=0.7, label="circles: real-μ upper bound (D,G)")
-    else:
-        ax.plot([], [], color="0.3", lw=1.5, label="solid: real-μ upper bound (D,G), where computed")
-    if flags["complex"]:
-        ax.plot([], [], color="0.3", ls=":", lw=1.0, label="dotted: complex-μ upper bound")
-    ax.plot([], [], "*", color="0.3", ms=9, mec="k", mew=0.5, ls="none", label="star: μ peak (refined)")
-    if flags["notch"]:
-        ax.plot([], [], "^", color="0.3", ms=6, ls="none", label="triangles: Re K(jω) = 0, μ = 0")
-    ax.set(
-        xlabel="frequency ω (rad/s)",
-        ylabel="μ (real Δ, 3 parameters)",
-        title=title,
-        xlim=(lo, hi),
-        ylim=(0.0, ymax),
-    )
-    _legend_below(fig, ax, ncols=1 if len(analyses) > 1 else 2)
-    fig.mu_features = feats
-    return fig
+def _time_columns(axes_row, t_end, zoom):
+    """x-limits of a (zoom, full) pair of step panels; shades the zoomed window on the full one."""
+    if zoom is None:
+        axes_row[0].set_xlim(0.0, t_end)
+        return
+    axes_row[0].set_xlim(0.0, zoom)
+    axes_row[1].set_xlim(0.0, t_end)
+    axes_row[1].axvspan(0.0, zoom, color="0.5", alpha=0.12, lw=0)
 
 
-def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
-    """Depth error after a constant fin bias (input disturbance), for ``{label: simulate_loop(...)}``."""
-    fig, ax = _figure(height=3.7)
-    t_end = 0.0
-    for i, (label, r) in enumerate(responses.items()):
-        ax.plot(r["t"], r["z"], color=f"C{i}", label=label)
-        t_end = max(t_end, float(r["t"][-1]))
-    ax.axhline(0.0, color="0.35", ls=":", lw=1.1, label="reference r = 0")
-    ax.set(
-        xlabel="time (s)",
-        ylabel="depth error z − r (m)",
-        title=f"Rejection of a {fin_bias_deg:g}° fin bias (input disturbance)",
-        xlim=(0.0, t_end),
-    )
-    _legend_below(fig, ax)
-    return fig
+def _panels(n: int, height: float = 3.6, width: float = FIG_WIDTH, sharex: bool = False):
+    """``n`` side-by-side panels, each in its own subfigure so that each can have its own legend below it."""
+    _style()
+    fig = plt.figure(figsize=(min(width, FIG_WIDTH), height), layout="constrained")
+    subfigs = fig.subfigures(1, n, squeeze=False)[0]
+    axes = [sf.subplots() for sf in subfigs]
+    if sharex:
+        for ax in axes[1:]:
+            ax.sharex(axes[0])
+    return fig, list(subfigs), axes
 
 
-def design_space_figure(df, mark=None, mark_label: str = "this design", title: str = ""):
-    """Contour maps of γ_opt, step overshoot and peak fin angle over a sweep's (W1 scale, W2) grid.
-
-    ``df`` is a :func:`auvlib.study.sweep.run_sweep` table with one speed and one W3 scale; designs that
-    failed or are unstable leave holes. ``mark`` = (W1 scale, W2) is drawn as a star.  Each panel's
-    colour bar is below it; the legend is below the figure.
-    """
-    from matplotlib.colors import LogNorm
-    from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullLocator
-
-    a = np.unique(df["W1_scale"].to_numpy(float))
-    b = np.unique(df["W2"].to_numpy(float))
-
-    def surface(col):
-        Z = np.full((b.size, a.size), np.nan)
-        for _, r in df.iterrows():
-            if r[col] is not None and np.isfinite(float(r[col])) and r["closed_loop_stable"]:
-                Z[np.searchsorted(b, r["W2"]), np.searchsorted(a, r["W1_scale"])] = float(r[col])
-        return Z
-
-    fig, axes = _figure(1, 3, height=3.8, sharey=True)
-    panels = (
-        ("gamma_opt", "γ_opt", "γ_opt", None),
-        ("overshoot", "overshoot (%)", "step overshoot (%)", None),
-        ("peak_fin_deg", "peak |δs| (deg)", "peak fin angle (deg)", "log"),
-    )
-    for ax, (col, cbar_label, panel_title, scale) in zip(axes, panels, strict=True):
-        Z = surface(col)
-        if scale == "log":
-            levels = np.geomspace(np.nanmin(Z), np.nanmax(Z), 13)
-            cs = ax.contourf(a, b, Z, levels=levels, norm=LogNorm(levels[0], levels[-1]), cmap="viridis")
-        else:
-            cs = ax.contourf(a, b, Z, levels=12, cmap="viridis")
-        cb = fig.colorbar(cs, ax=ax, location="bottom", label=cbar_label, shrink=0.95, format="%.3g", aspect=15)
-        if scale == "log":  # three labelled levels: the thirteen would overlap
-            cb.set_ticks(levels[::6], labels=[f"{v:.3g}" for v in levels[::6]])
-            cb.ax.xaxis.set_minor_locator(NullLocator())
-        if col == "gamma_opt" and np.nanmin(Z) < 1.0 < np.nanmax(Z):
-            ax.contour(a, b, Z, levels=[1.0], colors="w", linewidths=1.6)
-            ax.plot([], [], color="w", lw=1.6, label="γ_opt = 1 (white)")
-        if mark is not None:
-            ax.plot(*mark, marker="*", ms=12, color="C3", mec="k", ls="none", label=mark_label)
-        ax.set(xscale="log", yscale="log", xlabel="scale on W1", title=panel_title)
-        ticks = [x for x in (0.25, 1.0, 4.0) if a[0] <= x <= a[-1]] or [float(a[0]), float(a[-1])]
-        ax.xaxis.set_major_locator(FixedLocator(ticks))
-        ax.xaxis.set_major_formatter(FormatStrFormatter("%g"))
-        ax.xaxis.set_minor_locator(NullLocator())
-        ax.grid(False)
-    axes[0].set_ylabel("W2 (constant)")
-    handles, labels = _unique_handles(axes)
+def _panel_legend(subfig, ax, ncols=1):
+    handles, labels = _unique_handles(ax)
     if handles:
-        # the white contour needs a dark key background
-        leg = fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), facecolor="0.55")
-        for text in leg.get_texts():
-            text.set_color("w")
-    if title:
-        fig.suptitle(title)
-    return fig
-
-
-def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None):
-    """Depth, pitch, fin angle and fin rate of runs on the REMUS 100 model (chapter Beyond the paper).
-
-    Parameters
-    ----------
-    runs : dict
-        Label → :class:`auvlib.vehicle.remus.DepthRun`.
-    title : str
-        Figure title.
-    t_max : float, optional
-        End of the time axis (s); default the longest run.
-
-    Returns
-    -------
-    matplotlib.figure.Figure
-        Four panels sharing the time axis: depth (with the reference), pitch, the
-        actual fin angle with the stern-plane limit, and the fin rate with the
-        servo's rate limit; one legend below.
-    """
-    fig, axes = _figure(4, 1, height=6.4, sharex=True)
-    first = next(iter(runs.values()))
-    for label, r in runs.items():
-        t = np.asarray(r.t)
-        (line,) = axes[0].plot(t, r.depth, label=label)
-        axes[1].plot(t, np.degrees(r.pitch), color=line.get_color())
-        axes[2].plot(t, np.degrees(r.fin), color=line.get_color())
-        rate = np.gradient(np.degrees(np.asarray(r.fin)), t)
-        axes[3].plot(t, rate, color=line.get_color(), lw=0.8)
-    axes[0].plot(first.t, first.reference, "k--", lw=0.8, label="reference")
-    axes[0].invert_yaxis()  # depth is positive down: deeper is lower on the page
-    lim = math.degrees(first.fin_limit)
-    for s in (1, -1):
-        axes[2].axhline(s * lim, color="r", ls=":", lw=1, label=f"fin limit ±{lim:g}°" if s > 0 else None)
-    rate_limit = getattr(getattr(first, "vehicle", None), "fin_rate", None)
-    if rate_limit is not None and math.isfinite(rate_limit):
-        for s in (1, -1):
-            axes[3].axhline(
-                s * math.degrees(rate_limit),
-                color="m",
-                ls=":",
-                lw=1,
-                label=f"rate limit ±{math.degrees(rate_limit):g}°/s" if s > 0 else None,
-            )
-    axes[0].set_ylabel("depth z (m)")
-    axes[1].set_ylabel("pitch θ (°)")
-    axes[2].set_ylabel("fin δs (°)")
-    axes[3].set_ylabel("fin rate (°/s)")
-    axes[3].set_xlabel("time (s)")
-    axes[3].set_xlim(0, t_max if t_max is not None else max(float(r.t[-1]) for r in runs.values()))
-    if title:
-        fig.suptitle(title)
-    _legend_below(fig, axes)
-    return fig
-
-
-def box_weight_figure(coverage: dict, title: str = ""):
-    """The REMUS box spread against the study weights, per loop (:func:`~auvlib.study.box_study.weight_coverage`).
-
-    Top row: the largest relative deviation |G/G0 − 1| of the box's plants from the nominal and
-    the design's |W3|/γ' (the multiplicative uncertainty the loop tolerates where |S| is small)
-    and |W1|/γ'.  Bottom row: the coverage ratio; the weights cover the box where it is ≤ 1.
-    """
-    w = coverage["omega"]
-    fig, axes = _figure(2, 2, height=5.6, sharex=True)
-    for j, (name, label) in enumerate((("inner", "pitch loop u → θ"), ("outer", "depth loop θ_ref → z"))):
-        c = coverage[name]
-        top, bottom = axes[0, j], axes[1, j]
-        top.loglog(w, c["spread"], color="C3", lw=1.6, label="box spread max |G/G₀ − 1|")
-        top.loglog(w, c["W3"], color="C0", lw=1.3, label="|W3|/γ′ (tolerated multiplicative)")
-        top.loglog(w, c["W1"], color="C2", lw=1.1, ls="--", label="|W1|/γ′")
-        top.set(title=f"{label} (γ′ = {c['gamma']:.2f})", ylabel="gain")
-        bottom.loglog(w, c["coverage"], color="k", lw=1.4, label="coverage ratio (≤ 1: covered)")
-        bottom.fill_between(
-            w, 1.0, c["coverage"], where=c["coverage"] > 1.0, color="C3", alpha=0.25, label="not covered by the weights"
-        )
-        _unit_line(bottom, "ratio 1")
-        bottom.set(xlabel="frequency ω (rad/s)", ylabel="ratio", xlim=(w[0], w[-1]))
-    if title:
-        fig.suptitle(title)
-    _legend_below(fig, axes)
-    return fig
-
-
-def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = "", bins: int = 40):
-    """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), every autopilot.
-
-    ``outcomes``: :func:`auvlib.study.box_study.requirement_outcomes` rows (controllable samples are drawn;
-    reversed ones are left out).  ``limit``: a number, or a column name of per-run limits whose
-    smallest value is drawn.
-    """
-    cases = list(dict.fromkeys(zip(outcomes["speed"], outcomes["step"], strict=True)))
-    steps = sorted({s for _, s in cases}, reverse=True)
-    speeds = sorted({u for u, _ in cases})
-    fig, axes = _figure(len(steps), len(speeds), height=2.3 * len(steps) + 1.2, sharey="row", squeeze=False)
-    data = outcomes[~outcomes["reversed"] & (outcomes["set"] == "sample")]
-    for i, step in enumerate(steps):
-        for j, U in enumerate(speeds):
-            ax = axes[i, j]
-            g = data[(data["speed"] == U) & (data["step"] == step)]
-            kinds = [k for k in ("study", "robust", "pid") if (g["kind"] == k).any()]
-            vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in kinds}
-            finite = np.concatenate([v[np.isfinite(v)] for v in vals.values()] or [np.zeros(1)])
-            edges = np.histogram_bin_edges(finite if finite.size else np.zeros(1), bins=bins)
-            colors = {"study": "C0", "robust": "C2", "pid": "C1"}
-            for k in kinds:
-                v = vals[k]
-                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, histtype="step", lw=1.4, color=colors[k], label=k)
-            if limit is not None:
-                lim = float(g[limit].min()) if isinstance(limit, str) else float(limit)
-                ax.axvline(lim, color="C3", ls="--", lw=1.2, label="limit")
-            ax.set_title(f"{step:g} m at {U:g} m/s", fontsize=9)
-            if i == len(steps) - 1:
-                ax.set_xlabel(xlabel)
-            if j == 0:
-                ax.set_ylabel("samples")
-    if title:
-        fig.suptitle(title)
-    _legend_below(fig, axes)
-    return fig
-
-
-def plot_runs(runs: dict, path=None):
-    """Depth, pitch, fin angle and fin rate of runs (:func:`vehicle_runs_figure`).
-
-    ``runs`` maps a label to a :class:`auvlib.vehicle.remus.DepthRun`; with ``path`` the figure is
-    written there (PNG, Agg backend) and closed.
-    """
-    import matplotlib
-
-    if path is not None:
-        matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig = vehicle_runs_figure(runs)
-    if path is not None:
-        fig.savefig(path)
-        plt.close(fig)
-    return fig
+        subfig.legend(handles, labels, loc="outside lower center", ncols=ncols)

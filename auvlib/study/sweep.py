@@ -222,7 +222,7 @@ def _plant_response(speed: float, w):
 
 def _sensitivity_peaks(K, speed: float, grid_w):
     """‖S‖∞ and its frequency for all designs: grid maximum, then a golden-section refinement."""
-    from ..uncertain.montecarlo import _golden_max
+    from ..uncertain.peaks import _golden_max
 
     Ak, Bk, Ck, Dk = K
     S = np.abs(1.0 / (1.0 + _plant_response(speed, grid_w)[None] * _controller_response(Ak, Bk, Ck, Dk, grid_w)))
@@ -247,8 +247,9 @@ def _robust_margins(K, speed: float, n_minima: int = 3):
     grid, its ``n_minima`` smallest local minima per design refined together by golden
     section in log ω (the dips of α(ω) are narrower than the grid), and the inertia limit.
     """
-    from ..uncertain.montecarlo import _golden_max
-    from ..uncertain.robust import _affine_terms_batch, _min_inf_norm, mu_grid
+    from ..uncertain.margins import _affine_terms_batch, _min_inf_norm
+    from ..uncertain.mu import mu_grid
+    from ..uncertain.peaks import _golden_max
     from ..uncertain.uncertainty import plant_lft
 
     Ak, Bk, Ck, Dk = K

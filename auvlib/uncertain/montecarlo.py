@@ -56,15 +56,21 @@ import time
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 
-import control as ct
 import numpy as np
 import pandas as pd
-import scipy.linalg as la
 
 from ..base.errors import ParameterError
-from ..base.model import check_speed
-from ..base.params import design_speed
-from .uncertainty import PARAMETER_NAMES, as_factor_array, plant_coefficients
+from .loop_batch import (
+    ClosedLoopBatch,
+    batch_poles,
+    closed_loop_batch,
+    prepare_controller,
+)
+from .peaks import sensitivity_peaks
+from .uncertainty import (
+    PARAMETER_NAMES,
+    as_factor_array,
+)
 
 #: Outputs of the simulated closed loop, in row order.
 OUTPUTS = ("z", "theta", "u")
@@ -76,9 +82,6 @@ DT = 0.01
 #: Default fine grid for the initial fin-command transient: (window in s, steps).
 FINE_WINDOW = (0.05, 1000)
 
-#: Default log sweep grid for the sensitivity peaks (rad/s).
-SWEEP_DECADES = (-6.0, 6.0)
-SWEEP_POINTS_PER_DECADE = 30
 
 #: Columns of the per-sample DataFrame, after the factor columns.
 METRIC_COLUMNS = (
@@ -97,210 +100,6 @@ METRIC_COLUMNS = (
     "peak_u",
     "peak_theta",
 )
-
-
-def _as_ss(K) -> ct.StateSpace:
-    if isinstance(K, ct.StateSpace):
-        Ks = K
-    elif isinstance(K, ct.TransferFunction):
-        Ks = ct.ss(K)
-    elif hasattr(K, "K") and isinstance(K.K, (ct.StateSpace, ct.TransferFunction)):
-        return _as_ss(K.K)
-    else:
-        raise ParameterError(
-            f"K: expected a python-control StateSpace/TransferFunction or a Design, got {type(K).__name__}"
-        )
-    if not Ks.isctime() or Ks.ninputs != 1 or Ks.noutputs != 1:
-        raise ParameterError("K: must be a continuous-time SISO controller")
-    return Ks
-
-
-@dataclass(frozen=True)
-class ControllerModel:
-    """A SISO controller prepared for batched use.
-
-    The realisation is kept as given (no balancing: for the H∞ controller,
-    whose entries reach ~1e6, diagonal balancing made the low-frequency
-    response *less* accurate).  An orthogonal Hessenberg form
-    ``H = Qᵀ A Q`` is kept for evaluating K(jω) on arrays of frequencies by
-    a vectorised LU with partial pivoting — the algorithm of
-    :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
-
-    Attributes
-    ----------
-    A, B, C, D : numpy.ndarray
-        Realisation (n_K, n_K), (n_K,), (n_K,), scalar D as float.
-    H, Bh, Ch : numpy.ndarray
-        Hessenberg form and transformed B, C.
-    """
-
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: float
-    H: np.ndarray
-    Bh: np.ndarray
-    Ch: np.ndarray
-
-    @property
-    def nstates(self) -> int:
-        return self.A.shape[0]
-
-    def freqresp(self, omega) -> np.ndarray:
-        """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
-        w = np.asarray(omega, float)
-        n = self.nstates
-        if n == 0:
-            return np.full(w.shape, self.D, complex)
-        s = (1j * w).reshape(-1)
-        # sI − H for every frequency: (n, n, P); partial pivoting on a Hessenberg
-        # matrix only ever compares rows k and k + 1
-        M = np.empty((n, n, s.size), complex)
-        M[:] = -self.H[:, :, None]
-        M[np.arange(n), np.arange(n)] += s
-        r = np.empty((n, s.size), complex)
-        r[:] = self.Bh[:, None]
-        for k in range(n - 1):
-            sw = np.abs(M[k + 1, k]) > np.abs(M[k, k])
-            top, bot = M[k, k:].copy(), M[k + 1, k:]
-            M[k, k:] = np.where(sw, bot, top)
-            M[k + 1, k:] = np.where(sw, top, bot)
-            rt = r[k].copy()
-            r[k] = np.where(sw, r[k + 1], rt)
-            r[k + 1] = np.where(sw, rt, r[k + 1])
-            f = M[k + 1, k] / M[k, k]
-            M[k + 1, k + 1 :] -= f * M[k, k + 1 :]
-            r[k + 1] -= f * r[k]
-        x = np.empty_like(r)
-        for i in range(n - 1, -1, -1):
-            acc = r[i].copy()
-            for j in range(i + 1, n):  # fixed order: results independent of P
-                acc -= M[i, j] * x[j]
-            x[i] = acc / M[i, i]
-        out = np.full(s.shape, self.D, complex)
-        for i in range(n):
-            out += self.Ch[i] * x[i]
-        out = out.reshape(w.shape)
-        return out
-
-
-def prepare_controller(K) -> ControllerModel:
-    """Prepare a SISO controller (realisation and Hessenberg form) for batched use.
-
-    Parameters
-    ----------
-    K : control.StateSpace, control.TransferFunction or Design
-        Controller (u = K e); a :class:`~auvlib.control.synthesis.Design` is accepted,
-        and a :class:`ControllerModel` is returned as it is.
-    """
-    if isinstance(K, ControllerModel):
-        return K
-    Ks = _as_ss(K)
-    A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (Ks.A, Ks.B, Ks.C, Ks.D))
-    n = Ks.nstates
-    if n:
-        H, Q = la.hessenberg(A, calc_q=True)
-        Bh, Ch = (Q.T @ B)[:, 0], (C @ Q)[0]
-    else:
-        A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
-        H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
-    return ControllerModel(A.copy(), B[:, 0].copy(), C[0].copy(), float(D[0, 0]), H, Bh, Ch)
-
-
-@dataclass(frozen=True)
-class ClosedLoopBatch:
-    """Closed-loop matrices of N perturbed loops with one controller.
-
-    Attributes
-    ----------
-    A : numpy.ndarray
-        (N, n, n) state matrices, n = 3 + n_K; plant states ``[q, z, θ]`` first.
-    B : numpy.ndarray
-        (N, n) input vectors (reference r).
-    C : numpy.ndarray
-        (3, n) output rows for ``z``, ``θ``, ``u`` (the same for every sample).
-    D : numpy.ndarray
-        (3,) feedthrough of ``z``, ``θ``, ``u``.
-    b, a1, a0 : numpy.ndarray
-        (N,) plant coefficients (see :func:`auvlib.uncertain.uncertainty.plant_coefficients`).
-    speed : float
-    """
-
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
-    b: np.ndarray
-    a1: np.ndarray
-    a0: np.ndarray
-    speed: float
-
-    @property
-    def n(self) -> int:
-        """Closed-loop state dimension 3 + n_K."""
-        return self.A.shape[1]
-
-    @property
-    def size(self) -> int:
-        """Number of samples N."""
-        return self.A.shape[0]
-
-    def __getitem__(self, idx) -> ClosedLoopBatch:
-        return ClosedLoopBatch(
-            self.A[idx], self.B[idx], self.C, self.D, self.b[idx], self.a1[idx], self.a0[idx], self.speed
-        )
-
-
-def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedLoopBatch:
-    """Build the N closed-loop state matrices of ``e = r − z``, ``u = K e`` at once.
-
-    Parameters
-    ----------
-    K : control.StateSpace, ControllerModel or Design
-    factors : array (N, 3) or list of dicts, optional
-        Perturbations; ``None`` is the nominal plant.
-    speed : float, optional
-        Forward speed U (m/s), default the design speed.
-    coefficients : tuple of arrays, optional
-        ``(b, a1, a0)`` instead of ``factors``.
-
-    Returns
-    -------
-    ClosedLoopBatch
-    """
-    Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
-    U = check_speed(design_speed() if speed is None else speed)
-    if coefficients is None:
-        f = np.atleast_2d(as_factor_array(factors))
-        b, a1, a0 = plant_coefficients(f)
-    else:
-        b, a1, a0 = (np.atleast_1d(np.asarray(c, float)) for c in coefficients)
-    N, nk = b.shape[0], Km.nstates
-    n = 3 + nk
-    A = np.zeros((N, n, n))
-    A[:, 0, 0] = -a1
-    A[:, 0, 1] = -b * Km.D  # u = C_K x_K + D_K (r − z)
-    A[:, 0, 2] = -a0
-    A[:, 0, 3:] = b[:, None] * Km.C[None, :]
-    A[:, 1, 2] = -U
-    A[:, 2, 0] = 1.0
-    A[:, 3:, 1] = -Km.B[None, :]
-    A[:, 3:, 3:] = Km.A[None]
-    B = np.zeros((N, n))
-    B[:, 0] = b * Km.D
-    B[:, 3:] = Km.B[None, :]
-    C = np.zeros((3, n))
-    C[0, 1] = 1.0
-    C[1, 2] = 1.0
-    C[2, 1] = -Km.D
-    C[2, 3:] = Km.C
-    D = np.array([0.0, 0.0, Km.D])
-    return ClosedLoopBatch(A, B, C, D, b, a1, a0, U)
-
-
-def batch_poles(A) -> np.ndarray:
-    """Eigenvalues of a stack of state matrices, shape (N, n)."""
-    return np.linalg.eigvals(np.asarray(A, float))
 
 
 _PADE13 = (
@@ -499,154 +298,6 @@ def _step_metrics(t, Y, reference=1.0, band=0.02):
     }
 
 
-def _sweep_grid(decades=SWEEP_DECADES, ppd=SWEEP_POINTS_PER_DECADE):
-    lo, hi = decades
-    return np.logspace(lo, hi, int(round((hi - lo) * ppd)) + 1)
-
-
-def _loop_mags2(Kr, Ki, w, g, a1, a0):
-    """|S|² and |T|² of the loops with G = g/(s(s² + a1 s + a0)) at s = jω (broadcasting).
-
-    With d(jω) = jω((jω)² + a1 jω + a0): S = d/(d + g K), T = g K/(d + g K).
-    """
-    w2 = w * w
-    dr = -a1 * w2
-    di = w * (a0 - w2)
-    nr = dr + g * Kr
-    ni = di + g * Ki
-    den = nr * nr + ni * ni
-    S2 = (dr * dr + di * di) / den
-    T2 = (g * g) * (Kr * Kr + Ki * Ki) / den
-    return S2, T2
-
-
-_GOLD = (math.sqrt(5.0) - 1.0) / 2.0
-
-
-def _golden_max(fun, lo, hi, iters=32):
-    """Vectorised golden-section maximisation of ``fun`` on ``[lo, hi]`` (elementwise arrays).
-
-    Returns the best point seen and its value.
-
-    Kept instead of ``scipy.optimize.minimize_scalar(method="bounded")``, which is scalar: one
-    search per sample and loop function (2 × 500 per chunk) took 2.2 s against 15 ms for this
-    vectorised search (34 evaluations of ``fun`` on all 1000 intervals at once), 150× slower, for
-    the same peaks (to 6e-13 relative, neither method higher throughout).
-    """
-    a, b = lo.copy(), hi.copy()
-    c = b - _GOLD * (b - a)
-    d = a + _GOLD * (b - a)
-    fc, fd = fun(c), fun(d)
-    for _ in range(iters):
-        left = fc >= fd  # maximum in [a, d]: d <- c; else in [c, b]: c <- d
-        a = np.where(left, a, c)
-        b = np.where(left, d, b)
-        xnew = np.where(left, b - _GOLD * (b - a), a + _GOLD * (b - a))
-        fnew = fun(xnew)
-        c, d, fc, fd = (
-            np.where(left, xnew, d),
-            np.where(left, c, xnew),
-            np.where(left, fnew, fd),
-            np.where(left, fc, fnew),
-        )
-    better = fc >= fd
-    return np.where(better, c, d), np.where(better, fc, fd)
-
-
-def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=True):
-    """‖S‖∞, ‖T‖∞ and their frequencies for every sample (Figs 6–7).
-
-    Parameters
-    ----------
-    K : ControllerModel, control.StateSpace or Design
-    batch : ClosedLoopBatch
-    poles : numpy.ndarray, optional
-        (N, n) closed-loop poles (computed if omitted); unstable samples get
-        ‖S‖∞ = ‖T‖∞ = ∞ and NaN frequencies.
-    grid : numpy.ndarray, optional
-        Sweep grid (rad/s); default 30 points per decade from 1e-6 to 1e6.
-    check : bool
-        Cross-check |S| at the refined peak against a batched solve with the
-        closed-loop state-space matrices.
-
-    Returns
-    -------
-    dict
-        ``S_peak, S_freq, T_peak, T_freq`` (N,) arrays and ``S_statespace_mismatch``
-        (max relative difference, NaN if not checked).
-
-    Notes
-    -----
-    The sweep grid is completed, per sample, by the moduli and imaginary
-    parts of the closed-loop poles.  The best of these points brackets the
-    peak between its grid neighbours (or ± one grid ratio around a pole
-    frequency), and a golden-section search in log ω refines it.  A peak at
-    the upper end of the grid means the supremum is approached as ω → ∞.
-    """
-    Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
-    w = _sweep_grid() if grid is None else np.sort(np.asarray(grid, float))
-    if poles is None:
-        poles = batch_poles(batch.A)
-    N = batch.b.shape[0]
-    F = w.size
-    idx = np.arange(N)
-    stable = np.max(poles.real, axis=1) < 0
-    g = -batch.speed * batch.b
-    a1, a0 = batch.a1, batch.a0
-    Kg = Km.freqresp(w)
-    cand = np.concatenate([np.abs(poles), np.abs(poles.imag)], axis=1)
-    cand = np.clip(cand, w[0], w[-1])
-    Kc = Km.freqresp(cand)
-    ratio = math.sqrt(w[-1] / w[0]) ** (2.0 / max(F - 1, 1))
-    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        Sg, Tg = _loop_mags2(Kg.real[None], Kg.imag[None], w[None], g[:, None], a1[:, None], a0[:, None])
-        Sc, Tc = _loop_mags2(Kc.real, Kc.imag, cand, g[:, None], a1[:, None], a0[:, None])
-    los, his = [], []
-    for mg, mc in ((Sg, Sc), (Tg, Tc)):
-        mg = np.where(np.isfinite(mg), mg, -np.inf)
-        mc = np.where(np.isfinite(mc), mc, -np.inf)
-        k = np.argmax(mg, axis=1)
-        j = np.argmax(mc, axis=1)
-        use_c = mc[idx, j] > mg[idx, k]
-        lo = np.where(use_c, cand[idx, j] / ratio, w[np.maximum(k - 1, 0)])
-        hi = np.where(use_c, cand[idx, j] * ratio, w[np.minimum(k + 1, F - 1)])
-        los.append(np.log(lo))
-        his.append(np.log(hi))
-    # refine S (first N entries) and T (last N) together
-    gg, aa1, aa0 = (np.concatenate([v, v]) for v in (g, a1, a0))
-    isS = np.concatenate([np.ones(N, bool), np.zeros(N, bool)])
-
-    def fun(x):
-        ww = np.exp(x)
-        Kw = Km.freqresp(ww)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            S2, T2 = _loop_mags2(Kw.real, Kw.imag, ww, gg, aa1, aa0)
-        v = np.where(isS, S2, T2)
-        return np.where(np.isfinite(v), v, -np.inf)
-
-    x, f2 = _golden_max(fun, np.concatenate(los), np.concatenate(his))
-    peak = np.sqrt(np.maximum(f2, 0.0))
-    freq = np.exp(x)
-    out = {
-        "S_peak": np.where(stable, peak[:N], np.inf),
-        "S_freq": np.where(stable, freq[:N], np.nan),
-        "T_peak": np.where(stable, peak[N:], np.inf),
-        "T_freq": np.where(stable, freq[N:], np.nan),
-        "S_statespace_mismatch": float("nan"),
-    }
-    if check and np.any(stable):
-        sel = np.nonzero(stable)[0]
-        ws = out["S_freq"][sel]
-        Ai = batch.A[sel]
-        n = Ai.shape[1]
-        M = 1j * ws[:, None, None] * np.eye(n)[None] - Ai
-        xs = np.linalg.solve(M, batch.B[sel][:, :, None].astype(complex))[:, :, 0]
-        S_ss = 1.0 - (xs @ batch.C[0] + batch.D[0])  # e = r − z
-        ref = out["S_peak"][sel]
-        out["S_statespace_mismatch"] = float(np.max(np.abs(np.abs(S_ss) - ref) / ref))
-    return out
-
-
 @dataclass
 class MonteCarloResult:
     """Per-sample results of :func:`monte_carlo`.
@@ -828,14 +479,8 @@ def monte_carlo(
 
 
 __all__ = [
-    "ControllerModel",
-    "prepare_controller",
-    "ClosedLoopBatch",
-    "closed_loop_batch",
-    "batch_poles",
     "step_time_grid",
     "step_outputs",
-    "sensitivity_peaks",
     "MonteCarloResult",
     "monte_carlo",
     "batched_expm",

@@ -27,6 +27,7 @@ from auvlib.vehicle import cascade
 from auvlib.vehicle import specification
 from auvlib.vehicle import depth_run
 from auvlib.vehicle import remus_linear
+from auvlib.book import vehicle_figures
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -190,7 +191,7 @@ biased = {
     "fin-aware (1-DOF)": db,
     "with disturbance channel": dd_dist,
 }
-fig = figures.disturbance_figure(biased, fin_bias_deg=1.0)
+fig = vehicle_figures.disturbance_figure(biased, fin_bias_deg=1.0)
 
 # %% tags=hide-input
 Markdown(
@@ -349,7 +350,7 @@ runs_1 = {
     kind: autopilot.run_autopilot(kind, speed=1.0, step=10.0, duration=120.0)[0]
     for kind in ("paper", "study", "pid")
 }
-fig = figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
+fig = vehicle_figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
 
 # %% tags=nbval-ignore-output
 styled(vehicle_tables.runs_table(runs_1))
@@ -413,7 +414,7 @@ windup_runs = {
     )
     for label, aw in (("with anti-windup", True), ("without anti-windup", False))
 }
-fig = figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at 1 m/s")
+fig = vehicle_figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at 1 m/s")
 
 # %% tags=nbval-ignore-output
 styled(vehicle_tables.runs_table(windup_runs))
@@ -494,7 +495,7 @@ runs_25 = {
     kind: autopilot.run_autopilot(kind, speed=2.5, step=10.0, duration=60.0)[0]
     for kind in ("study", "pid")
 }
-fig = figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
+fig = vehicle_figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 
 # %% [markdown]
 # On the 1 m steps the study design settles much earlier than the PID, because the PID's depth

@@ -34,6 +34,7 @@ from auvlib.control.norms import hinf_norm
 from auvlib.study.study import hinf_design_for, paper_parameters
 from auvlib.control.synthesis import DEFAULT_BACKOFF, central_controller, gamma_versus_shift
 from auvlib.book.tables import styled
+from auvlib.book import theory_figures
 
 # %%
 #| name: fig-lft-interconnection
@@ -137,7 +138,7 @@ levels_cl = {
     f"γ = {DEFAULT_BACKOFF:g} γ_opt": design.gamma,
     "γ = γ_opt": design.gamma_opt,
 }
-fig = figures.sigma_level_sets(
+fig = theory_figures.sigma_level_sets(
     {
         "oscillator G0": {
             "sys": G0,

@@ -21,7 +21,7 @@
 # with a row for every claim of Section 6 and the errata, is the {doc}`reproduction report <reproduction>`:
 
 # %% tags=hide-input
-from auvlib.study.reproduce import headline_table
+from auvlib.book.report_tables import headline_table
 from auvlib.book.tables import styled_report
 from auvlib.study.study import paper_parameters
 
@@ -38,7 +38,7 @@ styled_report(headline_table(paper_parameters()))
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.study.reproduce import headline_findings
+from auvlib.book.report_tables import headline_findings
 
 Markdown(headline_findings(paper_parameters()))
 

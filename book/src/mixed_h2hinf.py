@@ -24,10 +24,13 @@ from auvlib.book import figures, mixed_tables
 from auvlib.base import params
 from auvlib.base.digits import shown
 from auvlib.base.model import depth_plane_ss
-from auvlib.study.reproduce import rows_for
+from auvlib.study.report_rows import rows_for
 from auvlib.study.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
 from auvlib.base.verdict import Status
 from auvlib.book.tables import styled
+from auvlib.book import mixed_figures
+from auvlib.control import lmi
+from auvlib.study import mixed_search
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -170,7 +173,7 @@ styled(mixed_tables.plain_lmi_table(val))
 # recomputed independently (`auvlib.control.norms`) and found within the LMI bounds with a stable loop.
 
 # %%
-Markdown(f"The pole disk has the radius $\\rho = {mixed.DEFAULT_POLE_BOUND:g}$ rad/s.")
+Markdown(f"The pole disk has the radius $\\rho = {lmi.DEFAULT_POLE_BOUND:g}$ rad/s.")
 
 # %% [markdown]
 # ## Validation against the Riccati solutions
@@ -211,7 +214,7 @@ Markdown(
 # (sec-search)=
 # ## Which mixed design did the paper compute? A systematic search
 #
-# `mixed.paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
+# `mixed_search.paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
 # every H∞ channel and H2 channel that are non-empty subsets of $\{z_1, z_2, z_3\}$ (with $z_1 = W_1 S r$ in at
 # least one of them; otherwise nothing asks for tracking and the optimum is $K = 0$), each with the weighted
 # objective $\gamma^2 + \nu^2$ and with "min $\nu$ subject to $\gamma \le \gamma_p$" (the point of its Pareto
@@ -228,8 +231,8 @@ Markdown(
 # First, the single-objective optima of every channel: exact lower bounds for *any* controller.
 
 # %%
-search = mixed.paper_mixed_search(G, W)
-summary = mixed.summarise_paper_search(search)
+search = mixed_search.paper_mixed_search(G, W)
+summary = mixed_search.summarise_paper_search(search)
 unreachable = summary["unreachable_h2_channels"]
 pure_hinf, pure_h2 = mixed_tables.pure_optima(search)
 styled(mixed_tables.channel_optima_table(search, unreachable))
@@ -324,7 +327,7 @@ Markdown(
 #|   mixed H2/H∞ controller closest to the paper's norms, next to the H∞ (Fig. 4) and
 #|   H2/LQG (Fig. 9) controllers: the paper's Fig. 10. The dashed red line is the value
 #|   at which the paper says its mixed design settles (1.5 m).
-fig = figures.mixed_step_figure(
+fig = mixed_figures.mixed_step_figure(
     steps,
     claimed=step_p,
     title="Fig. 10 — nominal plant, unit depth step",
@@ -345,7 +348,7 @@ styled(mixed_tables.step_metrics_table(designs, steps))
 #
 # ## Pareto fronts
 #
-# min $\nu$ subject to $\gamma$ for a few channel choices (`mixed.pareto_front`): the three `h2hinfsyn`
+# min $\nu$ subject to $\gamma$ for a few channel choices (`mixed_search.pareto_front`): the three `h2hinfsyn`
 # partitions, the plain reading "all | all" and the pair of the closest design
 # ({numref}`fig-mixed-pareto`). Each solid curve is the LMI bound; the open circles are the recomputed
 # norms of the same controllers, always on or below it. The dotted lines mark each channel's pure-H∞
@@ -374,7 +377,7 @@ fronts = {}
 for hi_c, h2_c in pairs:
     hname, h2name = "+".join(hi_c), "+".join(h2_c)
     g0 = max(0.5, 1.1 * pure_hinf[hname])
-    front = mixed.pareto_front(
+    front = mixed_search.pareto_front(
         hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10), G=G, weights=W
     )
     fronts[f"H∞ {hname} | H2 {h2name}"] = {
@@ -382,7 +385,7 @@ for hi_c, h2_c in pairs:
         "gamma_floor": pure_hinf[hname] if pure_hinf[hname] > xlim[0] else None,
         "h2_floor": pure_h2[h2name] if pure_h2[h2name] > ylim[0] else None,
     }
-fig = figures.pareto_figure(
+fig = mixed_figures.pareto_figure(
     fronts,
     paper_point=(gamma_p, nu_p),
     title="H2 vs H∞ trade-off (LMI fronts) and the paper's mixed design",
@@ -434,7 +437,7 @@ curves = {
     label: (t_long, np.array([mixed.step_value(d, t) for t in t_long]))
     for label, d in designs.items()
 }
-fig = figures.long_time_step_figure(
+fig = mixed_figures.long_time_step_figure(
     curves,
     claimed=step_p,
     title="Fig. 10 continued: unit depth step on a long time scale (exact plant)",

@@ -32,6 +32,7 @@ from auvlib.study.study import PAPER, StudyParameters, hinf_design_for
 from auvlib.study.sweep import grid, parse_axis, run_sweep
 from auvlib.book.tables import styled
 from auvlib.control.verify import verify_design
+from auvlib.book import vehicle_figures
 
 # %%
 #| name: fig-loop
@@ -276,7 +277,7 @@ space = run_sweep(
 #| name: fig-design-space
 #| caption: The mixed-sensitivity designs over a grid of ($W_1$ scale, $W_2$): $\gamma_{\mathrm{opt}}$,
 #|   overshoot and fin angle of a 1 m step; the white line is $\gamma_{\mathrm{opt}} = 1$.
-fig = figures.design_space_figure(
+fig = vehicle_figures.design_space_figure(
     space,
     mark=(1.0, W2_value),
     mark_label="paper's design" if study.is_paper else "this design",

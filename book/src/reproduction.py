@@ -13,7 +13,7 @@
 from IPython.display import Markdown
 
 from auvlib.study import errata
-from auvlib.study.reproduce import report_explanations, report_table, status_legend, tolerance_table
+from auvlib.book.report_tables import report_explanations, report_table, status_legend, tolerance_table
 from auvlib.book.tables import styled_report
 from auvlib.study.study import PAPER, StudyParameters
 from auvlib.book.tables import styled

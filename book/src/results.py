@@ -18,9 +18,12 @@ from auvlib.uncertain import robust, uncertainty
 from auvlib.base.digits import shown
 from auvlib.control.loops import loop_functions
 from auvlib.base.params import model_data, paper_values
-from auvlib.study.reproduce import core_results, rows_for
+from auvlib.study.reproduce import core_results
+from auvlib.study.report_rows import rows_for
 from auvlib.study.study import PAPER, StudyParameters
 from auvlib.book.tables import styled
+from auvlib.book import robustness_tables
+from auvlib.book import theory_figures
 
 
 # %% [markdown]
@@ -166,7 +169,7 @@ fig = figures.sensitivity_magnitudes(
 )
 
 # %%
-styled(chapter_tables.worst_case_search_table(mc, wc))
+styled(robustness_tables.worst_case_search_table(mc, wc))
 
 # %% tags=hide-input
 Markdown(
@@ -187,7 +190,7 @@ Markdown(
 #| caption: Singular values of $S$ and $T$ of the nominal H∞ loop (the paper's Fig. 8), on the
 #|   same log-magnitude axes as Figs 6–7.
 L = loop_functions(hinf.plant, hinf.K)
-fig = figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
+fig = theory_figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 
 # %% tags=hide-input
 Markdown(

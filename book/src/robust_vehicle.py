@@ -21,6 +21,7 @@ from auvlib.vehicle import remus
 from auvlib.vehicle.remus_box import remus_box
 from auvlib.book.tables import styled
 from auvlib.vehicle import remus_linear
+from auvlib.book import vehicle_figures
 
 # %% tags=parameters
 samples = 1000
@@ -117,7 +118,7 @@ coverage = box_study.weight_coverage(1.0)
 #|   (left) and the depth loop (right). Top, the largest relative deviation of the box's plants from
 #|   the nominal with the design's |W3|/γ′ and |W1|/γ′; bottom, the coverage ratio, ≤ 1 where the
 #|   small-gain bound of the design covers the box.
-fig = figures.box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
+fig = vehicle_figures.box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
 
 # %% tags=hide-input
 peak = {k: float(coverage[k]["coverage"].max()) for k in ("inner", "outer")}
@@ -289,20 +290,20 @@ Markdown(
 #|   settle are drawn at the right edge.
 ratio = outcomes["settling_time"] / outcomes["settling limit (s)"]
 outcomes["settling / limit"] = ratio
-fig = figures.box_histograms(outcomes, "settling / limit", "settling / limit", 1.0)
+fig = vehicle_figures.box_histograms(outcomes, "settling / limit", "settling / limit", 1.0)
 
 # %%
 #| name: fig-box-overshoot
 #| caption: Overshoot (% of the step) over the box, study, robust and PID autopilots, per case; the
 #|   dashed line is the 5 % limit. Larger values are drawn at the right edge.
 outcomes["overshoot (%)"] = 100.0 * outcomes["overshoot_frac"]
-fig = figures.box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
+fig = vehicle_figures.box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
 
 # %%
 #| name: fig-box-pitch
 #| caption: Peak |θ| over the box, study, robust and PID autopilots, per case; the dashed line is
 #|   the 30° limit.
-fig = figures.box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
+fig = vehicle_figures.box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
 
 # %% [markdown]
 # The worst controllable run of each autopilot, per metric, and the sample it came from:

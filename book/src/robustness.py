@@ -36,6 +36,9 @@ from auvlib.study.study import (
     mixed_design_for,
 )
 from auvlib.book.tables import styled
+from auvlib.book import mu_figures
+from auvlib.book import robustness_tables
+from auvlib.uncertain import mu
 
 
 # %% tags=parameters
@@ -75,10 +78,10 @@ reports = {
 # sensitivity $|S|$ at the nominal plant and the largest at a vertex:
 
 # %%
-styled(chapter_tables.stability_table(reports))
+styled(robustness_tables.stability_table(reports))
 
 # %% tags=hide-input
-checks = chapter_tables.robustness_checks(reports)
+checks = robustness_tables.robustness_checks(reports)
 Markdown(
     f"With every controller all {checks['samples']} samples and all "
     f"{checks['vertices']} vertices of the box are stable."
@@ -98,7 +101,7 @@ Markdown(
 # factors on the three parameters where it occurs:
 
 # %%
-styled(chapter_tables.worst_sensitivity_table(reports))
+styled(robustness_tables.worst_sensitivity_table(reports))
 
 # %% [markdown]
 # (sec-margins)=
@@ -111,7 +114,7 @@ styled(chapter_tables.worst_sensitivity_table(reports))
 # that perturbation:
 
 # %%
-styled(chapter_tables.margin_table(reports))
+styled(robustness_tables.margin_table(reports))
 
 # %% tags=hide-input
 Markdown(
@@ -140,11 +143,11 @@ Markdown(
 #|   Δ = diag(δ1, δ2, δ3) the paper's box, for the three controllers between 10⁻² and
 #|   10³ rad/s: the exact real μ (from zero exclusion), the complex-μ bound and the peak;
 #|   the box can be scaled by 1/max μ before stability is lost.
-mus = {name: robust.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
-fig = figures.mu_figure(mus, controllers=designs, speed=study.speed)
+mus = {name: mu.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
+fig = mu_figures.mu_figure(mus, controllers=designs, speed=study.speed)
 
 # %%
-styled(chapter_tables.mu_feature_table(fig.mu_features))
+styled(robustness_tables.mu_feature_table(fig.mu_features))
 
 # %% [markdown]
 # Real μ is not a smooth function of frequency, and the curves show why. The uncertain

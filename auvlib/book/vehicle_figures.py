@@ -1,0 +1,232 @@
+"""vehicle_figures."""
+
+from __future__ import annotations
+
+import math
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from .figures import (
+    _figure,
+    _legend_below,
+    _unique_handles,
+    _unit_line,
+)
+
+
+def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
+    """Depth error after a constant fin bias (input disturbance), for ``{label: simulate_loop(...)}``."""
+    fig, ax = _figure(height=3.7)
+    t_end = 0.0
+    for i, (label, r) in enumerate(responses.items()):
+        ax.plot(r["t"], r["z"], color=f"C{i}", label=label)
+        t_end = max(t_end, float(r["t"][-1]))
+    ax.axhline(0.0, color="0.35", ls=":", lw=1.1, label="reference r = 0")
+    ax.set(
+        xlabel="time (s)",
+        ylabel="depth error z − r (m)",
+        title=f"Rejection of a {fin_bias_deg:g}° fin bias (input disturbance)",
+        xlim=(0.0, t_end),
+    )
+    _legend_below(fig, ax)
+    return fig
+
+
+def design_space_figure(df, mark=None, mark_label: str = "this design", title: str = ""):
+    """Contour maps of γ_opt, step overshoot and peak fin angle over a sweep's (W1 scale, W2) grid.
+
+    ``df`` is a :func:`auvlib.study.sweep.run_sweep` table with one speed and one W3 scale; designs that
+    failed or are unstable leave holes. ``mark`` = (W1 scale, W2) is drawn as a star.  Each panel's
+    colour bar is below it; the legend is below the figure.
+    """
+    from matplotlib.colors import LogNorm
+    from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullLocator
+
+    a = np.unique(df["W1_scale"].to_numpy(float))
+    b = np.unique(df["W2"].to_numpy(float))
+
+    def surface(col):
+        Z = np.full((b.size, a.size), np.nan)
+        for _, r in df.iterrows():
+            if r[col] is not None and np.isfinite(float(r[col])) and r["closed_loop_stable"]:
+                Z[np.searchsorted(b, r["W2"]), np.searchsorted(a, r["W1_scale"])] = float(r[col])
+        return Z
+
+    fig, axes = _figure(1, 3, height=3.8, sharey=True)
+    panels = (
+        ("gamma_opt", "γ_opt", "γ_opt", None),
+        ("overshoot", "overshoot (%)", "step overshoot (%)", None),
+        ("peak_fin_deg", "peak |δs| (deg)", "peak fin angle (deg)", "log"),
+    )
+    for ax, (col, cbar_label, panel_title, scale) in zip(axes, panels, strict=True):
+        Z = surface(col)
+        if scale == "log":
+            levels = np.geomspace(np.nanmin(Z), np.nanmax(Z), 13)
+            cs = ax.contourf(a, b, Z, levels=levels, norm=LogNorm(levels[0], levels[-1]), cmap="viridis")
+        else:
+            cs = ax.contourf(a, b, Z, levels=12, cmap="viridis")
+        cb = fig.colorbar(cs, ax=ax, location="bottom", label=cbar_label, shrink=0.95, format="%.3g", aspect=15)
+        if scale == "log":  # three labelled levels: the thirteen would overlap
+            cb.set_ticks(levels[::6], labels=[f"{v:.3g}" for v in levels[::6]])
+            cb.ax.xaxis.set_minor_locator(NullLocator())
+        if col == "gamma_opt" and np.nanmin(Z) < 1.0 < np.nanmax(Z):
+            ax.contour(a, b, Z, levels=[1.0], colors="w", linewidths=1.6)
+            ax.plot([], [], color="w", lw=1.6, label="γ_opt = 1 (white)")
+        if mark is not None:
+            ax.plot(*mark, marker="*", ms=12, color="C3", mec="k", ls="none", label=mark_label)
+        ax.set(xscale="log", yscale="log", xlabel="scale on W1", title=panel_title)
+        ticks = [x for x in (0.25, 1.0, 4.0) if a[0] <= x <= a[-1]] or [float(a[0]), float(a[-1])]
+        ax.xaxis.set_major_locator(FixedLocator(ticks))
+        ax.xaxis.set_major_formatter(FormatStrFormatter("%g"))
+        ax.xaxis.set_minor_locator(NullLocator())
+        ax.grid(False)
+    axes[0].set_ylabel("W2 (constant)")
+    handles, labels = _unique_handles(axes)
+    if handles:
+        # the white contour needs a dark key background
+        leg = fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), facecolor="0.55")
+        for text in leg.get_texts():
+            text.set_color("w")
+    if title:
+        fig.suptitle(title)
+    return fig
+
+
+def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None):
+    """Depth, pitch, fin angle and fin rate of runs on the REMUS 100 model (chapter Beyond the paper).
+
+    Parameters
+    ----------
+    runs : dict
+        Label → :class:`auvlib.vehicle.remus.DepthRun`.
+    title : str
+        Figure title.
+    t_max : float, optional
+        End of the time axis (s); default the longest run.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Four panels sharing the time axis: depth (with the reference), pitch, the
+        actual fin angle with the stern-plane limit, and the fin rate with the
+        servo's rate limit; one legend below.
+    """
+    fig, axes = _figure(4, 1, height=6.4, sharex=True)
+    first = next(iter(runs.values()))
+    for label, r in runs.items():
+        t = np.asarray(r.t)
+        (line,) = axes[0].plot(t, r.depth, label=label)
+        axes[1].plot(t, np.degrees(r.pitch), color=line.get_color())
+        axes[2].plot(t, np.degrees(r.fin), color=line.get_color())
+        rate = np.gradient(np.degrees(np.asarray(r.fin)), t)
+        axes[3].plot(t, rate, color=line.get_color(), lw=0.8)
+    axes[0].plot(first.t, first.reference, "k--", lw=0.8, label="reference")
+    axes[0].invert_yaxis()  # depth is positive down: deeper is lower on the page
+    lim = math.degrees(first.fin_limit)
+    for s in (1, -1):
+        axes[2].axhline(s * lim, color="r", ls=":", lw=1, label=f"fin limit ±{lim:g}°" if s > 0 else None)
+    rate_limit = getattr(getattr(first, "vehicle", None), "fin_rate", None)
+    if rate_limit is not None and math.isfinite(rate_limit):
+        for s in (1, -1):
+            axes[3].axhline(
+                s * math.degrees(rate_limit),
+                color="m",
+                ls=":",
+                lw=1,
+                label=f"rate limit ±{math.degrees(rate_limit):g}°/s" if s > 0 else None,
+            )
+    axes[0].set_ylabel("depth z (m)")
+    axes[1].set_ylabel("pitch θ (°)")
+    axes[2].set_ylabel("fin δs (°)")
+    axes[3].set_ylabel("fin rate (°/s)")
+    axes[3].set_xlabel("time (s)")
+    axes[3].set_xlim(0, t_max if t_max is not None else max(float(r.t[-1]) for r in runs.values()))
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig
+
+
+def box_weight_figure(coverage: dict, title: str = ""):
+    """The REMUS box spread against the study weights, per loop (:func:`~auvlib.study.box_study.weight_coverage`).
+
+    Top row: the largest relative deviation |G/G0 − 1| of the box's plants from the nominal and
+    the design's |W3|/γ' (the multiplicative uncertainty the loop tolerates where |S| is small)
+    and |W1|/γ'.  Bottom row: the coverage ratio; the weights cover the box where it is ≤ 1.
+    """
+    w = coverage["omega"]
+    fig, axes = _figure(2, 2, height=5.6, sharex=True)
+    for j, (name, label) in enumerate((("inner", "pitch loop u → θ"), ("outer", "depth loop θ_ref → z"))):
+        c = coverage[name]
+        top, bottom = axes[0, j], axes[1, j]
+        top.loglog(w, c["spread"], color="C3", lw=1.6, label="box spread max |G/G₀ − 1|")
+        top.loglog(w, c["W3"], color="C0", lw=1.3, label="|W3|/γ′ (tolerated multiplicative)")
+        top.loglog(w, c["W1"], color="C2", lw=1.1, ls="--", label="|W1|/γ′")
+        top.set(title=f"{label} (γ′ = {c['gamma']:.2f})", ylabel="gain")
+        bottom.loglog(w, c["coverage"], color="k", lw=1.4, label="coverage ratio (≤ 1: covered)")
+        bottom.fill_between(
+            w, 1.0, c["coverage"], where=c["coverage"] > 1.0, color="C3", alpha=0.25, label="not covered by the weights"
+        )
+        _unit_line(bottom, "ratio 1")
+        bottom.set(xlabel="frequency ω (rad/s)", ylabel="ratio", xlim=(w[0], w[-1]))
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig
+
+
+def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = "", bins: int = 40):
+    """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), every autopilot.
+
+    ``outcomes``: :func:`auvlib.study.box_study.requirement_outcomes` rows (controllable samples are drawn;
+    reversed ones are left out).  ``limit``: a number, or a column name of per-run limits whose
+    smallest value is drawn.
+    """
+    cases = list(dict.fromkeys(zip(outcomes["speed"], outcomes["step"], strict=True)))
+    steps = sorted({s for _, s in cases}, reverse=True)
+    speeds = sorted({u for u, _ in cases})
+    fig, axes = _figure(len(steps), len(speeds), height=2.3 * len(steps) + 1.2, sharey="row", squeeze=False)
+    data = outcomes[~outcomes["reversed"] & (outcomes["set"] == "sample")]
+    for i, step in enumerate(steps):
+        for j, U in enumerate(speeds):
+            ax = axes[i, j]
+            g = data[(data["speed"] == U) & (data["step"] == step)]
+            kinds = [k for k in ("study", "robust", "pid") if (g["kind"] == k).any()]
+            vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in kinds}
+            finite = np.concatenate([v[np.isfinite(v)] for v in vals.values()] or [np.zeros(1)])
+            edges = np.histogram_bin_edges(finite if finite.size else np.zeros(1), bins=bins)
+            colors = {"study": "C0", "robust": "C2", "pid": "C1"}
+            for k in kinds:
+                v = vals[k]
+                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, histtype="step", lw=1.4, color=colors[k], label=k)
+            if limit is not None:
+                lim = float(g[limit].min()) if isinstance(limit, str) else float(limit)
+                ax.axvline(lim, color="C3", ls="--", lw=1.2, label="limit")
+            ax.set_title(f"{step:g} m at {U:g} m/s", fontsize=9)
+            if i == len(steps) - 1:
+                ax.set_xlabel(xlabel)
+            if j == 0:
+                ax.set_ylabel("samples")
+    if title:
+        fig.suptitle(title)
+    _legend_below(fig, axes)
+    return fig
+
+
+def plot_runs(runs: dict, path=None):
+    """Depth, pitch, fin angle and fin rate of runs (:func:`vehicle_runs_figure`).
+
+    ``runs`` maps a label to a :class:`auvlib.vehicle.remus.DepthRun`; with ``path`` the figure is
+    written there (PNG, Agg backend) and closed.
+    """
+    import matplotlib
+
+    if path is not None:
+        matplotlib.use("Agg")
+
+    fig = vehicle_runs_figure(runs)
+    if path is not None:
+        fig.savefig(path)
+        plt.close(fig)
+    return fig

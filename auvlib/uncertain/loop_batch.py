@@ -1,0 +1,235 @@
+"""loop_batch."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import control as ct
+import numpy as np
+import scipy.linalg as la
+
+from ..base.errors import ParameterError
+from ..base.model import check_speed
+from ..base.params import design_speed
+from .uncertainty import (
+    as_factor_array,
+    plant_coefficients,
+)
+
+__all__ = [
+    "ClosedLoopBatch",
+    "ControllerModel",
+    "batch_poles",
+    "closed_loop_batch",
+    "prepare_controller",
+]
+
+
+def _as_ss(K) -> ct.StateSpace:
+    if isinstance(K, ct.StateSpace):
+        Ks = K
+    elif isinstance(K, ct.TransferFunction):
+        Ks = ct.ss(K)
+    elif hasattr(K, "K") and isinstance(K.K, (ct.StateSpace, ct.TransferFunction)):
+        return _as_ss(K.K)
+    else:
+        raise ParameterError(
+            f"K: expected a python-control StateSpace/TransferFunction or a Design, got {type(K).__name__}"
+        )
+    if not Ks.isctime() or Ks.ninputs != 1 or Ks.noutputs != 1:
+        raise ParameterError("K: must be a continuous-time SISO controller")
+    return Ks
+
+
+@dataclass(frozen=True)
+class ControllerModel:
+    """A SISO controller prepared for batched use.
+
+    The realisation is kept as given (no balancing: for the H∞ controller,
+    whose entries reach ~1e6, diagonal balancing made the low-frequency
+    response *less* accurate).  An orthogonal Hessenberg form
+    ``H = Qᵀ A Q`` is kept for evaluating K(jω) on arrays of frequencies by
+    a vectorised LU with partial pivoting — the algorithm of
+    :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
+
+    Attributes
+    ----------
+    A, B, C, D : numpy.ndarray
+        Realisation (n_K, n_K), (n_K,), (n_K,), scalar D as float.
+    H, Bh, Ch : numpy.ndarray
+        Hessenberg form and transformed B, C.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: float
+    H: np.ndarray
+    Bh: np.ndarray
+    Ch: np.ndarray
+
+    @property
+    def nstates(self) -> int:
+        return self.A.shape[0]
+
+    def freqresp(self, omega) -> np.ndarray:
+        """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
+        w = np.asarray(omega, float)
+        n = self.nstates
+        if n == 0:
+            return np.full(w.shape, self.D, complex)
+        s = (1j * w).reshape(-1)
+        # sI − H for every frequency: (n, n, P); partial pivoting on a Hessenberg
+        # matrix only ever compares rows k and k + 1
+        M = np.empty((n, n, s.size), complex)
+        M[:] = -self.H[:, :, None]
+        M[np.arange(n), np.arange(n)] += s
+        r = np.empty((n, s.size), complex)
+        r[:] = self.Bh[:, None]
+        for k in range(n - 1):
+            sw = np.abs(M[k + 1, k]) > np.abs(M[k, k])
+            top, bot = M[k, k:].copy(), M[k + 1, k:]
+            M[k, k:] = np.where(sw, bot, top)
+            M[k + 1, k:] = np.where(sw, top, bot)
+            rt = r[k].copy()
+            r[k] = np.where(sw, r[k + 1], rt)
+            r[k + 1] = np.where(sw, rt, r[k + 1])
+            f = M[k + 1, k] / M[k, k]
+            M[k + 1, k + 1 :] -= f * M[k, k + 1 :]
+            r[k + 1] -= f * r[k]
+        x = np.empty_like(r)
+        for i in range(n - 1, -1, -1):
+            acc = r[i].copy()
+            for j in range(i + 1, n):  # fixed order: results independent of P
+                acc -= M[i, j] * x[j]
+            x[i] = acc / M[i, i]
+        out = np.full(s.shape, self.D, complex)
+        for i in range(n):
+            out += self.Ch[i] * x[i]
+        out = out.reshape(w.shape)
+        return out
+
+
+def prepare_controller(K) -> ControllerModel:
+    """Prepare a SISO controller (realisation and Hessenberg form) for batched use.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction or Design
+        Controller (u = K e); a :class:`~auvlib.control.synthesis.Design` is accepted,
+        and a :class:`ControllerModel` is returned as it is.
+    """
+    if isinstance(K, ControllerModel):
+        return K
+    Ks = _as_ss(K)
+    A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (Ks.A, Ks.B, Ks.C, Ks.D))
+    n = Ks.nstates
+    if n:
+        H, Q = la.hessenberg(A, calc_q=True)
+        Bh, Ch = (Q.T @ B)[:, 0], (C @ Q)[0]
+    else:
+        A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
+        H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
+    return ControllerModel(A.copy(), B[:, 0].copy(), C[0].copy(), float(D[0, 0]), H, Bh, Ch)
+
+
+@dataclass(frozen=True)
+class ClosedLoopBatch:
+    """Closed-loop matrices of N perturbed loops with one controller.
+
+    Attributes
+    ----------
+    A : numpy.ndarray
+        (N, n, n) state matrices, n = 3 + n_K; plant states ``[q, z, θ]`` first.
+    B : numpy.ndarray
+        (N, n) input vectors (reference r).
+    C : numpy.ndarray
+        (3, n) output rows for ``z``, ``θ``, ``u`` (the same for every sample).
+    D : numpy.ndarray
+        (3,) feedthrough of ``z``, ``θ``, ``u``.
+    b, a1, a0 : numpy.ndarray
+        (N,) plant coefficients (see :func:`auvlib.uncertain.uncertainty.plant_coefficients`).
+    speed : float
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    b: np.ndarray
+    a1: np.ndarray
+    a0: np.ndarray
+    speed: float
+
+    @property
+    def n(self) -> int:
+        """Closed-loop state dimension 3 + n_K."""
+        return self.A.shape[1]
+
+    @property
+    def size(self) -> int:
+        """Number of samples N."""
+        return self.A.shape[0]
+
+    def __getitem__(self, idx) -> ClosedLoopBatch:
+        return ClosedLoopBatch(
+            self.A[idx], self.B[idx], self.C, self.D, self.b[idx], self.a1[idx], self.a0[idx], self.speed
+        )
+
+
+def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedLoopBatch:
+    """Build the N closed-loop state matrices of ``e = r − z``, ``u = K e`` at once.
+
+    Parameters
+    ----------
+    K : control.StateSpace, ControllerModel or Design
+    factors : array (N, 3) or list of dicts, optional
+        Perturbations; ``None`` is the nominal plant.
+    speed : float, optional
+        Forward speed U (m/s), default the design speed.
+    coefficients : tuple of arrays, optional
+        ``(b, a1, a0)`` instead of ``factors``.
+
+    Returns
+    -------
+    ClosedLoopBatch
+    """
+    Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
+    U = check_speed(design_speed() if speed is None else speed)
+    if coefficients is None:
+        f = np.atleast_2d(as_factor_array(factors))
+        b, a1, a0 = plant_coefficients(f)
+    else:
+        b, a1, a0 = (np.atleast_1d(np.asarray(c, float)) for c in coefficients)
+    N, nk = b.shape[0], Km.nstates
+    n = 3 + nk
+    A = np.zeros((N, n, n))
+    A[:, 0, 0] = -a1
+    A[:, 0, 1] = -b * Km.D  # u = C_K x_K + D_K (r − z)
+    A[:, 0, 2] = -a0
+    A[:, 0, 3:] = b[:, None] * Km.C[None, :]
+    A[:, 1, 2] = -U
+    A[:, 2, 0] = 1.0
+    A[:, 3:, 1] = -Km.B[None, :]
+    A[:, 3:, 3:] = Km.A[None]
+    B = np.zeros((N, n))
+    B[:, 0] = b * Km.D
+    B[:, 3:] = Km.B[None, :]
+    C = np.zeros((3, n))
+    C[0, 1] = 1.0
+    C[1, 2] = 1.0
+    C[2, 1] = -Km.D
+    C[2, 3:] = Km.C
+    D = np.array([0.0, 0.0, Km.D])
+    return ClosedLoopBatch(A, B, C, D, b, a1, a0, U)
+
+
+def batch_poles(A) -> np.ndarray:
+    """Eigenvalues of a stack of state matrices, shape (N, n)."""
+    return np.linalg.eigvals(np.asarray(A, float))
+
+
+def _controller(design_or_K) -> ControllerModel:
+    if isinstance(design_or_K, ControllerModel):
+        return design_or_K
+    return prepare_controller(design_or_K)

@@ -1,0 +1,321 @@
+"""margins."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from ..base.model import check_speed
+from ..base.params import design_speed
+from .loop_batch import ControllerModel, _controller, batch_poles, closed_loop_batch
+from .mu import (
+    _bounded_max,
+    mu_analysis,
+    mu_grid,
+)
+from .uncertainty import (
+    PARAMETER_NAMES,
+    _printed,
+    plant_lft,
+    uncertainty_box,
+)
+
+__all__ = [
+    "destabilising_scale",
+    "spectral_abscissa",
+    "stability_margin",
+    "unstable_certificate",
+    "vertex_destabilising_scale",
+    "zero_exclusion_margin",
+]
+
+
+def _affine_terms(Km: ControllerModel, U: float, w):
+    """q(jω, δ) = q0 + Σ δi qi, the return difference times s(s²/ρ + ...) (affine in δ).
+
+    1 + G K = 0  ⇔  jω((1 + c δ2)(jω)² + a1 jω + a0 (1 + r3 δ3)) − U b (1 + r1 δ1) K(jω) = 0
+    with the printed coefficients b, a1, a0 (see :mod:`auvlib.uncertain.uncertainty`).
+    """
+    return _affine_terms_batch(Km.freqresp(w), U, w)
+
+
+def _affine_terms_batch(Kj, U: float, w):
+    """:func:`_affine_terms` from the controller's response ``Kj`` at ``w`` (any leading axes)."""
+    b, a1, a0 = _printed()
+    r1, _, r3 = uncertainty_box().ranges
+    c = plant_lft(U).c
+    s = 1j * np.asarray(w, float)
+    Kj = np.asarray(Kj, complex)
+    s = np.broadcast_to(s, Kj.shape)
+    q0 = s * (s * s + a1 * s + a0) - U * b * Kj
+    q1 = -U * b * r1 * Kj
+    q2 = c * s**3
+    q3 = s * a0 * r3
+    return q0, np.stack([q1, q2, q3], axis=-1)
+
+
+def _min_inf_norm(q0, Q):
+    """min ‖δ‖∞ over real δ with q0 + Q δ = 0 (complex scalar equation), vectorised.
+
+    Returns (alpha, delta) with alpha = inf where no real solution exists.
+    """
+    F = q0.shape[0]
+    R = np.stack([Q.real, Q.imag], axis=1)  # (F, 2, 3)
+    t = -np.stack([q0.real, q0.imag], axis=1)  # (F, 2)
+    alpha = np.full(F, np.inf)
+    delta = np.full((F, 3), np.nan)
+    scale = np.max(np.abs(R), axis=(1, 2))
+    rank2 = np.abs(np.linalg.det(R @ np.swapaxes(R, 1, 2))) > (1e-20 * scale**4)
+    # rank 2: δ = δp + λ n
+    if np.any(rank2):
+        Rr, tr = R[rank2], t[rank2]
+        dp = np.einsum("fij,fi->fj", Rr, np.linalg.solve(Rr @ np.swapaxes(Rr, 1, 2), tr[..., None])[..., 0])
+        nv = np.cross(Rr[:, 0], Rr[:, 1])
+        cands = []
+        for i in range(3):
+            with np.errstate(divide="ignore", invalid="ignore"):
+                cands.append(-dp[:, i] / nv[:, i])
+            for j in range(i + 1, 3):
+                for sg in (1.0, -1.0):
+                    with np.errstate(divide="ignore", invalid="ignore"):
+                        cands.append(-(dp[:, i] - sg * dp[:, j]) / (nv[:, i] - sg * nv[:, j]))
+        lam = np.stack(cands, axis=1)  # (f, 9)
+        lam = np.where(np.isfinite(lam), lam, 0.0)
+        D = dp[:, None, :] + lam[:, :, None] * nv[:, None, :]
+        val = np.max(np.abs(D), axis=2)
+        k = np.argmin(val, axis=1)
+        ii = np.arange(len(k))
+        alpha[rank2] = val[ii, k]
+        delta[rank2] = D[ii, k]
+    # rank ≤ 1 (e.g. ω = 0, where every term is real): one real equation a·δ = τ
+    for f in np.nonzero(~rank2)[0]:
+        Rf, tf = R[f], t[f]
+        row = int(np.argmax(np.abs(Rf).sum(axis=1)))
+        a, tau = Rf[row], tf[row]
+        if np.abs(a).sum() == 0:
+            continue  # q0 ≠ 0 cannot be cancelled
+        # the other equation must be a multiple of this one (rank 1)
+        o, to = Rf[1 - row], tf[1 - row]
+        k = (o @ a) / (a @ a)
+        if abs(to - k * tau) > 1e-9 * (abs(to) + abs(tau) + 1e-300):
+            continue
+        al = abs(tau) / np.abs(a).sum()
+        alpha[f] = al
+        delta[f] = np.sign(a) * np.sign(tau) * al
+    return alpha, delta
+
+
+def zero_exclusion_margin(K, speed=None, omega=None) -> dict:
+    """Exact real stability margin of the box by zero exclusion.
+
+    The smallest scaling α of the box at which some perturbation puts a
+    closed-loop pole on the imaginary axis: min over ω ≥ 0 of the least
+    ‖δ‖∞ solving q(jω, δ) = 0 (see :func:`_affine_terms`), together with
+    α = 1/c, where the pitch inertia I_yy − M_q̇ f2 vanishes and closed-loop
+    poles leave through infinity.  Because δ enters q affinely this is the
+    exact real μ of the rank-one LFT (1/α(ω) = μ(M(jω))), and a lower bound of
+    every μ upper bound.
+
+    Returns
+    -------
+    dict
+        ``scale`` (α*), ``frequency`` (ω*, ``inf`` for the inertia limit),
+        ``delta`` (normalised destabilising direction at α*), ``factors``,
+        ``alpha_at_zero`` (= 1/r1: the fin effectiveness vanishes and the
+        slow pole reaches s = 0), ``slow_pole_scale`` / ``slow_pole_frequency``
+        (the smallest α for ω ≤ :data:`SLOW_BAND`, where the slow closed-loop
+        pole crosses), ``alpha_infinity``, and the per-frequency ``omega``,
+        ``alpha`` arrays.
+    """
+    Km = _controller(K)
+    U = _speed(speed)
+    w = mu_grid() if omega is None else np.sort(np.asarray(omega, float))
+    q0, Q = _affine_terms(Km, U, w)
+    alpha, delta = _min_inf_norm(q0, Q)
+    F = w.size
+
+    def fa(x):
+        qq0, QQ = _affine_terms(Km, U, np.array([x]))
+        al, de = _min_inf_norm(qq0, QQ)
+        return float(al[0]), de[0]
+
+    def refine(k):
+        """Minimisation of α(ω) between the grid neighbours of k (:func:`_bounded_max` of −α)."""
+        best = (float(w[k]), float(alpha[k]), delta[k])
+        if not np.isfinite(alpha[k]):
+            return best
+        lo, hi = w[max(k - 1, 0)], w[min(k + 1, F - 1)]
+        wx, _ = _bounded_max(lambda x: -fa(x)[0], lo, hi)
+        ax, dx = fa(wx)
+        return (wx, ax, dx) if ax < best[1] else best
+
+    def local_minima(mask):
+        ks = [
+            k
+            for k in np.nonzero(mask & np.isfinite(alpha))[0]
+            if (k == 0 or alpha[k] <= alpha[k - 1]) and (k == F - 1 or alpha[k] <= alpha[k + 1])
+        ]
+        return sorted(ks, key=lambda k: alpha[k])[:3]
+
+    cands = [refine(k) for k in local_minima(np.ones(F, bool))] or [(math.nan, math.inf, np.full(3, np.nan))]
+    w_star, a_star, d_star = min(cands, key=lambda t: t[1])
+    slow = w <= SLOW_BAND
+    slow_c = [refine(k) for k in local_minima(slow)]
+    w_slow, a_slow, _ = min(slow_c, key=lambda t: t[1]) if slow_c else (math.nan, math.inf, None)
+    c = plant_lft(U).c
+    a_inf = 1.0 / c
+    if a_inf < a_star:
+        w_star, a_star, d_star = math.inf, a_inf, np.array([0.0, -a_inf, 0.0])
+    box = uncertainty_box()
+    return {
+        "scale": float(a_star),
+        "frequency": float(w_star),
+        "delta": [float(x) for x in d_star],
+        "factors": _fdict(box.to_factors(d_star)),
+        "alpha_at_zero": float(alpha[0]) if w[0] == 0.0 else math.nan,
+        "slow_pole_scale": float(a_slow),
+        "slow_pole_frequency": float(w_slow),
+        "alpha_infinity": float(a_inf),
+        "omega": w,
+        "alpha": alpha,
+    }
+
+
+def destabilising_scale(
+    K, direction, speed=None, alpha_max: float = 20.0, rtol: float = 1e-6, n_scan: int = 400
+) -> dict:
+    """Smallest α > 0 at which δ = α·direction gives a provably unstable loop.
+
+    Scans α on (0, alpha_max] and bisects the first change to instability
+    (:func:`unstable_certificate`) down to relative width ``rtol``.
+
+    Returns
+    -------
+    dict
+        ``scale`` (the unstable end of the final bracket; NaN if none found),
+        ``stable_scale`` (the stable end), ``factors`` at ``scale``,
+        ``spectral_abscissa`` there and ``certified`` (instability proven).
+    """
+    Km = _controller(K)
+    U = _speed(speed)
+    box = uncertainty_box()
+    d = np.asarray(direction, float)
+    d = d / np.max(np.abs(d))
+    lim = 1.0 / plant_lft(U).c  # inertia must stay positive
+    amax = float(alpha_max)
+    if d[1] < 0:
+        amax = min(amax, lim / abs(d[1]) * (1 - 1e-9))
+    al = np.linspace(0.0, amax, int(n_scan) + 1)[1:]
+    uns = unstable_certificate(Km, box.to_factors(al[:, None] * d[None]), U)
+    if not np.any(uns):
+        return {
+            "scale": math.nan,
+            "stable_scale": float(amax),
+            "factors": None,
+            "spectral_abscissa": math.nan,
+            "certified": False,
+        }
+    j = int(np.argmax(uns))
+    lo, hi = (al[j - 1] if j else 0.0), al[j]
+    while hi - lo > rtol * hi:
+        mid = 0.5 * (lo + hi)
+        if unstable_certificate(Km, box.to_factors(mid * d)[None], U)[0]:
+            hi = mid
+        else:
+            lo = mid
+    f = box.to_factors(hi * d)
+    sa = float(spectral_abscissa(Km, f[None], U)[0])
+    return {
+        "scale": float(hi),
+        "stable_scale": float(lo),
+        "factors": _fdict(f),
+        "spectral_abscissa": sa,
+        "certified": True,
+    }
+
+
+def vertex_destabilising_scale(K, speed=None, alpha_max: float = 20.0, rtol: float = 1e-6) -> dict:
+    """Smallest box scaling at which some *vertex* is unstable (bisection per vertex direction)."""
+    box = uncertainty_box()
+    best = None
+    for v in box.vertices():
+        r = destabilising_scale(K, box.to_delta(v), speed, alpha_max, rtol)
+        if np.isfinite(r["scale"]) and (best is None or r["scale"] < best["scale"]):
+            best = r
+    return best if best is not None else {"scale": math.nan, "certified": False, "factors": None}
+
+
+def stability_margin(K, speed=None, omega=None) -> dict:
+    """Bracket of the robust-stability margin (box scaling) of the loop.
+
+    Returns
+    -------
+    dict
+        ``mu_margin`` (k_m from the μ upper bound: guaranteed), ``exact_margin``
+        (zero exclusion), ``destabilising_scale`` and ``destabilising_parameters``
+        (bisection on the closed-loop eigenvalues along the zero-exclusion
+        direction: an explicit unstable plant), the destabilising frequency,
+        μ peak frequency, and ``bracket_ok`` = k_m ≤ exact ≤ destabilising
+        (up to 1e-6 relative).
+    """
+    Km = _controller(K)
+    ze = zero_exclusion_margin(Km, speed, omega)
+    mu = mu_analysis(Km, speed, omega, extra_frequencies=[ze["frequency"]])
+    ds = destabilising_scale(Km, ze["delta"], speed, alpha_max=2.0 * ze["scale"] + 1.0)
+    km, ex, de = mu["margin"], ze["scale"], ds["scale"]
+    ok = bool(km <= ex * (1 + 1e-6) and (not np.isfinite(de) or ex <= de * (1 + 1e-6)))
+    return {
+        "mu_margin": float(km),
+        "mu_peak": mu["mu_peak"],
+        "mu_peak_frequency": mu["mu_peak_frequency"],
+        "mu_at_zero": mu["mu_at_zero"],
+        "mu_infinity": mu["mu_infinity"],
+        "exact_margin": float(ex),
+        "exact_frequency": ze["frequency"],
+        "exact_delta": ze["delta"],
+        "slow_pole_margin": ze["slow_pole_scale"],
+        "slow_pole_frequency": ze["slow_pole_frequency"],
+        "fin_reversal_scale": ze["alpha_at_zero"],
+        "inertia_limit_scale": ze["alpha_infinity"],
+        "destabilising_scale": float(de),
+        "destabilising_stable_scale": ds.get("stable_scale", math.nan),
+        "destabilising_parameters": ds["factors"],
+        "destabilising_certified": ds["certified"],
+        "bracket_ok": ok,
+        "mu": mu,
+        "zero_exclusion": ze,
+    }
+
+
+def _speed(speed) -> float:
+    return check_speed(design_speed() if speed is None else speed)
+
+
+def _fdict(f) -> dict:
+    return {k: float(v) for k, v in zip(PARAMETER_NAMES, np.asarray(f, float), strict=True)}
+
+
+def spectral_abscissa(K, factors, speed=None) -> np.ndarray:
+    """Largest real part of the closed-loop poles for each perturbation (N,)."""
+    b = closed_loop_batch(_controller(K), np.atleast_2d(factors), _speed(speed))
+    return np.max(batch_poles(b.A).real, axis=1)
+
+
+def unstable_certificate(K, factors, speed=None) -> np.ndarray:
+    """Boolean (N,): instability proven for each perturbation.
+
+    True if some closed-loop eigenvalue has real part > 1e-9·(1 + |λ|), or if
+    det(−A_cl) < 0 (the characteristic polynomial has a negative constant
+    coefficient, hence a real positive root — exact also when that root is
+    tiny, as for the slow pole near s = 0).
+    """
+    b = closed_loop_batch(_controller(K), np.atleast_2d(factors), _speed(speed))
+    lam = batch_poles(b.A)
+    big = np.any(lam.real > 1e-9 * (1.0 + np.abs(lam)), axis=1)
+    sign, _ = np.linalg.slogdet(-b.A)
+    return big | (sign < 0)
+
+
+#: Upper end (rad/s) of the low-frequency band of the slow closed-loop pole.
+SLOW_BAND = 1e-2

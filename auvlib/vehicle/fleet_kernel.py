@@ -1,0 +1,557 @@
+"""The compiled kernels of :mod:`auvlib.vehicle.fleet`: the REMUS 100 depth plane and its autopilots.
+
+Eight vehicles run in lockstep in each chunk.
+
+The arithmetic follows the one-by-one run operation by operation (see the notes of
+:mod:`auvlib.vehicle.fleet` for why the small matrix products copy OpenBLAS's order).
+Nothing here checks its input: :func:`auvlib.vehicle.fleet.simulate_fleet` does.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from llvmlite import ir
+from numba import njit, prange
+from numba.core import cgutils, types
+from numba.extending import intrinsic
+
+#: Largest number of recorded samples per trajectory array (N × samples), about 0.4 GB each.
+_MAX_RECORD = 5.0e7
+
+#: The metrics of :func:`auvlib.vehicle.remus.step_metrics`, in its order; FleetRun has one array per key.
+METRIC_KEYS = (
+    "max_fin_deg",
+    "time_at_fin_limit_s",
+    "max_fin_rate_deg_s",
+    "max_pitch_deg",
+    "depth_error_at_end",
+    "steady_state_error",
+    "diverged",
+    "overshoot",
+    "settling_time",
+    "settling_lower_bound",
+)
+
+# autopilot kinds of the kernel
+_STUDY, _PID = 0, 1
+
+# float parameters of the study autopilot (index into the kernel's `p`)
+_S_PITCH_LIMIT, _S_FIN_LIMIT, _S_HAS_RATE, _S_DU, _S_KQ, _S_FF, _S_HAS_PRL, _S_DTH = range(8)
+_S_TRAJ, _S_TOFF, _S_TA, _S_TDT, _S_HAS_ZONE, _S_ZONE, _S_SPEED, _S_ZCLOSE = range(8, 16)
+_S_ZRATE_N, _S_ZRATE_T, _S_ZRATE_SPEED = range(16, 19)
+# float parameters of the PID autopilot
+_P_KZ, _P_KZI, _P_KP, _P_KD, _P_KI, _P_TT, _P_PLIM, _P_FLIM, _P_HAS_RATE, _P_DU, _P_DT = range(11)
+# integer description of a DiscreteController (index into `io`/`ii`)
+_C_N, _C_COLS, _C_NB, _C_SLOW, _C_ZONE, _C_HAS_L = range(6)
+
+# OpenBLAS dgemv_t processes at most this many elements of a dot product per block
+_NBMAX = 2048
+# OpenBLAS ddot sums element by element (one FMA each) below this length
+_DDOT_SCALAR = 16
+# vehicles per chunk, run in lockstep: one run alone is a chain of dependent operations (latency
+# bound); eight independent chains keep the processor busy (measured 1.3x faster than one by one)
+_LANES = 8
+
+
+# --------------------------------------------------------------------------- compiled arithmetic
+
+
+@intrinsic
+def _fma(typingctx, a, b, c):
+    """a·b + c with one rounding (llvm.fma: the vfmadd instruction where the CPU has it)."""
+    sig = types.float64(types.float64, types.float64, types.float64)
+
+    def codegen(context, builder, signature, args):
+        dbl = ir.DoubleType()
+        fn = cgutils.get_or_insert_function(builder.module, ir.FunctionType(dbl, [dbl, dbl, dbl]), "llvm.fma.f64")
+        return builder.call(fn, args)
+
+    return sig, codegen
+
+
+@njit(cache=True)
+def _dot_lanes(G, XY, out):
+    """out = G @ XY, lane by lane (a column of XY each), as OpenBLAS ddot below 16 elements: one FMA per element."""
+    nl = out.shape[0]
+    for ln in range(nl):
+        out[ln] = 0.0
+    for j in range(G.shape[0]):
+        g = G[j]
+        for ln in range(nl):
+            out[ln] = _fma(g, XY[j, ln], out[ln])
+
+
+@njit(cache=True)
+def _gemv_lanes(M, XY, X, kinds, nb):
+    """X = M @ XY, lane by lane (a column each), in the order of OpenBLAS dgemv_t (numpy's M @ v, M row-major).
+
+    Each row is one dot product: its first ``nb`` (a multiple of 4) elements by the row's
+    block kernel (``kinds``: 0 the 4×4 AVX2 block, four FMA lanes; 1 the 4×2 SSE2 block,
+    two lanes; 2 the 4×1 block, four lanes in two registers), then the 1–3 remaining
+    elements as the C tail compiles them (with FMA contraction).
+    """
+    nrow, ncol = M.shape
+    nl = X.shape[1]
+    m3 = ncol - nb
+    for j in range(nrow):
+        kind = kinds[j]
+        for ln in range(nl):
+            a0 = a1 = a2 = a3 = 0.0
+            i = 0
+            while i < nb:
+                if kind == 0:
+                    a0 = _fma(M[j, i], XY[i, ln], a0)
+                    a1 = _fma(M[j, i + 1], XY[i + 1, ln], a1)
+                    a2 = _fma(M[j, i + 2], XY[i + 2, ln], a2)
+                    a3 = _fma(M[j, i + 3], XY[i + 3, ln], a3)
+                elif kind == 1:
+                    a0 += M[j, i] * XY[i, ln]
+                    a1 += M[j, i + 1] * XY[i + 1, ln]
+                    a0 += M[j, i + 2] * XY[i + 2, ln]
+                    a1 += M[j, i + 3] * XY[i + 3, ln]
+                else:
+                    a0 += M[j, i] * XY[i, ln]
+                    a1 += M[j, i + 1] * XY[i + 1, ln]
+                    a2 += M[j, i + 2] * XY[i + 2, ln]
+                    a3 += M[j, i + 3] * XY[i + 3, ln]
+                i += 4
+            res = a0 + a1 if kind == 1 else (a0 + a2) + (a1 + a3)
+            y = 0.0 + res  # the kernels add into y, which gemv first sets to 0 (beta = 0)
+            if m3 == 1:
+                y = _fma(M[j, nb], XY[nb, ln], y)
+            elif m3 == 2:
+                y = y + _fma(M[j, nb], XY[nb, ln], M[j, nb + 1] * XY[nb + 1, ln])
+            elif m3 == 3:
+                y = y + _fma(M[j, nb + 2], XY[nb + 2, ln], _fma(M[j, nb], XY[nb, ln], M[j, nb + 1] * XY[nb + 1, ln]))
+            X[j, ln] = y
+
+
+@njit(cache=True)
+def _pairwise_block(a, lo, n):
+    """numpy's pairwise summation of a[lo:lo+n] for n <= 128 (8 accumulators, then the rest in order)."""
+    if n < 8:
+        s = 0.0
+        for i in range(lo, lo + n):
+            s += a[i]
+        return s
+    r0, r1, r2, r3 = a[lo], a[lo + 1], a[lo + 2], a[lo + 3]
+    r4, r5, r6, r7 = a[lo + 4], a[lo + 5], a[lo + 6], a[lo + 7]
+    i = 8
+    while i < n - (n % 8):
+        r0 += a[lo + i]
+        r1 += a[lo + i + 1]
+        r2 += a[lo + i + 2]
+        r3 += a[lo + i + 3]
+        r4 += a[lo + i + 4]
+        r5 += a[lo + i + 5]
+        r6 += a[lo + i + 6]
+        r7 += a[lo + i + 7]
+        i += 8
+    s = ((r0 + r1) + (r2 + r3)) + ((r4 + r5) + (r6 + r7))
+    while i < n:
+        s += a[lo + i]
+        i += 1
+    return s
+
+
+@njit(cache=True)
+def _pairwise_sum(a, n):
+    """numpy's pairwise sum of a[:n]: halves (the first a multiple of 8) down to blocks of <= 128.
+
+    numpy recurses; this walks the same tree with an explicit stack (a self-recursive
+    function does not survive numba's cache: the reloaded kernel crashes).
+    """
+    if n <= 128:
+        return _pairwise_block(a, 0, n)
+    depth = 64  # each level halves n, so 64 levels cover any array
+    los = np.empty(depth, dtype=np.int64)
+    ns = np.empty(depth, dtype=np.int64)
+    stage = np.zeros(depth, dtype=np.int64)  # 0: not split yet, 1: left half pending, 2: right half pending
+    left = np.empty(depth)
+    top = 0
+    los[0], ns[0] = 0, n
+    while True:
+        if ns[top] > 128 and stage[top] == 0:
+            h = ns[top] // 2
+            h -= h % 8
+            stage[top] = 1
+            los[top + 1], ns[top + 1], stage[top + 1] = los[top], h, 0
+            top += 1
+            continue
+        v = _pairwise_block(a, los[top], ns[top])
+        top -= 1
+        # hand the finished sum up: a left half waits for its right half, a right half completes its parent
+        while top >= 0 and stage[top] == 2:
+            v = left[top] + v
+            top -= 1
+        if top < 0:
+            return v
+        left[top] = v
+        stage[top] = 2
+        h = ns[top] // 2
+        h -= h % 8
+        los[top + 1], ns[top + 1], stage[top + 1] = los[top] + h, ns[top] - h, 0
+        top += 1
+
+
+@njit(cache=True)
+def _update_lanes(M, XY, X, kinds, ci, cds, Lg, u_out, u_applied, hold_slow):
+    """DiscreteController.update on every lane: advance [x; y] one sample, conditional (or observer) anti-windup."""
+    n = ci[_C_N]
+    if n == 0:
+        return
+    _gemv_lanes(M, XY, X, kinds, ci[_C_NB])
+    k = ci[_C_SLOW]
+    nz = ci[_C_ZONE]
+    for ln in range(X.shape[1]):
+        excess = u_out[ln] - u_applied[ln]
+        if hold_slow[ln] and nz:
+            for j in range(nz):
+                X[j, ln] = XY[j, ln]
+        if excess != 0.0 and k and ci[_C_HAS_L] == 0:
+            push = 0.0
+            for j in range(k):
+                push = _fma(cds[j], X[j, ln] - XY[j, ln], push)
+            if push * excess > 0.0:  # the slow part would drive the output further into the limit
+                for j in range(k):
+                    X[j, ln] = XY[j, ln]
+        if excess != 0.0 and ci[_C_HAS_L]:
+            for j in range(n):
+                X[j, ln] = X[j, ln] - Lg[j] * excess
+        for j in range(n):
+            XY[j, ln] = X[j, ln]
+
+
+@njit(cache=True)
+def _rk4(c, v, dt, w, q, z, th, d, md):
+    """remus._make_stepper's RK4 step for vehicle ``v`` (row of ``c``), the same expressions in the same order."""
+    i11, i12, i21, i22, zw, zq = c[v, 0], c[v, 1], c[v, 2], c[v, 3], c[v, 4], c[v, 5]
+    zww, zqq, mzg, zd, wmb, mw = c[v, 6], c[v, 7], c[v, 8], c[v, 9], c[v, 10], c[v, 11]
+    mq, mww, mqq, bg, mdl, U = c[v, 12], c[v, 13], c[v, 14], c[v, 15], c[v, 16], c[v, 17]
+    h2, h6 = 0.5 * dt, dt / 6.0
+    zf = zd * d
+    mf = mdl * d + md
+    s, co = math.sin(th), math.cos(th)
+    Z = zw * w + zq * q + zww * w * abs(w) + zqq * q * abs(q) + mzg * q * q + zf + wmb * co
+    M = mw * w + mq * q + mww * w * abs(w) + mqq * q * abs(q) - mzg * w * q - bg * s + mf
+    k1w, k1q, k1z, k1t = i11 * Z + i12 * M, i21 * Z + i22 * M, w * co - U * s, q
+    w2, q2, t2 = w + h2 * k1w, q + h2 * k1q, th + h2 * k1t
+    s, co = math.sin(t2), math.cos(t2)
+    Z = zw * w2 + zq * q2 + zww * w2 * abs(w2) + zqq * q2 * abs(q2) + mzg * q2 * q2 + zf + wmb * co
+    M = mw * w2 + mq * q2 + mww * w2 * abs(w2) + mqq * q2 * abs(q2) - mzg * w2 * q2 - bg * s + mf
+    k2w, k2q, k2z, k2t = i11 * Z + i12 * M, i21 * Z + i22 * M, w2 * co - U * s, q2
+    w3, q3, t3 = w + h2 * k2w, q + h2 * k2q, th + h2 * k2t
+    s, co = math.sin(t3), math.cos(t3)
+    Z = zw * w3 + zq * q3 + zww * w3 * abs(w3) + zqq * q3 * abs(q3) + mzg * q3 * q3 + zf + wmb * co
+    M = mw * w3 + mq * q3 + mww * w3 * abs(w3) + mqq * q3 * abs(q3) - mzg * w3 * q3 - bg * s + mf
+    k3w, k3q, k3z, k3t = i11 * Z + i12 * M, i21 * Z + i22 * M, w3 * co - U * s, q3
+    w4, q4, t4 = w + dt * k3w, q + dt * k3q, th + dt * k3t
+    s, co = math.sin(t4), math.cos(t4)
+    Z = zw * w4 + zq * q4 + zww * w4 * abs(w4) + zqq * q4 * abs(q4) + mzg * q4 * q4 + zf + wmb * co
+    M = mw * w4 + mq * q4 + mww * w4 * abs(w4) + mqq * q4 * abs(q4) - mzg * w4 * q4 - bg * s + mf
+    k4w, k4q, k4z = i11 * Z + i12 * M, i21 * Z + i22 * M, w4 * co - U * s
+    return (
+        w + h6 * (k1w + 2.0 * (k2w + k3w) + k4w),
+        q + h6 * (k1q + 2.0 * (k2q + k3q) + k4q),
+        z + h6 * (k1z + 2.0 * (k2z + k3z) + k4z),
+        th + h6 * (k1t + 2.0 * (k2t + k3t) + q4),
+    )
+
+
+@njit(cache=True)
+def _servo(delta, cmd, lim, alpha, dmax):
+    """The servo of simulate_depth_change: clip, exact first-order lag, rate limit, clip."""
+    c = lim if cmd > lim else (-lim if cmd < -lim else cmd)
+    move = (c - delta) * alpha
+    move = dmax if move > dmax else (-dmax if move < -dmax else move)
+    d_new = delta + move
+    return lim if d_new > lim else (-lim if d_new < -lim else d_new)
+
+
+@njit(cache=True)
+def _clip(x, lim):
+    return lim if x > lim else (-lim if x < -lim else x)
+
+
+@njit(cache=True)
+def _rate(us, u_prev, du):
+    """min(max(us, u_prev − du), u_prev + du) with Python's min/max (the first argument wins ties, NaN)."""
+    lo = u_prev - du
+    m = lo if lo > us else us
+    hi = u_prev + du
+    return hi if hi < m else m
+
+
+@njit(cache=True)
+def _reset_lane(ln, z0, w, q, th, z, delta, cmd, tr, thp, up, iz, ith, ez, eth, XYo, XYi):
+    """Trim state for lane ``ln`` once its run has ended, so that it goes on computing harmless numbers."""
+    w[ln] = q[ln] = th[ln] = delta[ln] = cmd[ln] = 0.0
+    z[ln] = tr[ln] = z0
+    thp[ln] = up[ln] = iz[ln] = ith[ln] = ez[ln] = eth[ln] = 0.0
+    for j in range(XYo.shape[0]):
+        XYo[j, ln] = 0.0
+    for j in range(XYi.shape[0]):
+        XYi[j, ln] = 0.0
+
+
+@njit(cache=True)
+def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
+    """Vehicles c0 … c0 + _LANES − 1: simulate_depth_change with the autopilot's step inlined, metrics on the fly.
+
+    The lanes run in lockstep, each stage of a time step as a loop over the lanes: the
+    runs are independent, so the processor overlaps their long chains of dependent
+    operations (one run alone is latency bound).  Every lane performs exactly the
+    operations of its one-by-one run.  A lane whose run
+    ends early (diverged) keeps its metrics and goes on from trim, unrecorded; lanes past
+    the last vehicle repeat the chunk's first vehicle and are not stored.
+    """
+    Mo, Go, ko, io, cdo, Lo = outer
+    Mi, Gi, ki, ii, cdi, Li = inner
+    C, lim_v, alpha_v, dmax_v, thr_v = veh
+    rec_z, rec_th, rec_d = rec
+    z0, ref, dt, dist, z_bound, sgn, band, pitch_bound = rs[0], rs[1], rs[2], rs[3], rs[4], rs[5], rs[6], rs[7]
+    n, k_dist, every = ri[0], ri[1], ri[2]
+    nl = _LANES
+    nv = min(nl, C.shape[0] - c0)
+    recording = rec_z.shape[1] > 0
+
+    cf = np.empty((nl, 18))
+    lim, alpha, dmax, thr = np.empty(nl), np.empty(nl), np.empty(nl), np.empty(nl)
+    for ln in range(nl):
+        v = c0 + ln if ln < nv else c0
+        for j in range(18):
+            cf[ln, j] = C[v, j]
+        lim[ln], alpha[ln], dmax[ln], thr[ln] = lim_v[v], alpha_v[v], dmax_v[v], thr_v[v]
+
+    # vehicle and autopilot state after reset(z0, 0)
+    w, q, th, delta = np.zeros(nl), np.zeros(nl), np.zeros(nl), np.zeros(nl)
+    z = np.full(nl, z0)
+    no, ni = io[_C_N], ii[_C_N]
+    XYo, XYi = np.zeros((Go.shape[0], nl)), np.zeros((Gi.shape[0], nl))
+    Xo, Xi = np.zeros((max(no, 1), nl)), np.zeros((max(ni, 1), nl))
+    tr = np.full(nl, z0)  # ReferenceTrajectory.r
+    thp, up = np.zeros(nl), np.zeros(nl)  # previous pitch reference and fin command
+    iz, ith, ez, eth = np.zeros(nl), np.zeros(nl), np.zeros(nl), np.zeros(nl)  # PID integrators, last errors
+    zm, thm, qm = np.empty(nl), np.empty(nl), np.empty(nl)
+    th_ff, th_fb, th_ref, u_in, damp = np.empty(nl), np.empty(nl), np.empty(nl), np.empty(nl), np.empty(nl)
+    ua_o, ua_i, cmd, d_new = np.empty(nl), np.empty(nl), np.zeros(nl), np.empty(nl)
+    hold = np.zeros(nl, dtype=np.bool_)
+    no_hold = np.zeros(nl, dtype=np.bool_)
+    # the last window of measured depths of the integrator zone's closing test (CascadeAutopilot.step)
+    n_zr = int(p[_S_ZRATE_N]) if kind == _STUDY else 0
+    depths = np.full((max(n_zr, 1), nl), z0)
+    k_zr = 0
+    z_rate = np.zeros(nl)
+    held_for = np.zeros(nl, dtype=np.int64)
+
+    # metrics
+    W = max(1, (n + 1) // 10)
+    ring = np.empty((W, nl))
+    max_fin, max_dfin, max_pitch = np.zeros(nl), np.zeros(nl), np.zeros(nl)
+    max_over = np.full(nl, -np.inf)
+    n_at_lim = np.zeros(nl, dtype=np.int64)
+    n_at_lim_after = np.zeros(nl, dtype=np.int64)  # at the fin limit after the first entry into the band
+    in_band_once = np.zeros(nl, dtype=np.bool_)
+    last_out = np.full(nl, -1, dtype=np.int64)
+    m = np.zeros(nl, dtype=np.int64)
+    e_end, d_prev = np.zeros(nl), np.zeros(nl)
+    alive = np.ones(nl, dtype=np.bool_)
+    diverged = np.zeros(nl, dtype=np.bool_)
+    kr = 0  # row of the ring buffer for sample k
+
+    for k in range(n + 1):
+        for ln in range(nl):
+            # measurements as simulate_depth_change passes them (with zero noise: x + 0.0)
+            zm[ln], thm[ln], qm[ln] = z[ln] + 0.0, th[ln] + 0.0, q[ln] + 0.0
+        if kind == _STUDY:
+            mode = p[_S_TRAJ]
+            if n_zr:
+                for ln in range(nl):
+                    z_old = depths[k_zr, ln]
+                    depths[k_zr, ln] = zm[ln]
+                    z_rate[ln] = (zm[ln] - z_old) / p[_S_ZRATE_T]
+                k_zr = k_zr + 1 if k_zr + 1 < n_zr else 0
+            for ln in range(nl):
+                if mode == 2.0:
+                    r0 = tr[ln]
+                    r = ref - _clip(ref - r0, p[_S_TOFF])
+                    r += p[_S_TA] * (ref - r)
+                    tr[ln] = r
+                    v = (r - r0) / p[_S_TDT]
+                elif mode == 1.0:
+                    tr[ln] = ref
+                    r, v = ref, 0.0
+                else:
+                    r, v = ref, 0.0
+                th_ff[ln] = p[_S_FF] * v
+                e_r = r - zm[ln]
+                XYo[no, ln] = e_r
+                hold[ln] = False
+                if p[_S_HAS_ZONE] != 0.0 and not abs(e_r) <= p[_S_ZONE]:
+                    closing = -math.copysign(1.0, e_r) * p[_S_SPEED] * math.sin(thm[ln])
+                    hold[ln] = closing > p[_S_ZCLOSE]
+                if not hold[ln]:
+                    held_for[ln] = 0
+                else:
+                    held_for[ln] += 1
+                    if n_zr and held_for[ln] > n_zr:
+                        hold[ln] = math.copysign(1.0, e_r) * z_rate[ln] > p[_S_ZRATE_SPEED]
+            _dot_lanes(Go, XYo, th_fb)
+            for ln in range(nl):
+                t_r = _clip(th_ff[ln] + th_fb[ln], p[_S_PITCH_LIMIT])
+                if p[_S_HAS_PRL] != 0.0:
+                    t_r = _rate(t_r, thp[ln], p[_S_DTH])
+                thp[ln] = th_ref[ln] = t_r
+                ua_o[ln] = t_r - th_ff[ln]
+            _update_lanes(Mo, XYo, Xo, ko, io, cdo, Lo, th_fb, ua_o, hold)
+            for ln in range(nl):
+                damp[ln] = p[_S_KQ] * qm[ln]
+                XYi[ni, ln] = th_ref[ln] - thm[ln]
+            _dot_lanes(Gi, XYi, u_in)
+            for ln in range(nl):
+                us = _clip(u_in[ln] + damp[ln], p[_S_FIN_LIMIT])
+                if p[_S_HAS_RATE] != 0.0:
+                    us = _rate(us, up[ln], p[_S_DU])
+                ua_i[ln] = us - damp[ln]
+                up[ln] = cmd[ln] = us
+            _update_lanes(Mi, XYi, Xi, ki, ii, cdi, Li, u_in, ua_i, no_hold)
+        else:
+            pdt = p[_P_DT]
+            for ln in range(nl):
+                e = ref - zm[ln]
+                vz = p[_P_KZ] * e + p[_P_KZI] * iz[ln]
+                vs = _clip(vz, p[_P_PLIM])
+                et = thm[ln] - -vs
+                u = p[_P_KP] * et + p[_P_KD] * qm[ln] + p[_P_KI] * ith[ln]
+                us = _clip(u, p[_P_FLIM])
+                if p[_P_HAS_RATE] != 0.0:
+                    us = _rate(us, up[ln], p[_P_DU])
+                ez0 = e if k == 0 else ez[ln]
+                et0 = et if k == 0 else eth[ln]
+                if p[_P_KZI] != 0.0 and not (vs != vz and (vz - vs) * e > 0):  # conditional integration
+                    iz[ln] += 0.5 * pdt * (e + ez0)
+                if p[_P_KI] != 0.0:
+                    ith[ln] += 0.5 * pdt * (et + et0) + pdt * (us - u) / (p[_P_KI] * p[_P_TT])
+                ez[ln], eth[ln] = e, et
+                up[ln] = cmd[ln] = us
+
+        # the recorded sample k: (z, θ, δ) and the metrics of step_metrics on it
+        rec_now = recording and k % every == 0
+        for ln in range(nl):
+            if not alive[ln]:
+                continue
+            m[ln] = k + 1
+            if rec_now and ln < nv:
+                j = k // every
+                rec_z[c0 + ln, j], rec_th[c0 + ln, j], rec_d[c0 + ln, j] = z[ln], th[ln], delta[ln]
+            a = abs(delta[ln])
+            if a > max_fin[ln]:
+                max_fin[ln] = a
+            at_limit = a >= thr[ln]
+            if at_limit:
+                n_at_lim[ln] += 1
+            if k > 0:
+                a = abs(delta[ln] - d_prev[ln])
+                if a > max_dfin[ln]:
+                    max_dfin[ln] = a
+            d_prev[ln] = delta[ln]
+            a = abs(th[ln])
+            if a > max_pitch[ln]:
+                max_pitch[ln] = a
+            a = sgn * (z[ln] - ref)
+            if a > max_over[ln]:
+                max_over[ln] = a
+            e = ref - z[ln]
+            e_end[ln] = e
+            if abs(e) > band:
+                last_out[ln] = k
+            else:
+                in_band_once[ln] = True
+            if at_limit and in_band_once[ln]:
+                n_at_lim_after[ln] += 1
+            ring[kr, ln] = e
+        kr = kr + 1 if kr + 1 < W else 0
+
+        for ln in range(nl):
+            if not math.isfinite(cmd[ln]):
+                if alive[ln]:
+                    alive[ln], diverged[ln] = False, True
+                _reset_lane(ln, z0, w, q, th, z, delta, cmd, tr, thp, up, iz, ith, ez, eth, XYo, XYi)
+        if k == n:
+            break
+        md = dist if k >= k_dist else 0.0
+        for ln in range(nl):
+            d_new[ln] = _servo(delta[ln], cmd[ln], lim[ln], alpha[ln], dmax[ln])
+        for ln in range(nl):
+            w[ln], q[ln], z[ln], th[ln] = _rk4(
+                cf, ln, dt, w[ln], q[ln], z[ln], th[ln], 0.5 * (delta[ln] + d_new[ln]), md
+            )
+            delta[ln] = d_new[ln]
+        for ln in range(nl):
+            # NaN fails every comparison, so this also catches non-finite states
+            if not (
+                abs(th[ln]) < pitch_bound and abs(z[ln] - ref) < z_bound and abs(w[ln]) < 100.0 and abs(q[ln]) < 100.0
+            ):
+                if alive[ln]:
+                    alive[ln], diverged[ln] = False, True
+                _reset_lane(ln, z0, w, q, th, z, delta, cmd, tr, thp, up, iz, ith, ez, eth, XYo, XYi)
+
+    win = np.empty(W)
+    for ln in range(nv):
+        i = c0 + ln
+        # mean of the last max(1, m // 10) recorded errors, summed as numpy's mean
+        ml = m[ln]
+        nw = max(1, ml // 10)
+        for j in range(nw):
+            win[j] = ring[(ml - nw + j) % W, ln]
+        out_f[i, 0] = max_fin[ln]
+        out_f[i, 1] = max_dfin[ln]
+        out_f[i, 2] = max_pitch[ln]
+        out_f[i, 3] = e_end[ln]
+        out_f[i, 4] = _pairwise_sum(win, nw) / nw
+        out_f[i, 5] = max_over[ln]
+        if diverged[ln] or last_out[ln] == ml - 1:
+            out_f[i, 6] = np.inf
+        elif last_out[ln] < 0:
+            out_f[i, 6] = 0.0
+        else:
+            out_f[i, 6] = (last_out[ln] + 1) * dt
+        out_i[i, 0] = n_at_lim[ln]
+        out_i[i, 1] = ml
+        out_i[i, 2] = 1 if diverged[ln] else 0
+        out_i[i, 3] = n_at_lim_after[ln]
+
+
+@njit(cache=True, parallel=True)
+def _run_fleet(kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
+    # chunks of _LANES vehicles are independent: one per iteration, its time loop inside
+    for c in prange((veh[0].shape[0] + _LANES - 1) // _LANES):
+        _run_chunk(c * _LANES, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i)
+
+
+@njit(cache=True, parallel=True)
+def _hard_over_fleet(veh, n_v, step, dt, band, max_pitch, out):
+    """remus._hard_over for each vehicle (fin hard over from t = 0, first entry into the 2 % band)."""
+    C, lim_v, alpha_v, dmax_v = veh
+    sgn = 1.0 if step > 0 else -1.0
+    for i in prange(C.shape[0]):
+        lim, alpha, dmax = lim_v[i], alpha_v[i], dmax_v[i]
+        cmd = math.copysign(lim, step)
+        w = q = th = z = delta = 0.0
+        e_prev = sgn * (step - z)
+        res = np.inf
+        for k in range(n_v[i]):
+            d_new = _servo(delta, cmd, lim, alpha, dmax)
+            w, q, z, th = _rk4(C, i, dt, w, q, z, th, 0.5 * (delta + d_new), 0.0)
+            delta = d_new
+            e = sgn * (step - z)  # distance still to go
+            if e <= band:
+                res = (k + (e_prev - band) / (e_prev - e)) * dt
+                break
+            if not abs(th) < max_pitch:
+                # hard over loops the vehicle; no descent is faster than a vertical dive, so hold θ = ∓90°
+                th, q = math.copysign(max_pitch, th), 0.0
+            e_prev = e
+        out[i] = res
