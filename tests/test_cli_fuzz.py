@@ -302,21 +302,21 @@ def no_solver(monkeypatch):
 
     import auvlib.control.mixed
     import auvlib.control.synthesis
-    import auvlib.study.reproduce
+    import auvlib.study.report_rows
     import auvlib.study.sweep
     import auvlib.uncertain.robust
     import auvlib.vehicle.autopilot
-    import auvlib.vehicle.remus
+    import auvlib.vehicle.depth_run
 
     for mod, name in (
         (auvlib.control.synthesis, "hinf_design"),
         (auvlib.control.synthesis, "h2_design"),
         (auvlib.control.mixed, "mixed_design"),
         (auvlib.uncertain.robust, "robust_report"),
-        (auvlib.study.reproduce, "reproduction_table"),
+        (auvlib.study.report_rows, "reproduction_table"),
         (auvlib.study.sweep, "run_sweep"),
         (auvlib.vehicle.autopilot, "make_autopilot"),
-        (auvlib.vehicle.remus, "simulate_depth_change"),
+        (auvlib.vehicle.depth_run, "simulate_depth_change"),
         (cli, "export_controller"),
     ):
         monkeypatch.setattr(mod, name, reached)

@@ -368,7 +368,7 @@ def test_headline_findings_follow_the_core_numbers(monkeypatch, measured):
     found = report_tables.headline_findings(study)
     assert f"near {reproduce.decade(measured['core']['sensitivity_peak_frequency'])} rad/s" in found
     moved = {**measured["core"], "sensitivity_peak_frequency": paper_w}
-    monkeypatch.setattr(reproduce, "core_measurements", lambda s: moved)
+    monkeypatch.setattr(report_tables, "core_measurements", lambda s: moved)
     assert "“near 10² rad/s” reproduces" in report_tables.headline_findings(study)
 
 

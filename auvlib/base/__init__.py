@@ -1,1 +1,79 @@
-"""base."""
+"""Shared ground of every layer.
+
+The data files, the paper's depth-plane model, argument checks, errors, the digits a
+number is printed with and the verdict rules.
+
+Modules:
+
+- :mod:`auvlib.base.digits`
+- :mod:`auvlib.base.errors`
+- :mod:`auvlib.base.model`
+- :mod:`auvlib.base.params`
+- :mod:`auvlib.base.validate`
+- :mod:`auvlib.base.verdict`
+
+Every name below is importable from the package (``from auvlib.base import …``);
+a name is loaded from its module on first use, so importing the package costs nothing.
+"""
+
+from importlib import import_module
+
+#: Public name → the module of this package that defines it.
+_API = {
+    "Accuracy": "digits",
+    "bound": "digits",
+    "shown": "digits",
+    "sig": "digits",
+    "AuvlibInputError": "errors",
+    "ExpressionError": "errors",
+    "ParameterError": "errors",
+    "PlantError": "errors",
+    "WeightError": "errors",
+    "WeightsFileError": "errors",
+    "depth_plane_ss": "model",
+    "depth_plant": "model",
+    "eq7_printed_ss": "model",
+    "pitch_tf": "model",
+    "DATA_DIR": "params",
+    "HydroParams": "params",
+    "default_weight_expressions": "params",
+    "design_speed": "params",
+    "model_data": "params",
+    "paper_values": "params",
+    "study_defaults": "params",
+    "table1_params": "params",
+    "table1_rows": "params",
+    "check_autopilot_speed": "validate",
+    "check_backoff": "validate",
+    "check_box_budget": "validate",
+    "check_count": "validate",
+    "check_fin_limit_deg": "validate",
+    "check_mixed_arguments": "validate",
+    "check_range": "validate",
+    "check_robust_budget": "validate",
+    "check_sample_time": "validate",
+    "check_shift": "validate",
+    "check_speed": "validate",
+    "check_weight_polynomials": "validate",
+    "Status": "verdict",
+    "below": "verdict",
+    "both": "verdict",
+    "frequency_factor": "verdict",
+    "relative_difference": "verdict",
+    "status_of": "verdict",
+    "verdict": "verdict",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    if name not in _API:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -1,1 +1,142 @@
-"""book."""
+"""The book's tables, figures and diagrams.
+
+Each builds what one chapter shows from the numbers the other packages compute.
+
+Modules:
+
+- :mod:`auvlib.book.box_tables`
+- :mod:`auvlib.book.chapter_tables`
+- :mod:`auvlib.book.design_tables`
+- :mod:`auvlib.book.diagrams`
+- :mod:`auvlib.book.figures`
+- :mod:`auvlib.book.mixed_figures`
+- :mod:`auvlib.book.mixed_tables`
+- :mod:`auvlib.book.mu_figures`
+- :mod:`auvlib.book.report_tables`
+- :mod:`auvlib.book.robustness_tables`
+- :mod:`auvlib.book.tables`
+- :mod:`auvlib.book.theory_figures`
+- :mod:`auvlib.book.vehicle_figures`
+- :mod:`auvlib.book.vehicle_tables`
+
+Every name below is importable from the package (``from auvlib.book import …``);
+a name is loaded from its module on first use, so importing the package costs nothing.
+"""
+
+from importlib import import_module
+
+#: Public name → the module of this package that defines it.
+_API = {
+    "binding_text": "box_tables",
+    "box_parameter_table": "box_tables",
+    "comparison_text": "box_tables",
+    "design_table": "box_tables",
+    "montecarlo_table": "box_tables",
+    "reversal_table": "box_tables",
+    "steady_error_text": "box_tables",
+    "trim_table": "box_tables",
+    "worst_table": "box_tables",
+    "SYMBOLS": "chapter_tables",
+    "channel_table": "chapter_tables",
+    "crossings_table": "chapter_tables",
+    "factor_table": "chapter_tables",
+    "gamma_level_table": "chapter_tables",
+    "gamma_shift_table": "chapter_tables",
+    "h2_norm_table": "chapter_tables",
+    "hamiltonian_test_table": "chapter_tables",
+    "hinf_norm_table": "chapter_tables",
+    "output_injection_table": "chapter_tables",
+    "state_space_comparison": "chapter_tables",
+    "table1": "chapter_tables",
+    "uncertainty_table": "chapter_tables",
+    "units": "chapter_tables",
+    "worst_case_gain_table": "chapter_tables",
+    "condition_table": "design_tables",
+    "controller_table": "design_tables",
+    "gamma_table": "design_tables",
+    "reduction_study": "design_tables",
+    "verification_table": "design_tables",
+    "weights_table": "design_tables",
+    "lft_diagram": "diagrams",
+    "one_dof_loop_diagram": "diagrams",
+    "bode_magnitude": "figures",
+    "closed_loop_step_figure": "figures",
+    "open_loop_responses": "figures",
+    "reduced_controller_figure": "figures",
+    "sensitivity_magnitudes": "figures",
+    "uncertain_closed_loop_steps": "figures",
+    "uncertain_open_loop_steps": "figures",
+    "use_retina": "figures",
+    "weighted_closed_loop": "figures",
+    "weights_versus_loops": "figures",
+    "worst_case_input_figure": "figures",
+    "long_time_step_figure": "mixed_figures",
+    "mixed_step_figure": "mixed_figures",
+    "pareto_figure": "mixed_figures",
+    "channel_optima_table": "mixed_tables",
+    "closest_designs_table": "mixed_tables",
+    "long_time_table": "mixed_tables",
+    "objective_text": "mixed_tables",
+    "optimum_text": "mixed_tables",
+    "pareto_verdict_table": "mixed_tables",
+    "plain_lmi_table": "mixed_tables",
+    "pure_optima": "mixed_tables",
+    "search_counts": "mixed_tables",
+    "step_metrics_table": "mixed_tables",
+    "validation_table": "mixed_tables",
+    "mu_features": "mu_figures",
+    "mu_figure": "mu_figures",
+    "headline_findings": "report_tables",
+    "headline_table": "report_tables",
+    "report_explanations": "report_tables",
+    "report_table": "report_tables",
+    "status_legend": "report_tables",
+    "tolerance_table": "report_tables",
+    "margin_table": "robustness_tables",
+    "mu_feature_table": "robustness_tables",
+    "robustness_checks": "robustness_tables",
+    "stability_table": "robustness_tables",
+    "worst_case_search_table": "robustness_tables",
+    "worst_sensitivity_table": "robustness_tables",
+    "math_html": "tables",
+    "styled": "tables",
+    "styled_report": "tables",
+    "sigma_level_sets": "theory_figures",
+    "singular_value_plot": "theory_figures",
+    "box_histograms": "vehicle_figures",
+    "box_weight_figure": "vehicle_figures",
+    "design_space_figure": "vehicle_figures",
+    "disturbance_figure": "vehicle_figures",
+    "plot_runs": "vehicle_figures",
+    "vehicle_runs_figure": "vehicle_figures",
+    "actuator_table": "vehicle_tables",
+    "coefficient_table": "vehicle_tables",
+    "disturbance_display": "vehicle_tables",
+    "mdelta_table": "vehicle_tables",
+    "noise_display": "vehicle_tables",
+    "plant_comparison_tables": "vehicle_tables",
+    "requirement_verdicts": "vehicle_tables",
+    "requirements": "vehicle_tables",
+    "requirements_measured": "vehicle_tables",
+    "requirements_summary": "vehicle_tables",
+    "requirements_table": "vehicle_tables",
+    "robust_display": "vehicle_tables",
+    "robust_nonlinear_display": "vehicle_tables",
+    "run_table": "vehicle_tables",
+    "runs_table": "vehicle_tables",
+    "sample_time_display": "vehicle_tables",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    if name not in _API:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

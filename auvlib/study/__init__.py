@@ -1,1 +1,93 @@
-"""study."""
+"""What only this study needs.
+
+The paper's parameters and designs, its mixed-design search, the reproduction report and
+its claims, errata, the weight sweep, the vehicle comparisons and the Monte Carlo over
+the REMUS box.
+
+Modules:
+
+- :mod:`auvlib.study.autopilot_study`
+- :mod:`auvlib.study.better`
+- :mod:`auvlib.study.box_study`
+- :mod:`auvlib.study.errata`
+- :mod:`auvlib.study.mixed_search`
+- :mod:`auvlib.study.remus_paper`
+- :mod:`auvlib.study.report_rows`
+- :mod:`auvlib.study.reproduce`
+- :mod:`auvlib.study.study`
+- :mod:`auvlib.study.sweep`
+
+Every name below is importable from the package (``from auvlib.study import …``);
+a name is loaded from its module on first use, so importing the package costs nothing.
+"""
+
+from importlib import import_module
+
+#: Public name → the module of this package that defines it.
+_API = {
+    "box_vertices": "autopilot_study",
+    "compare_autopilots": "autopilot_study",
+    "disturbance_table": "autopilot_study",
+    "noise_table": "autopilot_study",
+    "robust_nonlinear_table": "autopilot_study",
+    "robust_stability_table": "autopilot_study",
+    "sample_time_table": "autopilot_study",
+    "better_design": "better",
+    "disturbance_design": "better",
+    "prefiltered_step": "better",
+    "REQUIREMENTS": "box_study",
+    "box_json": "box_study",
+    "box_summary": "box_study",
+    "montecarlo_config": "box_study",
+    "no_trim_within_limits": "box_study",
+    "requirement_outcomes": "box_study",
+    "run_box_montecarlo": "box_study",
+    "specification_verdicts": "box_study",
+    "weight_coverage": "box_study",
+    "errata_table": "errata",
+    "erratum_fin_moment": "errata",
+    "erratum_speed": "errata",
+    "MATLAB_PARTITIONS": "mixed_search",
+    "paper_mixed_search": "mixed_search",
+    "pareto_front": "mixed_search",
+    "summarise_paper_search": "mixed_search",
+    "compare_with_paper_plant": "remus_paper",
+    "mdelta_evidence": "remus_paper",
+    "report_rows": "report_rows",
+    "reproduction_table": "report_rows",
+    "rows_for": "report_rows",
+    "rows_from_measurements": "report_rows",
+    "claims": "reproduce",
+    "core_measurements": "reproduce",
+    "core_results": "reproduce",
+    "measurements": "reproduce",
+    "tolerance": "reproduce",
+    "PAPER": "study",
+    "PARAMETER_NAMES": "study",
+    "StudyParameters": "study",
+    "comparison_table": "study",
+    "design_figures_of_merit": "study",
+    "h2_design_for": "study",
+    "hinf_design_for": "study",
+    "load_parameters_file": "study",
+    "mixed_design_for": "study",
+    "paper_parameters": "study",
+    "SweepPoint": "sweep",
+    "grid": "sweep",
+    "parse_axis": "sweep",
+    "run_sweep": "sweep",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    if name not in _API:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

@@ -1,1 +1,74 @@
-"""uncertain."""
+"""Parametric uncertainty of the paper's plant and what it does to a loop.
+
+The box and its LFT, batched closed loops and Monte Carlo, worst-case search, μ bounds
+and zero-exclusion margins.
+
+Modules:
+
+- :mod:`auvlib.uncertain.loop_batch`
+- :mod:`auvlib.uncertain.margins`
+- :mod:`auvlib.uncertain.montecarlo`
+- :mod:`auvlib.uncertain.mu`
+- :mod:`auvlib.uncertain.peaks`
+- :mod:`auvlib.uncertain.robust`
+- :mod:`auvlib.uncertain.uncertainty`
+
+Every name below is importable from the package (``from auvlib.uncertain import …``);
+a name is loaded from its module on first use, so importing the package costs nothing.
+"""
+
+from importlib import import_module
+
+#: Public name → the module of this package that defines it.
+_API = {
+    "ClosedLoopBatch": "loop_batch",
+    "ControllerModel": "loop_batch",
+    "batch_poles": "loop_batch",
+    "closed_loop_batch": "loop_batch",
+    "prepare_controller": "loop_batch",
+    "destabilising_scale": "margins",
+    "spectral_abscissa": "margins",
+    "stability_margin": "margins",
+    "unstable_certificate": "margins",
+    "vertex_destabilising_scale": "margins",
+    "zero_exclusion_margin": "margins",
+    "MonteCarloResult": "montecarlo",
+    "batched_expm": "montecarlo",
+    "default_workers": "montecarlo",
+    "monte_carlo": "montecarlo",
+    "step_outputs": "montecarlo",
+    "step_time_grid": "montecarlo",
+    "closed_loop_lft": "mu",
+    "mu_analysis": "mu",
+    "mu_bounds": "mu",
+    "mu_grid": "mu",
+    "sensitivity_peaks": "peaks",
+    "optimise_worst_sensitivity": "robust",
+    "robust_report": "robust",
+    "sample_analysis": "robust",
+    "summarise": "robust",
+    "vertex_analysis": "robust",
+    "PARAMETER_NAMES": "uncertainty",
+    "perturbed_plant": "uncertainty",
+    "perturbed_state_space": "uncertainty",
+    "plant_coefficients": "uncertainty",
+    "plant_lft": "uncertainty",
+    "sample_factors": "uncertainty",
+    "uncertain_parameters": "uncertainty",
+    "uncertainty_box": "uncertainty",
+    "vertex_factors": "uncertainty",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    if name not in _API:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))

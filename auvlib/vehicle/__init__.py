@@ -1,1 +1,98 @@
-"""vehicle."""
+"""The nonlinear REMUS 100 depth plane and its autopilots.
+
+The vehicle model and its coefficient box, single and batched runs, the autopilot
+interface (make_autopilot, reset, step) with its run-time controllers, and the PID and
+cascaded H∞ designs.
+
+Modules:
+
+- :mod:`auvlib.vehicle.autopilot`
+- :mod:`auvlib.vehicle.box_design`
+- :mod:`auvlib.vehicle.cascade`
+- :mod:`auvlib.vehicle.controllers`
+- :mod:`auvlib.vehicle.depth_run`
+- :mod:`auvlib.vehicle.fleet`
+- :mod:`auvlib.vehicle.hinf_autopilot`
+- :mod:`auvlib.vehicle.remus`
+- :mod:`auvlib.vehicle.remus_box`
+- :mod:`auvlib.vehicle.remus_linear`
+- :mod:`auvlib.vehicle.specification`
+
+Every name below is importable from the package (``from auvlib.vehicle import …``);
+a name is loaded from its module on first use, so importing the package costs nothing.
+"""
+
+from importlib import import_module
+
+#: Public name → the module of this package that defines it.
+_API = {
+    "KINDS": "autopilot",
+    "load_controller_file": "autopilot",
+    "make_autopilot": "autopilot",
+    "paper_controller": "autopilot",
+    "run_autopilot": "autopilot",
+    "box_design_vehicles": "box_design",
+    "box_input_sensitivity": "box_design",
+    "box_stability": "box_design",
+    "box_vehicles": "box_design",
+    "cascade_check": "cascade",
+    "cascade_closed_loop": "cascade",
+    "depth_error_loop_check": "cascade",
+    "fin_loop_margins": "cascade",
+    "pid_gains": "cascade",
+    "pid_inner_poles": "cascade",
+    "vehicle_linear_model": "cascade",
+    "Autopilot": "controllers",
+    "CascadeAutopilot": "controllers",
+    "DepthErrorAutopilot": "controllers",
+    "DiscreteController": "controllers",
+    "PIDAutopilot": "controllers",
+    "PIDGains": "controllers",
+    "ReferenceTrajectory": "controllers",
+    "discretisation_error": "controllers",
+    "discretise": "controllers",
+    "required_sample_time": "controllers",
+    "DepthRun": "depth_run",
+    "hard_over_bound": "depth_run",
+    "simulate_depth_change": "depth_run",
+    "step_metrics": "depth_run",
+    "FleetRun": "fleet",
+    "METRIC_KEYS": "fleet",
+    "hard_over_bounds": "fleet",
+    "matches_numpy_products": "fleet",
+    "simulate_fleet": "fleet",
+    "StudyDesign": "hinf_autopilot",
+    "study_design": "hinf_autopilot",
+    "verify_loop": "hinf_autopilot",
+    "Remus100": "remus",
+    "RemusParams": "remus",
+    "remus_data": "remus",
+    "remus_params": "remus",
+    "remus_box": "remus_box",
+    "control_reversed": "remus_linear",
+    "depth_hold_trim": "remus_linear",
+    "depth_rate_per_fin": "remus_linear",
+    "depth_tf": "remus_linear",
+    "linearise": "remus_linear",
+    "small_signal_check": "remus_linear",
+    "steady_pitch": "remus_linear",
+    "autopilot_data": "specification",
+    "default_method": "specification",
+    "settling_cap": "specification",
+    "specified_speed_range": "specification",
+    "verdict_band": "specification",
+}
+
+__all__ = sorted(_API)
+
+
+def __getattr__(name):
+    if name not in _API:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__():
+    return sorted(set(globals()) | set(__all__))
