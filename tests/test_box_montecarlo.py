@@ -73,7 +73,7 @@ def test_outcomes_follow_the_limits(outcomes):
     band = specification.autopilot_data()["verdict_band"]["relative"]
     cfg = box_study.montecarlo_config()
     for r in outcomes.to_dict("records"):
-        limit = max(box_study.settling_cap(r["step"], r["speed"]), cfg["bound_factor"] * r["settling_lower_bound"])
+        limit = max(specification.settling_cap(r["step"], r["speed"]), cfg["bound_factor"] * r["settling_lower_bound"])
         assert r["settling limit (s)"] == pytest.approx(limit)
         ts = r["settling_time"]
         if math.isinf(limit):  # a sample that no fin held hard over brings to the new depth

@@ -13,7 +13,7 @@ import pytest
 
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import box_design, depth_run
+from auvlib.vehicle import box_design, depth_run, specification
 from auvlib.vehicle.remus_box import remus_box
 
 
@@ -49,7 +49,7 @@ def test_study_autopilot_loses_a_linearly_unstable_corner_that_the_robust_one_ke
     ab = box_design.box_stability(1.0, d.inner.K, d.outer.K, d.kq)
     worst = corners[int(np.argmax(ab))]
     assert ab.max() > 0.01  # unstable with margin
-    spec_cap = box_study.settling_cap(10.0, 1.0)
+    spec_cap = specification.settling_cap(10.0, 1.0)
     limit = max(spec_cap, 1.5 * depth_run.hard_over_bound(worst, 10.0))
     results = {}
     for kind in ("study", "robust"):

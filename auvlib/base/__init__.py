@@ -43,6 +43,7 @@ _API = {
     "study_defaults": "params",
     "table1_params": "params",
     "table1_rows": "params",
+    "CHANNELS": "validate",
     "check_autopilot_speed": "validate",
     "check_backoff": "validate",
     "check_box_budget": "validate",

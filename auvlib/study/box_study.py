@@ -10,7 +10,8 @@ batch); batches run one after another, on local processes or on a Dask cluster.
 The specification over the box (:func:`requirement_outcomes`) is the section-3 one of the
 chapter Beyond the paper, per sample: overshoot ≤ 5 %, no windup (the fin spends less than
 ``max_fin_limit_after_arrival_s`` at its limit once the vehicle is in the 2 % band), max |θ| ≤
-30°, steady error under the moment < 1 cm, settling within the cap of the case (:func:`settling_cap`) or 1.5 × the
+30°, steady error under the moment < 1 cm, settling within the cap of the case
+(:func:`~auvlib.vehicle.specification.settling_cap`) or 1.5 × the
 sample's hard-over bound where that is larger, and no later than the PID on the same
 sample.  Each verdict is ✔, ✘ or undecided with the band of ``verdict_band`` (1 % of the
 limit), so that round-off cannot flip it.
@@ -37,6 +38,7 @@ from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
 from ..base.validate import check_count
 from ..vehicle import box_design, cascade
+from ..vehicle.specification import settling_cap
 
 __all__ = [
     "REQUIREMENTS",
@@ -46,7 +48,6 @@ __all__ = [
     "no_trim_within_limits",
     "requirement_outcomes",
     "run_box_montecarlo",
-    "settling_cap",
     "tasks",
 ]
 
@@ -76,13 +77,6 @@ def _requirements() -> dict:
     from ..vehicle.specification import autopilot_data
 
     return autopilot_data()["requirements"]
-
-
-def settling_cap(step: float, speed: float) -> float:
-    """Settling-time cap (s) of a depth change at a speed: :func:`auvlib.vehicle.autopilot.settling_cap`."""
-    from ..vehicle.specification import settling_cap as cap
-
-    return cap(step, speed)
 
 
 def tasks(

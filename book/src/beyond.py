@@ -12,22 +12,55 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib.control import analysis, simulate
-from auvlib.vehicle import autopilot, remus
-from auvlib.book import figures, vehicle_tables
-from auvlib.study import remus_paper
-from auvlib.study.better import better_design, disturbance_design, prefiltered_step
-from auvlib.base.digits import shown
-from auvlib.study.reproduce import core_results
-from auvlib.study.study import PAPER, StudyParameters
-from auvlib.book.tables import styled
-from auvlib.control.verify import verify_design
-from auvlib.study import autopilot_study
-from auvlib.vehicle import cascade
-from auvlib.vehicle import specification
-from auvlib.vehicle import depth_run
-from auvlib.vehicle import remus_linear
-from auvlib.book import vehicle_figures
+from auvlib.base import shown
+from auvlib.book import (
+    actuator_table,
+    closed_loop_step_figure,
+    coefficient_table,
+    disturbance_display,
+    disturbance_figure,
+    mdelta_table,
+    noise_display,
+    plant_comparison_tables,
+    requirement_verdicts,
+    requirements_measured,
+    requirements_summary,
+    requirements_table,
+    robust_display,
+    robust_nonlinear_display,
+    run_table,
+    runs_table,
+    sample_time_display,
+    styled,
+    vehicle_runs_figure,
+)
+from auvlib.control import closed_loop_step, simulate_loop, step_table, verify_design
+from auvlib.study import (
+    PAPER,
+    StudyParameters,
+    better_design,
+    compare_autopilots,
+    core_results,
+    disturbance_design,
+    disturbance_table,
+    mdelta_evidence,
+    noise_table,
+    prefiltered_step,
+    robust_nonlinear_table,
+    robust_stability_table,
+    sample_time_table,
+)
+from auvlib.vehicle import (
+    Remus100,
+    depth_error_loop_check,
+    linearise,
+    make_autopilot,
+    paper_controller,
+    run_autopilot,
+    simulate_depth_change,
+    small_signal_check,
+    specified_speed_range,
+)
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -50,7 +83,7 @@ plant = study.plant_ss()
 res = core_results(study)
 hinf = res["hinf"]
 limit = np.radians(study.fin_limit_deg)
-step = analysis.closed_loop_step(hinf.K, plant)
+step = closed_loop_step(hinf.K, plant)
 
 # %% [markdown]
 # ## On the paper's plant
@@ -64,15 +97,15 @@ step = analysis.closed_loop_step(hinf.K, plant)
 #| name: fig-fin-limited
 #| caption: Unit depth step of the paper's H∞ controller on the paper's plant, with the stern
 #|   plane limited to ±`fin_limit_deg`.
-sat = simulate.simulate_loop(hinf.K, fin_limit=limit, plant_ss=plant)
-fig = figures.closed_loop_step_figure(
+sat = simulate_loop(hinf.K, fin_limit=limit, plant_ss=plant)
+fig = closed_loop_step_figure(
     {"H∞, fin limited": sat},
     f"H∞ controller, ±{study.fin_limit_deg:g}° stern plane",
     fin_limit=limit,
 )
 
 # %%
-styled(analysis.step_table({"H∞, unlimited fin": step, "H∞, fin limited": sat}))
+styled(step_table({"H∞, unlimited fin": step, "H∞, fin limited": sat}))
 
 # %% [markdown]
 # (sec-input-disturbance)=
@@ -80,7 +113,7 @@ styled(analysis.step_table({"H∞, unlimited fin": step, "H∞, fin limited": sa
 # A constant fin trim error of 1° (a fin bias, or a pitching moment of the same size):
 
 # %% tags=hide-input
-dist = simulate.simulate_loop(
+dist = simulate_loop(
     hinf.K,
     reference=0.0,
     input_disturbance=np.radians(1.0),
@@ -109,23 +142,23 @@ Markdown(
 #|   plant, with the fin limit drawn.
 bd = better_design(speed=study.speed)
 vb = verify_design(bd)
-sb = analysis.closed_loop_step(bd.K, plant)
-satb = simulate.simulate_loop(bd.K, fin_limit=limit, plant_ss=plant)
-fig = figures.closed_loop_step_figure(
+sb = closed_loop_step(bd.K, plant)
+satb = simulate_loop(bd.K, fin_limit=limit, plant_ss=plant)
+fig = closed_loop_step_figure(
     {"study's design": sb, "paper's H∞": step},
     "A fin-aware design against the paper's",
     fin_limit=limit,
 )
 
 # %%
-styled(analysis.step_table({"fin-aware": sb, "fin-aware, fin limited": satb}))
+styled(step_table({"fin-aware": sb, "fin-aware, fin limited": satb}))
 
 # %% [markdown]
 # The fin now stays inside its limit and the step settles at 1 m. But the controller still cancels
 # the integrator, so a fin bias is still rejected only over hours:
 
 # %% tags=hide-input
-db = simulate.simulate_loop(
+db = simulate_loop(
     bd.K,
     reference=0.0,
     input_disturbance=np.radians(1.0),
@@ -157,11 +190,11 @@ Markdown(
 dd = disturbance_design(speed=study.speed)
 vd = verify_design(dd)
 ramp = prefiltered_step()
-sd = simulate.simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
-sdl = simulate.simulate_loop(
+sd = simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
+sdl = simulate_loop(
     dd.K, reference=ramp, dt=1e-3, fin_limit=limit, plant_ss=plant
 )
-fig = figures.closed_loop_step_figure(
+fig = closed_loop_step_figure(
     {"with disturbance channel + prefilter": sd, "fin-aware (1-DOF)": sb},
     "The study's designs, unit depth step",
     fin_limit=limit,
@@ -169,7 +202,7 @@ fig = figures.closed_loop_step_figure(
 
 # %%
 styled(
-    analysis.step_table(
+    step_table(
         {"disturbance channel": sd, "disturbance channel, fin limited": sdl}
     )
 )
@@ -178,7 +211,7 @@ styled(
 #| name: fig-fin-bias
 #| caption: Depth error after a constant 1° fin bias, for the paper's H∞ controller and the
 #|   study's two designs, on the paper's plant.
-dd_dist = simulate.simulate_loop(
+dd_dist = simulate_loop(
     dd.K,
     reference=0.0,
     input_disturbance=np.radians(1.0),
@@ -191,7 +224,7 @@ biased = {
     "fin-aware (1-DOF)": db,
     "with disturbance channel": dd_dist,
 }
-fig = vehicle_figures.disturbance_figure(biased, fin_bias_deg=1.0)
+fig = disturbance_figure(biased, fin_bias_deg=1.0)
 
 # %% tags=hide-input
 Markdown(
@@ -230,19 +263,19 @@ Markdown(
 # `data/remus100.json`:
 
 # %%
-styled(vehicle_tables.coefficient_table())
+styled(coefficient_table())
 
 # %%
-styled(vehicle_tables.actuator_table())
+styled(actuator_table())
 
 # %% [markdown]
-# The model is checked against its own small-signal linearisation (`remus_linear.linearise`, the analytic
+# The model is checked against its own small-signal linearisation (`linearise`, the analytic
 # Jacobian at level trim): a small fin step held from trim, with the nonlinear model's actual fin angle
 # driving the linear one.
 
 # %% tags=hide-input
-small = remus_linear.small_signal_check(fin_deg=0.01)
-larger = remus_linear.small_signal_check(fin_deg=0.05)
+small = small_signal_check(fin_deg=0.01)
+larger = small_signal_check(fin_deg=0.05)
 dz = shown(100 * small["depth_mismatch"], "fast")
 dtheta = shown(100 * small["pitch_mismatch"], "fast")
 Markdown(
@@ -263,7 +296,7 @@ Markdown(
 
 # %%
 speeds = (1.0, 1.5, 2.0, 2.5)
-gains, roots = vehicle_tables.plant_comparison_tables(speeds=speeds)
+gains, roots = plant_comparison_tables(speeds=speeds)
 styled(gains)
 
 # %%
@@ -292,8 +325,8 @@ styled(roots)
 # <sec-errata>` of the reproduction report). Which one is the slip? The REMUS 100 gives evidence:
 
 # %%
-evidence = remus_paper.mdelta_evidence()
-styled(vehicle_tables.mdelta_table(evidence))
+evidence = mdelta_evidence()
+styled(mdelta_table(evidence))
 
 # %% tags=hide-input
 Markdown(evidence["verdict"])
@@ -347,18 +380,18 @@ Markdown(evidence["verdict"])
 #|   controller, the study's H∞ autopilot and the PID baseline: depth, pitch, fin angle and fin
 #|   rate, with the stern plane's angle and rate limits.
 runs_1 = {
-    kind: autopilot.run_autopilot(kind, speed=1.0, step=10.0, duration=120.0)[0]
+    kind: run_autopilot(kind, speed=1.0, step=10.0, duration=120.0)[0]
     for kind in ("paper", "study", "pid")
 }
-fig = vehicle_figures.vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
+fig = vehicle_runs_figure(runs_1, "10 m depth change at U = 1 m/s")
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.runs_table(runs_1))
+styled(runs_table(runs_1))
 
 # %% tags=hide-input
-paper_K = autopilot.paper_controller()
-loop_1 = cascade.depth_error_loop_check(paper_K, speed=1.0)
-loop_25 = cascade.depth_error_loop_check(paper_K, speed=2.5)
+paper_K = paper_controller()
+loop_1 = depth_error_loop_check(paper_K, speed=1.0)
+loop_25 = depth_error_loop_check(paper_K, speed=2.5)
 fin_per_m = shown(loop_1["peak_fin_per_m_rad"], "fast")
 Markdown(
     f"The paper's controller asks for {fin_per_m} rad of fin per metre of depth "
@@ -383,7 +416,7 @@ Markdown(
 # a controller needs follows from its fastest pole; at 200 Hz:
 
 # %%
-styled(vehicle_tables.sample_time_display(autopilot_study.sample_time_table(dt=0.005)))
+styled(sample_time_display(sample_time_table(dt=0.005)))
 
 # %% [markdown]
 # The study's controllers are slow (their fastest poles are a few to tens of rad/s) and either
@@ -404,20 +437,20 @@ styled(vehicle_tables.sample_time_display(autopilot_study.sample_time_table(dt=0
 #| name: fig-windup
 #| caption: The study autopilot with and without anti-windup, 10 m at 1 m/s on the nonlinear
 #|   vehicle.
-veh = remus.Remus100(1.0)
+veh = Remus100(1.0)
 windup_runs = {
-    label: depth_run.simulate_depth_change(
-        autopilot.make_autopilot("study", speed=1.0, anti_windup=aw),
+    label: simulate_depth_change(
+        make_autopilot("study", speed=1.0, anti_windup=aw),
         vehicle=veh,
         step=10.0,
         duration=150.0,
     )
     for label, aw in (("with anti-windup", True), ("without anti-windup", False))
 }
-fig = vehicle_figures.vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at 1 m/s")
+fig = vehicle_runs_figure(windup_runs, "Study autopilot, 10 m at 1 m/s")
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.runs_table(windup_runs))
+styled(runs_table(windup_runs))
 
 # %% [markdown]
 # Without anti-windup the integral modes of both loops keep charging while the pitch reference is
@@ -433,19 +466,19 @@ styled(vehicle_tables.runs_table(windup_runs))
 # Each settling time is read against the hard-over bound of the same vehicle, speed and step.
 
 # %% tags=nbval-ignore-output
-compared = autopilot_study.compare_autopilots(
+compared = compare_autopilots(
     kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps=(1.0, 10.0)
 )
-styled(vehicle_tables.run_table(compared))
+styled(run_table(compared))
 
 # %% tags=nbval-ignore-output
-between = autopilot_study.compare_autopilots(
+between = compare_autopilots(
     kinds=("study", "pid"), speeds=(1.5, 2.0, 3.0), steps=(1.0, 10.0)
 )
-outside = autopilot_study.compare_autopilots(
+outside = compare_autopilots(
     kinds=("study", "pid"), speeds=(3.5, 4.0), steps=(10.0,)
 )
-styled(vehicle_tables.run_table(pd.concat([between, outside])))
+styled(run_table(pd.concat([between, outside])))
 
 # %% [markdown]
 # These runs are sensitive to the last bits of the arithmetic: the loop saturates, its servo is
@@ -465,22 +498,22 @@ styled(vehicle_tables.run_table(pd.concat([between, outside])))
 # on round-off. The verdicts (compared by nbval):
 
 # %%
-disturbed = autopilot_study.disturbance_table(moments=(0.5, 1.0))
-verdicts = vehicle_tables.requirement_verdicts(
+disturbed = disturbance_table(moments=(0.5, 1.0))
+verdicts = requirement_verdicts(
     pd.concat([compared, between]), disturbed=disturbed
 )
-styled(vehicle_tables.requirements_table(verdicts))
+styled(requirements_table(verdicts))
 
 # %% [markdown]
 # and the measured values behind them (not compared: their last digits are the kernel's):
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.requirements_measured(verdicts))
+styled(requirements_measured(verdicts))
 
 # %% tags=hide-input
-speed_lo, speed_hi = specification.specified_speed_range()
+speed_lo, speed_hi = specified_speed_range()
 Markdown(
-    vehicle_tables.requirements_summary(verdicts)
+    requirements_summary(verdicts)
     + f" The speed range in which it does so on the nonlinear model is {speed_lo:g} to "
     f"{speed_hi:g} m/s (`data/autopilot.json`, from the runs above); outside it, at "
     + " and ".join(f"{u:g}" for u in outside["speed U (m/s)"].unique())
@@ -492,10 +525,10 @@ Markdown(
 #| caption: A 10 m depth change at 2.5 m/s on the nonlinear vehicle, study autopilot against the
 #|   PID baseline.
 runs_25 = {
-    kind: autopilot.run_autopilot(kind, speed=2.5, step=10.0, duration=60.0)[0]
+    kind: run_autopilot(kind, speed=2.5, step=10.0, duration=60.0)[0]
     for kind in ("study", "pid")
 }
-fig = vehicle_figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
+fig = vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 
 # %% [markdown]
 # On the 1 m steps the study design settles much earlier than the PID, because the PID's depth
@@ -512,14 +545,14 @@ fig = vehicle_figures.vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5
 # A constant pitch moment (a trim or buoyancy error) present from the start of a 10 m change:
 
 # %% tags=nbval-ignore-output
-styled(vehicle_tables.disturbance_display(disturbed))
+styled(disturbance_display(disturbed))
 
 # %% [markdown]
 # Holding depth with white depth-sensor noise of 1 cm standard deviation at 200 Hz, 120 s:
 
 # %% tags=nbval-ignore-output
-noise = autopilot_study.noise_table(sd=0.01)
-styled(vehicle_tables.noise_display(noise))
+noise = noise_table(sd=0.01)
+styled(noise_display(noise))
 
 # %% tags=hide-input
 fin_rms = noise.set_index(["autopilot", "speed U (m/s)"])["fin RMS (deg)"]
@@ -538,12 +571,12 @@ Markdown(
 # speed):
 
 # %%
-styled(vehicle_tables.robust_display(autopilot_study.robust_stability_table()))
+styled(robust_display(robust_stability_table()))
 
 # %% tags=nbval-ignore-output
 styled(
-    vehicle_tables.robust_nonlinear_display(
-        autopilot_study.robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
+    robust_nonlinear_display(
+        robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
     )
 )
 

@@ -10,10 +10,9 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.book import figures
-from auvlib.uncertain import uncertainty
-from auvlib.base.params import model_data
-from auvlib.study.study import (
+from auvlib.base import model_data
+from auvlib.book import closed_loop_step_figure, sensitivity_magnitudes, styled
+from auvlib.study import (
     PAPER,
     StudyParameters,
     comparison_table,
@@ -21,7 +20,7 @@ from auvlib.study.study import (
     hinf_design_for,
     paper_parameters,
 )
-from auvlib.book.tables import styled
+from auvlib.uncertain import sample_factors, vertex_factors
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -63,7 +62,7 @@ styled(table.rename(columns={"quantity": "Quantity", "unit": "Unit"}))
 #| name: fig-comparison-step
 #| caption: Unit depth step of the nominal loop with the paper's H∞ design and with the
 #|   design of this re-run (the paper's Fig. 4): depth and fin angle.
-fig = figures.closed_loop_step_figure(
+fig = closed_loop_step_figure(
     {
         "paper's design": design_figures_of_merit(paper)["step"],
         "this design": design_figures_of_merit(study)["step"],
@@ -82,13 +81,13 @@ fig = figures.closed_loop_step_figure(
 #| caption: Magnitude of the sensitivity $|S(j\omega)|$ of this design for the random
 #|   samples and the vertices of the uncertainty box, with the nominal $|S|$ of the
 #|   paper's design (the paper's Fig. 6).
-samples = uncertainty.sample_factors(
+samples = sample_factors(
     model_data()["random_samples"], seed=model_data()["seed"]
 )
-fig = figures.sensitivity_magnitudes(
+fig = sensitivity_magnitudes(
     hinf_design_for(study).K,
     samples,
-    uncertainty.vertex_factors(),
+    vertex_factors(),
     speed=study.speed,
     compare={"paper's design": hinf_design_for(paper).K},
     title="Fig. 6 — |S(jω)| of this design (samples, vertices) and of the paper's",

@@ -27,20 +27,44 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib.book import chapter_tables, diagrams, figures
-from auvlib.control import theory
-from auvlib.base.digits import shown
-from auvlib.control.norms import hinf_norm
-from auvlib.study.study import hinf_design_for, paper_parameters
-from auvlib.control.synthesis import DEFAULT_BACKOFF, central_controller, gamma_versus_shift
-from auvlib.book.tables import styled
-from auvlib.book import theory_figures
+from auvlib.base import shown
+from auvlib.book import (
+    channel_table,
+    crossings_table,
+    gamma_level_table,
+    gamma_shift_table,
+    h2_norm_table,
+    hamiltonian_test_table,
+    hinf_norm_table,
+    lft_diagram,
+    output_injection_table,
+    sigma_level_sets,
+    styled,
+    worst_case_gain_table,
+    worst_case_input_figure,
+)
+from auvlib.control import (
+    DEFAULT_BACKOFF,
+    central_controller,
+    flat_band,
+    gamma_versus_shift,
+    hinf_norm,
+    second_order,
+    second_order_h2,
+    second_order_peak,
+    sigma_max,
+    sinusoid_energy_gain,
+    sinusoid_response,
+    worst_case_direction,
+    worst_case_input_gain,
+)
+from auvlib.study import hinf_design_for, paper_parameters
 
 # %%
 #| name: fig-lft-interconnection
 #| caption: The standard linear fractional model (the paper's Fig. 1). With Δ = 0 the
 #|   map from w to z is the closed loop F_l(P, K) whose norm eq. 12 measures.
-fig = diagrams.lft_diagram()
+fig = lft_diagram()
 
 # %% [markdown]
 # ## Two systems
@@ -56,7 +80,7 @@ fig = diagrams.lft_diagram()
 #   integrator). It has one input (the depth reference $r$) and three outputs.
 
 # %%
-G0 = theory.second_order(wn=1.0, zeta=0.1)
+G0 = second_order(wn=1.0, zeta=0.1)
 design = hinf_design_for(paper_parameters())
 CL = design.P_exact.lft(design.K, 1, 1)
 osc, loop = "oscillator $G_0$", r"closed loop $[W_1 S;\ W_2 KS;\ W_3 T]$"
@@ -79,17 +103,17 @@ Markdown(
 # norm.
 
 # %%
-styled(chapter_tables.hinf_norm_table(systems))
+styled(hinf_norm_table(systems))
 
 # %% tags=hide-input
-peak0, w_peak0 = theory.second_order_peak(wn=1.0, zeta=0.1)
+peak0, w_peak0 = second_order_peak(wn=1.0, zeta=0.1)
 n0, w0 = hinf_norm(G0)
 agree = (
     "agrees with the closed form to better than $10^{-9}$ (relative)"
     if abs(n0 - peak0) / peak0 < 1e-9
     else "differs from the closed form by more than $10^{-9}$ (relative)"
 )
-band = theory.flat_band(CL, rel=1e-3)
+band = flat_band(CL, rel=1e-3)
 Markdown(
     f"For the oscillator the closed form gives $\\|G_0\\|_\\infty = {shown(peak0)}$ "
     f"at $\\omega = {shown(w_peak0)}$ rad/s; the Hamiltonian iteration finds its peak "
@@ -138,7 +162,7 @@ levels_cl = {
     f"γ = {DEFAULT_BACKOFF:g} γ_opt": design.gamma,
     "γ = γ_opt": design.gamma_opt,
 }
-fig = theory_figures.sigma_level_sets(
+fig = sigma_level_sets(
     {
         "oscillator G0": {
             "sys": G0,
@@ -160,7 +184,7 @@ fig = theory_figures.sigma_level_sets(
 # equals $\gamma$ at both crossings; the level above it is not crossed:
 
 # %%
-styled(chapter_tables.crossings_table(G0, levels0))
+styled(crossings_table(G0, levels0))
 
 # %% [markdown]
 # For the paper's closed loop the level $\gamma = 1.005\,\gamma_\mathrm{opt}$ used in
@@ -176,7 +200,7 @@ styled(chapter_tables.crossings_table(G0, levels0))
 
 # %%
 ratios = (0.9, 0.99, 0.999, 1.001, 1.01, 1.1)
-styled(chapter_tables.hamiltonian_test_table(CL, n_cl, ratios))
+styled(hamiltonian_test_table(CL, n_cl, ratios))
 
 # %% [markdown]
 # (sec-worst-case-input)=
@@ -199,16 +223,16 @@ curves = {}
 for name, sys in systems.items():
     g, w = hinf_norm(sys)
     T = 2 * np.pi / w * periods
-    gain = theory.worst_case_input_gain(sys, w, T) / g
+    gain = worst_case_input_gain(sys, w, T) / g
     curves[f"{short[name]}, worst case"] = (T, gain)
 # a sinusoid at half the oscillator's peak frequency, for contrast
 w_half = w0 / 2
 T_half = 2 * np.pi / w_half * periods[:-1]
-gain_half = theory.sinusoid_energy_gain(G0, w_half, np.array([1.0]), T_half) / n0
+gain_half = sinusoid_energy_gain(G0, w_half, np.array([1.0]), T_half) / n0
 curves["G0 at ω_peak/2"] = (T_half, gain_half)
 
 styled(
-    chapter_tables.worst_case_gain_table(
+    worst_case_gain_table(
         periods,
         {
             r"Oscillator: gain / $\|G_0\|_\infty$": (
@@ -233,8 +257,8 @@ styled(
 #|   at its peak frequency; right, the output/input energy ratio over a horizon of
 #|   whole periods, divided by ‖G‖∞, for the worst-case sinusoid of each system
 #|   and for G0 at half its peak frequency.
-resp = theory.sinusoid_response(G0, w0, np.array([1.0]), t_final=60.0, n=3001)
-fig = figures.worst_case_input_figure(
+resp = sinusoid_response(G0, w0, np.array([1.0]), t_final=60.0, n=3001)
+fig = worst_case_input_figure(
     resp,
     curves,
     title=(
@@ -244,7 +268,7 @@ fig = figures.worst_case_input_figure(
 )
 
 # %% tags=hide-input
-ratio_half = theory.sigma_max(G0, [w_half])[0] / n0
+ratio_half = sigma_max(G0, [w_half])[0] / n0
 Markdown(
     "After 300 periods at half the peak frequency the oscillator's gain over "
     f"$\\|G_0\\|_\\infty$ is {shown(gain_half[-1])}, against "
@@ -275,16 +299,16 @@ Markdown(
 # $10^{3}$ rad/s, which no single uniform grid of reasonable size resolves.
 
 # %%
-h2_closed_form = {osc: theory.second_order_h2(1.0, 0.1)}
-styled(chapter_tables.h2_norm_table(systems, h2_closed_form))
+h2_closed_form = {osc: second_order_h2(1.0, 0.1)}
+styled(h2_norm_table(systems, h2_closed_form))
 
 # %% [markdown]
 # Channel by channel, the closed loop's share of the worst-case output energy at its
 # peak frequency and the H2 norm of each channel:
 
 # %%
-_, _, u = theory.worst_case_direction(CL, hinf_norm(CL)[1])
-styled(chapter_tables.channel_table(CL, np.abs(u) ** 2))
+_, _, u = worst_case_direction(CL, hinf_norm(CL)[1])
+styled(channel_table(CL, np.abs(u) ** 2))
 
 # %% [markdown]
 # The two H2 computations agree. The H2 norm of the H∞ closed loop is much larger than
@@ -316,7 +340,7 @@ Markdown(
 
 # %%
 gamma_ratios = (0.99, 1.001, DEFAULT_BACKOFF, 1.05, 1.5)
-styled(chapter_tables.gamma_level_table(design, gamma_ratios))
+styled(gamma_level_table(design, gamma_ratios))
 
 # %% [markdown]
 # Below $\gamma_\mathrm{opt}$ SLICOT still hands back a controller, but it does not
@@ -344,7 +368,7 @@ styled(chapter_tables.gamma_level_table(design, gamma_ratios))
 
 # %%
 plants = {"exact": design.P_exact, "regularised (ε = 1e-4)": design.P}
-styled(chapter_tables.output_injection_table(plants))
+styled(output_injection_table(plants))
 
 # %% [markdown]
 # `auvlib.control.plant.regularise` therefore moves the integrator to $s = -\varepsilon$ for
@@ -356,7 +380,7 @@ styled(chapter_tables.output_injection_table(plants))
 # %%
 shifts = (1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)
 gv = gamma_versus_shift(shifts=shifts)
-styled(chapter_tables.gamma_shift_table(gv, reference=1e-4))
+styled(gamma_shift_table(gv, reference=1e-4))
 
 # %% [markdown]
 # The optimum has converged to the digits shown long before ε reaches the default

@@ -21,9 +21,8 @@
 # with a row for every claim of Section 6 and the errata, is the {doc}`reproduction report <reproduction>`:
 
 # %% tags=hide-input
-from auvlib.book.report_tables import headline_table
-from auvlib.book.tables import styled_report
-from auvlib.study.study import paper_parameters
+from auvlib.book import headline_findings, headline_table, styled_report
+from auvlib.study import paper_parameters
 
 styled_report(headline_table(paper_parameters()))
 
@@ -38,7 +37,6 @@ styled_report(headline_table(paper_parameters()))
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.book.report_tables import headline_findings
 
 Markdown(headline_findings(paper_parameters()))
 

@@ -19,18 +19,41 @@ import numpy as np
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib.control import analysis, mixed
-from auvlib.book import figures, mixed_tables
-from auvlib.base import params
-from auvlib.base.digits import shown
-from auvlib.base.model import depth_plane_ss
-from auvlib.study.report_rows import rows_for
-from auvlib.study.study import PAPER, StudyParameters, h2_design_for, hinf_design_for
-from auvlib.base.verdict import Status
-from auvlib.book.tables import styled
-from auvlib.book import mixed_figures
-from auvlib.control import lmi
-from auvlib.study import mixed_search
+from auvlib.base import CHANNELS, Status, depth_plane_ss, paper_values, shown
+from auvlib.book import (
+    channel_optima_table,
+    closest_designs_table,
+    long_time_step_figure,
+    long_time_table,
+    mixed_step_figure,
+    objective_text,
+    optimum_text,
+    pareto_figure,
+    pareto_verdict_table,
+    plain_lmi_table,
+    pure_optima,
+    search_counts,
+    step_metrics_table,
+    styled,
+    validation_table,
+)
+from auvlib.control import (
+    DEFAULT_POLE_BOUND,
+    closed_loop_step,
+    lmi_validation,
+    mixed_design,
+    step_value,
+)
+from auvlib.study import (
+    PAPER,
+    StudyParameters,
+    h2_design_for,
+    hinf_design_for,
+    paper_mixed_search,
+    pareto_front,
+    rows_for,
+    summarise_paper_search,
+)
 
 # %% tags=parameters
 W1 = PAPER.W1
@@ -50,7 +73,7 @@ study = StudyParameters.from_values(
     fin_limit_deg=fin_limit_deg,
 )
 G, W = study.plant(), study.weights()
-pv = params.paper_values()
+pv = paper_values()
 nu_p, gamma_p, step_p = (
     pv[k]["value"]
     for k in ("mixed_h2_norm", "mixed_hinf_norm", "mixed_step_final_value")
@@ -139,8 +162,8 @@ Markdown(
 # its excess and condition number as their order of magnitude).
 
 # %%
-val = mixed.lmi_validation()
-styled(mixed_tables.plain_lmi_table(val))
+val = lmi_validation()
+styled(plain_lmi_table(val))
 
 # %% [markdown]
 # Two properties of this plant cause the stall, and each has a remedy (details in the docstring of
@@ -173,12 +196,12 @@ styled(mixed_tables.plain_lmi_table(val))
 # recomputed independently (`auvlib.control.norms`) and found within the LMI bounds with a stable loop.
 
 # %%
-Markdown(f"The pole disk has the radius $\\rho = {lmi.DEFAULT_POLE_BOUND:g}$ rad/s.")
+Markdown(f"The pole disk has the radius $\\rho = {DEFAULT_POLE_BOUND:g}$ rad/s.")
 
 # %% [markdown]
 # ## Validation against the Riccati solutions
 #
-# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed.mixed_design`, against
+# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed_design`, against
 # the SLICOT Riccati routines (`sb10fd` bisection for $\gamma_\mathrm{opt}$, `sb10hd` for the H2
 # optimum), on the paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad &
 # Postlethwaite ({cite}`skogestad_postlethwaite_2005`, Example 2.11; its $W_P$ is biproper, so for the
@@ -187,7 +210,7 @@ Markdown(f"The pole disk has the radius $\\rho = {lmi.DEFAULT_POLE_BOUND:g}$ rad
 # both syntheses use.
 
 # %%
-styled(mixed_tables.validation_table(val))
+styled(validation_table(val))
 
 # %%
 tb, pp = val["textbook"], val["paper"]
@@ -214,7 +237,7 @@ Markdown(
 # (sec-search)=
 # ## Which mixed design did the paper compute? A systematic search
 #
-# `mixed_search.paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
+# `paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
 # every H∞ channel and H2 channel that are non-empty subsets of $\{z_1, z_2, z_3\}$ (with $z_1 = W_1 S r$ in at
 # least one of them; otherwise nothing asks for tracking and the optimum is $K = 0$), each with the weighted
 # objective $\gamma^2 + \nu^2$ and with "min $\nu$ subject to $\gamma \le \gamma_p$" (the point of its Pareto
@@ -231,11 +254,11 @@ Markdown(
 # First, the single-objective optima of every channel: exact lower bounds for *any* controller.
 
 # %%
-search = mixed_search.paper_mixed_search(G, W)
-summary = mixed_search.summarise_paper_search(search)
+search = paper_mixed_search(G, W)
+summary = summarise_paper_search(search)
 unreachable = summary["unreachable_h2_channels"]
-pure_hinf, pure_h2 = mixed_tables.pure_optima(search)
-styled(mixed_tables.channel_optima_table(search, unreachable))
+pure_hinf, pure_h2 = pure_optima(search)
+styled(channel_optima_table(search, unreachable))
 
 # %% [markdown]
 # Any H2 channel containing $z_1$ together with $z_2$ or $z_3$, and in particular the whole stack, has an H2
@@ -246,18 +269,18 @@ styled(mixed_tables.channel_optima_table(search, unreachable))
 # designs closest to the paper's point:
 
 # %%
-styled(mixed_tables.closest_designs_table(search))
+styled(closest_designs_table(search))
 
 # %%
 best = summary["closest_measured"]
-counts = mixed_tables.search_counts(search, unreachable, nu_p)
+counts = search_counts(search, unreachable, nu_p)
 lo, hi = summary["step_range"]
 near = summary["n_step_near_paper"]
 Markdown(
     f"The search made {counts['designs']} designs, {counts['mixed']} of them mixed. "
     f"The closest to the paper has the H∞ channel {best['hinf_channels']} and the H2 "
     f"channel {best['h2_channels']}, objective "
-    f"{mixed_tables.objective_text(best)}: "
+    f"{objective_text(best)}: "
     f"$\\|T_\\infty\\|_\\infty = {shown(best['hinf_norm'], 'controller')}$, "
     f"$\\|T_2\\|_2 = {shown(best['h2_norm'], 'controller')}$, "
     f"$d = {shown(best['dist_measured'], 'controller')}$. Of the {counts['pairs']} "
@@ -266,7 +289,7 @@ Markdown(
     f"paper's pair is unreachable), for {counts['dominated']} the LMI front at "
     f"$\\gamma_p$ is below $\\nu_p$ (the paper's pair is achievable, not optimal) and "
     f"{counts['inconclusive']} are neither (the LMIs inconclusive). Over all designs "
-    f"with a stable loop $z$(30 s) lies between {mixed_tables.optimum_text(lo)} and "
+    f"with a stable loop $z$(30 s) lies between {optimum_text(lo)} and "
     f"{shown(hi)} m; {near if near else 'no'} design{'' if near == 1 else 's'} "
     f"come{'s' if near == 1 else ''} within 0.05 m of the paper's {step_p:g} m."
 )
@@ -296,7 +319,7 @@ Markdown(
 # paper.
 
 # %%
-design = mixed.mixed_design(
+design = mixed_design(
     G,
     W,
     hinf_channels=tuple(best["hinf_channels"].split("+")),
@@ -312,7 +335,7 @@ designs = {
     "H2 / LQG (Fig. 9)": h2_design_for(study),
 }
 steps = {
-    label: analysis.closed_loop_step(d.K, depth_plane_ss(speed=study.speed))
+    label: closed_loop_step(d.K, depth_plane_ss(speed=study.speed))
     for label, d in designs.items()
 }
 Markdown(
@@ -327,7 +350,7 @@ Markdown(
 #|   mixed H2/H∞ controller closest to the paper's norms, next to the H∞ (Fig. 4) and
 #|   H2/LQG (Fig. 9) controllers: the paper's Fig. 10. The dashed red line is the value
 #|   at which the paper says its mixed design settles (1.5 m).
-fig = mixed_figures.mixed_step_figure(
+fig = mixed_step_figure(
     steps,
     claimed=step_p,
     title="Fig. 10 — nominal plant, unit depth step",
@@ -336,7 +359,7 @@ fig = mixed_figures.mixed_step_figure(
 )
 
 # %%
-styled(mixed_tables.step_metrics_table(designs, steps))
+styled(step_metrics_table(designs, steps))
 
 # %% [markdown]
 # The recomputed controller is the one of the search table (same norms). Its step
@@ -348,7 +371,7 @@ styled(mixed_tables.step_metrics_table(designs, steps))
 #
 # ## Pareto fronts
 #
-# min $\nu$ subject to $\gamma$ for a few channel choices (`mixed_search.pareto_front`): the three `h2hinfsyn`
+# min $\nu$ subject to $\gamma$ for a few channel choices (`pareto_front`): the three `h2hinfsyn`
 # partitions, the plain reading "all | all" and the pair of the closest design
 # ({numref}`fig-mixed-pareto`). Each solid curve is the LMI bound; the open circles are the recomputed
 # norms of the same controllers, always on or below it. The dotted lines mark each channel's pure-H∞
@@ -369,7 +392,7 @@ pairs = [
     (("z1", "z2"), ("z3",)),
     (("z1",), ("z2", "z3")),
     (("z1", "z3"), ("z2",)),
-    (mixed.CHANNELS, mixed.CHANNELS),
+    (CHANNELS, CHANNELS),
     best_pair,
 ]
 xlim, ylim = (0.4, 4.4), (0.08, 30.0)
@@ -377,7 +400,7 @@ fronts = {}
 for hi_c, h2_c in pairs:
     hname, h2name = "+".join(hi_c), "+".join(h2_c)
     g0 = max(0.5, 1.1 * pure_hinf[hname])
-    front = mixed_search.pareto_front(
+    front = pareto_front(
         hi_c, h2_c, gammas=np.geomspace(g0, 4.0, 10), G=G, weights=W
     )
     fronts[f"H∞ {hname} | H2 {h2name}"] = {
@@ -385,7 +408,7 @@ for hi_c, h2_c in pairs:
         "gamma_floor": pure_hinf[hname] if pure_hinf[hname] > xlim[0] else None,
         "h2_floor": pure_h2[h2name] if pure_h2[h2name] > ylim[0] else None,
     }
-fig = mixed_figures.pareto_figure(
+fig = pareto_figure(
     fronts,
     paper_point=(gamma_p, nu_p),
     title="H2 vs H∞ trade-off (LMI fronts) and the paper's mixed design",
@@ -394,7 +417,7 @@ fig = mixed_figures.pareto_figure(
 )
 
 # %%
-styled(mixed_tables.pareto_verdict_table(search, pairs, nu_p))
+styled(pareto_verdict_table(search, pairs, nu_p))
 
 # %% [markdown]
 # Where the star of {numref}`fig-mixed-pareto` lies above a front, the paper's pair is achievable but
@@ -434,17 +457,17 @@ styled(mixed_tables.pareto_verdict_table(search, pairs, nu_p))
 #|   loop creeps to 1 m, none to the paper's 1.5 m (dashed red).
 t_long = np.geomspace(0.01, 1e7, 300)
 curves = {
-    label: (t_long, np.array([mixed.step_value(d, t) for t in t_long]))
+    label: (t_long, np.array([step_value(d, t) for t in t_long]))
     for label, d in designs.items()
 }
-fig = mixed_figures.long_time_step_figure(
+fig = long_time_step_figure(
     curves,
     claimed=step_p,
     title="Fig. 10 continued: unit depth step on a long time scale (exact plant)",
 )
 
 # %%
-styled(mixed_tables.long_time_table(designs))
+styled(long_time_table(designs))
 
 # %% [markdown]
 # ## Conclusion

@@ -23,22 +23,41 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.book import design_tables, diagrams, figures
-from auvlib.base import params
-from auvlib.control.analysis import REDUCTION_METHODS, hankel_singular_values
-from auvlib.base.digits import shown
-from auvlib.control.loops import loop_functions
-from auvlib.study.study import PAPER, StudyParameters, hinf_design_for
-from auvlib.study.sweep import grid, parse_axis, run_sweep
-from auvlib.book.tables import styled
-from auvlib.control.verify import verify_design
-from auvlib.book import vehicle_figures
+from auvlib.base import paper_values, shown
+from auvlib.book import (
+    condition_table,
+    controller_table,
+    design_space_figure,
+    gamma_table,
+    one_dof_loop_diagram,
+    reduced_controller_figure,
+    reduction_study,
+    styled,
+    verification_table,
+    weighted_closed_loop,
+    weights_table,
+    weights_versus_loops,
+)
+from auvlib.control import (
+    REDUCTION_METHODS,
+    hankel_singular_values,
+    loop_functions,
+    verify_design,
+)
+from auvlib.study import (
+    PAPER,
+    StudyParameters,
+    grid,
+    hinf_design_for,
+    parse_axis,
+    run_sweep,
+)
 
 # %%
 #| name: fig-loop
 #| caption: The one-degree-of-freedom depth loop of the paper's Fig. 2, with the disturbances
 #|   and the noise, as the study writes it ($K$ is the paper's $C$).
-fig = diagrams.one_dof_loop_diagram()
+fig = one_dof_loop_diagram()
 
 # %% [markdown]
 # With $e = r - y_m$, $u = Ke$, $y = G(u + d_i) + d_o$ and $y_m = y + n_o$:
@@ -92,8 +111,8 @@ study = StudyParameters.from_values(
 )
 G, weights = study.plant(), study.weights()
 design = hinf_design_for(study)
-paper = {k: v["value"] for k, v in params.paper_values().items()}
-styled(design_tables.weights_table(weights, G, study.speed))
+paper = {k: v["value"] for k, v in paper_values().items()}
+styled(weights_table(weights, G, study.speed))
 
 # %% [markdown]
 # $W_1$ is a second-order low-pass filter on $S$ (large weight, i.e. small allowed $|S|$, at low frequency),
@@ -120,7 +139,7 @@ Markdown(
 
 # %%
 g_paper = paper["hinf_gamma"]
-styled(design_tables.gamma_table(design, g_paper))
+styled(gamma_table(design, g_paper))
 
 # %% [markdown]
 # With the eq. 18 weights at $U = 1$ m/s the paper's $\gamma$ is slightly above the computed optimum and close
@@ -132,10 +151,10 @@ styled(design_tables.gamma_table(design, g_paper))
 
 # %%
 K = design.K
-styled(design_tables.controller_table(design), wrap=("Value",))
+styled(controller_table(design), wrap=("Value",))
 
 # %%
-styled(design_tables.condition_table(design))
+styled(condition_table(design))
 
 # %% [markdown]
 # The controller has the order of the generalised plant. Its zeros include the plant's pitch poles and
@@ -160,7 +179,7 @@ styled(design_tables.condition_table(design))
 # %%
 v = verify_design(design)
 loops = loop_functions(design.plant, K)
-styled(design_tables.verification_table(design, v, loops))
+styled(verification_table(design, v, loops))
 
 # %% [markdown]
 # The slowest closed-loop pole is the exact plant's integrator, moved only slightly into the left half plane
@@ -175,7 +194,7 @@ styled(design_tables.verification_table(design, v, loops))
 #| name: fig-weights-loops
 #| caption: Closed-loop $|S|$, $|KS|$ and $|T|$ against the inverse weights $1/|W_i|$
 #|   (eq. 16–18), on the exact plant.
-fig = figures.weights_versus_loops(
+fig = weights_versus_loops(
     loops,
     weights,
     title="Eq. 16–18: closed-loop |S|, |KS|, |T| against the inverse weights",
@@ -186,7 +205,7 @@ fig = figures.weights_versus_loops(
 #| caption: Largest singular value of the weighted closed loop of eq. 17 on the exact plant,
 #|   against $\gamma$, $\gamma_{\mathrm{opt}}$ and the paper's $\gamma$.
 CL = design.P_exact.lft(K, 1, 1)
-fig = figures.weighted_closed_loop(
+fig = weighted_closed_loop(
     CL,
     design.gamma,
     levels={"γ_opt": design.gamma_opt, "paper's γ": g_paper},
@@ -219,14 +238,14 @@ Markdown(
 # closed around the exact plant and the weighted norm of eq. 17 recomputed.
 
 # %%
-table, reduced, closed = design_tables.reduction_study(design, order, REDUCTION_METHODS)
+table, reduced, closed = reduction_study(design, order, REDUCTION_METHODS)
 styled(table.drop(columns=["$D_K$ (rad/m)", "Zeros (rad/s)"]))
 
 # %%
 #| name: fig-reduction
 #| caption: The controller reduced to the paper's order by three methods: the controllers'
 #|   magnitudes (left) and the weighted closed loops on the exact plant (right).
-fig = figures.reduced_controller_figure(
+fig = reduced_controller_figure(
     K,
     reduced,
     closed,
@@ -277,7 +296,7 @@ space = run_sweep(
 #| name: fig-design-space
 #| caption: The mixed-sensitivity designs over a grid of ($W_1$ scale, $W_2$): $\gamma_{\mathrm{opt}}$,
 #|   overshoot and fin angle of a 1 m step; the white line is $\gamma_{\mathrm{opt}} = 1$.
-fig = vehicle_figures.design_space_figure(
+fig = design_space_figure(
     space,
     mark=(1.0, W2_value),
     mark_label="paper's design" if study.is_paper else "this design",

@@ -42,13 +42,24 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib.book import chapter_tables, figures
-from auvlib.study import errata
-from auvlib.base import model, params
-from auvlib.base.digits import shown
-from auvlib.book.tables import styled
+from auvlib.base import (
+    depth_plane_ss,
+    depth_plant,
+    eq7_printed_ss,
+    pitch_tf,
+    shown,
+    table1_params,
+)
+from auvlib.book import (
+    bode_magnitude,
+    open_loop_responses,
+    state_space_comparison,
+    styled,
+    table1,
+)
+from auvlib.study import erratum_fin_moment, erratum_speed
 
-styled(chapter_tables.table1())
+styled(table1())
 
 # %% [markdown]
 # (sec-state-space)=
@@ -58,9 +69,9 @@ styled(chapter_tables.table1())
 # $U = 1$ m/s gives the non-zero entries of $A$ and $B$ next to those printed in eq. 7:
 
 # %%
-ss_table1 = model.depth_plane_ss(params.table1_params(), speed=1.0)
-ss_eq7 = model.eq7_printed_ss()
-styled(chapter_tables.state_space_comparison(ss_table1, ss_eq7))
+ss_table1 = depth_plane_ss(table1_params(), speed=1.0)
+ss_eq7 = eq7_printed_ss()
+styled(state_space_comparison(ss_table1, ss_eq7))
 
 # %% [markdown]
 # The first row agrees to the two decimals printed. The second row differs: eq. 7 has
@@ -77,8 +88,8 @@ styled(chapter_tables.state_space_comparison(ss_table1, ss_eq7))
 # $$
 
 # %%
-G_pitch = model.pitch_tf()
-G = model.depth_plant()
+G_pitch = pitch_tf()
+G = depth_plant()
 poles = np.roots(G_pitch.den[0][0])
 wn = float(np.abs(poles[0]))
 zeta = float(-poles[0].real / wn)
@@ -103,7 +114,7 @@ Markdown(
 #| name: fig-open-loop
 #| caption: Open-loop pitch θ (eq. 9) and depth z (eq. 9 × eq. 11) after a 1° step of
 #|   the stern plane δs, at U = 1 m/s.
-fig = figures.open_loop_responses(G_pitch, G)
+fig = open_loop_responses(G_pitch, G)
 
 # %% [markdown]
 # The forward speed scales the plant ({numref}`fig-plant-speeds`).
@@ -112,8 +123,8 @@ fig = figures.open_loop_responses(G_pitch, G)
 #| name: fig-plant-speeds
 #| caption: Magnitude of the fin-to-depth plant G(s) = z/δs at the design speed
 #|   U = 1 m/s, at the 1.54 m/s of eq. 7 and at 4 m/s.
-fig = figures.bode_magnitude(
-    {f"G(s), U = {U:g} m/s": model.depth_plant(speed=U) for U in (1.0, 1.54, 4.0)},
+fig = bode_magnitude(
+    {f"G(s), U = {U:g} m/s": depth_plant(speed=U) for U in (1.0, 1.54, 4.0)},
     title="Fin-to-depth plant for several forward speeds",
 )
 
@@ -136,7 +147,7 @@ fig = figures.bode_magnitude(
 # $B_1 = M_{\delta_s}/(I_{yy}-M_{\dot q})$:
 
 # %% tags=hide-input
-e = errata.erratum_fin_moment()
+e = erratum_fin_moment()
 Markdown(
     f"With the printed value, Table 1 gives $B_1 = {shown(e['B_from_table1'])}$; "
     f"eq. 7 prints $B_1 = {e['B_eq7']:g}$, which needs "
@@ -153,7 +164,7 @@ Markdown(
 # ### Forward speed: 1 m/s or 1.54 m/s?
 
 # %% tags=hide-input
-e = errata.erratum_speed()
+e = erratum_speed()
 Markdown(
     f"Eq. 7 prints $A_{{23}} = {e['A23_eq7']:g}$, i.e. "
     f"$U = {e['U_implied_by_eq7']:g}$ m/s; eq. 11 uses $U = {e['U_eq11']:g}$ m/s."

@@ -12,11 +12,15 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.study import errata
-from auvlib.book.report_tables import report_explanations, report_table, status_legend, tolerance_table
-from auvlib.book.tables import styled_report
-from auvlib.study.study import PAPER, StudyParameters
-from auvlib.book.tables import styled
+from auvlib.book import (
+    report_explanations,
+    report_table,
+    status_legend,
+    styled,
+    styled_report,
+    tolerance_table,
+)
+from auvlib.study import PAPER, StudyParameters, errata_table
 
 Markdown(status_legend())
 
@@ -80,4 +84,4 @@ styled(tolerance_table())
 # {doc}`modelling` chapter discusses the first four.
 
 # %%
-styled(errata.errata_table(), wrap=("Printed", "Should read", "Evidence"))
+styled(errata_table(), wrap=("Printed", "Should read", "Evidence"))

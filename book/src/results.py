@@ -12,18 +12,30 @@
 import numpy as np
 from IPython.display import Markdown
 
-from auvlib.control import analysis
-from auvlib.book import chapter_tables, figures
-from auvlib.uncertain import robust, uncertainty
-from auvlib.base.digits import shown
-from auvlib.control.loops import loop_functions
-from auvlib.base.params import model_data, paper_values
-from auvlib.study.reproduce import core_results
-from auvlib.study.report_rows import rows_for
-from auvlib.study.study import PAPER, StudyParameters
-from auvlib.book.tables import styled
-from auvlib.book import robustness_tables
-from auvlib.book import theory_figures
+from auvlib.base import model_data, paper_values, shown
+from auvlib.book import (
+    closed_loop_step_figure,
+    sensitivity_magnitudes,
+    singular_value_plot,
+    styled,
+    uncertain_closed_loop_steps,
+    worst_case_search_table,
+)
+from auvlib.control import (
+    closed_loop_step,
+    loop_functions,
+    sensitivity_peak,
+    step_table,
+)
+from auvlib.study import PAPER, StudyParameters, core_results, rows_for
+from auvlib.uncertain import (
+    optimise_worst_sensitivity,
+    perturbed_plant,
+    sample_analysis,
+    sample_factors,
+    summarise,
+    vertex_factors,
+)
 
 
 # %% [markdown]
@@ -52,8 +64,8 @@ res = core_results(study)
 hinf, h2 = res["hinf"], res["h2"]
 paper = {k: v["value"] for k, v in paper_values().items()}
 seed = model_data()["seed"]
-samples = uncertainty.sample_factors(model_data()["random_samples"], seed=seed)
-vertices = uncertainty.vertex_factors()
+samples = sample_factors(model_data()["random_samples"], seed=seed)
+vertices = vertex_factors()
 Markdown(
     f"The H∞ controller has $\\gamma = {shown(hinf.gamma)}$ "
     f"($\\gamma_{{\\mathrm{{opt}}}} = {shown(hinf.gamma_opt)}$) and order "
@@ -71,13 +83,13 @@ Markdown(
 #| name: fig-hinf-step
 #| caption: Unit depth step of the nominal loop with the H∞ controller (the paper's Fig. 4):
 #|   depth, and the fin command it needs; the left column shows the first 5 s.
-step = analysis.closed_loop_step(hinf.K, plant)
-fig = figures.closed_loop_step_figure(
+step = closed_loop_step(hinf.K, plant)
+fig = closed_loop_step_figure(
     {"H∞ (γ = backoff·γ_opt)": step}, "Nominal plant, H∞ controller"
 )
 
 # %%
-styled(analysis.step_table({"H∞": step}))
+styled(step_table({"H∞": step}))
 
 # %% [markdown]
 # The depth reaches the set point quickly, with an overshoot, but it does **not** settle at 1 m within
@@ -95,7 +107,7 @@ styled(analysis.step_table({"H∞": step}))
 #| name: fig-uncertain-steps
 #| caption: Unit depth steps of the H∞ loop for the random samples and the vertices of the
 #|   uncertainty box (the paper's Fig. 5).
-fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study.speed)
+fig = uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study.speed)
 
 # %% [markdown]
 # (sec-fig6)=
@@ -107,11 +119,11 @@ fig = figures.uncertain_closed_loop_steps(hinf.K, samples, vertices, speed=study
 #| caption: $|S(j\omega)|$ of the H∞ loop for the uncertain samples and vertices (the paper's
 #|   Fig. 6). The dashed line marks the paper's 10² rad/s.
 peaks = [
-    analysis.sensitivity_peak(uncertainty.perturbed_plant(f, speed=study.speed), hinf.K)
+    sensitivity_peak(perturbed_plant(f, speed=study.speed), hinf.K)
     for f in samples
 ]
 worst_sample = int(np.argmax([p for p, _ in peaks]))
-fig = figures.sensitivity_magnitudes(
+fig = sensitivity_magnitudes(
     hinf.K,
     samples,
     vertices,
@@ -154,11 +166,11 @@ Markdown(why["sensitivity_peak_frequency"])
 #| name: fig-sensitivity-worst
 #| caption: $|S(j\omega)|$ at the vertices and at the worst case over the uncertainty box, found by
 #|   optimisation (the paper's Fig. 7).
-mc = robust.summarise(
-    robust.sample_analysis(hinf.K, samples=2000, seed=seed, speed=study.speed)
+mc = summarise(
+    sample_analysis(hinf.K, samples=2000, seed=seed, speed=study.speed)
 )
-wc = robust.optimise_worst_sensitivity(hinf.K, speed=study.speed)
-fig = figures.sensitivity_magnitudes(
+wc = optimise_worst_sensitivity(hinf.K, speed=study.speed)
+fig = sensitivity_magnitudes(
     hinf.K,
     [],
     vertices,
@@ -169,7 +181,7 @@ fig = figures.sensitivity_magnitudes(
 )
 
 # %%
-styled(robustness_tables.worst_case_search_table(mc, wc))
+styled(worst_case_search_table(mc, wc))
 
 # %% tags=hide-input
 Markdown(
@@ -190,7 +202,7 @@ Markdown(
 #| caption: Singular values of $S$ and $T$ of the nominal H∞ loop (the paper's Fig. 8), on the
 #|   same log-magnitude axes as Figs 6–7.
 L = loop_functions(hinf.plant, hinf.K)
-fig = theory_figures.singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
+fig = singular_value_plot({"σ(S)": L.S, "σ(T)": L.T})
 
 # %% tags=hide-input
 Markdown(
@@ -208,8 +220,8 @@ Markdown(
 #| name: fig-h2-step
 #| caption: Unit depth step of the nominal loop with the H2 (LQG) controller, against the H∞
 #|   loop (the paper's Fig. 9).
-step2 = analysis.closed_loop_step(h2.K, plant)
-fig = figures.closed_loop_step_figure(
+step2 = closed_loop_step(h2.K, plant)
+fig = closed_loop_step_figure(
     {"H2 / LQG": step2, "H∞": step}, "Nominal plant, H2 controller"
 )
 
@@ -222,7 +234,7 @@ Markdown(
 )
 
 # %%
-styled(analysis.step_table({"H2 / LQG": step2, "H∞": step}))
+styled(step_table({"H2 / LQG": step2, "H∞": step}))
 
 # %% tags=hide-input
 Markdown(why["h2_overshoot"] + " " + why["h2_oscillation"])
@@ -242,7 +254,7 @@ Markdown(why["h2_overshoot"] + " " + why["h2_oscillation"])
 #| name: fig-pitch
 #| caption: Pitch angle during the unit depth step of the nominal H∞ loop (the paper's Fig. 11),
 #|   on the linear model.
-fig = figures.closed_loop_step_figure(
+fig = closed_loop_step_figure(
     {"H∞": step}, "Pitch angle, H∞ controller", show_pitch=True
 )
 

@@ -15,13 +15,28 @@ import math
 import pandas as pd
 from IPython.display import Markdown
 
-from auvlib.study import box_study
-from auvlib.book import box_tables, figures
-from auvlib.vehicle import remus
-from auvlib.vehicle.remus_box import remus_box
-from auvlib.book.tables import styled
-from auvlib.vehicle import remus_linear
-from auvlib.book import vehicle_figures
+from auvlib.book import (
+    binding_text,
+    box_histograms,
+    box_parameter_table,
+    box_weight_figure,
+    comparison_text,
+    design_table,
+    montecarlo_table,
+    reversal_table,
+    steady_error_text,
+    styled,
+    trim_table,
+    worst_table,
+)
+from auvlib.study import (
+    box_summary,
+    requirement_outcomes,
+    run_box_montecarlo,
+    specification_verdicts,
+    weight_coverage,
+)
+from auvlib.vehicle import remus_box, steady_pitch
 
 # %% tags=parameters
 samples = 1000
@@ -34,21 +49,21 @@ seed = None
 # range has its reason):
 
 # %%
-styled(box_tables.box_parameter_table())
+styled(box_parameter_table())
 
 # %% tags=hide-input
 box = remus_box()
 prestero = box.nominal()
 no_munk = dict(prestero, munk=0.0)
 held = {
-    k: math.degrees(abs(remus_linear.steady_pitch(box.vehicle(s, 1.0), 15.0)))
+    k: math.degrees(abs(steady_pitch(box.vehicle(s, 1.0), 15.0)))
     for k, s in (("with", prestero), ("without", no_munk))
 }
 Markdown(
     "The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin "
     f"holds {held['with']:.0f}° of pitch with it and {held['without']:.0f}° "
     "without it "
-    "(`remus_linear.steady_pitch`, the nonlinear steady state)."
+    "(`steady_pitch`, the nonlinear steady state)."
 )
 
 # %% [markdown]
@@ -71,7 +86,7 @@ Markdown(
 # that also serves the nominal vehicle; they are counted apart, not hidden:
 
 # %%
-styled(box_tables.reversal_table(samples=samples))
+styled(reversal_table(samples=samples))
 
 # %% [markdown]
 # (sec-hold-trim)=
@@ -89,7 +104,7 @@ styled(box_tables.reversal_table(samples=samples))
 # only for it), as the reversed ones are for everything:
 
 # %%
-styled(box_tables.trim_table(samples=samples))
+styled(trim_table(samples=samples))
 
 # %% [markdown]
 # (sec-box-design)=
@@ -110,7 +125,7 @@ styled(box_tables.trim_table(samples=samples))
 # {numref}`fig-box-weights`: the weights cover the box where it is at most 1.
 
 # %% tags=hide-input
-coverage = box_study.weight_coverage(1.0)
+coverage = weight_coverage(1.0)
 
 # %%
 #| name: fig-box-weights
@@ -118,7 +133,7 @@ coverage = box_study.weight_coverage(1.0)
 #|   (left) and the depth loop (right). Top, the largest relative deviation of the box's plants from
 #|   the nominal with the design's |W3|/γ′ and |W1|/γ′; bottom, the coverage ratio, ≤ 1 where the
 #|   small-gain bound of the design covers the box.
-fig = vehicle_figures.box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
+fig = box_weight_figure(coverage, "REMUS box against the robust design, 1 m/s")
 
 # %% tags=hide-input
 peak = {k: float(coverage[k]["coverage"].max()) for k in ("inner", "outer")}
@@ -164,7 +179,7 @@ Markdown(
 # the autopilot interface is unchanged.
 
 # %%
-styled(box_tables.design_table())
+styled(design_table())
 
 # %% [markdown]
 # (sec-box-montecarlo)=
@@ -184,7 +199,7 @@ parts = []
 
 
 def run(speed, cases):
-    return box_study.run_box_montecarlo(samples, seed, speeds=[speed], cases=cases)
+    return run_box_montecarlo(samples, seed, speeds=[speed], cases=cases)
 
 # %%
 parts.append(run(1.0, "steps"))
@@ -212,8 +227,8 @@ parts.append(run(2.5, "disturbance"))
 
 # %% tags=hide-input
 runs = pd.concat(parts, ignore_index=True)
-outcomes = box_study.requirement_outcomes(runs)
-summary = box_study.box_summary(outcomes)
+outcomes = requirement_outcomes(runs)
+summary = box_summary(outcomes)
 
 # %% [markdown]
 # Each run is judged against the specification of the chapter {doc}`beyond`: overshoot ≤ 5 %, no
@@ -223,16 +238,16 @@ summary = box_study.box_summary(outcomes)
 # within the cap of the case or 1.5 × that sample's hard-over bound where that is larger, and no
 # later than the PID on the same sample. A run that has not settled by its end against a limit
 # beyond its end is undecided. The caps: 110 s for 10 m at 1 m/s and 25 s at 2.5 m/s (log-linear in $U$ between),
-# 40 s for 1 m at every speed (`box_study.settling_cap`). Each verdict has the 1 % band of the
+# 40 s for 1 m at every speed (`settling_cap` of the vehicle package). Each verdict has the 1 % band of the
 # chapter {doc}`beyond`. The share of the controllable random samples that meet each requirement
 # (measured: these digits come from nonlinear runs and may differ in the last place between
 # machines):
 
 # %% tags=nbval-ignore-output
-styled(box_tables.montecarlo_table(summary, part=1))
+styled(montecarlo_table(summary, part=1))
 
 # %% tags=nbval-ignore-output
-styled(box_tables.montecarlo_table(summary, part=2))
+styled(montecarlo_table(summary, part=2))
 
 # %% [markdown]
 # The study autopilot against the specification over the box, case by case: ✔ where at least
@@ -241,32 +256,32 @@ styled(box_tables.montecarlo_table(summary, part=2))
 # is not shown to meet it (a corner inside the 1 % band counts as failing):
 
 # %%
-verdicts = box_study.specification_verdicts(outcomes, "study")
+verdicts = specification_verdicts(outcomes, "study")
 styled(verdicts)
 
 # %% tags=hide-input
-Markdown(box_tables.binding_text(verdicts, summary))
+Markdown(binding_text(verdicts, summary))
 
 # %% [markdown]
 # The same for the `robust` autopilot, the design for the box:
 
 # %%
-robust_verdicts = box_study.specification_verdicts(outcomes, "robust")
+robust_verdicts = specification_verdicts(outcomes, "robust")
 styled(robust_verdicts)
 
 # %% tags=hide-input
-Markdown(box_tables.binding_text(robust_verdicts, summary, "robust"))
+Markdown(binding_text(robust_verdicts, summary, "robust"))
 
 # %% [markdown]
 # Where the steady error is missed although a trim exists (measured, nonlinear runs):
 
 # %% tags=hide-input,nbval-ignore-output
 Markdown(
-    box_tables.steady_error_text(outcomes, "robust")
+    steady_error_text(outcomes, "robust")
     + " "
-    + box_tables.steady_error_text(outcomes, "study")
+    + steady_error_text(outcomes, "study")
     + " "
-    + box_tables.comparison_text(summary)
+    + comparison_text(summary)
 )
 
 # %% [markdown]
@@ -290,23 +305,23 @@ Markdown(
 #|   settle are drawn at the right edge.
 ratio = outcomes["settling_time"] / outcomes["settling limit (s)"]
 outcomes["settling / limit"] = ratio
-fig = vehicle_figures.box_histograms(outcomes, "settling / limit", "settling / limit", 1.0)
+fig = box_histograms(outcomes, "settling / limit", "settling / limit", 1.0)
 
 # %%
 #| name: fig-box-overshoot
 #| caption: Overshoot (% of the step) over the box, study, robust and PID autopilots, per case; the
 #|   dashed line is the 5 % limit. Larger values are drawn at the right edge.
 outcomes["overshoot (%)"] = 100.0 * outcomes["overshoot_frac"]
-fig = vehicle_figures.box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
+fig = box_histograms(outcomes, "overshoot (%)", "overshoot (%)", limit=5.0)
 
 # %%
 #| name: fig-box-pitch
 #| caption: Peak |θ| over the box, study, robust and PID autopilots, per case; the dashed line is
 #|   the 30° limit.
-fig = vehicle_figures.box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
+fig = box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0)
 
 # %% [markdown]
 # The worst controllable run of each autopilot, per metric, and the sample it came from:
 
 # %% tags=nbval-ignore-output
-styled(box_tables.worst_table(outcomes))
+styled(worst_table(outcomes))

@@ -25,20 +25,24 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.book import chapter_tables, figures
-from auvlib.uncertain import robust
-from auvlib.base.params import model_data
-from auvlib.study.study import (
+from auvlib.base import model_data
+from auvlib.book import (
+    margin_table,
+    mu_feature_table,
+    mu_figure,
+    robustness_checks,
+    stability_table,
+    styled,
+    worst_sensitivity_table,
+)
+from auvlib.study import (
     PAPER,
     StudyParameters,
     h2_design_for,
     hinf_design_for,
     mixed_design_for,
 )
-from auvlib.book.tables import styled
-from auvlib.book import mu_figures
-from auvlib.book import robustness_tables
-from auvlib.uncertain import mu
+from auvlib.uncertain import mu_analysis, robust_report
 
 
 # %% tags=parameters
@@ -65,7 +69,7 @@ designs = {
 }
 seed = model_data()["seed"]
 reports = {
-    name: robust.robust_report(K, samples=2000, seed=seed, speed=study.speed)
+    name: robust_report(K, samples=2000, seed=seed, speed=study.speed)
     for name, K in designs.items()
 }
 
@@ -78,10 +82,10 @@ reports = {
 # sensitivity $|S|$ at the nominal plant and the largest at a vertex:
 
 # %%
-styled(robustness_tables.stability_table(reports))
+styled(stability_table(reports))
 
 # %% tags=hide-input
-checks = robustness_tables.robustness_checks(reports)
+checks = robustness_checks(reports)
 Markdown(
     f"With every controller all {checks['samples']} samples and all "
     f"{checks['vertices']} vertices of the box are stable."
@@ -101,7 +105,7 @@ Markdown(
 # factors on the three parameters where it occurs:
 
 # %%
-styled(robustness_tables.worst_sensitivity_table(reports))
+styled(worst_sensitivity_table(reports))
 
 # %% [markdown]
 # (sec-margins)=
@@ -114,7 +118,7 @@ styled(robustness_tables.worst_sensitivity_table(reports))
 # that perturbation:
 
 # %%
-styled(robustness_tables.margin_table(reports))
+styled(margin_table(reports))
 
 # %% tags=hide-input
 Markdown(
@@ -143,11 +147,11 @@ Markdown(
 #|   Δ = diag(δ1, δ2, δ3) the paper's box, for the three controllers between 10⁻² and
 #|   10³ rad/s: the exact real μ (from zero exclusion), the complex-μ bound and the peak;
 #|   the box can be scaled by 1/max μ before stability is lost.
-mus = {name: mu.mu_analysis(K, speed=study.speed) for name, K in designs.items()}
-fig = mu_figures.mu_figure(mus, controllers=designs, speed=study.speed)
+mus = {name: mu_analysis(K, speed=study.speed) for name, K in designs.items()}
+fig = mu_figure(mus, controllers=designs, speed=study.speed)
 
 # %%
-styled(robustness_tables.mu_feature_table(fig.mu_features))
+styled(mu_feature_table(fig.mu_features))
 
 # %% [markdown]
 # Real μ is not a smooth function of frequency, and the curves show why. The uncertain

@@ -17,13 +17,18 @@
 # %% tags=hide-input
 from IPython.display import Markdown
 
-from auvlib.book import chapter_tables, diagrams, figures
-from auvlib.uncertain import uncertainty
-from auvlib.base.digits import shown
-from auvlib.base.params import model_data
-from auvlib.book.tables import styled
+from auvlib.base import model_data, shown
+from auvlib.book import (
+    SYMBOLS,
+    factor_table,
+    lft_diagram,
+    styled,
+    uncertain_open_loop_steps,
+    uncertainty_table,
+)
+from auvlib.uncertain import PARAMETER_NAMES, sample_factors, vertex_factors
 
-styled(chapter_tables.uncertainty_table())
+styled(uncertainty_table())
 
 # %% [markdown]
 # ## How the parameters enter the plant
@@ -43,7 +48,7 @@ styled(chapter_tables.uncertainty_table())
 #| name: fig-lft-uncertainty
 #| caption: The linear fractional model of an uncertain system (the paper's Fig. 1):
 #|   the generalised plant P, the controller K and the structured uncertainty Δ.
-fig = diagrams.lft_diagram()
+fig = lft_diagram()
 
 # %% [markdown]
 # The {ref}`robustness chapter <sec-robust-stability>` closes this loop with each
@@ -54,14 +59,14 @@ fig = diagrams.lft_diagram()
 # vertices of the box, as the parameter values they give:
 
 # %%
-samples = uncertainty.sample_factors(
+samples = sample_factors(
     model_data()["random_samples"], seed=model_data()["seed"]
 )
-vertices = uncertainty.vertex_factors()
-styled(chapter_tables.factor_table(vertices))
+vertices = vertex_factors()
+styled(factor_table(vertices))
 
 # %% tags=hide-input
-names = [chapter_tables.SYMBOLS[n] for n in uncertainty.PARAMETER_NAMES]
+names = [SYMBOLS[n] for n in PARAMETER_NAMES]
 first = ", ".join(
     f"{n} by {shown(x)}" for n, x in zip(names, samples[0], strict=True)
 )
@@ -81,4 +86,4 @@ Markdown(
 #| name: fig-uncertain-open-loop
 #| caption: Open-loop depth response of the uncertain plant to a 1° stern-plane step,
 #|   for the twenty samples and the eight vertices of the box (the paper's Fig. 3).
-fig = figures.uncertain_open_loop_steps(samples, vertices)
+fig = uncertain_open_loop_steps(samples, vertices)
