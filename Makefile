@@ -146,7 +146,7 @@ unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
 	  echo "unit: no test files in tests/ yet -- skipped"; \
 	else \
-	  $(TEST_ENV) $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 tests; \
+	  $(TEST_ENV) $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 --doctest-modules tests auvlib; \
 	fi
 
 # Each notebook runs in its own kernel on one of $(JOBS) workers; the validated notebooks
