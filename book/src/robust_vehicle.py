@@ -63,7 +63,7 @@ Markdown(
     "The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin "
     f"holds {held['with']:.0f}° of pitch with it and {held['without']:.0f}° "
     "without it "
-    "(`steady_pitch`, the nonlinear steady state)."
+    "(`auvlib.vehicle.steady_pitch`, the nonlinear steady state)."
 )
 
 # %% [markdown]
