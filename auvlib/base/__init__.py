@@ -14,6 +14,19 @@ Modules:
 
 Every name below is importable from the package (``from auvlib.base import …``);
 a name is loaded from its module on first use, so importing the package costs nothing.
+
+Examples
+--------
+The paper's design plant (eq. 9 × eq. 11) and the same plant built from Table 1,
+after a check of the speed a user typed:
+
+>>> from auvlib.base import check_speed, depth_plant, shown, table1_params
+>>> U = check_speed("1.0")
+>>> G = depth_plant(U)
+>>> G.den[0][0]
+array([1.  , 0.82, 0.69, 0.  ])
+>>> shown(depth_plant(U, table1_params()).num[0][0][0])
+'4.154'
 """
 
 from importlib import import_module

@@ -4,13 +4,13 @@ nbval compares the text a chapter prints with the stored text, character for cha
 A number printed to more digits than its conditioning supports changes with the OpenBLAS
 kernel that the reader's CPU selects (``make nbval-portable`` runs the book under three),
 and a reader on another laptop would see the check fail. So every computed number a
-chapter prints goes through :func:`shown`, with the kind of quantity it is; the digits of
-each kind, and why, are in :data:`ACCURACY`.
+chapter prints goes through :func:`~auvlib.base.digits.shown`, with the kind of quantity it is; the digits of
+each kind, and why, are in ``ACCURACY``.
 
 The spread quoted for each kind is what the book's own quantities showed across the
 SkylakeX, Haswell and Prescott kernels; the digits leave a margin of about ten above it.
 Ill-posed quantities (condition estimates, stalled solver results, optima that only the
-solver's tolerance sets) are never printed as digits: :func:`bound` prints the decade
+solver's tolerance sets) are never printed as digits: :func:`~auvlib.base.digits.bound` prints the decade
 bound that holds on every machine.
 """
 
@@ -22,7 +22,32 @@ from dataclasses import dataclass
 
 @dataclass(frozen=True)
 class Accuracy:
-    """Significant digits printed for one kind of quantity, and why."""
+    """Significant digits printed for one kind of quantity, and why.
+
+    One entry of ``ACCURACY``.
+
+    Parameters
+    ----------
+    digits : int
+        Significant digits :func:`~auvlib.base.digits.shown` prints for this kind.
+    spread : str
+        The relative spread of such quantities measured across OpenBLAS kernels, with
+        the example that set it: the reason for ``digits``.
+
+    Attributes
+    ----------
+    digits : int
+        As given.
+    spread : str
+        As given.
+
+    Examples
+    --------
+    >>> from auvlib.base import Accuracy
+    >>> a = Accuracy(3, "up to 6e-4 relative")
+    >>> a.digits
+    3
+    """
 
     digits: int
     spread: str
@@ -46,7 +71,32 @@ ACCURACY: dict[str, Accuracy] = {
 
 
 def sig(kind: str) -> int:
-    """Significant digits printed for ``kind`` (a key of :data:`ACCURACY`)."""
+    """Significant digits printed for ``kind`` (a key of ``ACCURACY``).
+
+    Parameters
+    ----------
+    kind : str
+        ``"robust"`` (well-conditioned quantities), ``"controller"`` (those that depend
+        on the near-optimal controller's fast dynamics) or ``"fast"`` (eigenvalues of
+        ill-conditioned matrices); see ``ACCURACY``.
+
+    Returns
+    -------
+    int
+        The number of significant digits.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is not a key of ``ACCURACY`` (a programming error, not user
+        input, so not an :class:`~auvlib.base.errors.AuvlibInputError`).
+
+    Examples
+    --------
+    >>> from auvlib.base import sig
+    >>> sig("robust"), sig("controller"), sig("fast")
+    (4, 3, 2)
+    """
     try:
         return ACCURACY[kind].digits
     except KeyError:
@@ -56,8 +106,31 @@ def sig(kind: str) -> int:
 def shown(x: float, kind: str = "robust") -> str:
     """``x`` with the significant digits its kind supports, in ``g`` format.
 
+    Like ``f"{x:.{n}g}"`` with ``n = sig(kind)``, except that a magnitude from 1e-4 up to
+    ``10**max(n, 4)`` keeps the plain form (875.4 at two digits is ``"880"``, not
+    ``"8.8e+02"``) and trailing zeros stay (``"1.0"`` says two digits are known, ``"1"``
+    would not); smaller and larger magnitudes use the exponent form.
+
+    Parameters
+    ----------
+    x : float
+        The number; ``inf``, ``-inf`` and ``nan`` print as ``"∞"``, ``"−∞"`` and ``"nan"``.
+    kind : str, optional
+        Kind of quantity, a key of ``ACCURACY`` (default ``"robust"``, four digits).
+
+    Returns
+    -------
+    str
+        The number as a chapter prints it.
+
+    Raises
+    ------
+    ValueError
+        If ``kind`` is unknown (see :func:`~auvlib.base.digits.sig`).
+
     Examples
     --------
+    >>> from auvlib.base import shown
     >>> shown(0.885455)
     '0.8855'
     >>> shown(875.4, "fast")
@@ -84,11 +157,26 @@ def shown(x: float, kind: str = "robust") -> str:
 def bound(x: float, floor: float | None = None) -> str:
     """An ill-posed positive quantity as the decade bound every machine agrees on.
 
-    ``"< 1e-05"`` when ``x`` lies below ``floor`` (a tolerance that makes smaller values
-    meaningless), otherwise ``"~1e+08"``, the power of ten nearest to ``x`` (on a log scale).
+    For condition estimates, stalled solver results and tiny residuals: their digits
+    change between machines, their decade does not.
+
+    Parameters
+    ----------
+    x : float
+        The quantity; its sign is ignored.
+    floor : float, optional
+        A tolerance below which smaller values are meaningless (e.g. a solver's).
+
+    Returns
+    -------
+    str
+        ``"< 1e-05"`` when ``x`` lies below ``floor``, otherwise ``"~1e+08"``, the power of
+        ten nearest to ``x`` on a log scale; ``"0"`` for zero and ``"∞"`` for an infinite
+        ``x``.
 
     Examples
     --------
+    >>> from auvlib.base import bound
     >>> bound(3e-6, floor=1e-5)
     '< 1e-05'
     >>> bound(7.0e8)

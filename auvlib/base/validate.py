@@ -39,7 +39,34 @@ MAX_SPEED = 20.0
 
 
 def check_speed(speed) -> float:
-    """Forward speed U in m/s: finite, > 0 and at most :data:`MAX_SPEED`."""
+    """Forward speed U in m/s: finite, > 0 and at most ``MAX_SPEED``.
+
+    Parameters
+    ----------
+    speed : float or str
+        The speed, or a string of one (as typed on the command line).
+
+    Returns
+    -------
+    float
+        The speed.
+
+    Raises
+    ------
+    ParameterError
+        If ``speed`` is no number (a bool included), not finite, not positive or above
+        ``MAX_SPEED``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_speed
+    >>> check_speed("1.5")
+    1.5
+    >>> check_speed(25)
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: speed: must be at most 20 m/s (the model is for a small AUV; ...), got 25
+    """
     u = _finite_float(speed, "speed", "a forward speed in m/s")
     if u <= 0:
         raise ParameterError(f"speed: must be a positive forward speed in m/s, got {_show(speed)}")
@@ -54,9 +81,12 @@ def check_speed(speed) -> float:
 def check_range(value, name: str, what: str, lo: float, hi: float, lo_open: bool = False) -> float:
     """A finite number in [lo, hi] (``(lo, hi]`` with ``lo_open``), as a float.
 
+    The common form of the range checks of this module; the message says which
+    argument is wrong, in the words of the command line.
+
     Parameters
     ----------
-    value
+    value : float or str
         The number, or a string of one (as typed on the command line).
     name : str
         The argument's name, the start of the message.
@@ -64,13 +94,28 @@ def check_range(value, name: str, what: str, lo: float, hi: float, lo_open: bool
         What the number is, for a value that is no number (``"a forward speed in m/s"``).
     lo, hi : float
         The bounds.
-    lo_open : bool
+    lo_open : bool, optional
         Exclude ``lo`` itself (a positive quantity).
+
+    Returns
+    -------
+    float
+        ``value`` as a float.
 
     Raises
     ------
     ParameterError
         ``name: must be in [lo, hi], got value`` (or ``expected WHAT``, ``must be finite``).
+
+    Examples
+    --------
+    >>> from auvlib.base import check_range
+    >>> check_range("0.3", "ratio", "a number", 0.0, 1.0)
+    0.3
+    >>> check_range(0.0, "dt", "a sample time in s", 0.0, 1.0, lo_open=True)
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: dt: must be in (0, 1], got 0.0
     """
     x = _finite_float(value, name, what)
     if x < lo or (lo_open and x == lo) or x > hi:
@@ -94,17 +139,87 @@ MAX_SAMPLE_TIME = 1.0
 
 
 def check_autopilot_speed(speed) -> float:
-    """Forward speed (m/s) an autopilot is designed for: finite, in :data:`AUTOPILOT_SPEED`."""
+    """Forward speed (m/s) an autopilot is designed for: finite, in ``AUTOPILOT_SPEED``.
+
+    Parameters
+    ----------
+    speed : float or str
+        The design speed U in m/s.
+
+    Returns
+    -------
+    float
+        The speed.
+
+    Raises
+    ------
+    ParameterError
+        If ``speed`` is no number, not finite or outside ``AUTOPILOT_SPEED``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_autopilot_speed
+    >>> check_autopilot_speed(2)
+    2.0
+    """
     return check_range(speed, "speed", "a forward speed in m/s", *AUTOPILOT_SPEED)
 
 
 def check_fin_limit_deg(value, name: str = "fin_limit_deg") -> float:
-    """Fin angle limit in degrees: finite, > 0 and at most :data:`MAX_FIN_LIMIT_DEG`."""
+    """Fin angle limit in degrees: finite, > 0 and at most ``MAX_FIN_LIMIT_DEG``.
+
+    Parameters
+    ----------
+    value : float or str
+        The limit in degrees.
+    name : str, optional
+        The argument's name in the message.
+
+    Returns
+    -------
+    float
+        The limit in degrees.
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is no number, not finite, <= 0 or above ``MAX_FIN_LIMIT_DEG``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_fin_limit_deg
+    >>> check_fin_limit_deg(25)
+    25.0
+    """
     return check_range(value, name, "a fin limit in degrees", 0.0, MAX_FIN_LIMIT_DEG, lo_open=True)
 
 
 def check_sample_time(dt, name: str = "dt") -> float:
-    """Sample time in s: finite, > 0 and at most :data:`MAX_SAMPLE_TIME`."""
+    """Sample time in s: finite, > 0 and at most ``MAX_SAMPLE_TIME``.
+
+    Parameters
+    ----------
+    dt : float or str
+        The sample time in s.
+    name : str, optional
+        The argument's name in the message.
+
+    Returns
+    -------
+    float
+        The sample time in s.
+
+    Raises
+    ------
+    ParameterError
+        If ``dt`` is no number, not finite, <= 0 or above ``MAX_SAMPLE_TIME``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_sample_time
+    >>> check_sample_time(0.005)
+    0.005
+    """
     return check_range(dt, name, "a sample time in s", 0.0, MAX_SAMPLE_TIME, lo_open=True)
 
 
@@ -120,7 +235,29 @@ MIN_SHIFT, MAX_SHIFT = 1e-8, 1.0
 
 
 def check_backoff(backoff) -> float:
-    """Back-off factor γ/γ_opt: finite, >= 1 and at most :data:`MAX_BACKOFF`."""
+    """Back-off factor γ/γ_opt: finite, >= 1 and at most ``MAX_BACKOFF``.
+
+    Parameters
+    ----------
+    backoff : float or str
+        The factor by which the H∞ level γ exceeds γ_opt (Section 5).
+
+    Returns
+    -------
+    float
+        The factor.
+
+    Raises
+    ------
+    ParameterError
+        If ``backoff`` is no number, not finite, below 1 or above ``MAX_BACKOFF``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_backoff
+    >>> check_backoff("1.005")
+    1.005
+    """
     b = _finite_float(backoff, "backoff", "a number >= 1")
     if b < 1.0:
         raise ParameterError(f"backoff: must be >= 1 (γ = backoff·γ_opt), got {_show(backoff)}")
@@ -133,7 +270,31 @@ def check_backoff(backoff) -> float:
 
 
 def check_shift(shift) -> float:
-    """jω-axis shift ε in rad/s: finite and in [:data:`MIN_SHIFT`, :data:`MAX_SHIFT`]."""
+    """jω-axis shift ε in rad/s: finite and between ``MIN_SHIFT`` and ``MAX_SHIFT``.
+
+    Parameters
+    ----------
+    shift : float or str
+        The shift ε of the plant's integrator for synthesis (see
+        :func:`~auvlib.control.plant.regularise`).
+
+    Returns
+    -------
+    float
+        The shift in rad/s.
+
+    Raises
+    ------
+    ParameterError
+        If ``shift`` is no number, not finite, not positive or outside
+        [``MIN_SHIFT``, ``MAX_SHIFT``].
+
+    Examples
+    --------
+    >>> from auvlib.base import check_shift
+    >>> check_shift(1e-4)
+    0.0001
+    """
     e = _finite_float(shift, "shift", "a positive number in rad/s")
     if e <= 0:
         raise ParameterError(f"shift: must be a positive number in rad/s, got {_show(shift)}")
@@ -146,7 +307,38 @@ def check_shift(shift) -> float:
 
 
 def check_count(value, name: str, minimum: int = 1) -> int:
-    """A whole number >= ``minimum`` (sample counts, orders)."""
+    """A whole number >= ``minimum`` (sample counts, orders).
+
+    Parameters
+    ----------
+    value : int or str
+        The count; a float (even 3.0) or a bool is refused, so that a typing error is
+        not silently truncated.
+    name : str
+        The argument's name in the message.
+    minimum : int, optional
+        Smallest value accepted.
+
+    Returns
+    -------
+    int
+        The count.
+
+    Raises
+    ------
+    ParameterError
+        If ``value`` is not a whole number or is below ``minimum``.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_count
+    >>> check_count("12", "samples")
+    12
+    >>> check_count(2.5, "samples")
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: samples: expected a whole number >= 1, got 2.5
+    """
     if isinstance(value, bool) or not isinstance(value, (int, np.integer, str)):
         raise ParameterError(f"{name}: expected a whole number >= {minimum}, got {_show(value)}")
     try:
@@ -185,7 +377,13 @@ ROBUST_MAX_MEMORY_FRACTION = 0.5
 
 
 def physical_memory() -> float | None:
-    """Physical memory of the machine in bytes (``os.sysconf``), or None where it cannot be read."""
+    """Physical memory of the machine in bytes (``os.sysconf``), or None where it cannot be read.
+
+    Returns
+    -------
+    float or None
+        Page size times the number of physical pages.
+    """
     import os
 
     try:
@@ -198,9 +396,19 @@ def estimate_robust_cost(samples: int) -> tuple[float, float]:
     """Estimated wall time (s) and peak memory (bytes) of ``robust_report(samples=samples)``.
 
     From the per-sample costs measured on the study machine
-    (:data:`ROBUST_SECONDS_PER_SAMPLE`, :data:`ROBUST_BYTES_PER_SAMPLE`)
+    (``ROBUST_SECONDS_PER_SAMPLE``, ``ROBUST_BYTES_PER_SAMPLE``)
     plus the fixed costs; linear in ``samples`` (the Monte Carlo works in
     chunks of 500 samples, so only the per-sample results grow with N).
+
+    Parameters
+    ----------
+    samples : int
+        Number of Monte Carlo samples.
+
+    Returns
+    -------
+    (float, float)
+        Seconds and bytes.
     """
     n = float(min(int(samples), 10**300))  # a count beyond the float range is "too many" all the same
     return ROBUST_FIXED_SECONDS + n * ROBUST_SECONDS_PER_SAMPLE, ROBUST_FIXED_BYTES + n * ROBUST_BYTES_PER_SAMPLE
@@ -222,26 +430,40 @@ def _duration(seconds: float) -> str:
 def check_robust_budget(samples: int, force: bool = False, memory: float | None = None) -> tuple[float, float]:
     """Refuse a robustness run that would take too long or need too much memory.
 
+    The run is :func:`~auvlib.uncertain.robust.robust_report`; the estimate is
+    ``estimate_robust_cost``, from costs measured on the study machine.
+
     Parameters
     ----------
     samples : int
-        Number of Monte Carlo samples (already checked by :func:`check_count`).
-    force : bool
-        Run anyway when the estimate exceeds :data:`ROBUST_MAX_SECONDS` or
-        :data:`ROBUST_MAX_MEMORY_FRACTION` of the memory; a run that needs
+        Number of Monte Carlo samples (already checked by :func:`~auvlib.base.validate.check_count`).
+    force : bool, optional
+        Run anyway when the estimate exceeds ``ROBUST_MAX_SECONDS`` or
+        ``ROBUST_MAX_MEMORY_FRACTION`` of the memory; a run that needs
         more than all of the memory is refused even then (it cannot finish).
     memory : float, optional
-        Physical memory in bytes; default :func:`physical_memory`.
+        Physical memory in bytes; default ``physical_memory``.
 
     Returns
     -------
     (float, float)
-        The estimate of :func:`estimate_robust_cost`.
+        The estimate of ``estimate_robust_cost``: seconds and bytes.
 
     Raises
     ------
     ParameterError
         ``samples: ...`` with the estimate, the limit and what to do.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_robust_budget
+    >>> check_robust_budget(2000, memory=16e9)
+    (6.34, 301200000.0)
+    >>> check_robust_budget(10**7, memory=16e9)
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: samples: 10000000 samples would take about 28.4 min and 6.3 GB of memory,
+    more than 10 min; use fewer samples or pass --force
     """
     seconds, need = estimate_robust_cost(samples)
     ram = physical_memory() if memory is None else float(memory)
@@ -267,7 +489,18 @@ def _trim(c):
 
 
 def polynomial_degrees(num, den):
-    """(numerator degree, denominator degree); numerator degree −1 for the zero polynomial."""
+    """(numerator degree, denominator degree); numerator degree −1 for the zero polynomial.
+
+    Parameters
+    ----------
+    num, den : array_like
+        Coefficients, highest power first (leading zeros are ignored).
+
+    Returns
+    -------
+    (int, int)
+        The two degrees.
+    """
     n, d = _trim(num), _trim(den)
     return (n.size - 1 if n.size else -1), d.size - 1
 
@@ -281,10 +514,42 @@ MAX_COEFFICIENT = 1e100
 def check_weight_polynomials(polys: dict, plant_relative_degree: int | None = None) -> None:
     """Check the three weights given as ``{"W1": (num, den), ...}``.
 
-    Raises :class:`WeightError` when a coefficient is not finite or above
-    :data:`MAX_COEFFICIENT`, W1 or W2 is improper, W1 = 0, W2 = 0 or
-    strictly proper (D12 would lose rank, assumption A2), any weight has a
-    pole on the jω-axis or in the right half plane, or W3·G is improper.
+    The assumptions of the mixed-sensitivity problem of eq. 16–17 on its weights
+    (Section 5: "no imaginary axis poles"), checked on the coefficients alone (numpy
+    only, before python-control or a solver is loaded).
+
+    Parameters
+    ----------
+    polys : dict
+        ``"W1"``, ``"W2"``, ``"W3"`` → ``(num, den)`` coefficient arrays, highest power
+        first.
+    plant_relative_degree : int, optional
+        Relative degree of the plant G; if given, W3 may be improper by at most this
+        much (W3·G must be proper).
+
+    Returns
+    -------
+    None
+        Returning at all means the weights are acceptable.
+
+    Raises
+    ------
+    WeightError
+        When a coefficient is not finite or above ``MAX_COEFFICIENT``, W1 or W2
+        is improper, W1 = 0, W2 = 0 or strictly proper (D12 would lose rank,
+        assumption A2), any weight has a pole on the jω-axis or in the right half
+        plane, or W3·G is improper.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_weight_polynomials
+    >>> eq18 = {"W1": ([40.0], [1.0, 4.0, 3.0]), "W2": ([0.001], [1.0]), "W3": ([1.0, 5.0, 8.0], [200.0])}
+    >>> check_weight_polynomials(eq18, plant_relative_degree=3) is None
+    True
+    >>> check_weight_polynomials({**eq18, "W1": ([1.0], [1.0, 0.0])})
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.WeightError: W1: has a pole on the jω-axis at s = 0+0j; weights must be stable (...)
     """
     for name, (num, den) in polys.items():
         if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):
@@ -410,10 +675,24 @@ def check_mixed_arguments(
 ):
     """Validate the arguments of :func:`auvlib.control.mixed.mixed_design`; no solver runs.
 
+    Lives here, below the solvers, so that the command line can refuse a bad request
+    before cvxpy is imported.
+
     Parameters
     ----------
-    hinf_channels, h2_channels, objective, alpha, beta, gamma_bound, formulation, pole_bound
-        As in :func:`auvlib.control.mixed.mixed_design`.
+    hinf_channels, h2_channels : str or sequence of str, optional
+        Names from :data:`~auvlib.base.validate.CHANNELS` (z1 = W1 S r, z2 = W2 KS r, z3 = W3 T r of eq. 17).
+    objective : {"weighted", "min_h2"}, optional
+        What :func:`~auvlib.control.mixed.mixed_design` minimises.
+    alpha, beta : float, optional
+        Weights of γ² and ν² in the ``"weighted"`` objective, in [0,
+        ``MAX_OBJECTIVE_WEIGHT``].
+    gamma_bound : float, optional
+        Bound on ‖T∞‖∞, in (0, ``MAX_GAMMA_BOUND``].
+    formulation : {"auto", "df", "full", "plain"}, optional
+        LMI formulation (:func:`~auvlib.control.lmi.lmi_synthesis`).
+    pole_bound : float, None or "auto", optional
+        Radius (rad/s) of the closed-loop pole disk.
 
     Returns
     -------
@@ -427,16 +706,23 @@ def check_mixed_arguments(
     ParameterError
         Unknown or repeated channel names; both channels empty; unknown
         objective or formulation; α or β negative, above
-        :data:`MAX_OBJECTIVE_WEIGHT`, or zero for a non-empty channel of the
+        ``MAX_OBJECTIVE_WEIGHT``, or zero for a non-empty channel of the
         weighted objective (γ or ν would be unbounded); ``gamma_bound <= 0``,
-        above :data:`MAX_GAMMA_BOUND` or given without an H∞ channel;
+        above ``MAX_GAMMA_BOUND`` or given without an H∞ channel;
         ``objective="min_h2"`` without ``gamma_bound`` or without an H2
         channel; ``pole_bound`` not ``"auto"``, None or a positive number.
 
     Examples
     --------
+    >>> from auvlib.base import check_mixed_arguments
     >>> check_mixed_arguments(("z3", "z1"), ())[:2]
     (('z1', 'z3'), ())
+    >>> check_mixed_arguments("z1", ("z2", "z3"), "min_h2", gamma_bound=1.5)
+    (('z1',), ('z2', 'z3'), 'min_h2', 1.0, 1.0, 1.5, 'auto', 'auto')
+    >>> check_mixed_arguments(objective="min_h2")
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: gamma_bound: required for objective='min_h2'
     """
     hi = _check_channels(hinf_channels, "hinf_channels")
     h2 = _check_channels(h2_channels, "h2_channels")
@@ -494,17 +780,60 @@ BOX_MAX_SECONDS = 600.0
 
 
 def estimate_box_cost(runs_seconds: float, workers: int = 1) -> float:
-    """Estimated wall time (s) of a box Monte Carlo that simulates ``runs_seconds`` seconds in all."""
+    """Estimated wall time (s) of a box Monte Carlo that simulates ``runs_seconds`` seconds in all.
+
+    Parameters
+    ----------
+    runs_seconds : float
+        Simulated time summed over all runs (s).
+    workers : int, optional
+        Worker processes sharing the runs.
+
+    Returns
+    -------
+    float
+        ``BOX_FIXED_SECONDS`` plus the runs at ``BOX_SECONDS_PER_SIMULATED_SECOND``.
+    """
     return BOX_FIXED_SECONDS + float(runs_seconds) * BOX_SECONDS_PER_SIMULATED_SECOND / max(1, int(workers))
 
 
 def check_box_budget(samples: int, runs_seconds: float, workers: int = 1, force: bool = False) -> float:
-    """Refuse a box Monte Carlo whose estimate exceeds :data:`BOX_MAX_SECONDS` (unless ``force``).
+    """Refuse a box Monte Carlo whose estimate exceeds ``BOX_MAX_SECONDS`` (unless ``force``).
+
+    The runs are those of :func:`~auvlib.vehicle.fleet.simulate_fleet`; the estimate is
+    ``estimate_box_cost``.
+
+    Parameters
+    ----------
+    samples : int
+        Number of vehicles sampled from the box (for the message).
+    runs_seconds : float
+        Simulated time summed over all runs (s).
+    workers : int, optional
+        Worker processes.
+    force : bool, optional
+        Run whatever the estimate.
+
+    Returns
+    -------
+    float
+        The estimated wall time (s).
 
     Raises
     ------
     ParameterError
         ``samples: ...`` with the estimate, the limit and what to do.
+
+    Examples
+    --------
+    >>> from auvlib.base import check_box_budget
+    >>> check_box_budget(20, runs_seconds=20 * 300.0)
+    40.24
+    >>> check_box_budget(1000, runs_seconds=1e9)
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: samples: 1000 samples would take about 11.1 h on 1 worker(s), more than 10 min;
+    use fewer samples, more --workers, or pass --force
     """
     seconds = estimate_box_cost(runs_seconds, workers)
     if not force and seconds > BOX_MAX_SECONDS:
