@@ -80,7 +80,7 @@ def below(value: float, threshold: float, margin: float) -> bool | None:
     """Whether ``value`` lies below ``threshold``, decided with ``margin``.
 
     The study's one margin rule: every yes/no it prints goes through here (directly or
-    through :func:`~auvlib.base.verdict.verdict` and :func:`~auvlib.control.verify.below_decision`).
+    through ``verdict`` and :func:`~auvlib.control.verify.below_decision`).
 
     Parameters
     ----------
