@@ -21,6 +21,22 @@ Modules:
 
 Every name below is importable from the package (``from auvlib.control import …``);
 a name is loaded from its module on first use, so importing the package costs nothing.
+
+Examples
+--------
+The paper's H∞ design (eq. 16–18, Section 5) with the eq. 18 weights, verified on the
+exact plant, and its sensitivity peak (Figs 6–7):
+
+>>> from auvlib.control import hinf_design, make_weights, sensitivity_peak, verify_design
+>>> d = hinf_design(weights=make_weights())
+>>> d.gamma_opt, d.controller_order
+(0.881, 5)
+>>> v = verify_design(d)
+>>> v.status, v.hinf_norm < 1.0
+('verified', True)
+>>> peak, w_peak = sensitivity_peak(d.plant, d.K)
+>>> peak
+1.66
 """
 
 from importlib import import_module

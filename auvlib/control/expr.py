@@ -9,9 +9,9 @@ with :class:`~auvlib.base.errors.ExpressionError`.
 
 Limits, so that no input can exhaust the interpreter's stack or run for long
 (the parser recurses once per parenthesis level and every operation
-multiplies polynomials): at most :data:`MAX_LENGTH` characters, parentheses
-nested at most :data:`MAX_NESTING` deep, and polynomial degrees (of every
-intermediate result, and so of the result) at most :data:`MAX_DEGREE`.
+multiplies polynomials): at most ``MAX_LENGTH`` characters, parentheses
+nested at most ``MAX_NESTING`` deep, and polynomial degrees (of every
+intermediate result, and so of the result) at most ``MAX_DEGREE``.
 """
 
 from __future__ import annotations
@@ -30,7 +30,7 @@ _TOKEN = re.compile(
 #: Largest exponent and largest numerator/denominator degree (also of intermediate results).
 MAX_DEGREE = 20
 
-#: Longest expression accepted (characters); room for :func:`format_tf` of two degree-20
+#: Longest expression accepted (characters); room for :func:`~auvlib.control.expr.format_tf` of two degree-20
 #: polynomials at 17 significant digits (~1300 characters).
 MAX_LENGTH = 2000
 
@@ -96,7 +96,7 @@ class _Parser:
         return tokens
 
     def checked(self, r: _Rational) -> _Rational:
-        """``r`` if its degrees are within :data:`MAX_DEGREE` (bounds the work of later products)."""
+        """``r`` if its degrees are within ``MAX_DEGREE`` (bounds the work of later products)."""
         deg = max(r.num.size, r.den.size) - 1
         if deg > MAX_DEGREE:
             self.fail(f"polynomial degree {deg} is larger than {MAX_DEGREE}")
@@ -194,14 +194,15 @@ def parse_rational(text, name: str = "expression"):
     """Parse a rational expression in ``s`` into numerator and denominator coefficients.
 
     Uses numpy only (no python-control import), so command-line input can be
-    checked quickly before any heavy module is loaded.
+    checked quickly before any heavy module is loaded.  The text is parsed by a
+    small recursive-descent parser (:mod:`auvlib.control.expr`), never evaluated as Python.
 
     Parameters
     ----------
     text : str or float
-        Expression such as ``"40/(s^2+4*s+3)"`` or ``"0.001"``; a plain number
-        is accepted too.
-    name : str
+        Expression such as ``"40/(s^2+4*s+3)"`` (W1 of eq. 18) or ``"0.001"``; a
+        plain number is accepted too.
+    name : str, optional
         Name of the argument, used in error messages (e.g. ``"W1"``).
 
     Returns
@@ -213,13 +214,20 @@ def parse_rational(text, name: str = "expression"):
     ------
     ExpressionError
         If the text is not a rational function of ``s``, has non-finite
-        coefficients, or exceeds :data:`MAX_LENGTH`, :data:`MAX_NESTING` or
-        :data:`MAX_DEGREE`.
+        coefficients, or exceeds ``MAX_LENGTH`` characters, ``MAX_NESTING``
+        levels of parentheses or degree ``MAX_DEGREE``.
 
     Examples
     --------
+    >>> from auvlib.control import parse_rational
     >>> parse_rational("40/(s^2+4*s+3)", "W1")
     (array([40.]), array([1., 4., 3.]))
+    >>> parse_rational("2*(s+1)^2/(2*s+4)")
+    (array([1., 2., 1.]), array([1., 2.]))
+    >>> parse_rational("s^0.5", "W3")
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ExpressionError: W3: cannot parse 's^0.5': exponents must be non-negative integers
     """
     if isinstance(text, (int, float, np.floating, np.integer)) and not isinstance(text, bool):
         try:
@@ -243,10 +251,28 @@ def parse_rational(text, name: str = "expression"):
 
 
 def parse_tf(text, name: str = "expression"):
-    """Parse an expression (see :func:`parse_rational`) into a ``control.TransferFunction``.
+    """Parse an expression (see :func:`~auvlib.control.expr.parse_rational`) into a ``control.TransferFunction``.
+
+    Parameters
+    ----------
+    text : str or float
+        Expression in ``s``, or a number.
+    name : str, optional
+        Name of the argument, used in error messages.
+
+    Returns
+    -------
+    control.TransferFunction
+        SISO, continuous time, denominator monic.
+
+    Raises
+    ------
+    ExpressionError
+        As :func:`~auvlib.control.expr.parse_rational`.
 
     Examples
     --------
+    >>> from auvlib.control import parse_tf
     >>> G = parse_tf("40/(s^2+4*s+3)", "W1")
     >>> G.den[0][0]
     array([1., 4., 3.])
@@ -258,7 +284,32 @@ def parse_tf(text, name: str = "expression"):
 
 
 def format_tf(G, digits: int = 6) -> str:
-    """Write a SISO transfer function as an expression :func:`parse_tf` reads back."""
+    """Write a SISO transfer function as an expression :func:`~auvlib.control.expr.parse_tf` reads back.
+
+    Used to show a weight given as a ``control.TransferFunction`` in the words a user
+    would type (:meth:`~auvlib.control.weights.Weights.expressions`).
+
+    Parameters
+    ----------
+    G : control.TransferFunction
+        SISO transfer function.
+    digits : int, optional
+        Significant digits of each coefficient (``g`` format); 17 reads back exactly.
+
+    Returns
+    -------
+    str
+        ``"(numerator)/(denominator)"``, powers of ``s`` written as ``s^k``.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from auvlib.control import format_tf, parse_tf
+    >>> format_tf(ct.tf([40.0], [1.0, 4.0, 3.0]))
+    '(40)/(s^2+4*s+3)'
+    >>> format_tf(parse_tf("(s^2+5*s+8)/200"))
+    '(0.005*s^2+0.025*s+0.04)/(1)'
+    """
 
     def poly(c):
         terms = []

@@ -16,18 +16,39 @@ import numpy as np
 from ..base.errors import ParameterError, PlantError
 from .weights import Weights
 
-#: Default jω-axis shift ε (rad/s): two decades below the slowest weight pole
-#: and four below crossover, small enough that γ_opt has converged
-#: (see :func:`auvlib.control.synthesis.gamma_versus_shift`).
+#: Default jω-axis shift ε (rad/s) of the plant's integrator for synthesis: two decades
+#: below the slowest weight pole and four below crossover, small enough that γ_opt has
+#: converged (see :func:`~auvlib.control.synthesis.gamma_versus_shift`).
 DEFAULT_SHIFT = 1e-4
 
 
 class JomegaAxisWarning(UserWarning):
-    """The plant had poles on the jω-axis that were shifted for synthesis."""
+    """The plant had poles on the jω-axis that were shifted for synthesis.
+
+    Emitted by :func:`~auvlib.control.plant.regularise` with ``warn=True``.
+    """
 
 
 def check_plant(G, name: str = "plant") -> ct.TransferFunction:
-    """Return ``G`` as a SISO continuous-time proper TransferFunction or raise PlantError."""
+    """Return ``G`` as a SISO continuous-time proper TransferFunction or raise PlantError.
+
+    Parameters
+    ----------
+    G : control.TransferFunction or control.StateSpace
+        The plant.
+    name : str, optional
+        The argument's name in the message.
+
+    Returns
+    -------
+    control.TransferFunction
+        ``G`` with leading zeros trimmed and the denominator monic.
+
+    Raises
+    ------
+    PlantError
+        If ``G`` is discrete, not SISO, improper, zero or has non-finite coefficients.
+    """
     if isinstance(G, ct.StateSpace):
         if not ct.isctime(G):
             raise PlantError(f"{name}: must be continuous-time (got a discrete system, dt = {G.dt})")
@@ -50,13 +71,45 @@ def check_plant(G, name: str = "plant") -> ct.TransferFunction:
 
 
 def relative_degree(G: ct.TransferFunction) -> int:
-    """Denominator degree minus numerator degree of a SISO transfer function."""
+    """Denominator degree minus numerator degree of a SISO transfer function.
+
+    Parameters
+    ----------
+    G : control.TransferFunction
+        SISO transfer function.
+
+    Returns
+    -------
+    int
+        The relative degree (negative for an improper ``G``); it bounds how improper
+        W3 may be (W3·G must be proper).
+
+    Examples
+    --------
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import make_weights, relative_degree
+    >>> relative_degree(depth_plant()), relative_degree(make_weights().W3)
+    (3, -2)
+    """
     num = np.trim_zeros(np.atleast_1d(G.num[0][0]), "f")
     return len(np.atleast_1d(G.den[0][0])) - len(num)
 
 
 def jomega_axis_poles(G: ct.TransferFunction, tol: float = 1e-9) -> np.ndarray:
-    """Poles of ``G`` with |Re p| <= tol·max(1, |p|) (SLICOT assumption A3/A4 fails there)."""
+    """Poles of ``G`` on the jω-axis, where SLICOT's assumptions A3/A4 fail.
+
+    Parameters
+    ----------
+    G : control.TransferFunction
+        SISO transfer function.
+    tol : float, optional
+        A pole p counts when ``|Re p| <= tol·max(1, |p|)``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Those poles (complex).
+    """
     p = np.roots(np.atleast_1d(G.den[0][0]))
     return p[np.abs(p.real) <= tol * np.maximum(1.0, np.abs(p))]
 
@@ -66,21 +119,39 @@ def regularise(G: ct.TransferFunction, shift: float = DEFAULT_SHIFT, warn: bool 
 
     The integrator of the depth plant (eq. 10) violates SLICOT's assumptions
     A3/A4, so H∞/H2 synthesis is run on G_ε with the pole at −ε and the
-    resulting controller is verified on the exact plant.
+    resulting controller is verified on the exact plant
+    (:func:`~auvlib.control.verify.verify_design`).  A pole jω₀ moves to −ε + jω₀;
+    the numerator and the gain stay.
 
     Parameters
     ----------
-    G : control.TransferFunction
-        SISO plant.
-    shift : float
-        ε > 0 in rad/s.
-    warn : bool
-        Emit a :class:`JomegaAxisWarning` when a pole is moved.
+    G : control.TransferFunction or control.StateSpace
+        SISO continuous-time plant.
+    shift : float, optional
+        ε > 0 in rad/s (default :data:`~auvlib.control.plant.DEFAULT_SHIFT`).
+    warn : bool, optional
+        Emit a ``JomegaAxisWarning`` (a ``UserWarning``) when a pole is moved.
 
     Returns
     -------
     (control.TransferFunction, int)
-        The regularised plant and the number of poles moved.
+        The regularised plant and the number of poles moved (``G`` itself, as a
+        transfer function, and 0 when none is on the axis).
+
+    Raises
+    ------
+    ParameterError
+        If ``shift`` is not a finite positive number.
+    PlantError
+        If ``G`` is not a SISO continuous-time proper plant.
+
+    Examples
+    --------
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import regularise
+    >>> G_eps, moved = regularise(depth_plant(), shift=1e-4, warn=False)
+    >>> moved, float(max(G_eps.poles().real))
+    (1, -0.0001)
     """
     if not (np.isfinite(shift) and shift > 0):
         raise ParameterError(f"shift: must be a finite positive number in rad/s, got {shift!r}")
@@ -118,14 +189,14 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
 
     Parameters
     ----------
-    G : control.TransferFunction
-        SISO continuous-time plant (use :func:`regularise` first if it has
-        jω-axis poles and P is meant for SLICOT).
+    G : control.TransferFunction or control.StateSpace
+        SISO continuous-time plant (use :func:`~auvlib.control.plant.regularise` first
+        if it has jω-axis poles and P is meant for SLICOT).
     weights : Weights
-        From :func:`auvlib.control.weights.make_weights`.
-    minimal : bool
+        From :func:`~auvlib.control.weights.make_weights`.
+    minimal : bool, optional
         Return a minimal realisation (default).
-    input_disturbance : float
+    input_disturbance : float, optional
         If nonzero, a second exogenous input ``d`` (scaled by this factor)
         is added to the fin angle before the plant (a fin bias or pitching
         moment).  The map w → z then also contains GS and KS·G, so the
@@ -138,6 +209,28 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
         Inputs ``[w, u]`` (``[w, d, u]`` with an input disturbance), outputs
         ``[z1, z2, z3, e]`` (z3 omitted when W3 = 0); one measurement and one
         control, the last input/output.
+
+    Raises
+    ------
+    PlantError
+        If ``G`` is not a SISO continuous-time proper plant.
+    WeightError
+        If W3 is improper by more than the plant's relative degree.
+
+    Examples
+    --------
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import make_weights, mixed_sensitivity_plant, regularise
+    >>> G_eps, _ = regularise(depth_plant(), warn=False)
+    >>> P = mixed_sensitivity_plant(G_eps, make_weights())
+    >>> P.nstates, P.input_labels, P.output_labels
+    (5, ['w', 'u'], ['z1', 'z2', 'z3', 'e'])
+
+    On the exact plant the integrator is shared, so the realisation is minimal
+    without reduction:
+
+    >>> mixed_sensitivity_plant(depth_plant(), make_weights(), minimal=False).nstates
+    5
     """
     G = check_plant(G)
     rd = relative_degree(G)

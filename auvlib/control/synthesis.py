@@ -1,4 +1,4 @@
-"""H∞ and H2 synthesis for the mixed-sensitivity problem (paper Sections 4–6).
+"""H∞ and H2 synthesis for the mixed-sensitivity problem (paper Sections 4–6, eq. 16–18).
 
 Thin wrappers over SLICOT (via slycot): ``sb10fd`` gives the central H∞
 controller for a given γ and ``sb10hd`` the H2 (LQG) controller.  γ_opt is
@@ -36,11 +36,43 @@ DEFAULT_BACKOFF = float(study_defaults()["backoff"])
 
 
 class SynthesisError(RuntimeError):
-    """A synthesis routine found no admissible controller."""
+    """A synthesis routine found no admissible controller.
+
+    A ``RuntimeError``, not an input error: the request was well formed but the
+    problem has no solution, or the solver failed (the command line reports "no
+    controller meets the request").
+
+    Parameters
+    ----------
+    message : str
+        What was asked and why no controller was found.
+
+    Examples
+    --------
+    >>> from auvlib.control import InfeasibleError, SynthesisError
+    >>> issubclass(InfeasibleError, SynthesisError), issubclass(SynthesisError, RuntimeError)
+    (True, True)
+    """
 
 
 class InfeasibleError(SynthesisError):
-    """No stabilising controller achieves the requested γ."""
+    """No stabilising controller achieves the requested γ.
+
+    Parameters
+    ----------
+    message : str
+        ``"γ = ...: ..."`` or, from the LMI routines, ``"gamma_bound: ..."``.
+
+    Examples
+    --------
+    >>> from auvlib.control import InfeasibleError, hinf_controller, prepare
+    >>> P = prepare()[2]
+    >>> try:
+    ...     hinf_controller(P, 0.5)  # far below γ_opt
+    ... except InfeasibleError as e:
+    ...     print(e)
+    γ = 0.5: ...
+    """
 
 
 def _parts(P: ct.StateSpace):
@@ -72,12 +104,35 @@ def _closed_loop(P, K):
 def central_controller(P: ct.StateSpace, gamma: float):
     """Raw SLICOT ``sb10fd`` central controller for γ, *without* the closed-loop check.
 
-    Used to show what happens at γ_opt; use :func:`hinf_controller` for design.
+    Used to show what happens at γ_opt; use :func:`~auvlib.control.synthesis.hinf_controller`
+    for design.  Below γ_opt ``sb10fd`` does not always fail: it may return a controller
+    that does not stabilise the loop or misses γ, which only the check of
+    :func:`~auvlib.control.synthesis.hinf_controller` rejects.
+
+    Parameters
+    ----------
+    P : control.StateSpace
+        Generalised plant, one measurement and one control (last input and output),
+        no jω-axis poles (e.g. ``prepare()[2]``).
+    gamma : float
+        Performance level γ > 0.
+
+    Returns
+    -------
+    (control.StateSpace, numpy.ndarray)
+        Controller K (u = K e) and SLICOT's four reciprocal condition numbers.
 
     Raises
     ------
     InfeasibleError
         If SLICOT reports no solution for this γ.
+
+    Examples
+    --------
+    >>> from auvlib.control import central_controller, prepare
+    >>> K, rcond = central_controller(prepare()[2], 1.0)
+    >>> K.nstates, rcond.shape
+    (5, (4,))
     """
     n, m, p, A, B, C, D = _parts(P)
     try:
@@ -109,7 +164,17 @@ def hinf_controller(P: ct.StateSpace, gamma: float):
     ------
     InfeasibleError
         If SLICOT finds no solution, or the returned controller does not
-        stabilise P or does not achieve ‖CL‖∞ < γ.
+        stabilise P or does not achieve ‖CL‖∞ < γ (the test of
+        ``auvlib.control.norms.hinf_norm_below``, with its 1 % slack on the
+        frequency grid).
+
+    Examples
+    --------
+    >>> from auvlib.control import hinf_controller, hinf_norm, prepare
+    >>> P = prepare()[2]
+    >>> K, _ = hinf_controller(P, 1.0)
+    >>> hinf_norm(P.lft(K, 1, 1))[0] < 1.0
+    True
     """
     K, rcond = central_controller(P, gamma)
     if not np.all(np.isfinite(K.A)) or not hinf_norm_below(_closed_loop(P, K), gamma):
@@ -125,8 +190,8 @@ def _feasible(P, g):
         return False
 
 
-#: Relative accuracy of :func:`hinf_gamma_opt` whatever its ``rtol``: the feasibility test is decided
-#: by rounding near γ* (the central controller's fastest pole grows as 1/(γ/γ* − 1) and the
+#: Relative accuracy of :func:`~auvlib.control.synthesis.hinf_gamma_opt` whatever its ``rtol``: the feasibility
+#: test is decided by rounding near γ* (the central controller's fastest pole grows as 1/(γ/γ* − 1) and the
 #: X-Riccati condition estimate reaches 1e-10), so the γ where it changes moves between BLAS
 #: kernels and between equivalent realisations of P. Measured on the paper's problem: 2e-6 between
 #: OpenBLAS kernels for the same realisation; under orthogonal changes of P's coordinates up to
@@ -136,19 +201,41 @@ GAMMA_OPT_ACCURACY = 3e-4
 
 
 def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8) -> float:
-    """Optimal H∞ level γ_opt of P by bisection on :func:`hinf_controller`.
+    """Optimal H∞ level γ_opt of P by bisection on :func:`~auvlib.control.synthesis.hinf_controller`.
 
     Returns the smallest γ found feasible.  ``rtol`` is the width of the bisection's final
     bracket around the γ at which the floating-point feasibility test changes; that γ lies
     above the infimum γ* (not attained by a usable controller) by rounding-dependent amounts,
-    so the result is accurate only to :data:`GAMMA_OPT_ACCURACY` (relative), not to ``rtol``.
+    so the result is accurate only to ``GAMMA_OPT_ACCURACY`` (3e-4, relative), not to ``rtol``.
     It is never below γ* by more than the test's 1 % norm slack allows, since below γ* SLICOT
     finds no controller or the one it returns fails the closed-loop check.
+
+    The search brackets γ_opt by factors of 4 from γ = 1, then bisects geometrically.
+
+    Parameters
+    ----------
+    P : control.StateSpace
+        Generalised plant without jω-axis poles (e.g. ``prepare()[2]``).
+    rtol : float, optional
+        Relative width of the final bracket.
+    gamma_max : float, optional
+        Largest γ tried before giving up.
+
+    Returns
+    -------
+    float
+        γ_opt, the level the paper calls "the optimal value of γ" (Section 6).
 
     Raises
     ------
     SynthesisError
         If no γ up to ``gamma_max`` is feasible (no stabilising controller).
+
+    Examples
+    --------
+    >>> from auvlib.control import hinf_gamma_opt, prepare
+    >>> hinf_gamma_opt(prepare()[2], rtol=1e-4)
+    0.881
     """
     hi = 1.0
     while not _feasible(P, hi):
@@ -173,6 +260,16 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8)
 class Design:
     """A synthesised controller with everything needed to check it.
 
+    Returned by :func:`~auvlib.control.synthesis.hinf_design`,
+    :func:`~auvlib.control.synthesis.h2_design` and
+    :func:`~auvlib.control.mixed.mixed_design`; checked by
+    :func:`~auvlib.control.verify.verify_design`.
+
+    Parameters
+    ----------
+    method, plant, weights, shift, P, P_exact, K, gamma_opt, gamma, backoff, rcond, info
+        As the attributes.
+
     Attributes
     ----------
     method : str
@@ -180,6 +277,7 @@ class Design:
     plant : control.TransferFunction
         Exact plant G (with its integrator), used for verification.
     weights : Weights
+        The weights of eq. 17.
     shift : float
         jω-axis shift ε used for synthesis (rad/s).
     P : control.StateSpace
@@ -194,6 +292,13 @@ class Design:
         SLICOT reciprocal condition numbers of the last synthesis step.
     info : dict
         Method-specific extras (e.g. LMI bounds).
+
+    Examples
+    --------
+    >>> from auvlib.control import hinf_design
+    >>> d = hinf_design()
+    >>> d.method, d.controller_order, d.backoff, d.P.input_labels
+    ('hinf', 5, 1.005, ['w', 'u'])
     """
 
     method: str
@@ -211,7 +316,13 @@ class Design:
 
     @property
     def controller_order(self) -> int:
-        """Number of controller states."""
+        """Number of controller states (the generalised plant's order for a central controller).
+
+        Returns
+        -------
+        int
+            ``K.nstates``.
+        """
         return self.K.nstates
 
 
@@ -224,9 +335,45 @@ def prepare(
 ):
     """Validate inputs and build the regularised and exact generalised plants.
 
+    Every synthesis routine starts here, so bad input is refused before a solver runs.
+
+    Parameters
+    ----------
+    G : control.TransferFunction or control.StateSpace, optional
+        Plant; default :func:`~auvlib.base.model.depth_plant` (eq. 9 × eq. 11).
+    weights : Weights, optional
+        Default eq. 18 (:func:`~auvlib.control.weights.make_weights`).
+    shift : float, optional
+        jω-axis shift ε (rad/s) of the regularised plant.
+    warn : bool, optional
+        Warn when a pole is shifted (:func:`~auvlib.control.plant.regularise`).
+    input_disturbance : float, optional
+        Weight of a fin-disturbance input (see
+        :func:`~auvlib.control.plant.mixed_sensitivity_plant`); 0 is the paper's problem.
+
     Returns
     -------
-    (G, weights, P, P_exact)
+    (control.TransferFunction, Weights, control.StateSpace, control.StateSpace)
+        ``(G, weights, P, P_exact)``: the checked plant and weights, the generalised
+        plant of eq. 17 on the regularised plant G_ε (for SLICOT and the LMIs) and on
+        the exact plant (for verification).
+
+    Raises
+    ------
+    ParameterError
+        If ``shift`` is out of range (:func:`~auvlib.base.validate.check_shift`).
+    PlantError
+        If ``G`` is not a SISO, continuous-time, strictly proper plant.
+    WeightError
+        If ``weights`` is not a :class:`~auvlib.control.weights.Weights` or W3·G is
+        improper.
+
+    Examples
+    --------
+    >>> from auvlib.control import prepare
+    >>> G, weights, P, P_exact = prepare()
+    >>> P.nstates, P_exact.nstates, P.output_labels
+    (5, 5, ['z1', 'z2', 'z3', 'e'])
     """
     from ..base.model import depth_plant
 
@@ -254,25 +401,33 @@ def hinf_design(
 ) -> Design:
     """Mixed-sensitivity H∞ design (eq. 16–18).
 
+    Minimises ‖[W1 S; W2 KS; W3 T]‖∞ (eq. 16–17, Section 5): γ_opt by
+    :func:`~auvlib.control.synthesis.hinf_gamma_opt` on the regularised plant, then the
+    central controller at γ = backoff·γ_opt.  The paper's "optimal value of γ" (Section
+    6) is compared with ``gamma_opt``; its eq. 16 (‖·‖∞ < 1) is checked on the exact plant
+    by :func:`~auvlib.control.verify.verify_design`.
+
     Parameters
     ----------
     G : control.TransferFunction, optional
         Plant; default the paper's depth plant (eq. 9 × eq. 11, U = 1 m/s).
     weights : Weights, optional
         Default eq. 18.
-    backoff : float
-        γ = backoff·γ_opt, >= 1; see :data:`DEFAULT_BACKOFF`.
-    shift : float
+    backoff : float, optional
+        γ = backoff·γ_opt, >= 1; see :data:`~auvlib.control.synthesis.DEFAULT_BACKOFF`.
+    shift : float, optional
         jω-axis shift ε for synthesis (rad/s).
-    rtol : float
+    rtol : float, optional
         Relative tolerance of the γ_opt bisection.
-    input_disturbance : float
+    input_disturbance : float, optional
         Weight of an extra fin-disturbance input (see
-        :func:`auvlib.control.plant.mixed_sensitivity_plant`); 0 is the paper's problem.
+        :func:`~auvlib.control.plant.mixed_sensitivity_plant`); 0 is the paper's problem.
 
     Returns
     -------
     Design
+        ``method="hinf"``, with ``gamma_opt``, ``gamma``, ``backoff`` and SLICOT's
+        ``rcond`` of the final synthesis.
 
     Raises
     ------
@@ -283,9 +438,13 @@ def hinf_design(
 
     Examples
     --------
+    >>> from auvlib.control import hinf_design, verify_design
     >>> d = hinf_design()
     >>> round(d.gamma_opt, 3), d.controller_order
     (0.881, 5)
+    >>> v = verify_design(d)
+    >>> v.ok, v.hinf_norm < 1.0  # eq. 16 on the exact plant
+    (True, True)
     """
     backoff = check_backoff(backoff)
     G, weights, P, P_exact = prepare(G, weights, shift, input_disturbance=input_disturbance)
@@ -298,15 +457,42 @@ def hinf_design(
 def h2_design(G=None, weights: Weights | None = None, shift: float = DEFAULT_SHIFT) -> Design:
     """H2 (LQG) design on the same generalised plant (SLICOT ``sb10hd``).
 
-    The H2 norm of the closed loop is finite only if D11 = 0, i.e. W1 is
+    Minimises the two norm of w → z of eq. 17 (the paper's "LQG (H2) controller" of
+    Section 6).  The H2 norm of the closed loop is finite only if D11 = 0, i.e. W1 is
     strictly proper.
+
+    Parameters
+    ----------
+    G : control.TransferFunction, optional
+        Plant; default the paper's depth plant.
+    weights : Weights, optional
+        Default eq. 18.
+    shift : float, optional
+        jω-axis shift ε for synthesis (rad/s).
+
+    Returns
+    -------
+    Design
+        ``method="h2"``; ``info["h2_norm_regularised"]`` is the closed loop's H2 norm
+        on the regularised plant.
 
     Raises
     ------
+    ParameterError, PlantError
+        On bad input (see :func:`~auvlib.control.synthesis.prepare`).
     WeightError
         If W1 is not strictly proper.
     SynthesisError
         If SLICOT finds no H2 controller.
+
+    Examples
+    --------
+    >>> from auvlib.control import h2_design, verify_design
+    >>> d = h2_design()
+    >>> d.method, d.controller_order
+    ('h2', 5)
+    >>> verify_design(d).h2_norm
+    2.73
     """
     G, weights, P, P_exact = prepare(G, weights, shift)
     n, m, p, A, B, C, D = _parts(P)
@@ -325,10 +511,33 @@ def h2_design(G=None, weights: Weights | None = None, shift: float = DEFAULT_SHI
 def gamma_versus_shift(G=None, weights: Weights | None = None, shifts=(1e-1, 1e-2, 1e-3, 1e-4, 1e-5)):
     """γ_opt for a sequence of jω-axis shifts ε, showing convergence as ε → 0.
 
+    The justification of :data:`~auvlib.control.plant.DEFAULT_SHIFT`: from some ε on,
+    γ_opt of the regularised plant no longer changes.
+
+    Parameters
+    ----------
+    G : control.TransferFunction, optional
+        Plant; default the paper's depth plant.
+    weights : Weights, optional
+        Default eq. 18.
+    shifts : sequence of float, optional
+        The shifts ε (rad/s).
+
     Returns
     -------
     list of (float, float)
         ``(ε, γ_opt(ε))`` pairs.
+
+    Raises
+    ------
+    ParameterError, PlantError, WeightError
+        On bad input (see :func:`~auvlib.control.synthesis.prepare`).
+
+    Examples
+    --------
+    >>> from auvlib.control import gamma_versus_shift
+    >>> gamma_versus_shift(shifts=(1e-2, 1e-4))
+    [(0.01, 0.881), (0.0001, 0.881)]
     """
     out = []
     for eps in shifts:
