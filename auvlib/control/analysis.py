@@ -18,12 +18,46 @@ from .norms import freqresp_matrix, hinf_norm
 
 
 def sensitivity_peak(G, K):
-    """‖S‖∞ = max_ω |1/(1+G K)| and the frequency (rad/s) where it occurs (Figs 6–7)."""
+    """‖S‖∞, the peak of the sensitivity over frequency, and where it occurs (Figs 6–7).
+
+    S = 1/(1 + G K) of eq. 15, its norm by :func:`~auvlib.control.norms.hinf_norm`.
+
+    Parameters
+    ----------
+    G : control.TransferFunction or control.StateSpace
+        SISO plant.
+    K : control.TransferFunction or control.StateSpace
+        SISO controller, u = K (r − z).
+
+    Returns
+    -------
+    (float, float)
+        ``(‖S‖∞, ω_peak)``, ω_peak in rad/s; ``(inf, nan)`` for an unstable loop.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import sensitivity_peak
+    >>> sensitivity_peak(depth_plant(), ct.tf([0.1], [1.0]))  # a proportional controller
+    (4.82, 0.776)
+    """
     return hinf_norm(loop_functions(G, K).S)
 
 
 def loop_peaks(G, K) -> dict:
-    """H∞ norms and peak frequencies of S, T, KS and GS."""
+    """H∞ norms and peak frequencies of S, T, KS and GS.
+
+    Parameters
+    ----------
+    G, K : control.TransferFunction or control.StateSpace
+        SISO plant and controller.
+
+    Returns
+    -------
+    dict
+        ``"S"``, ``"T"``, ``"KS"``, ``"GS"`` → ``(norm, ω_peak)``.
+    """
     L = loop_functions(G, K)
     out = {}
     for name in ("S", "T", "KS", "GS"):
@@ -33,18 +67,64 @@ def loop_peaks(G, K) -> dict:
 
 
 def singular_values(sys, omega) -> np.ndarray:
-    """Singular values of ``sys(jω)``, shape (len(ω), min(p, m)) (Fig. 8)."""
+    """Singular values of ``sys(jω)``, shape (len(ω), min(p, m)) (Fig. 8).
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Singular values, largest first in each row.
+
+    Examples
+    --------
+    >>> from auvlib.control import second_order, singular_values
+    >>> singular_values(second_order(wn=1.0, zeta=0.1), [0.0, 1.0])
+    array([[1.],
+           [5.]])
+    """
     return np.linalg.svd(freqresp_matrix(sys, omega), compute_uv=False)
 
 
 def magnitude(sys, omega) -> np.ndarray:
-    """|sys(jω)| of a SISO system."""
+    """Magnitude ``abs(sys(jω))`` of a SISO system on a frequency grid (a Bode plot's curve).
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        SISO continuous-time system.
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        The magnitudes (absolute, not in dB).
+
+    Examples
+    --------
+    >>> from auvlib.control import magnitude, second_order
+    >>> magnitude(second_order(wn=1.0, zeta=0.1), [0.0, 1.0])
+    array([1., 5.])
+    """
     return np.abs(freqresp_matrix(sys, omega)[:, 0, 0])
 
 
 @dataclass(frozen=True)
 class StepMetrics:
     """Unit-step metrics of the depth loop.
+
+    Returned by :func:`~auvlib.control.analysis.step_metrics`.
+
+    Parameters
+    ----------
+    overshoot, settling_time, rise_time, final_value, peak_control : float
+        As the attributes.
 
     Attributes
     ----------
@@ -58,7 +138,7 @@ class StepMetrics:
     final_value : float
         Response at the end of the horizon (e.g. 30 s), in m per m.
     peak_control : float
-        max |u| over the horizon (fin angle, rad per m of step).
+        Largest ``abs(u)`` over the horizon (fin angle, rad per m of step).
     """
 
     overshoot: float
@@ -68,11 +148,43 @@ class StepMetrics:
     peak_control: float
 
     def asdict(self) -> dict:
+        """The metrics as a dict, field name → value."""
         return asdict(self)
 
 
 def step_metrics(t, y, u=None, reference: float = 1.0, band: float = 0.02) -> StepMetrics:
-    """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``."""
+    """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``.
+
+    Read off the samples (no interpolation), so a coarse grid can miss a fast peak.
+
+    Parameters
+    ----------
+    t : array_like
+        Sample times (s), increasing.
+    y : array_like
+        Response (e.g. depth z in m).
+    u : array_like, optional
+        Control (fin angle, rad); without it ``peak_control`` is NaN.
+    reference : float, optional
+        Step size (m).
+    band : float, optional
+        Relative half-width of the settling band (2 %).
+
+    Returns
+    -------
+    StepMetrics
+        Overshoot (%), settling time (s), 10–90 % rise time (s), final value and
+        peak control.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.control import step_metrics
+    >>> t = np.linspace(0.0, 10.0, 1001)
+    >>> m = step_metrics(t, 1.0 - np.exp(-t))  # first order, time constant 1 s
+    >>> m.overshoot, m.settling_time, m.rise_time
+    (0.0, 3.92, 2.2)
+    """
     t, y = np.asarray(t, float), np.asarray(y, float)
     r = float(reference)
     over = max(0.0, (np.max(y) - r) / abs(r) * 100.0)
@@ -102,15 +214,27 @@ def closed_loop_step(
     plant_ss : control.StateSpace, optional
         Depth-plane model with outputs ``[z, θ]``; default
         :func:`auvlib.base.model.depth_plane_ss` (the design plant).
-    t_final, n : float, int
-        Horizon (s) and number of samples.
-    amplitude : float
+    t_final : float, optional
+        Horizon (s).
+    n : int, optional
+        Number of samples; the response is exact at the samples (zero-order hold of a
+        constant reference).
+    amplitude : float, optional
         Step size in metres.
 
     Returns
     -------
     dict
         ``t`` (s), ``z`` (m), ``theta`` (rad), ``u`` (rad, fin angle).
+
+    Examples
+    --------
+    >>> from auvlib.control import closed_loop_step, hinf_design
+    >>> s = closed_loop_step(hinf_design().K, n=301)
+    >>> sorted(s), s["z"].shape
+    (['t', 'theta', 'u', 'z'], (301,))
+    >>> float(s["z"][-1])  # depth after 30 s, per m of step (Fig. 4)
+    0.93
     """
     Gp = depth_plane_ss() if plant_ss is None else plant_ss
     A, B, C = np.asarray(Gp.A), np.asarray(Gp.B), np.asarray(Gp.C)
@@ -130,11 +254,15 @@ def closed_loop_step(
     return {"t": t, "z": y[0], "theta": y[1], "u": y[2]}
 
 
+#: Methods of :func:`~auvlib.control.analysis.reduce_controller`.
 REDUCTION_METHODS = ("balanced-truncation", "balanced-residualisation", "modal-residualisation")
 
 
 def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-truncation") -> ct.StateSpace:
     """Reduce a stable controller to ``order`` states.
+
+    The paper reports a fourth-order H∞ controller (Section 6) where the central
+    controller has five states; this reduces the central one to compare.
 
     Parameters
     ----------
@@ -142,7 +270,7 @@ def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-trun
         Stable controller.
     order : int
         Number of states kept.
-    method : str
+    method : str, optional
         ``"balanced-truncation"`` (error ‖K − K_r‖∞ at most twice the sum of
         the discarded Hankel singular values), ``"balanced-residualisation"``
         (singular perturbation in balanced coordinates: the DC gain is kept) or
@@ -153,6 +281,21 @@ def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-trun
     Returns
     -------
     control.StateSpace
+        The reduced controller.
+
+    Raises
+    ------
+    ValueError
+        For an unknown ``method``; for ``"modal-residualisation"`` also an ``order``
+        outside 0 … n − 1 or one that would split a complex pole pair.
+
+    Examples
+    --------
+    >>> from auvlib.control import hinf_design, loop_functions, reduce_controller, stability_decision
+    >>> d = hinf_design()
+    >>> K4 = reduce_controller(d.K, 4, "modal-residualisation")
+    >>> K4.nstates, stability_decision(loop_functions(d.plant, K4).A)
+    (4, 'yes')
     """
     if method not in REDUCTION_METHODS:
         raise ValueError(f"method: must be one of {REDUCTION_METHODS}, got {method!r}")
@@ -180,7 +323,29 @@ def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-trun
 
 
 def hankel_singular_values(K: ct.StateSpace) -> np.ndarray:
-    """Hankel singular values of a stable system, largest first."""
+    """Hankel singular values of a stable system, largest first.
+
+    The error bound of balanced truncation: discarding states of Hankel singular values
+    σ_k+1, … changes the system by at most twice their sum in the H∞ norm.
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        Stable system (e.g. a controller).
+
+    Returns
+    -------
+    numpy.ndarray
+        One value per state, in decreasing order.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.control import hankel_singular_values, hinf_design
+    >>> hsv = hankel_singular_values(hinf_design().K)
+    >>> hsv.shape, bool(np.all(np.diff(hsv) < 0))
+    ((5,), True)
+    """
     return np.asarray(ct.hsvd(K), float)
 
 
@@ -190,9 +355,9 @@ def step_table(steps: dict, reference: float = 1.0):
     Parameters
     ----------
     steps : dict
-        Label → response as returned by :func:`closed_loop_step` or
+        Label → response as returned by :func:`~auvlib.control.analysis.closed_loop_step` or
         :func:`auvlib.control.simulate.simulate_loop` (keys ``t``, ``z``, ``u``).
-    reference : float
+    reference : float, optional
         Step size (m).
 
     Returns
@@ -200,7 +365,14 @@ def step_table(steps: dict, reference: float = 1.0):
     pandas.DataFrame
         ``Controller``, ``Overshoot (%)``, ``2 % settling (s)`` ("not settled" when the
         response leaves the band at the end), ``z at the end (m)``, ``Peak |δs| (°)``;
-        digits from :func:`auvlib.base.digits.shown`.
+        digits from :func:`~auvlib.base.digits.shown`.
+
+    Examples
+    --------
+    >>> from auvlib.control import closed_loop_step, hinf_design, step_table
+    >>> table = step_table({"H∞": closed_loop_step(hinf_design().K, n=301)})
+    >>> table.loc[0, "z at the end (m)"], table.loc[0, "2 % settling (s)"]
+    ('0.9338', 'not settled')
     """
     import pandas as pd
 

@@ -1,4 +1,4 @@
-"""Closed-loop transfer functions of the one-degree-of-freedom loop (eq. 15).
+"""Closed-loop transfer functions of the one-degree-of-freedom loop (eq. 15, Fig. 2).
 
 Sign convention used everywhere in the study: ``e = r − z`` (reference minus
 measured depth), ``u = K e`` (fin angle), ``z = G u``.  With input disturbance
@@ -22,11 +22,32 @@ import numpy as np
 class LoopFunctions:
     """S, T, KS and GS sharing one closed-loop state matrix.
 
+    Built by :func:`~auvlib.control.loops.loop_functions`; the four share ``A``, so
+    their poles are the closed-loop poles.
+
+    Parameters
+    ----------
+    S, T, KS, GS : control.StateSpace
+        As the attributes.
+    A : numpy.ndarray
+        As the attribute.
+
     Attributes
     ----------
     S, T, KS, GS : control.StateSpace
+        Sensitivity r → e, complementary sensitivity r → z, control sensitivity
+        r → u (the paper's R, eq. 15) and disturbance sensitivity d → z.
     A : numpy.ndarray
         Closed-loop state matrix (plant states first, then controller states).
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import loop_functions
+    >>> L = loop_functions(depth_plant(), ct.tf([0.1], [1.0]))  # a proportional controller
+    >>> L.stable, L.A.shape
+    (True, (3, 3))
     """
 
     S: ct.StateSpace
@@ -37,12 +58,27 @@ class LoopFunctions:
 
     @property
     def poles(self) -> np.ndarray:
-        """Closed-loop poles (eigenvalues of A)."""
+        """Closed-loop poles (eigenvalues of A).
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex poles in rad/s, in LAPACK's order.
+        """
         return np.linalg.eigvals(self.A)
 
     @property
     def stable(self) -> bool:
-        """Internal stability: all closed-loop poles strictly in the left half plane."""
+        """Internal stability: all closed-loop poles strictly in the left half plane.
+
+        No rounding margin: :func:`~auvlib.control.verify.stability_decision` decides with
+        one.
+
+        Returns
+        -------
+        bool
+            True when every pole has a negative real part.
+        """
         return bool(self.A.size == 0 or np.max(self.poles.real) < 0)
 
 
@@ -52,6 +88,32 @@ def loop_functions(G, K) -> LoopFunctions:
     Internal stability of the loop is equivalent to stability of the shared
     state matrix when both realisations are minimal (stabilisable and
     detectable), so one eigenvalue test covers all four transfer functions.
+
+    Parameters
+    ----------
+    G : control.TransferFunction or control.StateSpace
+        SISO plant (a transfer function is realised minimally).
+    K : control.TransferFunction or control.StateSpace
+        SISO controller, u = K e with e = r − z.
+
+    Returns
+    -------
+    LoopFunctions
+        S, T, KS and GS of eq. 15 and the shared state matrix.
+
+    Examples
+    --------
+    The depth plant's integrator makes S vanish at ω = 0, and S + T = 1:
+
+    >>> import control as ct
+    >>> import numpy as np
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.control import freqresp_matrix, loop_functions
+    >>> L = loop_functions(depth_plant(), ct.tf([0.1], [1.0]))
+    >>> w = np.array([0.0, 0.1, 1.0, 10.0])
+    >>> S, T = (freqresp_matrix(F, w)[:, 0, 0] for F in (L.S, L.T))
+    >>> bool(abs(S[0]) < 1e-12), bool(np.allclose(S + T, 1.0))
+    (True, True)
     """
     Gs = G if isinstance(G, ct.StateSpace) else ct.ss(G)  # tf2ss (td04ad) is minimal
     Ks = K if isinstance(K, ct.StateSpace) else ct.ss(K)

@@ -1,10 +1,13 @@
 """System norms, computed independently of the synthesis routines (eq. 12–14).
 
-* :func:`hinf_norm` — Hamiltonian-based level-set iteration (Boyd–Balakrishnan,
+None of these calls SLICOT or the LMI solver, so a norm a synthesis routine claims is
+checked by other code.
+
+* :func:`~auvlib.control.norms.hinf_norm` — Hamiltonian-based level-set iteration (Boyd–Balakrishnan,
   Bruinsma–Steinbuch): exact to a relative tolerance, with the peak frequency.
-* :func:`hinf_norm_sweep` — dense frequency sweep; a cross-check only.
-* :func:`h2_norm` — controllability Gramian from a Lyapunov equation (eq. 13).
-* :func:`h2_norm_impulse` — energy of the impulse response, sampled exactly
+* :func:`~auvlib.control.norms.hinf_norm_sweep` — dense frequency sweep; a cross-check only.
+* :func:`~auvlib.control.norms.h2_norm` — controllability Gramian from a Lyapunov equation (eq. 13).
+* :func:`~auvlib.control.norms.h2_norm_impulse` — energy of the impulse response, sampled exactly
   with a step that doubles as the fast modes die out (stiff loops included);
   a cross-check only.
 """
@@ -24,7 +27,20 @@ def _abcd(sys):
 
 
 def is_stable(sys, margin: float = 0.0) -> bool:
-    """True if every eigenvalue of ``sys.A`` has real part < −margin."""
+    """True if every eigenvalue of ``sys.A`` has real part < −margin.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        Continuous-time system (anything with an ``A``).
+    margin : float, optional
+        Required distance (rad/s) of the poles from the jω-axis.
+
+    Returns
+    -------
+    bool
+        True also for a system without states.
+    """
     A = np.asarray(sys.A, float)
     return A.size == 0 or bool(np.max(np.linalg.eigvals(A).real) < -margin)
 
@@ -35,7 +51,28 @@ def freqresp_matrix(sys, omega) -> np.ndarray:
     At a frequency where jωI − A is exactly singular to working precision (a
     pole on the jω-axis, or one that rounding puts there) every entry is
     ``inf``: the response is unbounded, which norm tests must read as "too
-    large", never as "small".
+    large", never as "small".  One Hessenberg reduction of A serves all
+    frequencies.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system with m inputs and p outputs.
+    omega : float or array_like
+        Frequencies ω in rad/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex array of shape (len(ω), p, m).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.control import freqresp_matrix, second_order
+    >>> G = freqresp_matrix(second_order(wn=1.0, zeta=0.1), [0.0, 1.0])
+    >>> G.shape, np.abs(G[:, 0, 0])
+    ((2, 1, 1), array([1., 5.]))
     """
     A, B, C, D = _abcd(sys)
     n = A.shape[0]
@@ -83,7 +120,27 @@ def _probe_grid(A):
 
 
 def sigma_max(sys, omega) -> np.ndarray:
-    """Largest singular value of G(jω) on a frequency grid; ``inf`` where G(jω) is not finite."""
+    """Largest singular value of G(jω) on a frequency grid; ``inf`` where G(jω) is not finite.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    omega : array_like
+        Frequencies ω in rad/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        σ_max(G(jω)) for each ω (the curve of Fig. 8 for the sensitivity).
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from auvlib.control import sigma_max
+    >>> sigma_max(ct.tf([1.0], [1.0, 0.0]), [0.0, 2.0])  # an integrator: unbounded at ω = 0
+    array([inf, 0.5])
+    """
     G = freqresp_matrix(sys, omega)
     finite = np.all(np.isfinite(G), axis=(1, 2))
     out = np.full(G.shape[0], np.inf)
@@ -103,10 +160,33 @@ def hamiltonian(sys, gamma: float) -> np.ndarray:
     For a stable system, ‖G‖∞ < γ if and only if H(γ) has no eigenvalue on
     the imaginary axis.
 
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system with n states.
+    gamma : float
+        Level γ > ‖D‖₂.
+
+    Returns
+    -------
+    numpy.ndarray
+        The real 2n × 2n matrix H(γ).
+
     Raises
     ------
     ValueError
-        If γ <= ‖D‖.
+        If γ <= ‖D‖ (a numerical precondition, not user input).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.control import hamiltonian, second_order
+    >>> G = second_order(wn=1.0, zeta=0.1)  # ‖G‖∞ ≈ 5.03
+    >>> def on_axis(gamma):
+    ...     lam = np.linalg.eigvals(hamiltonian(G, gamma))
+    ...     return bool(np.any(np.abs(lam.real) < 1e-6))
+    >>> on_axis(4.0), on_axis(6.0)
+    (True, False)
     """
     A, B, C, D = (np.atleast_2d(M) for M in _abcd(sys))
     m, p = B.shape[1], C.shape[0]
@@ -121,12 +201,18 @@ def hamiltonian(sys, gamma: float) -> np.ndarray:
 def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
     """H∞ norm of a stable continuous-time system and the frequency where it peaks.
 
+    The norm of eq. 12/14: the peak over frequency of the largest singular value
+    (Boyd–Balakrishnan / Bruinsma–Steinbuch level-set iteration on the Hamiltonian of
+    :func:`~auvlib.control.norms.hamiltonian`, then a local polish of the peak).
+
     Parameters
     ----------
-    sys : control.StateSpace
+    sys : control.StateSpace or control.TransferFunction
         Asymptotically stable system.
-    rtol : float
+    rtol : float, optional
         Relative tolerance on the norm.
+    max_iter : int, optional
+        Largest number of level-set iterations.
 
     Returns
     -------
@@ -139,6 +225,16 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
     γ is a singular value of G(jω) iff the Hamiltonian H(γ) has the
     eigenvalue jω; between consecutive imaginary eigenvalues the midpoints
     give a better lower bound, which converges quadratically.
+
+    Examples
+    --------
+    Against the closed form of a lightly damped oscillator:
+
+    >>> from auvlib.control import hinf_norm, second_order, second_order_peak
+    >>> hinf_norm(second_order(wn=1.0, zeta=0.1))
+    (5.0252, 0.98995)
+    >>> second_order_peak(wn=1.0, zeta=0.1)
+    (5.0252, 0.98995)
     """
     A, B, C, D = _abcd(sys)
     n = A.shape[0]
@@ -196,7 +292,29 @@ def _refine(sys, lb, wpk):
 
 
 def hinf_norm_sweep(sys, omega=None):
-    """H∞ norm by a dense log-spaced sweep (cross-check; a lower bound)."""
+    """H∞ norm by a dense log-spaced sweep (cross-check; a lower bound).
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    omega : array_like, optional
+        Frequencies (rad/s); default 24001 points from 1e-6 to 1e6 rad/s.
+
+    Returns
+    -------
+    (float, float)
+        The largest σ_max on the grid and its frequency (rad/s); never above
+        :func:`~auvlib.control.norms.hinf_norm`.
+
+    Examples
+    --------
+    >>> from auvlib.control import hinf_norm, hinf_norm_sweep, second_order
+    >>> G = second_order(wn=1.0, zeta=0.1)
+    >>> peak, w = hinf_norm_sweep(G)
+    >>> peak <= hinf_norm(G)[0], abs(peak / hinf_norm(G)[0] - 1) < 1e-5
+    (True, True)
+    """
     if omega is None:
         omega = np.logspace(-6, 6, 24001)
     s = _sigma_max(sys, omega)
@@ -207,7 +325,24 @@ def hinf_norm_sweep(sys, omega=None):
 def h2_norm(sys) -> float:
     """H2 norm ``sqrt(trace(C Wc Cᵀ))`` with A Wc + Wc Aᵀ + B Bᵀ = 0 (eq. 13).
 
-    Returns ``inf`` when the system is unstable or has a nonzero D.
+    The energy (eq. 13) of the impulse response, from the controllability Gramian Wc.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+
+    Returns
+    -------
+    float
+        ‖sys‖₂; ``inf`` when the system is unstable or has a nonzero D, 0 without
+        states.
+
+    Examples
+    --------
+    >>> from auvlib.control import h2_norm, second_order, second_order_h2
+    >>> h2_norm(second_order(wn=1.0, zeta=0.1)), second_order_h2(wn=1.0, zeta=0.1)
+    (1.5811, 1.5811)
     """
     A, B, C, D = _abcd(sys)
     if D.size and np.any(np.abs(D) > 0):
@@ -221,12 +356,14 @@ def h2_norm(sys) -> float:
 
 
 def h2_norm_impulse(sys, rtol_step: float = 0.05, steps_per_block: int = 1000, decay: float = 40.0) -> float:
-    """H2 norm as the energy of the impulse response g(t) = C e^{At} B (eq. 13); a cross-check of :func:`h2_norm`.
+    """H2 norm as the energy of the impulse response g(t) = C e^{At} B (eq. 13), a cross-check.
+
+    It checks :func:`~auvlib.control.norms.h2_norm`, which solves a Lyapunov equation instead.
 
     g is sampled exactly (one matrix exponential per block) and integrated
     by Simpson's rule on blocks of ``steps_per_block`` equal steps; the step
-    starts at ``rtol_step``/|λ|max and doubles from block to block, until the
-    slowest mode has decayed by e^{-decay}.  A uniform grid cannot resolve a
+    starts at ``rtol_step / max|λ|`` and doubles from block to block, until the
+    slowest mode has decayed by ``exp(-decay)``.  A uniform grid cannot resolve a
     stiff loop (closed-loop poles from ~1e-4 to ~1e3 rad/s here) with any
     reasonable number of points; this one costs a few tens of thousands of
     matrix–vector products.
@@ -235,12 +372,12 @@ def h2_norm_impulse(sys, rtol_step: float = 0.05, steps_per_block: int = 1000, d
     ----------
     sys : control.StateSpace or control.TransferFunction
         Continuous-time system.
-    rtol_step : float
+    rtol_step : float, optional
         First step times the largest pole modulus (resolution of the fastest mode).
-    steps_per_block : int
+    steps_per_block : int, optional
         Steps per block of constant step (rounded up to an even number for Simpson's rule).
-    decay : float
-        The integration stops at ``decay``/|Re λ|slowest.
+    decay : float, optional
+        The integration stops at ``decay / min|Re λ|`` (the slowest mode's time constants).
 
     Returns
     -------
@@ -251,6 +388,7 @@ def h2_norm_impulse(sys, rtol_step: float = 0.05, steps_per_block: int = 1000, d
     Examples
     --------
     >>> import control as ct
+    >>> from auvlib.control import h2_norm, h2_norm_impulse
     >>> G = ct.ss(ct.tf([1.0], [1.0, 1.0]))
     >>> abs(h2_norm_impulse(G) / h2_norm(G) - 1) < 1e-6
     True
@@ -296,6 +434,20 @@ def hinf_norm_below(sys, gamma: float, rtol: float = 1e-2) -> bool:
     Hamiltonian ill-conditioned.  The slack in (2) is needed because near
     γ_opt the central controller makes σ_max flat and equal to γ over decades
     of frequency, and rounding puts it a little above γ.
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    gamma : float
+        The level γ > 0.
+    rtol : float, optional
+        Slack of check (2).
+
+    Returns
+    -------
+    bool
+        True when both checks pass.
     """
     A, B, C, D = _abcd(sys)
     if A.size and not is_stable(sys):

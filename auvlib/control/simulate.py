@@ -32,27 +32,42 @@ def simulate_loop(
 ):
     """Simulate the loop u = sat(K (r − z)) + d on the depth-plane model.
 
+    The controller samples the error every ``dt`` and holds its output (zero-order
+    hold), so ``dt`` must be well below the time constant of the controller's fastest
+    pole (about 1 ms for the H∞ design at 1.005 γ_opt); the default is 0.2 ms.
+
     Parameters
     ----------
     K : control.StateSpace
         Controller (u = K e, e = r − z).
-    t_final, dt : float
-        Horizon and step (s).
-    reference : float or callable
+    t_final : float, optional
+        Horizon (s).
+    dt : float, optional
+        Step (s).
+    reference : float or callable, optional
         Depth reference r (m), constant or a function of time.
-    input_disturbance : float or callable
+    input_disturbance : float or callable, optional
         Fin-angle disturbance d (rad) added after the limiter (e.g. a trim
         error), constant or a function of time.
     fin_limit : float, optional
         Stern-plane limit (rad); ``None`` for an unlimited fin.
     plant_ss : control.StateSpace, optional
-        Model with outputs ``[z, θ]``; default :func:`auvlib.base.model.depth_plane_ss`.
+        Model with outputs ``[z, θ]``; default :func:`~auvlib.base.model.depth_plane_ss`.
 
     Returns
     -------
     dict
-        ``t``, ``z``, ``theta``, ``u`` (fin angle actually applied, rad),
-        ``u_command`` (controller output before the limit).
+        ``t`` (s), ``z`` (m), ``theta`` (rad), ``u`` (fin angle actually applied, rad),
+        ``u_command`` (controller output before the limit, rad).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.control import hinf_design, simulate_loop
+    >>> limit = np.radians(25.0)
+    >>> s = simulate_loop(hinf_design().K, t_final=2.0, fin_limit=limit)
+    >>> s["t"].shape, bool(np.max(np.abs(s["u"])) <= limit), bool(np.max(np.abs(s["u_command"])) > limit)
+    ((10001,), True, True)
     """
     Gp = depth_plane_ss() if plant_ss is None else plant_ss
     A, B, C = (np.asarray(M, float) for M in (Gp.A, Gp.B, Gp.C))
