@@ -1,4 +1,12 @@
-"""lmi."""
+"""The LMI core of the mixed H2/H∞ synthesis (paper Section 6).
+
+:func:`~auvlib.control.lmi.lmi_synthesis` solves the multi-objective LMIs of Scherer, Gahinet & Chilali
+(1997) on a generalised plant, accepting a solve only after the closed-loop norms of
+its controller are recomputed and found within the LMI bounds.  The method, the
+disturbance-feedforward reduction and the measures that make the LMIs reach the
+Riccati optima on this plant are described in :mod:`auvlib.control.mixed`; the cvxpy
+problems of each pass are built in ``auvlib.control.lmi_passes``.
+"""
 
 from __future__ import annotations
 
@@ -34,9 +42,9 @@ MAX_PASSES = 4
 PASS_RTOL = 1e-7
 
 
-#: Default radius ρ (rad/s) of the closed-loop pole disk |s| ≤ ρ.  Ten times
+#: Default radius ρ (rad/s) of the closed-loop pole disk ``|s| <= ρ``.  Ten times
 #: the fastest controller pole of the Riccati H∞ design at 1.005 γ_opt; it
-#: changes γ_opt and the H2 optimum by < 1e-6 relative (see module docstring).
+#: changes γ_opt and the H2 optimum by < 1e-6 relative (see :mod:`auvlib.control.mixed`).
 DEFAULT_POLE_BOUND = 1e3
 
 
@@ -61,7 +69,14 @@ __all__ = [
 
 @dataclass
 class LMIResult:
-    """Outcome of :func:`lmi_synthesis`.
+    """Outcome of :func:`~auvlib.control.lmi.lmi_synthesis`.
+
+    Parameters
+    ----------
+    K, gamma, nu, hinf_norm, h2_norm, objective_value, formulation, status
+        As the attributes.
+    passes, solve_time, cond, pole_bound
+        As the attributes.
 
     Attributes
     ----------
@@ -85,9 +100,18 @@ class LMIResult:
         Total wall time of the solves and checks (s).
     cond : float
         Condition number of the Lyapunov variable(s) of the accepted solve,
-        in the coordinates it was solved in.
+        in the coordinates it was solved in (ill-conditioned: print only its decade).
     pole_bound : float or None
         Radius of the closed-loop pole disk actually imposed.
+
+    Examples
+    --------
+    >>> from auvlib.control import lmi_synthesis, prepare
+    >>> r = lmi_synthesis(prepare()[2], [0, 1, 2], [])  # pure H∞ on all of eq. 17
+    >>> r.formulation, r.pole_bound, r.nu is None, r.K.nstates
+    ('df', 1000.0, True, 5)
+    >>> r.hinf_norm <= r.gamma * (1 + 1e-3)  # the bound holds for the recomputed norm
+    True
     """
 
     K: ct.StateSpace
@@ -128,10 +152,12 @@ def _split(P, hinf_rows, h2_rows):
 
 
 def has_df_structure(P) -> bool:
-    """True if P has the disturbance-feedforward structure (module docstring).
+    """True if P has the disturbance-feedforward structure (see :mod:`auvlib.control.mixed`).
 
     ``D_yw`` square and invertible and ``A − B_w D_yw⁻¹ C_y`` Hurwitz; then
-    the output-feedback problem is equivalent to the full-information one.
+    the output-feedback problem is equivalent to the full-information one.  The
+    mixed-sensitivity plant of eq. 17 has it: ``e = r − G u`` gives ``D_yw = 1``, and
+    ``A − B_w C_y`` has the (stable) poles of the regularised plant and of W1.
 
     Parameters
     ----------
@@ -141,10 +167,17 @@ def has_df_structure(P) -> bool:
     Returns
     -------
     bool
+        Whether the ``"df"`` formulation of :func:`~auvlib.control.lmi.lmi_synthesis`
+        applies.
+
+    Raises
+    ------
+    SynthesisError
+        If ``D_yu`` is not zero (the plant is not strictly proper).
 
     Examples
     --------
-    >>> from auvlib.control.synthesis import prepare
+    >>> from auvlib.control import has_df_structure, prepare
     >>> has_df_structure(prepare()[2])
     True
     """
@@ -232,6 +265,15 @@ def closed_loop_norms(P, K, hinf_rows, h2_rows):
     (float or None, float or None, bool)
         ``(‖T∞‖∞, ‖T2‖2, closed loop stable)``; a norm is None for an empty
         channel and ∞ for an unstable loop.
+
+    Examples
+    --------
+    The LQG controller's two norm on all of eq. 17, with its ∞-norm:
+
+    >>> from auvlib.control import closed_loop_norms, h2_design
+    >>> d = h2_design()
+    >>> closed_loop_norms(d.P, d.K, [0, 1, 2], [0, 1, 2])
+    (1.394, 2.732, True)
     """
     cl = P.lft(K, 1, 1)
     stable = bool(is_stable(cl))
@@ -279,6 +321,15 @@ def lmi_synthesis(
 ) -> LMIResult:
     """Solve the multi-objective LMI problem of SGC97 on a generalised plant.
 
+    Scherer, Gahinet & Chilali (1997): one Lyapunov matrix for both channels, the H∞
+    channel bounded by γ (bounded-real lemma), the H2 channel by ν; the LMIs, the
+    disturbance-feedforward reduction, the pole disk, the scaling and the re-centring
+    passes are described in :mod:`auvlib.control.mixed`.  Up to ``MAX_PASSES`` solves;
+    each solve's controller is accepted only if its recomputed norms
+    (:func:`~auvlib.control.lmi.closed_loop_norms`) lie within the LMI bounds (relative
+    slack ``BOUND_RTOL``, 1e-3) with a stable loop, and the best accepted solve is
+    returned.
+
     Parameters
     ----------
     P : control.StateSpace
@@ -286,37 +337,55 @@ def lmi_synthesis(
         ``[z…, y]`` (one measurement, last), ``D_yu = 0``, no jω-axis poles.
     hinf_rows, h2_rows : sequence of int
         Rows of P's performance outputs forming the H∞ and H2 channels.
-    objective, alpha, beta, gamma_bound
-        As in :func:`mixed_design` (validated by the caller).
-    pole_bound : float, None or "auto"
-        As in :func:`mixed_design`; ignored by ``"plain"``.
-    formulation : {"auto", "df", "full", "plain"}
-        ``"auto"``: ``"df"`` when :func:`has_df_structure` holds, else
+    objective : {"weighted", "min_h2"}, optional
+        As in :func:`~auvlib.control.mixed.mixed_design` (validated by the caller,
+        :func:`~auvlib.base.validate.check_mixed_arguments`).
+    alpha, beta : float, optional
+        As in :func:`~auvlib.control.mixed.mixed_design`.
+    gamma_bound : float, optional
+        As in :func:`~auvlib.control.mixed.mixed_design`.
+    formulation : {"auto", "df", "full", "plain"}, optional
+        ``"auto"``: ``"df"`` when :func:`~auvlib.control.lmi.has_df_structure` holds, else
         ``"full"``.  ``"plain"``: SGC97 as published — one solve, no
         scaling, no re-centring, no pole disk (to document the stall).
+    pole_bound : float, None or "auto", optional
+        As in :func:`~auvlib.control.mixed.mixed_design`; ignored by ``"plain"``.
     h2_names : sequence of str, optional
         Names of the H2 rows, for error messages.
 
     Returns
     -------
     LMIResult
+        The controller, the LMI bounds and the recomputed norms.
 
     Raises
     ------
+    ParameterError
+        ``pole_bound`` not above the fastest plant/W1 pole (DF formulation).
     InfeasibleError
         The LMIs are infeasible (e.g. ``gamma_bound`` below the optimum).
     SynthesisError
-        Solver failure, or no solve produced a controller meeting its bounds.
+        ``formulation="df"`` for a plant without that structure, ``D_yu ≠ 0``, a
+        solver failure, or no solve produced a controller meeting its bounds.
     WeightError
         An H2 output has an irremovable feedthrough.
 
     Examples
     --------
-    >>> from auvlib.control.synthesis import hinf_gamma_opt, prepare
+    The pure H∞ problem reaches the Riccati optimum of Section 5:
+
+    >>> from auvlib.control import hinf_gamma_opt, lmi_synthesis, prepare
     >>> P = prepare()[2]
     >>> r = lmi_synthesis(P, [0, 1, 2], [])
-    >>> r.formulation, abs(r.gamma / hinf_gamma_opt(P) - 1) < 1e-4
+    >>> r.formulation, abs(r.gamma / hinf_gamma_opt(P) - 1) < 1e-3
     ('df', True)
+
+    A bound below that optimum has no controller:
+
+    >>> lmi_synthesis(P, [0, 1, 2], [1, 2], "min_h2", gamma_bound=0.8)
+    Traceback (most recent call last):
+    ...
+    auvlib.control.synthesis.InfeasibleError: gamma_bound: no controller achieves ‖T∞‖∞ ≤ 0.8 (LMIs infeasible)
     """
     spec = (objective, alpha, beta, gamma_bound)
     hinf_rows, h2_rows = list(hinf_rows), list(h2_rows)

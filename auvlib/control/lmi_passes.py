@@ -1,4 +1,10 @@
-"""lmi_passes."""
+"""One solve of the LMIs of :func:`auvlib.control.lmi.lmi_synthesis`, and its controller.
+
+The disturbance-feedforward (DF) pass solves the full-information LMIs as a cvxpy
+problem parametrised by the plant data (compiled once per problem structure); the full
+pass solves SGC97's output-feedback LMIs.  Each has its controller reconstruction; see
+:mod:`auvlib.control.mixed` for the method.  Nothing here is public.
+"""
 
 from __future__ import annotations
 
