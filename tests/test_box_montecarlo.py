@@ -18,7 +18,7 @@ from auvlib.base.errors import ParameterError
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import depth_run, fleet, remus, remus_linear, specification
-from auvlib.vehicle.remus_box import remus_box
+from auvlib.vehicle.coefficient_box import remus_box
 
 SAMPLES = 6
 

@@ -14,7 +14,7 @@ import pytest
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import box_design, depth_run, specification
-from auvlib.vehicle.remus_box import remus_box
+from auvlib.vehicle.coefficient_box import remus_box
 
 
 @pytest.fixture(scope="module")

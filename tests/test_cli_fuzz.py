@@ -302,7 +302,7 @@ def no_solver(monkeypatch):
 
     import auvlib.control.mixed
     import auvlib.control.synthesis
-    import auvlib.study.report_rows
+    import auvlib.study.report_data
     import auvlib.study.sweep
     import auvlib.uncertain.robust
     import auvlib.vehicle.autopilot
@@ -313,7 +313,7 @@ def no_solver(monkeypatch):
         (auvlib.control.synthesis, "h2_design"),
         (auvlib.control.mixed, "mixed_design"),
         (auvlib.uncertain.robust, "robust_report"),
-        (auvlib.study.report_rows, "reproduction_table"),
+        (auvlib.study.report_data, "reproduction_table"),
         (auvlib.study.sweep, "run_sweep"),
         (auvlib.vehicle.autopilot, "make_autopilot"),
         (auvlib.vehicle.depth_run, "simulate_depth_change"),

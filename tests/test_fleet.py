@@ -273,7 +273,7 @@ def test_fin_limit_after_band_counts_only_after_arrival():
 def test_robust_zone_release_is_the_one_by_one_run():
     """The box design's measured-closing test of the integrator zone, batched as one by one, on samples
     trimmed nose down beyond the kinematic test's threshold under the moment (where it releases the hold)."""
-    from auvlib.vehicle.remus_box import remus_box
+    from auvlib.vehicle.coefficient_box import remus_box
     from auvlib.vehicle.remus_linear import depth_hold_trim
 
     box = remus_box()

@@ -12,7 +12,7 @@ from auvlib.book import box_tables
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import box_design, cascade, depth_run, remus, remus_linear, specification
-from auvlib.vehicle.remus_box import remus_box
+from auvlib.vehicle.coefficient_box import remus_box
 
 BOX = remus_box()
 

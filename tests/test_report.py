@@ -12,7 +12,7 @@ from auvlib.base import verdict
 from auvlib.base.params import paper_values
 from auvlib.book import report_tables
 from auvlib.book.tables import math_html, styled, styled_report
-from auvlib.study import errata, report_rows, reproduce
+from auvlib.study import errata, report_data, reproduce
 from auvlib.study.study import paper_parameters
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
@@ -26,7 +26,7 @@ def report():
 def test_a_row_for_every_claim_of_section_6(report):
     claims = reproduce.claims()
     numbered = [k for k in paper_values()]
-    rows = report_rows.report_rows(paper_parameters())
+    rows = report_data.report_rows(paper_parameters())
     assert sorted(rows["key"]) == sorted(numbered + list(claims))
     assert len(report) == len(numbered) + len(claims)
     for key, claim in claims.items():
@@ -48,7 +48,7 @@ def test_gamma_opt_row_and_values(report):
     row = report.set_index("Claim")
     first = report.iloc[0]
     core = reproduce.core_measurements(paper_parameters())
-    assert first["Paper"] == "—" and first["Status"] == report_rows.gamma_opt_row(core)["status"].badge
+    assert first["Paper"] == "—" and first["Status"] == report_data.gamma_opt_row(core)["status"].badge
     gamma_opt = float(first["This study"])
     gamma = float(report.iloc[1]["This study"])
     assert gamma_opt < gamma < paper_values()["hinf_gamma"]["value"] * 1.005
@@ -134,7 +134,7 @@ def measured():
 
 
 def _rows(m):
-    return {r["key"]: r for r in report_rows.rows_from_measurements(m)}
+    return {r["key"]: r for r in report_data.rows_from_measurements(m)}
 
 
 def _with(m, path, value):
@@ -180,7 +180,7 @@ def _gamma_opt_cases():
 
 @pytest.mark.parametrize("gamma_opt, status, words", _gamma_opt_cases())
 def test_gamma_opt_verdict_follows_the_measured_optimum(measured, gamma_opt, status, words):
-    row = report_rows.gamma_opt_row({**measured["core"], "gamma_opt": gamma_opt})
+    row = report_data.gamma_opt_row({**measured["core"], "gamma_opt": gamma_opt})
     assert row["status"] is status
     assert words in row["explanation"]
     assert reproduce.shown(gamma_opt) in row["explanation"]
@@ -379,7 +379,7 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
     study = StudyParameters.from_values(backoff=1.02, speed=1.5)
     core = reproduce.core_measurements(study)
     assert core["gamma"] == pytest.approx(study.backoff * core["gamma_opt"])
-    row = {r["key"]: r for r in report_rows.numbered_rows({"core": core})}["hinf_gamma"]
+    row = {r["key"]: r for r in report_data.numbered_rows({"core": core})}["hinf_gamma"]
     assert row["measured"] == core["gamma"]
     assert f"{study.backoff:g}·γ_opt" in row["explanation"]
     # the uncertainty analysis runs at the variant's speed, with the variant's controller
@@ -403,7 +403,7 @@ def test_a_variant_is_judged_on_its_own_design(monkeypatch):
 
 def test_rows_for_a_chapter_are_the_reports_rows():
     """The chapters' conclusion sentences (rows_for) are the report's, measured on less."""
-    from auvlib.study.report_rows import rows_for
+    from auvlib.study.report_data import rows_for
 
     keys = [
         "sensitivity_peak_frequency",
@@ -416,7 +416,7 @@ def test_rows_for_a_chapter_are_the_reports_rows():
     ]
     study = paper_parameters()
     rows = rows_for(study, keys)
-    full = report_rows.report_rows(study).set_index("key")
+    full = report_data.report_rows(study).set_index("key")
     for k in keys:
         assert rows[k]["status"] == full.loc[k, "status"], k
         assert rows[k]["explanation"] == full.loc[k, "explanation"], k

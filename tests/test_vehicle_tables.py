@@ -99,7 +99,7 @@ def test_run_tables_and_requirements_read_the_runs():
 
 
 def test_verdict_band():
-    from auvlib.base.verdict import verdict
+    from auvlib.base.verdicts import verdict
 
     assert verdict(38.0, 40.0, 0.01) == "✔" and verdict(42.0, 40.0, 0.01) == "✘"
     assert verdict(40.3, 40.0, 0.01) == "undecided" and verdict(float("inf"), 40.0, 0.01) == "✘"

@@ -10,7 +10,7 @@ Modules:
 - :mod:`auvlib.base.model`
 - :mod:`auvlib.base.params`
 - :mod:`auvlib.base.validate`
-- :mod:`auvlib.base.verdict`
+- :mod:`auvlib.base.verdicts`
 
 Every name below is importable from the package (``from auvlib.base import …``);
 a name is loaded from its module on first use, so importing the package costs nothing.
@@ -69,13 +69,13 @@ _API = {
     "check_shift": "validate",
     "check_speed": "validate",
     "check_weight_polynomials": "validate",
-    "Status": "verdict",
-    "below": "verdict",
-    "both": "verdict",
-    "frequency_factor": "verdict",
-    "relative_difference": "verdict",
-    "status_of": "verdict",
-    "verdict": "verdict",
+    "Status": "verdicts",
+    "below": "verdicts",
+    "both": "verdicts",
+    "frequency_factor": "verdicts",
+    "relative_difference": "verdicts",
+    "status_of": "verdicts",
+    "verdict": "verdicts",
 }
 
 __all__ = sorted(_API)

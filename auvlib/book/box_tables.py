@@ -1,6 +1,7 @@
 """Tables of the chapter Robust performance on the vehicle (display strings, portable digits).
 
-The numbers come from :mod:`auvlib.vehicle.remus_box`, :mod:`auvlib.vehicle.remus`, :mod:`auvlib.vehicle.autopilot`
+The numbers come from :mod:`auvlib.vehicle.coefficient_box`, :mod:`auvlib.vehicle.remus`,
+:mod:`auvlib.vehicle.autopilot`
 and :mod:`auvlib.study.box_study`; digits from :mod:`auvlib.base.digits`.  A verdict is computed with
 its band (:func:`auvlib.book.vehicle_tables.verdict`), never typed.
 """
@@ -48,7 +49,7 @@ def _nominal(p) -> str:
 
 def box_parameter_table():
     """The nine parameters of ``data/remus_box.json``: range, Prestero's value and the reason."""
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
 
     return pd.DataFrame(
         [
@@ -60,7 +61,7 @@ def box_parameter_table():
 
 def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
     """Per scheduled speed: how many corners and random samples of the box reverse the stern plane."""
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
     from ..vehicle.remus_linear import control_reversed, depth_rate_per_fin
 
     box = remus_box()
@@ -85,7 +86,7 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
     (:func:`auvlib.vehicle.remus.depth_hold_trim`) for Prestero's vehicle, and how many corners and random
     samples need more than the fin limit (or more than the pitch limit) for it."""
     from ..study.box_study import montecarlo_config, no_trim_within_limits
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
     from ..vehicle.remus_linear import depth_hold_trim
 
     cfg = montecarlo_config()

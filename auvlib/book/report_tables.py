@@ -6,8 +6,8 @@ import math
 
 from ..base.digits import shown
 from ..base.params import _read_json, paper_values
-from ..base.verdict import Status, frequency_factor
-from ..study.report_rows import (
+from ..base.verdicts import Status, frequency_factor
+from ..study.report_data import (
     _h2_row,
     _sensitivity_peak_row,
     gamma_opt_row,

@@ -10,7 +10,7 @@ from __future__ import annotations
 import hashlib
 import re
 
-from ..base.verdict import BADGE_COLOURS
+from ..base.verdicts import BADGE_COLOURS
 
 _INLINE_MATH = re.compile(r"\$([^$]+)\$")
 

@@ -13,7 +13,7 @@ import re
 import pandas as pd
 
 from ..base.digits import shown
-from ..base.verdict import verdict
+from ..base.verdicts import verdict
 from ..vehicle.specification import verdict_band
 
 _TEX = {

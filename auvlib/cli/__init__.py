@@ -330,7 +330,7 @@ def _run_design(a) -> int:
 
 
 def _run_reproduce(a) -> int:
-    from ..study.report_rows import reproduction_table
+    from ..study.report_data import reproduction_table
     from ..study.study import paper_parameters
 
     df = reproduction_table(paper_parameters())

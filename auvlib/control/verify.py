@@ -28,7 +28,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.linalg as la
 
-from ..base.verdict import below
+from ..base.verdicts import below
 from .loops import loop_functions
 from .norms import h2_norm, hinf_norm
 
@@ -109,7 +109,7 @@ def stability_decision(A) -> str:
 def below_decision(value: float, limit: float, rtol: float) -> str:
     """``value <= limit`` decided with a relative band ``rtol`` of ``limit`` on either side.
 
-    :func:`~auvlib.base.verdict.below` (the study's one margin rule) in this module's words.
+    :func:`~auvlib.base.verdicts.below` (the study's one margin rule) in this module's words.
 
     Parameters
     ----------

@@ -12,7 +12,7 @@ Modules:
 - :mod:`auvlib.study.errata`
 - :mod:`auvlib.study.mixed_search`
 - :mod:`auvlib.study.remus_paper`
-- :mod:`auvlib.study.report_rows`
+- :mod:`auvlib.study.report_data`
 - :mod:`auvlib.study.reproduce`
 - :mod:`auvlib.study.study`
 - :mod:`auvlib.study.sweep`
@@ -53,10 +53,10 @@ _API = {
     "summarise_paper_search": "mixed_search",
     "compare_with_paper_plant": "remus_paper",
     "mdelta_evidence": "remus_paper",
-    "report_rows": "report_rows",
-    "reproduction_table": "report_rows",
-    "rows_for": "report_rows",
-    "rows_from_measurements": "report_rows",
+    "report_rows": "report_data",
+    "reproduction_table": "report_data",
+    "rows_for": "report_data",
+    "rows_from_measurements": "report_data",
     "claims": "reproduce",
     "core_measurements": "reproduce",
     "core_results": "reproduce",

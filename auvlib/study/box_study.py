@@ -1,6 +1,6 @@
 """Robust performance on the vehicle: the nonlinear Monte Carlo over the REMUS coefficient box.
 
-Every sample of the box (:mod:`auvlib.vehicle.remus_box`: ``montecarlo.samples`` random samples and
+Every sample of the box (:mod:`auvlib.vehicle.coefficient_box`: ``montecarlo.samples`` random samples and
 the 512 corners) is flown by the study autopilot and by the PID baseline, each scheduled at
 the nominal speed of the case, for the 10 m and 1 m depth changes at 1, 1.5, 2 and 2.5 m/s,
 and once more for the 10 m change under a constant 1 N m pitch moment.  The runs are
@@ -97,7 +97,7 @@ def tasks(
     """
     if cases not in ("all", "steps", "disturbance"):
         raise ParameterError(f"cases: expected 'all', 'steps' or 'disturbance', got {cases!r}")
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
 
     cfg = montecarlo_config()
     n = check_count(cfg["samples"] if samples is None else samples, "samples")
@@ -140,7 +140,7 @@ def run_task(task: dict) -> dict:
     """Run one batch (:func:`tasks`) and return its metrics as lists (picklable, for processes and Dask)."""
     from ..vehicle import fleet
     from ..vehicle.autopilot import make_autopilot
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
     from ..vehicle.remus_linear import control_reversed, depth_hold_trim
 
     cfg = montecarlo_config()
@@ -276,7 +276,7 @@ def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
 
 def _verdict(values, limits, band: float) -> np.ndarray:
     """✔ / ✘ / undecided per run (:func:`auvlib.book.vehicle_tables.verdict`), vectorised over runs."""
-    from ..base.verdict import verdict
+    from ..base.verdicts import verdict
 
     return np.array([verdict(float(v), float(lim), band) for v, lim in zip(values, limits, strict=True)], dtype=object)
 
@@ -290,7 +290,7 @@ def requirement_outcomes(runs):
     """
     import pandas as pd
 
-    from ..base.verdict import verdict
+    from ..base.verdicts import verdict
     from ..vehicle.specification import verdict_band
 
     spec = _requirements()
@@ -438,7 +438,7 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
         (|W3|/γ'), ``W1`` (|W1|/γ'), ``coverage`` (the ratio), ``gamma`` (γ').
     """
     from ..vehicle import autopilot as ap
-    from ..vehicle.remus_box import remus_box
+    from ..vehicle.coefficient_box import remus_box
     from ..vehicle.remus_linear import control_reversed
 
     omega = np.logspace(-3, 2, 400) if omega is None else np.asarray(omega, float)

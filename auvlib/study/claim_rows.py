@@ -6,7 +6,7 @@ import math
 
 from ..base.digits import shown
 from ..base.params import paper_values
-from ..base.verdict import below, both, status_of
+from ..base.verdicts import below, both, status_of
 from .reproduce import (
     _margin,
     _stable,

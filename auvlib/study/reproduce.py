@@ -9,7 +9,7 @@ The report is built in two steps, so that every verdict is a function of numbers
    states a conclusion are chosen from those numbers, the paper's value and the
    tolerance kept with it in ``data/paper_values.json`` or ``data/claims.json`` (each
    with its reason). A yes/no within the round-off margin of its threshold is
-   *undecided* (:mod:`auvlib.base.verdict`), never guessed.
+   *undecided* (:mod:`auvlib.base.verdicts`), never guessed.
 
 The tests feed step 2 made-up measurements and check that each verdict and sentence
 follows them.
@@ -23,7 +23,7 @@ from functools import cache
 
 from ..base.digits import shown
 from ..base.params import _read_json, paper_values
-from ..base.verdict import below, frequency_factor, relative_difference
+from ..base.verdicts import below, frequency_factor, relative_difference
 from .study import StudyParameters
 
 # --------------------------------------------------------------------------- tolerances

@@ -14,7 +14,7 @@ Modules:
 - :mod:`auvlib.vehicle.fleet`
 - :mod:`auvlib.vehicle.hinf_autopilot`
 - :mod:`auvlib.vehicle.remus`
-- :mod:`auvlib.vehicle.remus_box`
+- :mod:`auvlib.vehicle.coefficient_box`
 - :mod:`auvlib.vehicle.remus_linear`
 - :mod:`auvlib.vehicle.specification`
 
@@ -68,7 +68,7 @@ _API = {
     "RemusParams": "remus",
     "remus_data": "remus",
     "remus_params": "remus",
-    "remus_box": "remus_box",
+    "remus_box": "coefficient_box",
     "control_reversed": "remus_linear",
     "depth_hold_trim": "remus_linear",
     "depth_rate_per_fin": "remus_linear",

@@ -29,12 +29,12 @@ from .specification import (
 
 
 def box_vehicles(speed: float, which: str = "vertices") -> list:
-    """The REMUS 100 vehicles of the coefficient box (:mod:`auvlib.vehicle.remus_box`) at scheduled ``speed``.
+    """The REMUS 100 vehicles of the coefficient box (:mod:`auvlib.vehicle.coefficient_box`) at scheduled ``speed``.
 
     ``which``: ``"vertices"`` (the 512 corners) or ``"controllable"`` (the corners whose fin
     still dives the vehicle in steady state, :func:`auvlib.vehicle.remus.depth_rate_per_fin` > 0).
     """
-    from .remus_box import remus_box
+    from .coefficient_box import remus_box
 
     box = remus_box()
     vehicles = [box.vehicle(s, speed) for s in box.vertices()]
@@ -102,7 +102,7 @@ def box_design_vehicles(speed: float) -> list:
     the Monte Carlo's: the design is then checked on samples it was not chosen on)."""
     import itertools
 
-    from .remus_box import remus_box
+    from .coefficient_box import remus_box
 
     box = remus_box()
     ds = autopilot_data()["study"]["box_design"]["design_set"]

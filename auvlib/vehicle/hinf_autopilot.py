@@ -248,7 +248,7 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1, box: bool = False) 
     1. rate damper δ_cmd = u + kq q (pitch rate is measured; the Munk moment makes the nominal
        hull statically unstable): kq = ``study.rate_gain_kq0``/U, tuned on Prestero's vehicle;
        with ``box=True`` (the ``"robust"`` autopilot) kq = c/U with c chosen over the
-       coefficient box (:mod:`auvlib.vehicle.remus_box`, :func:`_box_design`): a multi-model choice,
+       coefficient box (:mod:`auvlib.vehicle.coefficient_box`, :func:`_box_design`): a multi-model choice,
        the box's controllable corners as design models;
     2. inner H∞ pitch loop u = Ki(s)(θ_ref − θ) on servo lag × damped vehicle, weights
        ``study.inner`` scaled with U (bandwidth ∝ U like the instability); its integral

@@ -6,7 +6,7 @@ import math
 
 from ..base.digits import shown
 from ..base.params import paper_values
-from ..base.verdict import Status, below, both, relative_difference, status_of
+from ..base.verdicts import Status, below, both, relative_difference, status_of
 from .claim_rows import claim_rows
 from .reproduce import (
     ROW_ORDER,
@@ -341,7 +341,7 @@ def reproduction_table(study: StudyParameters, include_mixed: bool = True, inclu
     -------
     pandas.DataFrame
         One row per number reported in Section 6; ``status`` is a
-        :class:`auvlib.base.verdict.Status` (a string) decided from the numbers.
+        :class:`auvlib.base.verdicts.Status` (a string) decided from the numbers.
     """
     import pandas as pd
 

@@ -122,7 +122,7 @@ def both(*answers: bool | None) -> bool | None:
     Parameters
     ----------
     *answers : bool or None
-        Answers of :func:`~auvlib.base.verdict.below` (None: undecided).
+        Answers of :func:`~auvlib.base.verdicts.below` (None: undecided).
 
     Returns
     -------
@@ -259,7 +259,7 @@ def verdict(value: float, limit: float, band: float) -> str:
 
     Examples
     --------
-    >>> from auvlib.base.verdict import verdict
+    >>> from auvlib.base.verdicts import verdict
     >>> verdict(38.0, 40.0, 0.01), verdict(40.2, 40.0, 0.01), verdict(41.0, 40.0, 0.01)
     ('✔', 'undecided', '✘')
     """
