@@ -29,7 +29,7 @@ array([1.  , 0.82, 0.69, 0.  ])
 '4.154'
 """
 
-from importlib import import_module
+from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
@@ -78,16 +78,4 @@ _API = {
     "verdict": "verdicts",
 }
 
-__all__ = sorted(_API)
-
-
-def __getattr__(name):
-    if name not in _API:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__, __all__ = exports(__name__, _API)

@@ -39,7 +39,7 @@ exact plant, and its sensitivity peak (Figs 6–7):
 1.66
 """
 
-from importlib import import_module
+from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
@@ -115,16 +115,4 @@ _API = {
     "validate_weights": "weights",
 }
 
-__all__ = sorted(_API)
-
-
-def __getattr__(name):
-    if name not in _API:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__, __all__ = exports(__name__, _API)

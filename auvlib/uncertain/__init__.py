@@ -17,7 +17,7 @@ Every name below is importable from the package (``from auvlib.uncertain import 
 a name is loaded from its module on first use, so importing the package costs nothing.
 """
 
-from importlib import import_module
+from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
@@ -59,16 +59,4 @@ _API = {
     "vertex_factors": "uncertainty",
 }
 
-__all__ = sorted(_API)
-
-
-def __getattr__(name):
-    if name not in _API:
-        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
-    value = getattr(import_module(f"{__name__}.{_API[name]}"), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted(set(globals()) | set(__all__))
+__getattr__, __dir__, __all__ = exports(__name__, _API)
