@@ -2,7 +2,8 @@
 
 Rational expressions and weights, the mixed-sensitivity generalised plant, H∞ / H2
 synthesis with the γ search, LMI mixed H2/H∞ synthesis, norms, loop functions,
-independent verification, step and frequency analysis, loop simulation.
+independent verification, step and frequency analysis (the step metrics that every batch
+of the study shares), loop simulation.
 
 Modules:
 
@@ -14,6 +15,7 @@ Modules:
 - :mod:`auvlib.control.norms`
 - :mod:`auvlib.control.plant`
 - :mod:`auvlib.control.simulate`
+- :mod:`auvlib.control.step`
 - :mod:`auvlib.control.synthesis`
 - :mod:`auvlib.control.theory`
 - :mod:`auvlib.control.verify`
@@ -63,6 +65,15 @@ _API = {
     "regularise": "plant",
     "relative_degree": "plant",
     "simulate_loop": "simulate",
+    "NONFINITE": "step",
+    "SETTLING_BAND": "step",
+    "finite_responses": "step",
+    "overshoot": "step",
+    "peak_magnitude": "step",
+    "rise_time": "step",
+    "settling_time": "step",
+    "steady_error": "step",
+    "step_response_metrics": "step",
     "DEFAULT_BACKOFF": "synthesis",
     "Design": "synthesis",
     "InfeasibleError": "synthesis",

@@ -15,6 +15,7 @@ import scipy.linalg as la
 from ..base.model import depth_plane_ss
 from .loops import loop_functions
 from .norms import freqresp_matrix, hinf_norm
+from .step import SETTLING_BAND, peak_magnitude, step_response_metrics
 
 
 def sensitivity_peak(G, K):
@@ -71,23 +72,40 @@ class StepMetrics:
         return asdict(self)
 
 
-def step_metrics(t, y, u=None, reference: float = 1.0, band: float = 0.02) -> StepMetrics:
-    """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``."""
-    t, y = np.asarray(t, float), np.asarray(y, float)
-    r = float(reference)
-    over = max(0.0, (np.max(y) - r) / abs(r) * 100.0)
-    outside = np.nonzero(np.abs(y - r) > band * abs(r))[0]
-    if outside.size == 0:
-        ts = 0.0
-    elif outside[-1] == t.size - 1:
-        ts = float("inf")
-    else:
-        ts = float(t[outside[-1] + 1])
-    i10 = np.nonzero(y >= 0.1 * r)[0]
-    i90 = np.nonzero(y >= 0.9 * r)[0]
-    tr = float(t[i90[0]] - t[i10[0]]) if i90.size and i10.size else float("nan")
-    pu = float(np.max(np.abs(u))) if u is not None else float("nan")
-    return StepMetrics(over, ts, tr, float(y[-1]), pu)
+def step_metrics(t, y, u=None, reference: float = 1.0, band: float = SETTLING_BAND) -> StepMetrics:
+    """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``.
+
+    The definitions of :func:`auvlib.control.step.step_response_metrics` (a step from rest at 0:
+    overshoot above r in percent of |r|, settling to ±``band``·|r|, 10–90 % rise time), with
+    ``nonfinite="compare"``: a NaN sample is compared as it is (it never counts as outside the band).
+
+    Parameters
+    ----------
+    t, y : array_like (T,)
+        Time grid (s) and response.
+    u : array_like (T,), optional
+        Control signal; ``peak_control`` is NaN without it.
+    reference : float
+        Final reference r (e.g. 1 m for a unit step).
+    band : float
+        Settling band, a fraction of |r|.
+
+    Returns
+    -------
+    StepMetrics
+
+    Examples
+    --------
+    >>> t = np.linspace(0.0, 10.0, 1001)
+    >>> m = step_metrics(t, 1 - np.exp(-t))
+    >>> m.overshoot, m.settling_time
+    (0.0, 3.92)
+    """
+    m = step_response_metrics(np.asarray(t, float), np.asarray(y, float), float(reference), band, "compare")
+    pu = float(peak_magnitude(u)) if u is not None else float("nan")
+    return StepMetrics(
+        float(m["overshoot"]), float(m["settling_time"]), float(m["rise_time"]), float(m["final_value"]), pu
+    )
 
 
 def closed_loop_step(

@@ -308,14 +308,15 @@ def _analyse_chunk(points, base: dict) -> list[dict]:
     for i, d in enumerate(designs):
         if d is not None and rows[i]["closed_loop_stable"]:
             groups.setdefault((d.K.nstates, rows[i]["speed"]), []).append(i)
-    from ..uncertain.montecarlo import _step_metrics
+    from ..control.step import peak_magnitude, step_response_metrics
 
     grid_w = np.logspace(-4, 4, 401)
     for (_, speed), idx in groups.items():
         ds = [designs[i] for i in idx]
         A, B, C, D, K = _closed_loops(ds, speed)
         t, Y = _steps(A, B, C, D)
-        m = _step_metrics(t, Y)
+        m = step_response_metrics(t, Y[:, 0], nonfinite="nan")
+        m["peak_u"] = peak_magnitude(Y[:, 2])
         ms, wm = _sensitivity_peaks(K, speed, grid_w)
         margin = _robust_margins(K, speed)
         for j, i in enumerate(idx):

@@ -33,7 +33,7 @@ samples.
   (``info["S_statespace_mismatch"]``).  For unstable samples ‖S‖∞ = ∞.
 
 The loop convention and step metrics follow :mod:`auvlib.control.loops` and
-:func:`auvlib.control.analysis.step_metrics` (overshoot and 2 % settling relative to
+:mod:`auvlib.control.step` (overshoot and 2 % settling relative to
 the reference, settling = ∞ if not settled within the horizon).  With the
 paper's H∞ controller the depth settles within 1 s at about 0.93 m per m
 and then creeps to 1 with the slow closed-loop pole (≈ −9e-5 rad/s), so the
@@ -60,6 +60,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.errors import ParameterError
+from ..control.step import SETTLING_BAND, peak_magnitude, step_response_metrics
 from .loop_batch import (
     ClosedLoopBatch,
     batch_poles,
@@ -244,57 +245,19 @@ def step_outputs(
     return t, Y
 
 
-def _last_true(mask):
-    """Index of the last True in each row (−1 if none)."""
-    T = mask.shape[1]
-    rev = mask[:, ::-1]
-    k = np.argmax(rev, axis=1)
-    return np.where(rev[np.arange(mask.shape[0]), k], T - 1 - k, -1)
+def _step_metrics(t, Y, reference=1.0, band=SETTLING_BAND):
+    """Step metrics of :func:`auvlib.control.step.step_response_metrics` for all rows of ``Y`` (N, 3, T).
 
-
-def _step_metrics(t, Y, reference=1.0, band=0.02):
-    """Step metrics of :func:`auvlib.control.analysis.step_metrics`, for all rows at once.
-
-    Also the settling time to ±2 % of the value at the end of the horizon
-    (``settling_time_final``), ``peak_z`` and ``peak_theta``.
+    A row whose depth is not finite (an unstable sample that overflowed) has NaN settling
+    times (``nonfinite="nan"``).  Also the settling time to ±``band`` of the value at the end
+    of the horizon (``settling_time_final``), ``peak_z`` and the peaks of |u| and |θ|.
     """
-    z, th, u = Y[:, 0], Y[:, 1], Y[:, 2]
-    N, T = z.shape
-    r = float(reference)
-    with np.errstate(invalid="ignore", over="ignore"):
-        peak_z = np.max(z, axis=1)
-        finite = np.isfinite(peak_z) & np.isfinite(np.min(z, axis=1))
-        over = np.maximum(0.0, (peak_z - r) / abs(r) * 100.0)
-        zf = z[:, -1].copy()
-        tmp = np.empty_like(z)
-
-        def settle(target):
-            np.subtract(z, target[:, None], out=tmp)
-            np.abs(tmp, out=tmp)
-            last = _last_true(tmp > (band * np.abs(target))[:, None])
-            ts = np.where(last < 0, 0.0, t[np.clip(last + 1, 0, T - 1)])
-            ts = np.where(last == T - 1, np.inf, ts)
-            return np.where(finite, ts, np.nan)
-
-        ts = settle(np.full(N, r))
-        ts_final = settle(zf)
-        a10 = z >= 0.1 * r
-        i10 = np.argmax(a10, axis=1)
-        a90 = z >= 0.9 * r
-        i90 = np.argmax(a90, axis=1)
-        ok = a10[np.arange(N), i10] & a90[np.arange(N), i90]
-        tr = np.where(ok, t[i90] - t[i10], np.nan)
-        peak_u = np.maximum(np.max(u, axis=1), -np.min(u, axis=1))
-        peak_th = np.maximum(np.max(th, axis=1), -np.min(th, axis=1))
+    m = step_response_metrics(t, Y[:, 0], reference, band, nonfinite="nan", final=True)
     return {
-        "peak_z": peak_z,
-        "overshoot": over,
-        "settling_time": ts,
-        "settling_time_final": ts_final,
-        "rise_time": tr,
-        "final_value": zf,
-        "peak_u": peak_u,
-        "peak_theta": peak_th,
+        "peak_z": m["peak"],
+        **{k: m[k] for k in ("overshoot", "settling_time", "settling_time_final", "rise_time", "final_value")},
+        "peak_u": peak_magnitude(Y[:, 2]),
+        "peak_theta": peak_magnitude(Y[:, 1]),
     }
 
 

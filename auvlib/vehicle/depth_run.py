@@ -9,6 +9,7 @@ import numpy as np
 
 from ..base.errors import ParameterError
 from ..base.validate import _finite_float, _show
+from ..control.step import overshoot, peak_magnitude, settling_time, steady_error
 from .remus import (
     _HARD_OVER_CACHE,
     _MAX_DURATION,
@@ -370,9 +371,15 @@ def step_metrics(res: DepthRun) -> dict:
         ``steady_state_error`` (mean of reference − depth over the last 10 % of the
         run, m), ``diverged``.  With ``step == 0`` the step-relative entries
         (overshoot, settling, bound) are ``None``.
+
+    Notes
+    -----
+    Overshoot, settling time and steady error are those of :mod:`auvlib.control.step`, relative
+    to the depth change ``step`` (the reference is an absolute depth) and in its direction, with
+    ``nonfinite="compare"``; :mod:`auvlib.vehicle.fleet_kernel` accumulates the same definitions
+    on the fly and is tested against this function.
     """
     t, z, r = res.t, res.depth, res.reference
-    e = r - z
     n = len(t)
     dt = res.dt if n < 2 else float(t[1] - t[0])
     lim = res.fin_limit
@@ -381,22 +388,20 @@ def step_metrics(res: DepthRun) -> dict:
         "max_fin_deg": float(np.degrees(fin.max())),
         "time_at_fin_limit_s": float(np.count_nonzero(fin >= lim * (1 - 1e-3)) * dt),
         "max_fin_rate_deg_s": float(np.degrees(np.abs(np.diff(res.fin)).max() / dt)) if n > 1 else 0.0,
-        "max_pitch_deg": float(np.degrees(np.abs(res.pitch).max())),
-        "depth_error_at_end": float(e[-1]),
-        "steady_state_error": float(e[-max(1, n // 10) :].mean()),
+        "max_pitch_deg": float(np.degrees(peak_magnitude(res.pitch))),
+        "depth_error_at_end": float(r[-1] - z[-1]),
+        "steady_state_error": float(steady_error(z, r)),
         "diverged": bool(res.diverged),
     }
     if res.step == 0:
         out.update(overshoot=None, settling_time=None, settling_lower_bound=None)
         return out
+    # relative to the depth change, not to the reference (an absolute depth), in its direction
     s = abs(res.step)
     sgn = math.copysign(1.0, res.step)
-    out["overshoot"] = float(max(0.0, (sgn * (z - r)).max() / s))
-    outside = np.nonzero(np.abs(e) > SETTLING_BAND * s)[0]
-    if res.diverged or (outside.size and outside[-1] == n - 1):
-        out["settling_time"] = math.inf
-    else:
-        out["settling_time"] = 0.0 if outside.size == 0 else float(t[outside[-1] + 1])
+    out["overshoot"] = float(overshoot(z, r, s, sgn, nonfinite="compare"))
+    ts = float(settling_time(t, z, r, SETTLING_BAND * s, nonfinite="compare"))
+    out["settling_time"] = math.inf if res.diverged else ts  # a diverged run never settles
     veh = res.vehicle if res.vehicle is not None else Remus100(speed=res.speed)
     out["settling_lower_bound"] = hard_over_bound(veh, res.step, dt=dt)
     return out

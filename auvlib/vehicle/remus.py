@@ -51,6 +51,7 @@ from functools import cache
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
 from ..base.validate import _finite_float, _show, check_speed
+from ..control.step import SETTLING_BAND as _STEP_BAND
 
 __all__ = [
     "FACTOR_KEYS",
@@ -67,8 +68,9 @@ __all__ = [
 #: linear pitch damping M_uq.
 FACTOR_KEYS = ("Mdelta", "Mqdot", "Mtheta", "Mq")
 
-#: Band around the new depth for settling and for the hard-over bound (fraction of the step).
-SETTLING_BAND = 0.02
+#: Band around the new depth for settling and for the hard-over bound (fraction of the step):
+#: the band of every step response (:data:`auvlib.control.step.SETTLING_BAND`).
+SETTLING_BAND = _STEP_BAND
 
 #: Largest |θ| (rad) before a run is declared diverged: beyond 90° the depth-plane model
 #: (pitch as an Euler angle, attached cross-flow) no longer describes the vehicle.
