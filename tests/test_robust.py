@@ -226,3 +226,26 @@ def test_robust_report_unstable_controller(K):
     assert rep["stable_fraction"] == 0.0
     assert math.isinf(rep["worst_sensitivity_peak"])
     assert rep["robust_stability_margin"] == 0.0
+
+
+def test_batched_zero_exclusion_is_the_one_by_one_margin(K):
+    """zero_exclusion_margins (a sweep's designs at once) against zero_exclusion_margin one by one."""
+    from auvlib.uncertain.margins import zero_exclusion_margin, zero_exclusion_margins
+
+    Ks = [K, 0.7 * K, 1.4 * K]
+    one = [zero_exclusion_margin(k) for k in Ks]
+    brent = zero_exclusion_margins(Ks, method="brent")
+    golden = zero_exclusion_margins(Ks)
+    for i, o in enumerate(one):
+        # the same search, with K(jω) from a solve per frequency instead of the Hessenberg form: equal
+        # to the conditioning of K(jω) below 1 rad/s (1e-6, test_controller_model_frequency_response)
+        assert brent["scale"][i] == pytest.approx(o["scale"], rel=1e-6)
+        assert brent["frequency"][i] == pytest.approx(o["frequency"], rel=1e-3)
+        # 40 golden-section steps instead of Brent's method: the same dip
+        assert golden["scale"][i] == pytest.approx(o["scale"], rel=1e-6)
+        for m in (brent, golden):
+            assert np.max(np.abs(m["delta"][i])) == pytest.approx(m["scale"][i], rel=1e-12)
+        # each controller's margin does not depend on the others in the batch
+        alone = zero_exclusion_margins([Ks[i]])
+        assert alone["scale"][0] == pytest.approx(golden["scale"][i], rel=1e-12)
+        assert alone["frequency"][0] == pytest.approx(golden["frequency"][i], rel=1e-12)

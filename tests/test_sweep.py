@@ -92,6 +92,33 @@ def test_margin_matches_zero_exclusion(small):
     assert row["robust_margin"] == pytest.approx(exact, rel=1e-6)
 
 
+def test_sweep_analysis_is_the_library_analysis(small):
+    """The margin and step metrics of a sweep row are those of the margins and step modules (to 1e-12)."""
+    from auvlib.base.params import default_weight_expressions
+    from auvlib.control.step import peak_magnitude, step_response_metrics
+    from auvlib.study.sweep import SweepPoint, _closed_loops, _design, _steps
+    from auvlib.uncertain.loop_batch import ControllerStack
+    from auvlib.uncertain.margins import zero_exclusion_margins
+
+    designs = []
+    for _, row in small.iterrows():
+        _, d = _design(
+            SweepPoint(row["W1_scale"], row["W2"], row["W3_scale"], row["speed"]), default_weight_expressions()
+        )
+        designs.append(d)
+    m = zero_exclusion_margins(ControllerStack.of([d.K for d in designs]), speed=small["speed"].iloc[0])
+    # batched, the margins are those of each design alone (the sweep batches designs of one order)
+    for i, d in enumerate(designs):
+        alone = zero_exclusion_margins([d.K], speed=small["speed"].iloc[i])
+        assert small["robust_margin"].iloc[i] == pytest.approx(m["scale"][i], rel=1e-12)
+        assert alone["scale"][0] == pytest.approx(m["scale"][i], rel=1e-12)
+        t, Y = _steps(*_closed_loops([d], small["speed"].iloc[i])[:4])
+        step = step_response_metrics(t, Y[0, 0])
+        assert small["overshoot"].iloc[i] == pytest.approx(step["overshoot"], rel=1e-12)
+        assert small["settling_time"].iloc[i] == step["settling_time"]
+        assert small["peak_fin_deg"].iloc[i] == pytest.approx(np.degrees(peak_magnitude(Y[0, 2])), rel=1e-12)
+
+
 def test_failures_are_rows(capsys):
     """A request no controller can meet is a row with its error, never a stopped sweep.
 

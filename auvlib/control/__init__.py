@@ -2,8 +2,8 @@
 
 Rational expressions and weights, the mixed-sensitivity generalised plant, H∞ / H2
 synthesis with the γ search, LMI mixed H2/H∞ synthesis, norms, loop functions,
-independent verification, step and frequency analysis (the step metrics that every batch
-of the study shares), loop simulation.
+independent verification, step and frequency analysis (the step metrics and the peak search
+that every batch of the study shares), loop simulation.
 
 Modules:
 
@@ -13,6 +13,7 @@ Modules:
 - :mod:`auvlib.control.loops`
 - :mod:`auvlib.control.mixed`
 - :mod:`auvlib.control.norms`
+- :mod:`auvlib.control.peak`
 - :mod:`auvlib.control.plant`
 - :mod:`auvlib.control.simulate`
 - :mod:`auvlib.control.step`
@@ -60,6 +61,8 @@ _API = {
     "hinf_norm": "norms",
     "hinf_norm_sweep": "norms",
     "sigma_max": "norms",
+    "METHODS": "peak",
+    "maximise": "peak",
     "DEFAULT_SHIFT": "plant",
     "mixed_sensitivity_plant": "plant",
     "regularise": "plant",

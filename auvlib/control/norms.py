@@ -178,20 +178,21 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
 
 
 def _refine(sys, lb, wpk):
-    """Polish the peak locally: near a flat or tangent peak the Hamiltonian test can stop early."""
+    """Polish the peak locally: near a flat or tangent peak the Hamiltonian test can stop early.
+
+    σ_max is maximised within ±0.05 in log ω of ``wpk`` (:func:`auvlib.control.peak.maximise`, Brent on
+    log ω itself: see its ``normalise``).
+    """
     if not np.isfinite(wpk):
         return float(lb), wpk
-    from scipy.optimize import minimize_scalar
+    from .peak import maximise
 
     x0 = np.log(max(wpk, 1e-12))
-    r = minimize_scalar(
-        lambda x: -_sigma_max(sys, [np.exp(x)])[0],
-        bounds=(x0 - 0.05, x0 + 0.05),
-        method="bounded",
-        options={"xatol": 1e-10},
+    x, s = maximise(
+        lambda x: _sigma_max(sys, [np.exp(x)])[0], x0 - 0.05, x0 + 0.05, log=False, xatol=1e-10, normalise=False
     )
-    if -r.fun > lb:
-        return float(-r.fun), float(np.exp(r.x))
+    if s > lb:
+        return float(s), float(np.exp(x))
     return float(lb), wpk
 
 

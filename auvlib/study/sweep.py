@@ -9,7 +9,7 @@ for every grid point, the mixed-sensitivity design of Section 5 with W1 scaled b
 * the unit depth step over 30 s (exact zero-order-hold recursion of all loops at once);
 * ‖S‖∞ (batched frequency response, vectorised golden-section refinement);
 * the exact robust-stability margin over the uncertainty box of Section 6 by zero
-  exclusion (:func:`auvlib.uncertain.robust.zero_exclusion_margin`, here for all designs at once).
+  exclusion (:func:`auvlib.uncertain.margins.zero_exclusion_margins`, all designs at once).
 
 A chunk is one task: local processes by default, or a Dask cluster (``scheduler``). A
 design that cannot be made or verified is a row with its ``error``; it never stops a sweep.
@@ -146,8 +146,9 @@ def _design(point: SweepPoint, base: dict):
 
 
 def _closed_loops(designs, speed: float):
-    """Stacked exact closed loops r → (z, θ, u) of designs with controllers of one order."""
+    """Stacked exact closed loops r → (z, θ, u) of designs with controllers of one order, and the controllers."""
     from ..base.model import depth_plane_ss
+    from ..uncertain.loop_batch import ControllerStack
 
     G = depth_plane_ss(speed=speed)
     Ag, Bg, Cg = (np.asarray(M, float) for M in (G.A, G.B, G.C))
@@ -170,7 +171,7 @@ def _closed_loops(designs, speed: float):
     C[:, 2, ng:] = Ck[:, 0]
     D = np.zeros((N, 3, 1))
     D[:, 2] = Dk[:, 0]
-    return A, B, C, D, (Ak, Bk, Ck, Dk)
+    return A, B, C, D, ControllerStack(Ak, Bk, Ck, Dk)
 
 
 def _steps(A, B, C, D, t_final: float = 30.0, dt: float = 0.01):
@@ -194,22 +195,6 @@ def _steps(A, B, C, D, t_final: float = 30.0, dt: float = 0.01):
     return t, Y
 
 
-def _controller_response(Ak, Bk, Ck, Dk, w):
-    """K_i(jω) for every design i at the common frequencies ``w`` (F,): (N, F) complex."""
-    n = Ak.shape[1]
-    s = 1j * np.asarray(w, float)
-    M = s[None, :, None, None] * np.eye(n) - Ak[:, None]  # (N, F, n, n)
-    X = np.linalg.solve(M, np.broadcast_to(Bk[:, None], M.shape[:2] + (n, 1)))
-    return (Ck[:, None] @ X)[..., 0, 0] + Dk[:, None, 0, 0]
-
-
-def _controller_at(Ak, Bk, Ck, Dk, w):
-    """K_i(jω_i), one frequency per design (N,): (N,) complex."""
-    n = Ak.shape[1]
-    M = (1j * np.asarray(w, float))[:, None, None] * np.eye(n) - Ak
-    return (Ck @ np.linalg.solve(M, Bk))[:, 0, 0] + Dk[:, 0, 0]
-
-
 def _plant_response(speed: float, w):
     """G(jω) of the depth plant (eq. 9–11) at any array of frequencies."""
     from ..base.model import depth_plant
@@ -221,63 +206,23 @@ def _plant_response(speed: float, w):
 
 
 def _sensitivity_peaks(K, speed: float, grid_w):
-    """‖S‖∞ and its frequency for all designs: grid maximum, then a golden-section refinement."""
-    from ..uncertain.peaks import _golden_max
+    """‖S‖∞ and its frequency for all designs: grid maximum, then a golden-section refinement.
 
-    Ak, Bk, Ck, Dk = K
-    S = np.abs(1.0 / (1.0 + _plant_response(speed, grid_w)[None] * _controller_response(Ak, Bk, Ck, Dk, grid_w)))
-    k = np.argmax(S, axis=1)
-    F, idx = grid_w.size, np.arange(Ak.shape[0])
-    lo = np.log(grid_w[np.clip(k - 1, 0, F - 1)])
-    hi = np.log(grid_w[np.clip(k + 1, 0, F - 1)])
-
-    def fun(x):
-        w = np.exp(x)
-        return np.abs(1.0 / (1.0 + _plant_response(speed, w) * _controller_at(Ak, Bk, Ck, Dk, w)))
-
-    x, peak = _golden_max(fun, lo, hi, iters=24)
-    refined = peak >= S[idx, k]
-    return np.where(refined, peak, S[idx, k]), np.where(refined, np.exp(x), grid_w[k])
-
-
-def _robust_margins(K, speed: float, n_minima: int = 3):
-    """Exact real stability margin (zero exclusion) of every design.
-
-    As :func:`auvlib.uncertain.robust.zero_exclusion_margin`, for all designs at once: α(ω) on the μ
-    grid, its ``n_minima`` smallest local minima per design refined together by golden
-    section in log ω (the dips of α(ω) are narrower than the grid), and the inertia limit.
+    ``K`` is the :class:`~auvlib.uncertain.loop_batch.ControllerStack` of the designs.
     """
-    from ..uncertain.margins import _affine_terms_batch, _min_inf_norm
-    from ..uncertain.mu import mu_grid
-    from ..uncertain.peaks import _golden_max
-    from ..uncertain.uncertainty import plant_lft
+    from ..control.peak import maximise
 
-    Ak, Bk, Ck, Dk = K
-    w = mu_grid()
-    N, F = Ak.shape[0], w.size
-    q0, Q = _affine_terms_batch(_controller_response(Ak, Bk, Ck, Dk, w), speed, w)
-    alpha = _min_inf_norm(q0.reshape(-1), Q.reshape(-1, 3))[0].reshape(N, F)
-    best = alpha.min(axis=1)
-    left = np.concatenate([np.full((N, 1), np.inf), alpha[:, :-1]], axis=1)
-    right = np.concatenate([alpha[:, 1:], np.full((N, 1), np.inf)], axis=1)
-    minima = np.where(np.isfinite(alpha) & (alpha <= left) & (alpha <= right), alpha, np.inf)
-    ks = np.argsort(minima, axis=1, kind="stable")[:, :n_minima]
-    rows = np.repeat(np.arange(N), ks.shape[1])
-    ks = ks.reshape(-1)
-    keep = np.isfinite(minima[rows, ks]) & (w[np.clip(ks - 1, 0, F - 1)] > 0)
-    rows, ks = rows[keep], ks[keep]
-    if rows.size:
-        lo, hi = np.log(w[ks - 1]), np.log(w[np.clip(ks + 1, 0, F - 1)])
+    S = np.abs(1.0 / (1.0 + _plant_response(speed, grid_w)[None] * K.freqresp(grid_w)))
+    k = np.argmax(S, axis=1)
+    F, idx = grid_w.size, np.arange(K.size)
+    lo, hi = grid_w[np.clip(k - 1, 0, F - 1)], grid_w[np.clip(k + 1, 0, F - 1)]
 
-        def neg_alpha(x):
-            wx = np.exp(x)
-            Kj = _controller_at(Ak[rows], Bk[rows], Ck[rows], Dk[rows], wx)
-            qq0, QQ = _affine_terms_batch(Kj, speed, wx)
-            return -_min_inf_norm(qq0, QQ)[0]
+    def fun(w):
+        return np.abs(1.0 / (1.0 + _plant_response(speed, w) * K.at(idx, w)))
 
-        _, val = _golden_max(neg_alpha, lo, hi, iters=40)
-        np.minimum.at(best, rows, -val)
-    return np.minimum(best, 1.0 / plant_lft(speed).c)
+    w, peak = maximise(fun, lo, hi, method="golden", log=True, iters=24)
+    refined = peak >= S[idx, k]
+    return np.where(refined, peak, S[idx, k]), np.where(refined, w, grid_w[k])
 
 
 def analyse_chunk(points, base: dict) -> list[dict]:
@@ -309,6 +254,7 @@ def _analyse_chunk(points, base: dict) -> list[dict]:
         if d is not None and rows[i]["closed_loop_stable"]:
             groups.setdefault((d.K.nstates, rows[i]["speed"]), []).append(i)
     from ..control.step import peak_magnitude, step_response_metrics
+    from ..uncertain.margins import zero_exclusion_margins
 
     grid_w = np.logspace(-4, 4, 401)
     for (_, speed), idx in groups.items():
@@ -318,7 +264,7 @@ def _analyse_chunk(points, base: dict) -> list[dict]:
         m = step_response_metrics(t, Y[:, 0], nonfinite="nan")
         m["peak_u"] = peak_magnitude(Y[:, 2])
         ms, wm = _sensitivity_peaks(K, speed, grid_w)
-        margin = _robust_margins(K, speed)
+        margin = zero_exclusion_margins(K, speed, method="golden")["scale"]
         for j, i in enumerate(idx):
             rows[i].update(
                 overshoot=float(m["overshoot"][j]),

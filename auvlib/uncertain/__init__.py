@@ -23,6 +23,7 @@ from importlib import import_module
 _API = {
     "ClosedLoopBatch": "loop_batch",
     "ControllerModel": "loop_batch",
+    "ControllerStack": "loop_batch",
     "batch_poles": "loop_batch",
     "closed_loop_batch": "loop_batch",
     "prepare_controller": "loop_batch",
@@ -32,6 +33,7 @@ _API = {
     "unstable_certificate": "margins",
     "vertex_destabilising_scale": "margins",
     "zero_exclusion_margin": "margins",
+    "zero_exclusion_margins": "margins",
     "MonteCarloResult": "montecarlo",
     "batched_expm": "montecarlo",
     "default_workers": "montecarlo",

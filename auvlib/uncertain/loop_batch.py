@@ -19,6 +19,7 @@ from .uncertainty import (
 __all__ = [
     "ClosedLoopBatch",
     "ControllerModel",
+    "ControllerStack",
     "batch_poles",
     "closed_loop_batch",
     "prepare_controller",
@@ -131,6 +132,60 @@ def prepare_controller(K) -> ControllerModel:
         A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
         H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
     return ControllerModel(A.copy(), B[:, 0].copy(), C[0].copy(), float(D[0, 0]), H, Bh, Ch)
+
+
+@dataclass(frozen=True)
+class ControllerStack:
+    """N SISO controllers of one order, their realisations stacked, for batched frequency responses.
+
+    Unlike :class:`ControllerModel` (one controller, many frequencies), each controller may be
+    evaluated at its own frequency (:meth:`at`), as a refinement per controller needs.
+
+    Attributes
+    ----------
+    A, B, C, D : numpy.ndarray
+        (N, n, n), (N, n, 1), (N, 1, n), (N, 1, 1).
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+
+    @classmethod
+    def of(cls, controllers) -> ControllerStack:
+        """Stack controllers (StateSpace, TransferFunction or Design) of one order.
+
+        Raises
+        ------
+        ParameterError
+            For controllers of different orders, or none.
+        """
+        Ks = [_as_ss(K) for K in controllers]
+        if not Ks or len({K.nstates for K in Ks}) != 1:
+            raise ParameterError("controllers: need one or more controllers, all of one order")
+        return cls(*(np.stack([np.asarray(getattr(K, m), float) for K in Ks]) for m in "ABCD"))
+
+    @property
+    def size(self) -> int:
+        """Number of controllers N."""
+        return self.A.shape[0]
+
+    def freqresp(self, omega) -> np.ndarray:
+        """K_i(jω) of every controller i at the common frequencies ``omega`` (F,): (N, F) complex."""
+        n = self.A.shape[1]
+        s = 1j * np.asarray(omega, float)
+        M = s[None, :, None, None] * np.eye(n) - self.A[:, None]  # (N, F, n, n)
+        X = np.linalg.solve(M, np.broadcast_to(self.B[:, None], M.shape[:2] + (n, 1)))
+        return (self.C[:, None] @ X)[..., 0, 0] + self.D[:, None, 0, 0]
+
+    def at(self, rows, omega) -> np.ndarray:
+        """K_i(jω_i) for the controllers ``rows`` (M,), one frequency each (M,): (M,) complex."""
+        rows = np.asarray(rows)
+        A, B, C, D = self.A[rows], self.B[rows], self.C[rows], self.D[rows]
+        n = A.shape[1]
+        M = (1j * np.asarray(omega, float))[:, None, None] * np.eye(n) - A
+        return (C @ np.linalg.solve(M, B))[:, 0, 0] + D[:, 0, 0]
 
 
 @dataclass(frozen=True)

@@ -6,11 +6,12 @@ import math
 
 import numpy as np
 
+from ..base.errors import ParameterError
 from ..base.model import check_speed
 from ..base.params import design_speed
-from .loop_batch import ControllerModel, _controller, batch_poles, closed_loop_batch
+from ..control.peak import METHODS, maximise
+from .loop_batch import ControllerModel, ControllerStack, _controller, batch_poles, closed_loop_batch
 from .mu import (
-    _bounded_max,
     mu_analysis,
     mu_grid,
 )
@@ -28,6 +29,7 @@ __all__ = [
     "unstable_certificate",
     "vertex_destabilising_scale",
     "zero_exclusion_margin",
+    "zero_exclusion_margins",
 ]
 
 
@@ -106,6 +108,156 @@ def _min_inf_norm(q0, Q):
     return alpha, delta
 
 
+class _OneController:
+    """A :class:`ControllerModel` with the interface of :class:`ControllerStack` (N = 1)."""
+
+    size = 1
+
+    def __init__(self, Km: ControllerModel):
+        self.Km = Km
+
+    def freqresp(self, w):
+        return self.Km.freqresp(w)[None]
+
+    def at(self, rows, w):
+        return self.Km.freqresp(w)
+
+
+def _alpha(resp, U: float, w, rows=None):
+    """α(ω) and the destabilising δ: on the grid ``w`` for every controller (rows None), else at one ω per row."""
+    Kj = resp.freqresp(w) if rows is None else resp.at(rows, w)
+    q0, Q = _affine_terms_batch(Kj, U, w)
+    alpha, delta = _min_inf_norm(q0.reshape(-1), Q.reshape(-1, 3))
+    return alpha.reshape(q0.shape), delta.reshape(q0.shape + (3,))
+
+
+def _smallest_minima(alpha, n_minima: int, mask=None):
+    """The ``n_minima`` smallest finite local minima of α(ω) per row (within ``mask``): (rows, grid indices).
+
+    Row by row, in increasing α (ties: lower frequency first).
+    """
+    N = alpha.shape[0]
+    inf = np.full((N, 1), np.inf)
+    left = np.concatenate([inf, alpha[:, :-1]], axis=1)
+    right = np.concatenate([alpha[:, 1:], inf], axis=1)
+    ok = np.isfinite(alpha) & (alpha <= left) & (alpha <= right)
+    if mask is not None:
+        ok &= mask
+    minima = np.where(ok, alpha, np.inf)
+    ks = np.argsort(minima, axis=1, kind="stable")[:, : max(0, int(n_minima))]
+    rows = np.repeat(np.arange(N), ks.shape[1])
+    ks = ks.reshape(-1)
+    keep = np.isfinite(minima[rows, ks])
+    return rows[keep], ks[keep]
+
+
+def _refine_minima(resp, U: float, w, alpha, delta, rows, ks, method: str):
+    """Minimise α(ω) between the grid neighbours of each minimum (:func:`auvlib.control.peak.maximise` of −α).
+
+    ``"brent"``: one search per minimum, in log ω (linear next to ω = 0).  ``"golden"``: all at
+    once, in log ω, so a minimum next to ω = 0 keeps its grid value.  A refinement is kept only
+    where it is lower.  Returns (ω, α, δ) per minimum.
+    """
+    F = w.size
+    lo, hi = w[np.maximum(ks - 1, 0)], w[np.minimum(ks + 1, F - 1)]
+    best_w, best_a, best_d = w[ks].copy(), alpha[rows, ks].copy(), delta[rows, ks].copy()
+    if method == "brent":
+        for j, r in enumerate(rows):
+            row = np.array([r])
+
+            def fa(x, row=row):
+                al, de = _alpha(resp, U, np.array([x]), row)
+                return float(al[0]), de[0]
+
+            wx, _ = maximise(lambda x, fa=fa: -fa(x)[0], lo[j], hi[j], method="brent")
+            ax, dx = fa(wx)
+            if ax < best_a[j]:
+                best_w[j], best_a[j], best_d[j] = wx, ax, dx
+        return best_w, best_a, best_d
+    sel = np.nonzero(lo > 0)[0]
+    if sel.size:
+        rr = rows[sel]
+        wx, val = maximise(lambda x: -_alpha(resp, U, x, rr)[0], lo[sel], hi[sel], method="golden", log=True, iters=40)
+        lower = -val < best_a[sel]
+        j = sel[lower]
+        if j.size:
+            best_w[j], best_a[j] = wx[lower], -val[lower]
+            best_d[j] = _alpha(resp, U, wx[lower], rows[j])[1]
+    return best_w, best_a, best_d
+
+
+def _lowest_per_row(N: int, rows, w_c, a_c, d_c):
+    """The candidate of smallest α of each row (the first of equals); (nan, inf, nan) for a row without one."""
+    scale, freq, delta = np.full(N, np.inf), np.full(N, np.nan), np.full((N, 3), np.nan)
+    if rows.size:
+        order = np.lexsort((np.arange(rows.size), a_c, rows))
+        first = order[np.concatenate([[True], rows[order][1:] != rows[order][:-1]])]
+        scale[rows[first]], freq[rows[first]], delta[rows[first]] = a_c[first], w_c[first], d_c[first]
+    return scale, freq, delta
+
+
+def _zero_exclusion(resp, U: float, w, n_minima: int, method: str, slow: bool) -> dict:
+    """Zero exclusion for every controller of ``resp`` (the computation of :func:`zero_exclusion_margin`)."""
+    if method not in METHODS:
+        raise ParameterError(f"method: must be one of {METHODS}, got {method!r}")
+    alpha, delta = _alpha(resp, U, w)
+    N = alpha.shape[0]
+
+    def lowest(mask):
+        rows, ks = _smallest_minima(alpha, n_minima, mask)
+        return _lowest_per_row(N, rows, *_refine_minima(resp, U, w, alpha, delta, rows, ks, method))
+
+    scale, freq, dstar = lowest(None)
+    a_inf = 1.0 / plant_lft(U).c
+    inertia = a_inf < scale
+    scale, freq = np.where(inertia, a_inf, scale), np.where(inertia, np.inf, freq)
+    dstar[inertia] = [0.0, -a_inf, 0.0]
+    out = {"scale": scale, "frequency": freq, "delta": dstar, "alpha_infinity": a_inf, "alpha": alpha}
+    if slow:
+        out["slow_pole_scale"], out["slow_pole_frequency"], _ = lowest((w <= SLOW_BAND)[None])
+    return out
+
+
+def zero_exclusion_margins(K, speed=None, omega=None, n_minima: int = 3, method: str = "golden") -> dict:
+    """The exact real stability margin of :func:`zero_exclusion_margin` for N controllers at once.
+
+    Parameters
+    ----------
+    K : ControllerStack or sequence of controllers
+        Controllers of one order (StateSpace, TransferFunction or Design).
+    speed : float, optional
+        Forward speed U (m/s), default the design speed.
+    omega : array_like, optional
+        Frequency grid; default :func:`auvlib.uncertain.mu.mu_grid`.
+    n_minima : int
+        Smallest local minima of α(ω) on the grid refined per controller.
+    method : {"golden", "brent"}
+        Refinement (:func:`auvlib.control.peak.maximise`): ``"golden"`` refines all minima of all
+        controllers together, in log ω (a minimum next to ω = 0 keeps its grid value); ``"brent"``
+        one by one, as :func:`zero_exclusion_margin` does.
+
+    Returns
+    -------
+    dict
+        ``scale`` (N,) α*, ``frequency`` (N,) ω* (``inf`` for the inertia limit), ``delta`` (N, 3)
+        normalised destabilising directions, ``alpha_infinity`` (the inertia limit 1/c) and ``alpha``
+        (N, F) on the grid ``omega``.
+
+    Examples
+    --------
+    >>> from auvlib.control.synthesis import hinf_design
+    >>> K = hinf_design().K
+    >>> m = zero_exclusion_margins([K, 2 * K])
+    >>> m["scale"].shape, bool(m["scale"][0] > 1)
+    ((2,), True)
+    """
+    resp = K if isinstance(K, ControllerStack) else ControllerStack.of(K)
+    w = mu_grid() if omega is None else np.sort(np.asarray(omega, float))
+    out = _zero_exclusion(resp, _speed(speed), w, n_minima, method, slow=False)
+    out["omega"] = w
+    return out
+
+
 def zero_exclusion_margin(K, speed=None, omega=None) -> dict:
     """Exact real stability margin of the box by zero exclusion.
 
@@ -116,6 +268,11 @@ def zero_exclusion_margin(K, speed=None, omega=None) -> dict:
     poles leave through infinity.  Because δ enters q affinely this is the
     exact real μ of the rank-one LFT (1/α(ω) = μ(M(jω))), and a lower bound of
     every μ upper bound.
+
+    α(ω) is evaluated on the grid; its three smallest local minima are refined between their
+    grid neighbours by Brent's method (:func:`auvlib.control.peak.maximise` of −α; the dips
+    of α(ω) are narrower than the grid).  :func:`zero_exclusion_margins` is the same for
+    many controllers at once.
 
     Returns
     -------
@@ -131,52 +288,18 @@ def zero_exclusion_margin(K, speed=None, omega=None) -> dict:
     Km = _controller(K)
     U = _speed(speed)
     w = mu_grid() if omega is None else np.sort(np.asarray(omega, float))
-    q0, Q = _affine_terms(Km, U, w)
-    alpha, delta = _min_inf_norm(q0, Q)
-    F = w.size
-
-    def fa(x):
-        qq0, QQ = _affine_terms(Km, U, np.array([x]))
-        al, de = _min_inf_norm(qq0, QQ)
-        return float(al[0]), de[0]
-
-    def refine(k):
-        """Minimisation of α(ω) between the grid neighbours of k (:func:`_bounded_max` of −α)."""
-        best = (float(w[k]), float(alpha[k]), delta[k])
-        if not np.isfinite(alpha[k]):
-            return best
-        lo, hi = w[max(k - 1, 0)], w[min(k + 1, F - 1)]
-        wx, _ = _bounded_max(lambda x: -fa(x)[0], lo, hi)
-        ax, dx = fa(wx)
-        return (wx, ax, dx) if ax < best[1] else best
-
-    def local_minima(mask):
-        ks = [
-            k
-            for k in np.nonzero(mask & np.isfinite(alpha))[0]
-            if (k == 0 or alpha[k] <= alpha[k - 1]) and (k == F - 1 or alpha[k] <= alpha[k + 1])
-        ]
-        return sorted(ks, key=lambda k: alpha[k])[:3]
-
-    cands = [refine(k) for k in local_minima(np.ones(F, bool))] or [(math.nan, math.inf, np.full(3, np.nan))]
-    w_star, a_star, d_star = min(cands, key=lambda t: t[1])
-    slow = w <= SLOW_BAND
-    slow_c = [refine(k) for k in local_minima(slow)]
-    w_slow, a_slow, _ = min(slow_c, key=lambda t: t[1]) if slow_c else (math.nan, math.inf, None)
-    c = plant_lft(U).c
-    a_inf = 1.0 / c
-    if a_inf < a_star:
-        w_star, a_star, d_star = math.inf, a_inf, np.array([0.0, -a_inf, 0.0])
+    r = _zero_exclusion(_OneController(Km), U, w, 3, "brent", slow=True)
+    alpha, d_star = r["alpha"][0], r["delta"][0]
     box = uncertainty_box()
     return {
-        "scale": float(a_star),
-        "frequency": float(w_star),
+        "scale": float(r["scale"][0]),
+        "frequency": float(r["frequency"][0]),
         "delta": [float(x) for x in d_star],
         "factors": _fdict(box.to_factors(d_star)),
         "alpha_at_zero": float(alpha[0]) if w[0] == 0.0 else math.nan,
-        "slow_pole_scale": float(a_slow),
-        "slow_pole_frequency": float(w_slow),
-        "alpha_infinity": float(a_inf),
+        "slow_pole_scale": float(r["slow_pole_scale"][0]),
+        "slow_pole_frequency": float(r["slow_pole_frequency"][0]),
+        "alpha_infinity": float(r["alpha_infinity"]),
         "omega": w,
         "alpha": alpha,
     }

@@ -6,10 +6,10 @@ import math
 
 import control as ct
 import numpy as np
-import scipy.optimize as opt
 import slycot
 
 from ..control.norms import freqresp_matrix
+from ..control.peak import maximise
 from .loop_batch import _controller
 from .uncertainty import (
     plant_lft,
@@ -118,30 +118,12 @@ def _mu_at(M: ct.StateSpace, w: float) -> float:
     return _ab13md(freqresp_matrix(M, [w])[0], real=True)
 
 
-def _bounded_max(f, lo: float, hi: float, xatol: float = 1e-12):
-    """Maximise ``f(ω)`` on [lo, hi] by ``scipy.optimize.minimize_scalar(method="bounded")``, in log ω when lo > 0.
-
-    The search runs on t ∈ [0, 1] (ω or log ω = a + t (b − a)): Brent's stopping test has a floor of
-    √eps·|t| that would otherwise be √eps·|log ω| (up to 3e-7 in log ω at 1e-8 rad/s).  Against
-    the 40-/60-step golden section used before, on the H∞ and H2 loops: the same μ peak to 1e-10 and
-    the same zero-exclusion margins to 3e-9 (relative), with 35 % fewer evaluations of ``f``.
-
-    Returns ``(ω, f(ω))`` at the point found.
-    """
-    use_log = lo > 0
-    a, b = (math.log(lo), math.log(hi)) if use_log else (float(lo), float(hi))
-
-    def omega(t):
-        x = a + t * (b - a)
-        return math.exp(x) if use_log else x
-
-    r = opt.minimize_scalar(lambda t: -f(omega(t)), bounds=(0.0, 1.0), method="bounded", options={"xatol": xatol})
-    return omega(float(r.x)), -float(r.fun)
-
-
 def _zoom_peak(M, lo, hi):
-    """Maximisation of the real μ upper bound on [lo, hi] (rad/s) (:func:`_bounded_max`)."""
-    return _bounded_max(lambda w: _mu_at(M, w), lo, hi)
+    """Maximisation of the real μ upper bound on [lo, hi] (rad/s), in log ω when lo > 0.
+
+    Brent's method (:func:`auvlib.control.peak.maximise`; its notes say why Brent's here).
+    """
+    return maximise(lambda w: _mu_at(M, w), lo, hi, method="brent")
 
 
 def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3) -> dict:
@@ -157,7 +139,7 @@ def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3
         Added to the grid, e.g. the frequency where the exact real μ peaks
         (:func:`zero_exclusion_margin`).
     n_zoom : int
-        Number of largest local maxima of the grid refined by :func:`_bounded_max`
+        Number of largest local maxima of the grid refined by :func:`_zoom_peak`
         between their grid neighbours (real μ has cusp-like peaks that a grid
         only approaches).
 

@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..control.peak import maximise
 from .loop_batch import (
     ClosedLoopBatch,
     ControllerModel,
@@ -22,8 +23,6 @@ __all__ = [
 #: Default log sweep grid for the sensitivity peaks (rad/s): decades and points per decade.
 SWEEP_DECADES = (-6.0, 6.0)
 SWEEP_POINTS_PER_DECADE = 30
-
-_GOLD = (math.sqrt(5.0) - 1.0) / 2.0
 
 
 def _sweep_grid(decades=SWEEP_DECADES, ppd=SWEEP_POINTS_PER_DECADE):
@@ -45,36 +44,6 @@ def _loop_mags2(Kr, Ki, w, g, a1, a0):
     S2 = (dr * dr + di * di) / den
     T2 = (g * g) * (Kr * Kr + Ki * Ki) / den
     return S2, T2
-
-
-def _golden_max(fun, lo, hi, iters=32):
-    """Vectorised golden-section maximisation of ``fun`` on ``[lo, hi]`` (elementwise arrays).
-
-    Returns the best point seen and its value.
-
-    Kept instead of ``scipy.optimize.minimize_scalar(method="bounded")``, which is scalar: one
-    search per sample and loop function (2 × 500 per chunk) took 2.2 s against 15 ms for this
-    vectorised search (34 evaluations of ``fun`` on all 1000 intervals at once), 150× slower, for
-    the same peaks (to 6e-13 relative, neither method higher throughout).
-    """
-    a, b = lo.copy(), hi.copy()
-    c = b - _GOLD * (b - a)
-    d = a + _GOLD * (b - a)
-    fc, fd = fun(c), fun(d)
-    for _ in range(iters):
-        left = fc >= fd  # maximum in [a, d]: d <- c; else in [c, b]: c <- d
-        a = np.where(left, a, c)
-        b = np.where(left, d, b)
-        xnew = np.where(left, b - _GOLD * (b - a), a + _GOLD * (b - a))
-        fnew = fun(xnew)
-        c, d, fc, fd = (
-            np.where(left, xnew, d),
-            np.where(left, c, xnew),
-            np.where(left, fnew, fd),
-            np.where(left, fc, fnew),
-        )
-    better = fc >= fd
-    return np.where(better, c, d), np.where(better, fc, fd)
 
 
 def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=True):
@@ -104,7 +73,8 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
     The sweep grid is completed, per sample, by the moduli and imaginary
     parts of the closed-loop poles.  The best of these points brackets the
     peak between its grid neighbours (or ± one grid ratio around a pole
-    frequency), and a golden-section search in log ω refines it.  A peak at
+    frequency), and a golden-section search in log ω refines it, for all
+    samples at once (:func:`auvlib.control.peak.maximise`).  A peak at
     the upper end of the grid means the supremum is approached as ω → ∞.
     """
     Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
@@ -134,23 +104,21 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
         use_c = mc[idx, j] > mg[idx, k]
         lo = np.where(use_c, cand[idx, j] / ratio, w[np.maximum(k - 1, 0)])
         hi = np.where(use_c, cand[idx, j] * ratio, w[np.minimum(k + 1, F - 1)])
-        los.append(np.log(lo))
-        his.append(np.log(hi))
+        los.append(lo)
+        his.append(hi)
     # refine S (first N entries) and T (last N) together
     gg, aa1, aa0 = (np.concatenate([v, v]) for v in (g, a1, a0))
     isS = np.concatenate([np.ones(N, bool), np.zeros(N, bool)])
 
-    def fun(x):
-        ww = np.exp(x)
+    def fun(ww):
         Kw = Km.freqresp(ww)
         with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             S2, T2 = _loop_mags2(Kw.real, Kw.imag, ww, gg, aa1, aa0)
         v = np.where(isS, S2, T2)
         return np.where(np.isfinite(v), v, -np.inf)
 
-    x, f2 = _golden_max(fun, np.concatenate(los), np.concatenate(his))
+    freq, f2 = maximise(fun, np.concatenate(los), np.concatenate(his), method="golden", log=True)
     peak = np.sqrt(np.maximum(f2, 0.0))
-    freq = np.exp(x)
     out = {
         "S_peak": np.where(stable, peak[:N], np.inf),
         "S_freq": np.where(stable, freq[:N], np.nan),

@@ -1,0 +1,78 @@
+"""Tests of auvlib.control.peak.maximise: the one peak search of the sweeps (norms, μ, margins, Monte Carlo)."""
+
+import math
+
+import numpy as np
+import pytest
+import scipy.optimize as opt
+
+from auvlib.base.errors import ParameterError
+from auvlib.control import norms
+from auvlib.control.loops import loop_functions
+from auvlib.control.peak import maximise
+from auvlib.uncertain import mu, peaks
+from auvlib.uncertain.loop_batch import closed_loop_batch, prepare_controller
+from auvlib.uncertain.uncertainty import perturbed_plant, sample_factors
+
+
+@pytest.fixture(scope="module")
+def Km(hinf):
+    return prepare_controller(hinf.K)
+
+
+def test_brent_is_scipys_bounded_search(hinf):
+    """The μ, zero-exclusion and H∞-norm refinements are scipy's bounded Brent search, as they were."""
+    M = mu.closed_loop_lft(hinf.K)
+    lo, hi = 1.0, 3.0
+    a, b = math.log(lo), math.log(hi)
+    r = opt.minimize_scalar(
+        lambda t: -mu._mu_at(M, math.exp(a + t * (b - a))), bounds=(0, 1), method="bounded", options={"xatol": 1e-12}
+    )
+    assert mu._zoom_peak(M, lo, hi) == (math.exp(a + float(r.x) * (b - a)), -float(r.fun))
+    # the H∞-norm polish searches log ω itself (normalise=False)
+    S = loop_functions(hinf.plant, hinf.K).S
+    x0 = math.log(2.0)
+    r = opt.minimize_scalar(
+        lambda x: -norms.sigma_max(S, [np.exp(x)])[0],
+        bounds=(x0 - 0.05, x0 + 0.05),
+        method="bounded",
+        options={"xatol": 1e-10},
+    )
+    assert norms._refine(S, 0.0, 2.0) == (-float(r.fun), float(np.exp(r.x)))
+
+
+def test_golden_batch_is_each_interval_alone_and_agrees_with_brent(hinf, Km):
+    """The Monte Carlo peaks of a batch are those of each sample alone, and Brent's to 1e-10."""
+    f = sample_factors(6, seed=2)
+    batch = closed_loop_batch(Km, f)
+    together = peaks.sensitivity_peaks(Km, batch, check=False)
+    for i in range(len(f)):
+        alone = peaks.sensitivity_peaks(Km, batch[i : i + 1], check=False)
+        for key in ("S_peak", "S_freq", "T_peak", "T_freq"):
+            assert alone[key][0] == pytest.approx(together[key][i], rel=1e-12)
+        # the same maximum of |S| by Brent's method, on the interval around the golden-section peak
+        S = loop_functions(perturbed_plant(f[i]), hinf.K).S
+        w0 = together["S_freq"][i]
+        _, smax = maximise(lambda w, S=S: norms.sigma_max(S, [w])[0], w0 / 1.1, w0 * 1.1)
+        assert together["S_peak"][i] == pytest.approx(smax, rel=1e-10)
+
+
+def test_both_methods_find_an_analytic_peak():
+    def f(w):
+        return w / (1.0 + w * w)  # peak 1/2 at w = 1
+
+    for lo, hi in ((0.1, 10.0), (0.5, 1.5), (1e-3, 4.0)):
+        x, v = maximise(f, lo, hi)
+        assert x == pytest.approx(1.0, abs=1e-6) and v == pytest.approx(0.5, rel=1e-12)
+    xs, vs = maximise(f, np.array([0.1, 0.5, 1e-3, 0.0]), np.array([10.0, 1.5, 4.0, 3.0]), method="golden", log=None)
+    # log ω needs lo > 0: with one interval from 0 the whole batch searches ω itself
+    assert np.allclose(xs, 1.0, atol=1e-4) and np.allclose(vs, 0.5, rtol=1e-8)
+    xs, vs = maximise(f, np.array([0.1, 0.5]), np.array([10.0, 1.5]), method="golden", iters=60)
+    assert np.allclose(xs, 1.0, atol=1e-6) and np.allclose(vs, 0.5, rtol=1e-12)
+
+
+def test_bad_arguments():
+    with pytest.raises(ParameterError, match="^method: "):
+        maximise(abs, 0.0, 1.0, method="newton")
+    with pytest.raises(ParameterError, match="^lo: "):
+        maximise(abs, 0.0, 1.0, log=True)
