@@ -2,7 +2,8 @@
 
 Rational expressions and weights, the mixed-sensitivity generalised plant, H∞ / H2
 synthesis with the γ search, LMI mixed H2/H∞ synthesis, norms, loop functions,
-independent verification, step and frequency analysis, loop simulation.
+independent verification, step and frequency analysis (the step metrics and the peak search
+that every batch of the study shares), loop simulation.
 
 Modules:
 
@@ -12,8 +13,10 @@ Modules:
 - :mod:`auvlib.control.loops`
 - :mod:`auvlib.control.mixed`
 - :mod:`auvlib.control.norms`
+- :mod:`auvlib.control.peak`
 - :mod:`auvlib.control.plant`
 - :mod:`auvlib.control.simulate`
+- :mod:`auvlib.control.step`
 - :mod:`auvlib.control.synthesis`
 - :mod:`auvlib.control.theory`
 - :mod:`auvlib.control.verify`
@@ -74,11 +77,22 @@ _API = {
     "hinf_norm": "norms",
     "hinf_norm_sweep": "norms",
     "sigma_max": "norms",
+    "METHODS": "peak",
+    "maximise": "peak",
     "DEFAULT_SHIFT": "plant",
     "mixed_sensitivity_plant": "plant",
     "regularise": "plant",
     "relative_degree": "plant",
     "simulate_loop": "simulate",
+    "NONFINITE": "step",
+    "SETTLING_BAND": "step",
+    "finite_responses": "step",
+    "overshoot": "step",
+    "peak_magnitude": "step",
+    "rise_time": "step",
+    "settling_time": "step",
+    "steady_error": "step",
+    "step_response_metrics": "step",
     "DEFAULT_BACKOFF": "synthesis",
     "Design": "synthesis",
     "InfeasibleError": "synthesis",
