@@ -1,8 +1,15 @@
 """Tables of the chapter Robust performance on the vehicle (display strings, portable digits).
 
-The numbers come from :mod:`auvlib.vehicle.remus_box`, :mod:`auvlib.vehicle.remus`, :mod:`auvlib.vehicle.autopilot`
-and :mod:`auvlib.study.box_study`; digits from :mod:`auvlib.base.digits`.  A verdict is computed with
-its band (:func:`auvlib.book.vehicle_tables.verdict`), never typed.
+The numbers come from :mod:`auvlib.vehicle.remus_box`, :mod:`auvlib.vehicle.remus_linear`,
+:mod:`auvlib.vehicle.box_design`, :mod:`auvlib.vehicle.hinf_autopilot` and :mod:`auvlib.study.box_study`;
+digits from :mod:`auvlib.base.digits`. A verdict is computed with its band
+(:func:`auvlib.base.verdict.verdict`), never typed.
+
+The Monte Carlo tables and sentences (:func:`montecarlo_table`, :func:`worst_table`,
+:func:`steady_error_text`, :func:`comparison_text`, :func:`binding_text`) take the outcomes of
+:func:`auvlib.study.box_study.requirement_outcomes` or their summary
+(:func:`auvlib.study.box_study.box_summary`): shares of nonlinear runs, whose digits are not
+portable, so the chapter marks their cells as not compared.
 """
 
 from __future__ import annotations
@@ -47,7 +54,25 @@ def _nominal(p) -> str:
 
 
 def box_parameter_table():
-    """The nine parameters of ``data/remus_box.json``: range, Prestero's value and the reason."""
+    """The nine parameters of ``data/remus_box.json``: range, Prestero's value and the reason.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per parameter of :func:`auvlib.vehicle.remus_box.remus_box`, columns
+        ``Parameter`` (label), ``Range`` (factors as "0.5× – 1.2×", the Munk fraction and the
+        speed in %, :math:`z_G` in cm), ``Prestero`` (the nominal value in the same form) and
+        ``Reason`` (why the range, from the data file).
+
+    Examples
+    --------
+    >>> from auvlib.book import box_parameter_table
+    >>> table = box_parameter_table()
+    >>> table.shape
+    (9, 4)
+    >>> table.loc[0, ["Range", "Prestero"]].tolist()
+    ['0.5× – 1.2×', '1×']
+    """
     from ..vehicle.remus_box import remus_box
 
     return pd.DataFrame(
@@ -59,7 +84,36 @@ def box_parameter_table():
 
 
 def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
-    """Per scheduled speed: how many corners and random samples of the box reverse the stern plane."""
+    """Per scheduled speed: how many corners and random samples of the box reverse the stern plane.
+
+    A vehicle is reversed when its fin drives the depth the wrong way in steady state
+    (:func:`auvlib.vehicle.remus_linear.control_reversed`): no controller designed for the nominal
+    vehicle can control it, so the Monte Carlo leaves it out of the shares.
+
+    Parameters
+    ----------
+    speeds : sequence of float
+        Scheduled forward speeds U (m/s).
+    samples : int
+        Number of random samples of the box (:meth:`auvlib.vehicle.remus_box.RemusBox.samples`);
+        the 512 corners are always counted.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed: ``U (m/s)``, ``ż/δs, Prestero (m/s per rad)`` (the steady dive rate
+        per radian of fin of the nominal vehicle, :func:`auvlib.vehicle.remus_linear.depth_rate_per_fin`),
+        ``reversed corners`` and ``reversed samples`` ("k of n").
+
+    Examples
+    --------
+    >>> from auvlib.book import reversal_table
+    >>> table = reversal_table(speeds=(1.0,), samples=10)
+    >>> table.columns.tolist()
+    ['U (m/s)', 'ż/δs, Prestero (m/s per rad)', 'reversed corners', 'reversed samples']
+    >>> table.loc[0, "ż/δs, Prestero (m/s per rad)"]
+    '2.093'
+    """
     from ..vehicle.remus_box import remus_box
     from ..vehicle.remus_linear import control_reversed, depth_rate_per_fin
 
@@ -81,9 +135,39 @@ def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
 
 
 def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float | None = None):
-    """Per scheduled speed: the fin that holds the depth under the Monte Carlo's moment
-    (:func:`auvlib.vehicle.remus.depth_hold_trim`) for Prestero's vehicle, and how many corners and random
-    samples need more than the fin limit (or more than the pitch limit) for it."""
+    """Per scheduled speed: the trim that holds the depth under the Monte Carlo's moment.
+
+    For Prestero's vehicle the fin and pitch angles of the depth-hold trim
+    (:func:`auvlib.vehicle.remus_linear.depth_hold_trim`) under the constant pitch moment of the
+    Monte Carlo, and how many corners and random samples need more than the fin limit (or more
+    than the pitch limit) for it (:func:`auvlib.study.box_study.no_trim_within_limits`, decided
+    with the verdict band).
+
+    Parameters
+    ----------
+    speeds : sequence of float
+        Scheduled forward speeds U (m/s).
+    samples : int
+        Number of random samples of the box; the 512 corners are always counted.
+    moment : float, optional
+        Disturbing pitch moment :math:`M_d` (N m); default ``disturbance_N_m`` of the
+        Monte Carlo (:func:`auvlib.study.box_study.montecarlo_config`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed: ``U (m/s)``, ``Prestero: fin, pitch (°)``, ``no trim: corners`` and
+        ``no trim: samples`` ("k of n").
+
+    Examples
+    --------
+    >>> from auvlib.book import trim_table
+    >>> table = trim_table(speeds=(1.0,), samples=10)
+    >>> table.loc[0, "Prestero: fin, pitch (°)"]
+    '4.922, -1.483'
+    >>> table.loc[0, "no trim: samples"].endswith("of 10")
+    True
+    """
     from ..study.box_study import montecarlo_config, no_trim_within_limits
     from ..vehicle.remus_box import remus_box
     from ..vehicle.remus_linear import depth_hold_trim
@@ -112,9 +196,50 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
 
 
 def steady_error_text(outcomes, kind: str, near: float = 0.8) -> str:
-    """Where the steady error under the moment is missed among the controllable random samples that have
-    a trim: per speed, how many miss and how many of those need more than ``near`` of the fin limit to
-    trim (measured: nonlinear runs)."""
+    """Where an autopilot misses the steady error under the moment, as one sentence.
+
+    Among the controllable random samples that have a trim (neither reversed nor
+    "no trim under M_d"), per speed: how many miss the requirement on the steady depth error
+    under the moment (✘ or undecided) and how many of those need more than ``near`` of the fin
+    limit to trim. The counts come from nonlinear runs (measured: the chapter does not compare
+    the sentence between machines).
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        :func:`auvlib.study.box_study.requirement_outcomes`: the columns ``kind``, ``set``,
+        ``speed``, ``reversed``, ``no trim under M_d``, ``steady error under M_d`` (✔, ✘,
+        undecided or —) and ``hold fin under M_d (deg)`` are used.
+    kind : str
+        The autopilot (``"study"``, ``"robust"`` or ``"pid"``).
+    near : float
+        Fraction of the Monte Carlo's fin limit above which a trim counts as close to it.
+
+    Returns
+    -------
+    str
+        "The {kind} autopilot misses the 1 cm under the moment, … at U m/s k of n, j of them
+        trimming beyond x°; …."
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import steady_error_text
+    >>> outcomes = pd.DataFrame(
+    ...     {
+    ...         "kind": ["robust"] * 3,
+    ...         "set": ["sample"] * 3,
+    ...         "speed": [1.0] * 3,
+    ...         "reversed": [False] * 3,
+    ...         "no trim under M_d": [False] * 3,
+    ...         "steady error under M_d": ["✔", "✘", "undecided"],
+    ...         "hold fin under M_d (deg)": [3.0, 13.5, 6.0],
+    ...     }
+    ... )
+    >>> print(steady_error_text(outcomes, "robust"))
+    The robust autopilot misses the 1 cm under the moment, among the controllable samples with a
+    trim: at 1 m/s 2 of 3, 1 of them trimming beyond 12°.
+    """
     from ..study.box_study import montecarlo_config
 
     fin_lim = float(montecarlo_config()["fin_limit_deg"])
@@ -137,8 +262,43 @@ def steady_error_text(outcomes, kind: str, near: float = 0.8) -> str:
 
 
 def comparison_text(summary, kind: str = "robust", other: str = "study") -> str:
-    """In which cases ``kind`` meets every requirement in a larger share of the controllable samples than
-    ``other``, and in which a smaller one (measured shares; a difference under one sample is equal)."""
+    """In which cases one autopilot meets every requirement in more of the samples than another.
+
+    Case by case (step and speed), the share of the controllable samples meeting every
+    requirement (``all met`` of the summary) of ``kind`` against ``other``; a difference of less
+    than one sample counts as equal. The shares come from nonlinear runs (measured).
+
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        :func:`auvlib.study.box_study.box_summary`: the columns ``autopilot``,
+        ``speed U (m/s)``, ``step (m)``, ``all met`` and ``samples`` are used.
+    kind, other : str
+        The autopilots compared.
+
+    Returns
+    -------
+    str
+        "The {kind} autopilot meets every requirement in a larger share of the samples than the
+        {other} one in k of n cases that differ (…), and in a smaller share in …."
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import comparison_text
+    >>> summary = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["robust", "study", "robust", "study"],
+    ...         "speed U (m/s)": [1.0, 1.0, 2.5, 2.5],
+    ...         "step (m)": [10.0] * 4,
+    ...         "all met": [0.95, 0.90, 0.80, 0.80],
+    ...         "samples": [100] * 4,
+    ...     }
+    ... )
+    >>> print(comparison_text(summary))
+    The robust autopilot meets every requirement in a larger share of the samples than the study
+    one in 1 of 1 cases that differ (10 m at 1 m/s).
+    """
     s = summary.set_index(["autopilot", "speed U (m/s)", "step (m)"])
     better, worse = [], []
     for (a, U, step), r in s.iterrows():
@@ -157,8 +317,38 @@ def comparison_text(summary, kind: str = "robust", other: str = "study") -> str:
 
 
 def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
-    """The multi-model choice of the rate damper at each speed (the ``"robust"`` autopilot), against
-    the study autopilot's own gain: every candidate's verdict over the box's controllable corners."""
+    """The multi-model choice of the rate damper at each speed, against the study autopilot's gain.
+
+    For the ``"robust"`` autopilot (:func:`auvlib.vehicle.hinf_autopilot.study_design` with
+    ``box=True``) every candidate rate gain :math:`c` (:math:`k_q = c/U`) with its verdict over
+    the box's controllable corners (stable when the worst closed-loop real part is left of
+    ``-box_margin``), the gain and pitch-reference rate limit chosen, and whether the choice is
+    stable with margin at every corner; beside it, how many corners the study autopilot's own
+    gain leaves unstable (:func:`auvlib.vehicle.box_design.box_stability`).
+
+    Parameters
+    ----------
+    speeds : sequence of float
+        Scheduled forward speeds U (m/s).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per speed: ``U (m/s)``, ``study: corners unstable`` ("k of n", with the
+        undecided ones within ±margin of the axis), ``robust: candidates c (kq = c/U)``,
+        ``chosen kq (rad per rad/s)``, ``chosen θ_ref rate limit (°/s)``, ``controllable
+        corners``, ``all stable with margin`` and ``design verified`` (yes/no).
+
+    Examples
+    --------
+    The multi-model design searches every candidate over the 512 corners of the box: about two
+    minutes per speed, too long for a doctest.
+
+    >>> from auvlib.book import design_table
+    >>> table = design_table(speeds=(1.0,))  # doctest: +SKIP
+    >>> table.loc[0, "all stable with margin"]  # doctest: +SKIP
+    'yes'
+    """
     from ..vehicle.box_design import box_stability
     from ..vehicle.hinf_autopilot import study_design
 
@@ -199,10 +389,49 @@ def _unstable_count(abscissae, margin: float) -> str:
 
 
 def montecarlo_table(summary, part: int | None = None):
-    """:func:`auvlib.study.box_study.box_summary` as percentages (measured: nonlinear-run digits, not portable).
+    """The Monte Carlo summary as percentages (measured: nonlinear-run digits, not portable).
 
-    ``part`` 1: the first four requirements; 2: the settling requirements, all together and the
-    failing corners (two tables that fit the page); None: everything.
+    Parameters
+    ----------
+    summary : pandas.DataFrame
+        :func:`auvlib.study.box_study.box_summary`: ``autopilot``, ``step (m)``,
+        ``speed U (m/s)``, ``{requirement} met`` for each of
+        :data:`auvlib.study.box_study.REQUIREMENTS`, and for ``part`` 2 or None also
+        ``reversed samples``, ``no trim samples``, ``all met`` and ``corners failing``.
+    part : {1, 2, None}
+        1: the first four requirements; 2: the settling requirements, all together and the
+        failing corners (two tables that fit the page); None: everything.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Autopilot``, ``Case`` ("10 m at 1 m/s"), the shares of the requirements in percent at
+        one decimal ("—" where a requirement does not apply), after the steady error the number of
+        samples with ``no trim under M_d`` (left out of that share), and for parts 2 and None
+        ``Reversed samples``, ``all`` and ``corners failing``.
+
+    Raises
+    ------
+    KeyError
+        If ``part`` is not 1, 2 or None, or ``summary`` lacks a column the part needs.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import montecarlo_table
+    >>> from auvlib.study import REQUIREMENTS
+    >>> summary = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study"],
+    ...         "step (m)": [10.0],
+    ...         "speed U (m/s)": [1.0],
+    ...         **{f"{r} met": [1.0] for r in REQUIREMENTS},
+    ...         "steady error under M_d met": [0.987],
+    ...         "no trim samples": [4],
+    ...     }
+    ... )
+    >>> montecarlo_table(summary, part=1).iloc[0].tolist()
+    ['study', '10 m at 1 m/s', '100.0 %', '100.0 %', '100.0 %', '98.7 %', '4']
     """
     from ..study.box_study import REQUIREMENTS
 
@@ -240,7 +469,55 @@ def _pct(x) -> str:
 
 
 def worst_table(outcomes):
-    """Worst controllable run of each autopilot per requirement metric (measured values)."""
+    r"""Worst controllable run of each autopilot per requirement metric (measured values).
+
+    For each autopilot, the run with the largest overshoot, the largest pitch and the largest
+    settling time over its limit (a run that never settles is ∞), among the runs that are not
+    reversed, with the sample's parameters.
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        :func:`auvlib.study.box_study.requirement_outcomes`: the columns ``kind``,
+        ``reversed``, ``overshoot_frac``, ``max_pitch_deg``, ``settling_time``,
+        ``settling limit (s)``, ``step``, ``speed``, ``set``, ``index`` and the sample's
+        ``fin``, ``munk``, ``zG``, ``servo_tau`` (and ``speed_factor`` if present) are used.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Three rows per autopilot: ``Autopilot``, ``Worst`` (overshoot, max \|θ\|, settling / its
+        limit), ``Value``, ``Case``, ``Sample`` (set and index), ``fin``, ``Munk``, ``z_G``,
+        ``τ`` and ``U`` (the sample's actual speed, if the box varies it).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import worst_table
+    >>> outcomes = pd.DataFrame(
+    ...     {
+    ...         "kind": ["study", "study"],
+    ...         "reversed": [False, False],
+    ...         "overshoot_frac": [0.01, 0.03],
+    ...         "max_pitch_deg": [21.0, 18.0],
+    ...         "settling_time": [40.0, float("inf")],
+    ...         "settling limit (s)": [60.0, 60.0],
+    ...         "step": [10.0, 10.0],
+    ...         "speed": [1.0, 1.0],
+    ...         "set": ["sample", "vertex"],
+    ...         "index": [3, 17],
+    ...         "fin": [0.8, 0.5],
+    ...         "munk": [1.0, 0.0],
+    ...         "zG": [0.0196, 0.01],
+    ...         "servo_tau": [0.1, 0.2],
+    ...     }
+    ... )
+    >>> for row in worst_table(outcomes)[["Worst", "Value", "Sample"]].to_numpy().tolist():
+    ...     print(row)
+    ['overshoot', '3.000%', 'vertex 17']
+    ['max |θ|', '21.00°', 'sample 3']
+    ['settling / its limit', '∞', 'vertex 17']
+    """
     rows = []
     ok = outcomes[~outcomes["reversed"]]
     for kind, g in ok.groupby("kind", sort=False):
@@ -271,13 +548,67 @@ def worst_table(outcomes):
 
 
 def fraction_text(x: float) -> str:
-    """A share as the book prints it (one decimal of a percent)."""
+    """A share as the book prints it (one decimal of a percent).
+
+    Parameters
+    ----------
+    x : float or None
+        A fraction between 0 and 1; None or NaN when it does not apply.
+
+    Returns
+    -------
+    str
+        "98.7 %", or "—".
+
+    Examples
+    --------
+    >>> from auvlib.book.box_tables import fraction_text
+    >>> fraction_text(0.98712), fraction_text(float("nan"))
+    ('98.7 %', '—')
+    """
     return _pct(x)
 
 
 def binding_text(verdicts, summary, kind: str = "study") -> str:
-    """Which requirement binds where, from the verdicts and the shares (no digits: the shares come from
-    nonlinear runs, the sentence is compared by nbval)."""
+    """Which requirement binds where, from the verdicts and the shares, as one or two sentences.
+
+    If ``kind`` meets every requirement in every case, says so; otherwise which cases it meets
+    in full, how many requirement–case pairs it meets (and which), and case by case the failing
+    requirement met by the fewest samples. There are no digits in the text: the shares come from
+    nonlinear runs and only decide which requirement is named, so the sentence is the same on
+    every machine where the verdicts are.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`auvlib.study.box_study.specification_verdicts` for ``kind``: ``Case`` and one
+        column per requirement of :data:`auvlib.study.box_study.REQUIREMENTS` (✔, ✘,
+        undecided, or — where it does not apply).
+    summary : pandas.DataFrame
+        :func:`auvlib.study.box_study.box_summary` (``autopilot``, ``step (m)``,
+        ``speed U (m/s)`` and ``{requirement} met``).
+    kind : str
+        The autopilot of ``verdicts``.
+
+    Returns
+    -------
+    str
+        Markdown-free prose for the chapter.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import binding_text
+    >>> from auvlib.study import REQUIREMENTS
+    >>> verdicts = pd.DataFrame([{"Case": "10 m at 1 m/s", **{r: "✔" for r in REQUIREMENTS}, "settling": "✘"}])
+    >>> shares = {f"{r} met": [1.0] for r in REQUIREMENTS}
+    >>> summary = pd.DataFrame({"autopilot": ["study"], "step (m)": [10.0], "speed U (m/s)": [1.0], **shares})
+    >>> text = binding_text(verdicts, summary)
+    >>> text.startswith("The study autopilot meets the specification over the box in 0 of 1 cases")
+    True
+    >>> text.endswith("case by case: 10 m at 1 m/s: settling.")
+    True
+    """
     from ..study.box_study import REQUIREMENTS
 
     s = summary[summary["autopilot"] == kind]

@@ -3,6 +3,14 @@
 Every chapter table is a :class:`pandas.DataFrame` built by an ``auvlib`` function, with
 headers as the paper writes them (math in ``$...$`` where needed) and units in the
 headers; :func:`styled` only presents it.
+
+Examples
+--------
+>>> import pandas as pd
+>>> from auvlib.book import styled
+>>> html = styled(pd.DataFrame({"U (m/s)": ["1"]})).to_html()
+>>> 'class="study-table"' in html
+True
 """
 
 from __future__ import annotations
@@ -16,10 +24,30 @@ _INLINE_MATH = re.compile(r"\$([^$]+)\$")
 
 
 def math_html(text):
-    """Turn ``$...$`` in a table cell or header into an inline-math span MathJax renders.
+    r"""Turn ``$...$`` in a table cell or header into an inline-math span MathJax renders.
 
     Sphinx's MathJax set-up only typesets elements of class ``math``, so raw ``$``
     in a table's HTML would stay visible as TeX.
+
+    Parameters
+    ----------
+    text : str or object
+        A cell or a header. Anything that is not a string (a number, ``None``) is
+        returned unchanged.
+
+    Returns
+    -------
+    str or object
+        ``text`` with every ``$x$`` replaced by
+        ``<span class="math notranslate nohighlight">\(x\)</span>``.
+
+    Examples
+    --------
+    >>> from auvlib.book import math_html
+    >>> math_html(r"$\gamma$ used")
+    '<span class="math notranslate nohighlight">\\(\\gamma\\)</span> used'
+    >>> math_html(0.885)
+    0.885
     """
     if not isinstance(text, str):
         return text
@@ -27,14 +55,19 @@ def math_html(text):
 
 
 def styled(table, formats: dict | None = None, wrap: tuple | None = None):
-    """Present ``table`` for the book: no index, deterministic HTML id, no truncation.
+    r"""Present ``table`` for the book: no index, deterministic HTML id, no truncation.
+
+    The HTML id comes from the headers and the shape, not from the values, so that a
+    re-executed notebook prints the same HTML on every machine; ``$...$`` in headers and
+    cells becomes inline math (:func:`math_html`).
 
     Parameters
     ----------
     table : pandas.DataFrame
         The table, with display-ready headers.
     formats : dict, optional
-        Column → format string or callable, as for :meth:`pandas.io.formats.style.Styler.format`.
+        Column → format string or callable, as for :meth:`pandas.io.formats.style.Styler.format`;
+        missing values are shown as "—".
     wrap : tuple of str, optional
         Columns whose long text may wrap; all others stay on one line. By default
         every column may wrap, so that the table fits the page.
@@ -42,12 +75,22 @@ def styled(table, formats: dict | None = None, wrap: tuple | None = None):
     Returns
     -------
     pandas.io.formats.style.Styler
+        The table without its index, with the CSS class ``study-table``.
+
+    Raises
+    ------
+    KeyError
+        If ``formats`` names a column that ``table`` does not have.
 
     Examples
     --------
     >>> import pandas as pd
-    >>> html = styled(pd.DataFrame({"$\\\\gamma$": [0.885]})).to_html()
-    >>> "<th" in html and "row0" in html
+    >>> from auvlib.book import styled
+    >>> table = pd.DataFrame({"$\\gamma$": [0.885]})
+    >>> html = styled(table, formats={"$\\gamma$": "{:.2f}"}).to_html()
+    >>> "<th" in html and "row0" in html and "0.89" in html
+    True
+    >>> styled(table).uuid == styled(table.assign(**{"$\\gamma$": [0.9]})).uuid  # the id ignores the values
     True
     """
     # The id comes from the headers and shape, not the values, so that re-executing a notebook
@@ -68,7 +111,42 @@ def styled(table, formats: dict | None = None, wrap: tuple | None = None):
 
 
 def styled_report(table):
-    """Style :func:`report_table` for HTML: no index, status badges, links to the sections."""
+    """Style a reproduction-report table for HTML: no index, status badges, links to the sections.
+
+    The table is :func:`~auvlib.book.report_tables.report_table` or
+    :func:`~auvlib.book.report_tables.headline_table`. The ``Computed in`` column
+    (``(page, label)`` pairs) becomes links to the sections that compute each row, the
+    paper's place (``Where``, if present) goes under the claim in small type, and the
+    ``Status`` cells are coloured by their badge (:data:`auvlib.base.verdict.BADGE_COLOURS`).
+
+    Parameters
+    ----------
+    table : pandas.DataFrame
+        With the columns ``Computed in`` and ``Status`` (a badge such as "✔ reproduced"),
+        optionally ``Claim`` and ``Where``.
+
+    Returns
+    -------
+    pandas.io.formats.style.Styler
+        As :func:`styled`, with the links and badge colours.
+
+    Raises
+    ------
+    KeyError
+        If ``table`` has no ``Computed in`` or ``Status`` column, or a status does not
+        start with one of the three badges.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import styled_report
+    >>> table = pd.DataFrame(
+    ...     {"Claim": ["γ"], "Status": ["✔ reproduced"], "Computed in": [("mixed_sensitivity", "sec-gamma")]}
+    ... )
+    >>> html = styled_report(table).to_html()
+    >>> 'href="mixed_sensitivity.html#sec-gamma"' in html and "#d4edda" in html
+    True
+    """
     from ..book.tables import styled
 
     links = [f'<a href="{page}.html#{label}">{page.replace("_", " ")}</a>' for page, label in table["Computed in"]]
