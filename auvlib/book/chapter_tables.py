@@ -1,4 +1,4 @@
-"""The tables of the modelling, uncertainty, H∞-theory and robustness chapters.
+r"""The tables of the modelling, uncertainty, H∞-theory and robustness chapters.
 
 Each function returns a :class:`pandas.DataFrame` with the headers the book shows (the
 paper's symbols in ``$...$``, units in the header) and every computed number already
@@ -9,6 +9,12 @@ a chapter prints is the same under every OpenBLAS kernel. The chapters present t
 Values read from ``data/`` (Table 1 as printed, the uncertainty ranges, the γ ratios and
 shifts a chapter chooses) are inputs, not computations: they are written as the data
 give them (``g`` format).
+
+Examples
+--------
+>>> from auvlib.book import table1
+>>> table1()["Parameter"].tolist()
+['$I_{yy}$', '$M_{\\dot q}$', '$M_q$', '$M_\\theta$', '$M_{\\delta_s}$']
 """
 
 from __future__ import annotations
@@ -49,6 +55,19 @@ def _yes(flag) -> str:
 def units(text: str) -> str:
     """Units as the book prints them: ``"kg m^2/s"`` -> ``"kg m²/s"``.
 
+    Parameters
+    ----------
+    text : str
+        Units as ``data/table1.csv`` writes them, with ``^2`` and ``^3``.
+
+    Returns
+    -------
+    str
+        The same units with superscript digits.
+
+    Examples
+    --------
+    >>> from auvlib.book import units
     >>> units("kg m^2/s^2")
     'kg m²/s²'
     """
@@ -62,10 +81,26 @@ def _minus(text: str) -> str:
 
 
 def prose(text: str) -> str:
-    """A note of ``data/table1.csv`` with the code names written as the paper's symbols.
+    r"""A note of ``data/table1.csv`` with the code names written as the paper's symbols.
 
+    Quotes become typographic, code names such as ``M_qdot`` become math, ``B = `` the
+    :math:`B_1` of eq. 6, and minus signs before numbers typographic minus signs.
+
+    Parameters
+    ----------
+    text : str
+        A note (erratum) of the data file.
+
+    Returns
+    -------
+    str
+        The note as the Table 1 of the book prints it.
+
+    Examples
+    --------
+    >>> from auvlib.book.chapter_tables import prose
     >>> prose('Printed as "M_q"; the units (kg m^2) make it M_qdot')
-    'Printed as “$M_q$”; the units (kg m²) make it $M_{\\\\dot q}$'
+    'Printed as “$M_q$”; the units (kg m²) make it $M_{\\dot q}$'
     """
     text = re.sub(r"\s*\(see corrected_value\)", "", text)
     text = re.sub(r'"([^"]*)"', r"“\1”", text)
@@ -79,7 +114,7 @@ def prose(text: str) -> str:
 
 
 def table1() -> pd.DataFrame:
-    """Table 1 of the paper as printed, with the symbol each row means and the study's notes.
+    r"""Table 1 of the paper as printed, with the symbol each row means and the study's notes.
 
     Returns
     -------
@@ -88,6 +123,13 @@ def table1() -> pd.DataFrame:
         label), ``Value`` (as printed), ``Units``, ``Description``, ``Used here`` (the value
         the study uses, after the corrections of ``data/model.json``) and ``Note`` (the
         erratum, if any).
+
+    Examples
+    --------
+    >>> from auvlib.book import table1
+    >>> t = table1()
+    >>> t.loc[4, ["Parameter", "Value", "Used here"]].tolist()  # the fin moment erratum
+    ['$M_{\\delta_s}$', '−3.46', '−34.6']
     """
     from ..base.params import table1_params, table1_rows
 
@@ -122,7 +164,16 @@ def state_space_comparison(table1_ss, eq7_ss) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``Entry``, ``Table 1`` (computed, four digits) and ``Eq. 7 (printed)``.
+        Columns ``Entry`` (:math:`A_{ij}` or :math:`B_i`), ``Table 1`` (computed, four
+        digits) and ``Eq. 7 (printed)``; a row for every entry that is non-zero in either.
+
+    Examples
+    --------
+    >>> from auvlib.base import depth_plane_ss, eq7_printed_ss, table1_params
+    >>> from auvlib.book import state_space_comparison
+    >>> t = state_space_comparison(depth_plane_ss(table1_params(), speed=1.0), eq7_printed_ss())
+    >>> t.loc[t["Entry"] == "$A_{23}$"].to_numpy().tolist()  # U = 1 m/s, and the 1.54 m/s of eq. 7
+    [['$A_{23}$', '−1.000', '−1.54']]
     """
     A1, A7 = np.asarray(table1_ss.A, float), np.asarray(eq7_ss.A, float)
     B1, B7 = np.asarray(table1_ss.B, float).ravel(), np.asarray(eq7_ss.B, float).ravel()
@@ -141,13 +192,21 @@ def state_space_comparison(table1_ss, eq7_ss) -> pd.DataFrame:
 
 
 def uncertainty_table() -> pd.DataFrame:
-    """The Section-6 uncertainty box: nominal value, relative range and the values it spans.
+    r"""The Section-6 uncertainty box: nominal value, relative range and the values it spans.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``Parameter``, ``Description``, ``Nominal``, ``Units``, ``Range``
-        (±r %), ``Lowest value``, ``Highest value``.
+        One row per uncertain parameter (:math:`M_{\delta_s}`, :math:`M_{\dot q}`,
+        :math:`M_\theta`, :func:`auvlib.uncertain.uncertainty.uncertain_parameters`), columns
+        ``Parameter``, ``Description``, ``Nominal``, ``Units``, ``Range`` (±r %),
+        ``Lowest value``, ``Highest value``.
+
+    Examples
+    --------
+    >>> from auvlib.book import uncertainty_table
+    >>> uncertainty_table()[["Range", "Lowest value", "Highest value"]].to_numpy().tolist()
+    [['±20 %', '−41.52', '−27.68'], ['±25 %', '−6.100', '−3.660'], ['±25 %', '−7.212', '−4.327']]
     """
     from ..base.params import table1_rows
     from ..uncertain.uncertainty import uncertain_parameters
@@ -171,19 +230,33 @@ def uncertainty_table() -> pd.DataFrame:
 
 
 def factor_table(factors, label: str = "Vertex") -> pd.DataFrame:
-    """Perturbations as the parameter values they give, one row each.
+    r"""Perturbations as the parameter values they give, one row each.
 
     Parameters
     ----------
     factors : array_like, shape (n, 3)
-        Multiplicative factors on (M_δs, M_q̇, M_θ), as :func:`auvlib.uncertain.uncertainty.vertex_factors`.
+        Multiplicative factors on (:math:`M_{\delta_s}`, :math:`M_{\dot q}`, :math:`M_\theta`), as
+        :func:`auvlib.uncertain.uncertainty.vertex_factors` or
+        :func:`auvlib.uncertain.uncertainty.sample_factors` return them; one row of three is
+        accepted too.
     label : str
         Header of the numbering column.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``label`` (1…n) and one per parameter, e.g. ``$M_{\\delta_s}$ (kg m²/s²)``.
+        Columns ``label`` (1…n) and one per parameter with its units, e.g.
+        ``$M_{\delta_s}$ (kg m²/s²)``: the nominal value times the factor.
+
+    Examples
+    --------
+    >>> from auvlib.book import factor_table
+    >>> from auvlib.uncertain import vertex_factors
+    >>> t = factor_table(vertex_factors())
+    >>> t.shape
+    (8, 4)
+    >>> t.iloc[0, 1:].tolist()  # all three parameters at their lowest factor
+    ['−27.68', '−3.660', '−4.327']
     """
     from ..base.params import table1_rows
     from ..uncertain.uncertainty import uncertain_parameters
@@ -200,13 +273,29 @@ def factor_table(factors, label: str = "Vertex") -> pd.DataFrame:
 
 
 def hinf_norm_table(systems: dict) -> pd.DataFrame:
-    """‖G‖∞ by the Hamiltonian iteration and by a frequency sweep, for ``{label: system}``.
+    r"""‖G‖∞ (eq. 12) by the Hamiltonian iteration and by a frequency sweep, for ``{label: system}``.
+
+    The Hamiltonian level-set iteration is :func:`auvlib.control.norms.hinf_norm`, the sweep
+    :func:`auvlib.control.norms.hinf_norm_sweep` (which can only under-estimate the norm).
+
+    Parameters
+    ----------
+    systems : dict
+        ``{label: control.StateSpace}``, each asymptotically stable.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``System``, ``$\\|G\\|_\\infty$ (Hamiltonian)``, ``$\\|G\\|_\\infty$ (sweep)``,
+        Columns ``System``, ``$\|G\|_\infty$ (Hamiltonian)``, ``$\|G\|_\infty$ (sweep)``,
         ``Relative difference`` (below 1e-6 shown as a bound).
+
+    Examples
+    --------
+    >>> from auvlib.book import hinf_norm_table
+    >>> from auvlib.control import second_order
+    >>> t = hinf_norm_table({"oscillator": second_order(wn=1.0, zeta=0.1)})
+    >>> t.iloc[0, :3].tolist()  # 1/(2ζ√(1 − ζ²))
+    ['oscillator', '5.025', '5.025']
     """
     from ..control.norms import hinf_norm, hinf_norm_sweep
 
@@ -222,19 +311,38 @@ def hinf_norm_table(systems: dict) -> pd.DataFrame:
 
 
 def crossings_table(sys, levels: dict) -> pd.DataFrame:
-    """The imaginary eigenvalues jω of H(γ) for each level, and σ_max(G(jω))/γ there.
+    r"""The imaginary eigenvalues jω of H(γ) for each level, and σ_max(G(jω))/γ there (eq. 14).
+
+    :math:`j\omega` is an eigenvalue of the Hamiltonian :math:`H(\gamma)` exactly when γ is a
+    singular value of :math:`G(j\omega)` (:func:`auvlib.control.theory.imaginary_axis_crossings`),
+    so the ratio column is 1 wherever there are crossings.
 
     Parameters
     ----------
     sys : control.StateSpace
+        A stable system.
     levels : dict
-        ``{label: γ}``.
+        ``{label: γ}``, each γ above the high-frequency gain ‖D‖.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``Level``, ``γ``, ``Crossings ω (rad/s)``, ``$\\sigma_{\\max}/\\gamma$ there``
-        ("none" when H(γ) has no imaginary eigenvalue).
+        Columns ``Level``, ``γ``, ``Crossings ω (rad/s)``, ``$\sigma_{\max}/\gamma$ there``
+        ("none" and "—" when H(γ) has no imaginary eigenvalue).
+
+    Raises
+    ------
+    ValueError
+        If a level γ does not exceed ‖D‖ (:func:`auvlib.control.norms.hamiltonian`).
+
+    Examples
+    --------
+    >>> from auvlib.book import crossings_table
+    >>> from auvlib.control import hinf_norm, second_order
+    >>> G0 = second_order(wn=1.0, zeta=0.1)
+    >>> n0 = hinf_norm(G0)[0]
+    >>> crossings_table(G0, {"below": 0.9 * n0, "above": 1.05 * n0}).iloc[:, 2:].to_numpy().tolist()
+    [['0.9400, 1.037', '1.000, 1.000'], ['none', '—']]
     """
     from ..control.theory import imaginary_axis_crossings, sigma_max
 
@@ -254,13 +362,35 @@ def crossings_table(sys, levels: dict) -> pd.DataFrame:
 
 
 def hamiltonian_test_table(sys, norm: float, ratios) -> pd.DataFrame:
-    """The yes/no answer of the Hamiltonian test on both sides of ``norm`` = ‖sys‖∞.
+    r"""The yes/no answer of the Hamiltonian test (eq. 14) on both sides of ``norm`` = ‖sys‖∞.
+
+    Parameters
+    ----------
+    sys : control.StateSpace
+        A stable system.
+    norm : float
+        Its H∞ norm (:func:`auvlib.control.norms.hinf_norm`).
+    ratios : sequence of float
+        Levels γ/‖G‖∞ to test.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``$\\gamma/\\|G\\|_\\infty$``, ``$H(\\gamma)$ has $j\\omega$ eigenvalues``,
-        ``$\\|G\\|_\\infty < \\gamma$``.
+        Columns ``$\gamma/\|G\|_\infty$``, ``$H(\gamma)$ has $j\omega$ eigenvalues``,
+        ``$\|G\|_\infty < \gamma$`` (yes/no): the two answers agree, which is the point of the test.
+
+    Raises
+    ------
+    ValueError
+        If a level does not exceed ‖D‖ (:func:`auvlib.control.norms.hamiltonian`).
+
+    Examples
+    --------
+    >>> from auvlib.book import hamiltonian_test_table
+    >>> from auvlib.control import hinf_norm, second_order
+    >>> G0 = second_order(wn=1.0, zeta=0.1)
+    >>> hamiltonian_test_table(G0, hinf_norm(G0)[0], (0.9, 1.1)).to_numpy().tolist()
+    [['0.9', 'yes', 'no'], ['1.1', 'no', 'yes']]
     """
     from ..control.theory import imaginary_axis_crossings
 
@@ -272,14 +402,33 @@ def hamiltonian_test_table(sys, norm: float, ratios) -> pd.DataFrame:
 
 
 def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
-    """Finite-horizon energy gains over ‖G‖∞, one column per system.
+    """Finite-horizon energy gains over ‖G‖∞ (eq. 12 in the time domain), one column per system.
 
     Parameters
     ----------
     periods : sequence of int
         Horizon in periods of the peak frequency.
     columns : dict
-        ``{header: (ratios, kind)}``, ``kind`` a key of :data:`auvlib.base.digits.ACCURACY`.
+        ``{header: (ratios, kind)}``: the gains over [0, T] divided by ‖G‖∞, one per horizon
+        (:func:`auvlib.control.theory.worst_case_input_gain`), and a key of
+        :data:`auvlib.base.digits.ACCURACY` for their digits.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Horizon (periods)`` and one column per header.
+
+    Raises
+    ------
+    ValueError
+        If a column does not have one ratio per horizon, or its kind is not a key of
+        :data:`auvlib.base.digits.ACCURACY`.
+
+    Examples
+    --------
+    >>> from auvlib.book import worst_case_gain_table
+    >>> worst_case_gain_table([3, 30], {"G0": ([0.61234, 0.99312], "robust")}).to_numpy().tolist()
+    [[3, '0.6123'], [30, '0.9931']]
     """
     table = {"Horizon (periods)": [int(p) for p in periods]}
     for header, (ratios, kind) in columns.items():
@@ -292,10 +441,28 @@ def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
 def h2_norm_table(systems: dict, closed_forms: dict | None = None) -> pd.DataFrame:
     """‖G‖₂ three ways: closed form (where known), Lyapunov (Gramian) and impulse energy.
 
+    The Gramian is :func:`auvlib.control.norms.h2_norm`, the energy of the sampled impulse
+    response :func:`auvlib.control.norms.h2_norm_impulse` (eq. 13 applied to the impulse response).
+
+    Parameters
+    ----------
+    systems : dict
+        ``{label: control.StateSpace}``, each stable and strictly proper (otherwise the norm is ∞).
+    closed_forms : dict, optional
+        ``{label: ‖G‖₂}`` for the systems whose norm is known in closed form.
+
     Returns
     -------
     pandas.DataFrame
-        Columns ``System``, ``Closed form``, ``Lyapunov``, ``Impulse energy``.
+        Columns ``System``, ``Closed form`` ("—" where not given), ``Lyapunov``, ``Impulse energy``.
+
+    Examples
+    --------
+    >>> from auvlib.book import h2_norm_table
+    >>> from auvlib.control import second_order, second_order_h2
+    >>> G0 = second_order(wn=1.0, zeta=0.1)
+    >>> h2_norm_table({"G0": G0}, {"G0": second_order_h2(1.0, 0.1)}).to_numpy().tolist()  # √(ωn/(4ζ))
+    [['G0', '1.581', '1.581', '1.581']]
     """
     from ..control.norms import h2_norm, h2_norm_impulse
 
@@ -313,19 +480,37 @@ CHANNELS = ((r"$W_1 S$", "robust"), (r"$W_2 KS$", "controller"), (r"$W_3 T$", "r
 
 
 def channel_table(CL, share) -> pd.DataFrame:
-    """Per channel of the closed loop r → [W1 S; W2 KS; W3 T]: worst-case energy share and H2 norm.
+    r"""Per channel of the closed loop r → [W1 S; W2 KS; W3 T] (eq. 17): worst-case energy share and H2 norm.
+
+    The H2 norm of :math:`W_2 KS` carries the controller's fast pole and is printed with the
+    ``"controller"`` digits, the other two with ``"robust"`` ones (:data:`CHANNELS`).
 
     Parameters
     ----------
     CL : control.StateSpace
         The closed loop with one input and the three outputs of eq. 17.
     share : array_like
-        ``|u_i|²`` of the left singular vector at the peak frequency (sums to one).
+        ``|u_i|²`` of the left singular vector at the peak frequency (sums to one), e.g. from
+        :func:`auvlib.control.theory.worst_case_direction`.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``Channel``, ``Share of the worst-case output energy``, ``$\\|\\cdot\\|_2$``.
+        Columns ``Channel``, ``Share of the worst-case output energy``, ``$\|\cdot\|_2$``.
+
+    Raises
+    ------
+    ValueError
+        If ``CL`` does not have three outputs or ``share`` three entries.
+
+    Examples
+    --------
+    >>> from auvlib.book import channel_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> design = hinf_design_for(paper_parameters())
+    >>> CL = design.P_exact.lft(design.K, 1, 1)
+    >>> channel_table(CL, [0.5, 0.3, 0.2]).to_numpy().tolist()
+    [['$W_1 S$', '0.50', '1.605'], ['$W_2 KS$', '0.30', '18.3'], ['$W_3 T$', '0.20', '2.382']]
     """
     from ..control.norms import h2_norm
 
@@ -340,19 +525,36 @@ def channel_table(CL, share) -> pd.DataFrame:
 
 
 def gamma_level_table(design, ratios) -> pd.DataFrame:
-    """The raw central controller for γ around γ_opt, closed around the exact plant.
+    r"""The raw central controller for γ around γ_opt, closed around the exact plant (Section 5).
+
+    For each ratio the SLICOT central controller at γ = ratio × γ_opt
+    (:func:`auvlib.control.synthesis.central_controller`) is verified on the exact plant
+    (:func:`auvlib.control.verify.verify_design`), and :func:`auvlib.control.synthesis.hinf_controller`
+    says whether it accepts that γ (it checks what the raw routine does not).
 
     Parameters
     ----------
     design : auvlib.control.synthesis.Design
+        The H∞ design whose plant and γ_opt are used.
     ratios : sequence of float
         γ/γ_opt.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``$\\gamma/\\gamma_\\mathrm{opt}$``, ``Accepted by hinf_controller``,
-        ``Fastest pole of K (rad/s)``, ``Loop stable``, ``$\\|CL\\|_\\infty/\\gamma$``.
+        Columns ``$\gamma/\gamma_\mathrm{opt}$``, ``Accepted by hinf_controller``,
+        ``Fastest pole of $K$ (rad/s)``, ``Loop stable``, ``$\|CL\|_\infty/\gamma$`` (∞ for an
+        unstable loop).
+
+    Examples
+    --------
+    Below the optimum SLICOT still returns a controller, but it does not stabilise the loop:
+
+    >>> from auvlib.book import gamma_level_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> t = gamma_level_table(hinf_design_for(paper_parameters()), (0.99, 1.05))
+    >>> t[["Accepted by hinf_controller", "Loop stable"]].to_numpy().tolist()
+    [['no', 'no'], ['yes', 'yes']]
     """
     import dataclasses
 
@@ -391,7 +593,36 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
 
 
 def output_injection_table(plants: dict) -> pd.DataFrame:
-    """Eigenvalues of A − B1 D21⁻¹ C2 (SLICOT's assumption A4) for ``{label: generalised plant}``."""
+    r"""Eigenvalues of A − B1 D21⁻¹ C2 (SLICOT's assumption A4) for ``{label: generalised plant}``.
+
+    An eigenvalue on the imaginary axis (the depth plant's integrator) violates the assumption;
+    :func:`auvlib.control.plant.regularise` moves it to :math:`-\varepsilon`.
+
+    Parameters
+    ----------
+    plants : dict
+        ``{label: control.StateSpace}``: generalised plants with one control input and one
+        measurement (:func:`auvlib.control.theory.output_injection_poles`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Generalised plant`` and ``Eigenvalues of $A - B_1 D_{21}^{-1} C_2$`` (rad/s).
+
+    Raises
+    ------
+    ValueError
+        If :math:`D_{21}` of a plant is not square and invertible.
+
+    Examples
+    --------
+    >>> from auvlib.book import output_injection_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> design = hinf_design_for(paper_parameters())
+    >>> t = output_injection_table({"exact": design.P_exact, "regularised": design.P})
+    >>> [roots.split(", ")[0] for roots in t.iloc[:, 1]]  # the integrator, and its shift ε
+    ['0', '−0.0001']
+    """
     from ..control.theory import format_roots, output_injection_poles
 
     rows = [(label, _minus(format_roots(output_injection_poles(P)))) for label, P in plants.items()]
@@ -399,14 +630,31 @@ def output_injection_table(plants: dict) -> pd.DataFrame:
 
 
 def gamma_shift_table(gamma_by_shift, reference: float = 1e-4) -> pd.DataFrame:
-    """γ_opt against the shift ε of the integrator, relative to γ_opt at ``reference``.
+    r"""γ_opt against the shift ε of the integrator, relative to γ_opt at ``reference``.
 
     Parameters
     ----------
     gamma_by_shift : sequence of (ε, γ_opt)
-        As :func:`auvlib.control.synthesis.gamma_versus_shift` returns.
+        As :func:`auvlib.control.synthesis.gamma_versus_shift` returns; ε in rad/s.
     reference : float
         The ε the changes are relative to (one of the shifts).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``Shift ε (rad/s)``, ``$\gamma_\mathrm{opt}$`` and ``Relative change from ε =
+        …`` (below 1e-4, the bisection's resolution here, as a bound).
+
+    Raises
+    ------
+    KeyError
+        If ``reference`` is not one of the shifts.
+
+    Examples
+    --------
+    >>> from auvlib.book import gamma_shift_table
+    >>> gamma_shift_table([(1.0, 0.9012), (1e-4, 0.88545)]).to_numpy().tolist()
+    [['1', '0.9012', '0.018'], ['0.0001', '0.8855', '< 1e-04']]
     """
     gv = [(float(e), float(g)) for e, g in gamma_by_shift]
     g_ref = dict(gv)[reference]
