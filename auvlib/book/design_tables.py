@@ -1,8 +1,15 @@
-"""Tables of the mixed-sensitivity chapter: weights, γ, controller, verification, reduction.
+r"""Tables of the mixed-sensitivity chapter: weights, γ, controller, verification, reduction.
 
 Each function takes the objects the chapter already has (a :class:`~auvlib.control.synthesis.Design`,
 its weights) and returns a :class:`pandas.DataFrame` of display strings, digits from
 :mod:`auvlib.base.digits`, for :func:`auvlib.book.tables.styled`.
+
+Examples
+--------
+>>> from auvlib.book import gamma_table
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> gamma_table(hinf_design_for(paper_parameters()), 0.8851)["$\\gamma$"].tolist()
+['0.8811', '0.8855', '0.8851']
 """
 
 from __future__ import annotations
@@ -19,12 +26,30 @@ from ..control.verify import NORM_ACCURACY, below_decision
 
 
 def weights_table(weights, G, speed: float):
-    """The eq. 18 weights and the plant: expression, poles and zeros.
+    """The eq. 18 weights and the plant (eq. 9–11): expression, poles and zeros.
+
+    Parameters
+    ----------
+    weights : auvlib.control.weights.Weights
+        :math:`W_1`, :math:`W_2`, :math:`W_3` of eq. 17, with the expressions they were made from.
+    G : control.TransferFunction
+        The fin-to-depth plant z/δs (eq. 9 × eq. 10).
+    speed : float
+        Forward speed U (m/s) of ``G``, for the label.
 
     Returns
     -------
     pandas.DataFrame
-        ``Block``, ``Transfer function``, ``Poles``, ``Zeros``.
+        ``Block``, ``Transfer function``, ``Poles``, ``Zeros`` (rad/s; "—" where there are none).
+
+    Examples
+    --------
+    >>> from auvlib.book import weights_table
+    >>> from auvlib.study import paper_parameters
+    >>> study = paper_parameters()
+    >>> t = weights_table(study.weights(), study.plant(), study.speed)
+    >>> t[["Block", "Poles"]].to_numpy().tolist()
+    [['$W_1$', '-1, -3'], ['$W_2$', '—'], ['$W_3$', '—'], ['$G$ at U = 1 m/s', '0, -0.41 ± 0.7224j']]
     """
     rows = [
         {
@@ -47,12 +72,27 @@ def weights_table(weights, G, speed: float):
 
 
 def gamma_table(design, paper_gamma: float):
-    """γ_opt, the level used and the paper's γ, with the differences.
+    r"""γ_opt, the level used and the paper's γ (Section 6), with the differences.
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        The H∞ design (``gamma_opt``, ``gamma`` and ``backoff`` are used).
+    paper_gamma : float
+        The γ the paper reports (``hinf_gamma`` of ``data/paper_values.json``).
 
     Returns
     -------
     pandas.DataFrame
-        ``Level``, ``γ``, ``Against the paper's γ``.
+        ``Level``, ``γ``, ``Against the paper's γ`` (relative difference in %).
+
+    Examples
+    --------
+    >>> from auvlib.book import gamma_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> t = gamma_table(hinf_design_for(paper_parameters()), 0.8851)
+    >>> t["$\\gamma$"].tolist()
+    ['0.8811', '0.8855', '0.8851']
     """
     rows = [
         ("$\\gamma_{\\mathrm{opt}}$ (bisection on SLICOT sb10fd)", design.gamma_opt),
@@ -73,10 +113,28 @@ def gamma_table(design, paper_gamma: float):
 def controller_table(design):
     """Order, poles, zeros of the central controller and the filter eigenvalues.
 
+    The fastest pole is set apart: it depends on how close γ is to γ_opt and is an eigenvalue
+    of an ill-conditioned matrix, so it is printed with the digits of kind ``"fast"``; the
+    zeros with those of kind ``"controller"``.
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        The H∞ design.
+
     Returns
     -------
     pandas.DataFrame
-        ``Property``, ``Value``; the fastest pole printed with the digits of kind ``fast``.
+        ``Property``, ``Value``: order, the other poles, the fastest pole, the zeros (rad/s) and
+        the eigenvalues of :math:`A - B_1 D_{21}^{-1} C_2` of the regularised generalised plant.
+
+    Examples
+    --------
+    >>> from auvlib.book import controller_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> t = controller_table(hinf_design_for(paper_parameters()))
+    >>> t.loc[0].tolist()
+    ['order', '5 states']
     """
     K = design.K
     poles = np.linalg.eigvals(np.asarray(K.A))
@@ -92,7 +150,31 @@ def controller_table(design):
 
 
 def condition_table(design):
-    """SLICOT sb10fd's reciprocal condition estimates; ill-posed ones as a decade bound."""
+    """SLICOT sb10fd's reciprocal condition estimates; ill-posed ones as a decade bound.
+
+    Estimates of 1e-3 or less are printed as their decade (:func:`auvlib.control.theory.decade`),
+    whose digits differ between machines; a zero (the filter Riccati equation solved by Y = 0) is
+    printed as 0.
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        The H∞ design (``rcond``: four estimates).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``SLICOT sb10fd estimate`` (control and measurement transformations, X- and
+        Y-Riccati equations) and ``Reciprocal condition``.
+
+    Examples
+    --------
+    >>> from auvlib.book import condition_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> t = condition_table(hinf_design_for(paper_parameters()))
+    >>> t["Reciprocal condition"].tolist()[:2]  # the two transformations are perfectly conditioned
+    ['1.000', '1.000']
+    """
     names = ("control transformation", "measurement transformation", "X-Riccati", "Y-Riccati")
     return pd.DataFrame(
         {
@@ -105,10 +187,33 @@ def condition_table(design):
 def verification_table(design, verification, loops):
     """The independent check on the exact plant (:func:`auvlib.control.verify.verify_design`).
 
+    Internal stability through S, T, KS and GS, the slowest closed-loop pole, the weighted norm
+    of eq. 17 and its two tests (against γ, and against 1 as eq. 16 asks, decided with
+    :data:`auvlib.control.verify.NORM_ACCURACY`), and the peaks of the loop functions (eq. 15).
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        The H∞ design.
+    verification : auvlib.control.verify.Verification
+        ``verify_design(design)``.
+    loops : auvlib.control.loops.LoopFunctions
+        ``loop_functions(design.plant, design.K)``.
+
     Returns
     -------
     pandas.DataFrame
         ``Check``, ``Result``.
+
+    Examples
+    --------
+    >>> from auvlib.book import verification_table
+    >>> from auvlib.control import loop_functions, verify_design
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> design = hinf_design_for(paper_parameters())
+    >>> t = verification_table(design, verify_design(design), loop_functions(design.plant, design.K))
+    >>> t["Result"].tolist()[:5]
+    ['yes', '−9.3e-05', '0.8855', 'yes', 'yes']
     """
     v = verification
     rows = [
@@ -125,17 +230,43 @@ def verification_table(design, verification, loops):
 
 
 def reduction_study(design, order: int, methods):
-    """Reduce the controller to ``order`` by each method and verify each on the exact plant.
+    r"""Reduce the controller to ``order`` by each method and verify each on the exact plant.
+
+    Each reduced controller (:func:`auvlib.control.analysis.reduce_controller`) is closed around
+    the exact plant and the weighted norm of eq. 17 recomputed
+    (:func:`auvlib.control.verify.verify_design`); nothing is reduced when the controller is
+    not above ``order``.
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        The H∞ design whose controller is reduced.
+    order : int
+        Target number of states (the paper reports four).
+    methods : sequence of str
+        Names of :data:`auvlib.control.analysis.REDUCTION_METHODS`.
 
     Returns
     -------
     table : pandas.DataFrame
-        ``Method``, ``Order``, relative error, loop stable, ‖CL‖∞ and its two tests,
-        the fastest pole, the feedthrough and the zeros of the reduced controller.
+        ``Method``, ``Order``, relative error :math:`\|K - K_r\|_\infty / \|K\|_\infty`, loop
+        stable, ‖CL‖∞ and its two tests (``< 1``, eq. 16, and ``≤ γ``), the fastest pole, the
+        feedthrough :math:`D_K` (rad/m) and the zeros of the reduced controller.
     reduced : dict
         Method → reduced controller.
     closed : dict
         ``"full"`` and each method whose loop is stable → weighted closed loop (eq. 17).
+
+    Examples
+    --------
+    >>> from auvlib.book import reduction_study
+    >>> from auvlib.control import REDUCTION_METHODS
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> table, reduced, closed = reduction_study(hinf_design_for(paper_parameters()), 4, REDUCTION_METHODS)
+    >>> table[["Method", "Order", "$< 1$"]].to_numpy().tolist()
+    [['balanced-truncation', 4, 'no'], ['balanced-residualisation', 4, 'no'], ['modal-residualisation', 4, 'yes']]
+    >>> sorted(closed)
+    ['balanced-residualisation', 'balanced-truncation', 'full', 'modal-residualisation']
     """
     from ..control.analysis import reduce_controller
     from ..control.verify import verify_design
