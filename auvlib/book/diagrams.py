@@ -9,6 +9,15 @@
 
 The paper's figures are not reproduced pixel for pixel (they are not in the
 text we have); these are drawn from the description in Sections 3 and 5.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from auvlib.book import one_dof_loop_diagram
+>>> fig = one_dof_loop_diagram()
+>>> fig.axes[0].get_title()
+'Fig. 2: closed-loop control system with disturbances (one degree of freedom)'
+>>> plt.close(fig)
 """
 
 from __future__ import annotations
@@ -75,7 +84,26 @@ def lft_diagram(figsize=(6.0, 4.2)):
 
     P is the generalised plant (the nominal plant G with the weights); the
     uncertainty Δ closes the upper loop (z_Δ → w_Δ), the controller K the
-    lower loop (y → u).  The performance channel w → z is what eq. 12 measures.
+    lower loop (y → u). The performance channel w → z is what eq. 12 measures.
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Figure size in inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes without frame, with equal aspect.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import lft_diagram
+    >>> fig = lft_diagram()
+    >>> len(fig.axes), fig.axes[0].get_title()
+    (1, 'Fig. 1: linear fractional model of an uncertain system')
+    >>> plt.close(fig)
     """
     fig, ax = _new(figsize, (-4.6, 4.6), (-3.4, 3.4))
     pw, ph = 3.0, 2.4
@@ -104,8 +132,27 @@ def lft_diagram(figsize=(6.0, 4.2)):
 def one_dof_loop_diagram(figsize=(7.0, 2.9)):
     """Fig. 2: one-degree-of-freedom loop with disturbances and noise.
 
-    e = r − y_m, u = C e, y = G (u + d_i) + d_o, y_m = y + n_o.  With
+    e = r − y_m, u = C e, y = G (u + d_i) + d_o, y_m = y + n_o. With
     d_i = d_o = n_o = 0 this is the loop of eq. 15 (e = r − y, u = C e).
+
+    Parameters
+    ----------
+    figsize : (float, float)
+        Figure size in inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes without frame, with equal aspect.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import one_dof_loop_diagram
+    >>> fig = one_dof_loop_diagram(figsize=(7.0, 2.9))
+    >>> len(fig.axes)
+    1
+    >>> plt.close(fig)
     """
     fig, ax = _new(figsize, (-0.3, 10.6), (-2.45, 1.75))
     y0 = 0.0

@@ -1,27 +1,40 @@
-"""Figures of the study (paper Figs 3–11 and the extra ones), drawn from ``auvlib`` results.
+"""Figures of the study (paper Figs 3–9 and 11 and the extra ones), drawn from ``auvlib`` results.
 
 Each function takes the objects to plot, draws on a new figure and returns it, so
-chapters stay one call per figure.
+chapters stay one call per figure. Fig. 10 and the mixed-design figures are in
+:mod:`auvlib.book.mixed_figures`, the μ figure in :mod:`auvlib.book.mu_figures`, Fig. 8
+and the level sets of eq. 14 in :mod:`auvlib.book.theory_figures`, the vehicle figures in
+:mod:`auvlib.book.vehicle_figures`; they share the conventions and helpers of this module.
 
 Conventions (all figures):
 
-* **Size and sharpness.** Figures are at most :data:`FIG_WIDTH` inches wide at
-  ``figure.dpi`` = :data:`DISPLAY_DPI`, i.e. at most 680 CSS pixels: the content
+* **Size and sharpness.** Figures are at most ``FIG_WIDTH`` inches wide at
+  ``figure.dpi`` = ``DISPLAY_DPI``, i.e. at most 680 CSS pixels: the content
   column of the book is 688 px wide at a 1280-px viewport, so a figure is shown at
-  its own size, never scaled down.  In a Jupyter kernel the inline backend is
+  its own size, never scaled down. In a Jupyter kernel the inline backend is
   switched to the ``retina`` format (:func:`use_retina`): the PNG is rendered at
   2 × ``figure.dpi`` and carries ``width``/``height`` metadata of half its pixel
   size, which MyST-NB writes into the ``<img>`` tag — same displayed size, twice
-  the pixels.  ``savefig`` uses 200 dpi.
+  the pixels. ``savefig`` uses 200 dpi.
 * **Legends** are outside the axes (below the figure, or below each panel), so
   they never cover a curve or a limit line.
 * **Magnitudes** (Figs 6–8) are absolute gains on log–log axes with the unit gain
   drawn; only the modelling chapter's Bode plot is in dB.
-* **Step responses** (Figs 4, 5, 9–11) show the first :data:`ZOOM` seconds
+* **Step responses** (Figs 4, 5, 9–11) show the first ``ZOOM`` seconds
   beside the full 30 s; fin angles are in degrees on a linear axis with the
-  stern-plane limit drawn, unless the command exceeds ten times the limit (the
-  paper's unbounded designs), where the axis is symmetric-log with linear range
-  ±limit.
+  stern-plane limit drawn, unless the command exceeds ``SYMLOG_ABOVE`` (ten) times
+  the limit (the paper's unbounded designs), where the axis is symmetric-log with
+  linear range ±limit.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from auvlib.base import depth_plant, pitch_tf
+>>> from auvlib.book import open_loop_responses
+>>> fig = open_loop_responses(pitch_tf(), depth_plant())
+>>> [ax.get_title() for ax in fig.axes]
+['pitch (eq. 9)', 'depth (eq. 9 × eq. 11)']
+>>> plt.close(fig)
 """
 
 from __future__ import annotations
@@ -31,7 +44,7 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-#: Largest figure width (in) at :data:`DISPLAY_DPI`: 660 px, about 680 px with the 0.1-in pad of a
+#: Largest figure width (in) at ``DISPLAY_DPI``: 660 px, about 680 px with the 0.1-in pad of a
 #: tight bounding box, within the 688-px content column of the book at a 1280-px viewport.
 FIG_WIDTH = 6.6
 #: ``figure.dpi``: inches to CSS pixels of the displayed figure.
@@ -64,10 +77,29 @@ _RC = {
 def use_retina(shell=None) -> bool:
     """Make the IPython display of a Matplotlib figure a 2× PNG with half-size width metadata.
 
-    ``shell`` defaults to the running IPython shell; nothing happens (and ``False``
-    is returned) outside IPython.  The PNG has ``figure.dpi`` × 2 pixels per inch
-    and ``{"width": w/2, "height": h/2}`` metadata, which MyST-NB copies to the
-    ``<img>`` element, so the figure keeps its displayed size.
+    The PNG has ``figure.dpi`` × 2 pixels per inch and ``{"width": w/2, "height": h/2}``
+    metadata, which MyST-NB copies to the ``<img>`` element, so the figure keeps its
+    displayed size. Every figure function of the book calls it, so a chapter needs no
+    set-up cell.
+
+    Parameters
+    ----------
+    shell : IPython.core.interactiveshell.InteractiveShell, optional
+        The shell whose display formatter is set; default the running IPython shell.
+
+    Returns
+    -------
+    bool
+        True if the format was set; False (and nothing happens) outside IPython or for a
+        shell without a display formatter.
+
+    Examples
+    --------
+    >>> from auvlib.book import use_retina
+    >>> use_retina()  # not in an IPython kernel
+    False
+    >>> use_retina(shell=object())
+    False
     """
     if shell is None:
         try:
@@ -170,7 +202,35 @@ def _step_panels(
 
 
 def open_loop_responses(pitch_tf, depth_tf, t_final: float = 20.0, fin_deg: float = 1.0):
-    """Open-loop fin-step responses (δs = ``fin_deg`` degrees): pitch θ (eq. 9) and depth z (eq. 9 × eq. 11)."""
+    """Open-loop fin-step responses: pitch θ (eq. 9) and depth z (eq. 9 × eq. 11).
+
+    Parameters
+    ----------
+    pitch_tf : control.TransferFunction
+        θ/δs (eq. 9), e.g. :func:`auvlib.base.model.pitch_tf`.
+    depth_tf : control.TransferFunction
+        z/δs (eq. 9 × eq. 11), e.g. :func:`auvlib.base.model.depth_plant`.
+    t_final : float
+        Horizon (s).
+    fin_deg : float
+        Size of the stern-plane step δs (degrees).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels side by side (pitch in degrees, depth in m, positive down) and one legend
+        below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.base import depth_plant, pitch_tf
+    >>> from auvlib.book import open_loop_responses
+    >>> fig = open_loop_responses(pitch_tf(), depth_plant(), t_final=10.0)
+    >>> len(fig.axes), fig.axes[1].get_xlim() == (0.0, 10.0)
+    (2, True)
+    >>> plt.close(fig)
+    """
     import control as ct
 
     t = np.linspace(0, t_final, 2001)
@@ -187,7 +247,34 @@ def open_loop_responses(pitch_tf, depth_tf, t_final: float = 20.0, fin_deg: floa
 
 
 def bode_magnitude(systems: dict, omega=None, ax=None, title: str = "", ylabel: str = "|G(jω)| (dB)"):
-    """|G(jω)| in dB for a dict ``{label: system}``; dashed lines for labels starting with '1/'."""
+    r""":math:`|G(j\omega)|` in dB for ``{label: system}``; dashed lines for labels starting with "1/".
+
+    Parameters
+    ----------
+    systems : dict
+        ``{label: SISO system}`` (state space or transfer function).
+    omega : array_like, optional
+        Frequencies (rad/s); default 600 points from 1e-3 to 1e3.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; default a new figure.
+    title, ylabel : str
+        Axes title and y label.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure of ``ax`` (or the new one), with a legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.base import depth_plant
+    >>> from auvlib.book import bode_magnitude
+    >>> fig = bode_magnitude({f"U = {U:g} m/s": depth_plant(speed=U) for U in (1.0, 4.0)})
+    >>> len(fig.axes), len(fig.axes[0].lines)
+    (1, 2)
+    >>> plt.close(fig)
+    """
     from ..control.analysis import magnitude
 
     omega = np.logspace(-3, 3, 600) if omega is None else omega
@@ -207,7 +294,35 @@ def bode_magnitude(systems: dict, omega=None, ax=None, title: str = "", ylabel: 
 
 
 def uncertain_open_loop_steps(factors, vertices, t_final: float = 30.0, fin_deg: float = 1.0):
-    """Fig. 3: open-loop depth response of the uncertain plant to a fin step."""
+    r"""Fig. 3: open-loop depth response of the uncertain plant to a fin step.
+
+    Parameters
+    ----------
+    factors : sequence of array_like
+        Random samples of the uncertainty box: factors on (:math:`M_{\delta_s}`,
+        :math:`M_{\dot q}`, :math:`M_\theta`) (:func:`auvlib.uncertain.uncertainty.sample_factors`).
+    vertices : sequence of array_like
+        The vertices of the box (:func:`auvlib.uncertain.uncertainty.vertex_factors`), dashed.
+    t_final : float
+        Horizon (s).
+    fin_deg : float
+        Size of the stern-plane step (degrees).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel: samples (blue), vertices (red, dashed) and the nominal plant (black).
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import uncertain_open_loop_steps
+    >>> from auvlib.uncertain import sample_factors, vertex_factors
+    >>> fig = uncertain_open_loop_steps(sample_factors(3, seed=1), vertex_factors()[:2], t_final=10.0)
+    >>> len(fig.axes[0].lines)  # three samples, two vertices, the nominal
+    6
+    >>> plt.close(fig)
+    """
     import control as ct
 
     from ..uncertain.uncertainty import perturbed_plant
@@ -243,14 +358,50 @@ def closed_loop_step_figure(
 ):
     """Closed-loop unit depth steps (Figs 4, 9, 11 and the fin-limited loops): depth (or pitch) and fin angle.
 
-    ``responses`` maps a label to a dict with ``t``, ``z``, ``theta``, ``u`` (rad).
-    Top row depth (or pitch θ if ``show_pitch``), bottom row fin angle δs in
-    degrees; left column the first ``zoom`` seconds, right column the whole
-    response (``zoom=None``: one column).  ``fin_limit`` (rad) is the limit
-    applied in the simulation; without it the stern-plane limit ``limit_deg``
-    (default ``fin_limit_deg`` of ``data/weights.json``, 25°) is drawn for
-    reference.  The fin axis is linear unless the command exceeds ten times
-    the limit, then symmetric-log (linear within ±limit).
+    Top row depth (or pitch θ if ``show_pitch``), bottom row fin angle δs in degrees; left
+    column the first ``zoom`` seconds, right column the whole response (``zoom=None``: one
+    column). The fin axis is linear unless the command exceeds ten times the limit, then
+    symmetric-log (linear within ±limit).
+
+    Parameters
+    ----------
+    responses : dict
+        ``{label: response}``, each a dict with ``t`` (s), ``z`` (m), ``theta`` (rad) and ``u``
+        (rad), as :func:`auvlib.control.analysis.closed_loop_step` or
+        :func:`auvlib.control.simulate.simulate_loop` return.
+    title : str
+        Figure title.
+    show_pitch : bool
+        Draw the pitch angle instead of the depth in the top row.
+    fin_limit : float, optional
+        The fin limit (rad) applied in the simulation, drawn as such.
+    zoom : float or None
+        Length (s) of the zoomed left column; None for one column.
+    limit_deg : float, optional
+        Without ``fin_limit``, the stern-plane limit drawn for reference (degrees); default
+        ``fin_limit_deg`` of ``data/weights.json`` (25°).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two rows of one or two panels, one legend below. The attribute ``fin_scale`` is
+        ``"linear"`` or ``"symlog"``, the scale of the fin axis.
+
+    Examples
+    --------
+    The paper's H∞ controller asks for hundreds of radians of fin per metre, so its fin axis is
+    symmetric-log:
+
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import closed_loop_step_figure
+    >>> from auvlib.control import closed_loop_step
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> study = paper_parameters()
+    >>> step = closed_loop_step(hinf_design_for(study).K, study.plant_ss())
+    >>> fig = closed_loop_step_figure({"H∞": step}, "Nominal plant, H∞ controller")
+    >>> len(fig.axes), fig.fin_scale
+    (4, 'symlog')
+    >>> plt.close(fig)
     """
     fig, axes = _step_panels(responses, show_pitch=show_pitch, fin_limit=fin_limit, limit_deg=limit_deg, zoom=zoom)
     fig.suptitle(title)
@@ -259,9 +410,38 @@ def closed_loop_step_figure(
 
 
 def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0, speed=None, zoom: float | None = ZOOM):
-    """Fig. 5: closed-loop unit depth steps of the uncertain system with controller K at ``speed``.
+    r"""Fig. 5: closed-loop unit depth steps of the uncertain system with controller K at ``speed``.
 
-    Left the first ``zoom`` seconds, right the whole ``t_final`` (``zoom=None``: one panel).
+    Parameters
+    ----------
+    K : control.StateSpace
+        The controller, u = K (r − z).
+    factors, vertices : sequence of array_like
+        Random samples and vertices of the uncertainty box (factors on :math:`M_{\delta_s}`,
+        :math:`M_{\dot q}`, :math:`M_\theta`).
+    t_final : float
+        Horizon (s).
+    speed : float, optional
+        Forward speed U (m/s) of the perturbed plants; default the study's.
+    zoom : float or None
+        Left panel: the first ``zoom`` seconds; right panel the whole ``t_final`` (None: one panel).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One or two panels of depth (m), with the 1 m reference and a legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import uncertain_closed_loop_steps
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import sample_factors, vertex_factors
+    >>> K = hinf_design_for(paper_parameters()).K
+    >>> fig = uncertain_closed_loop_steps(K, sample_factors(2, seed=1), vertex_factors()[:2], t_final=10.0, speed=1.0)
+    >>> len(fig.axes)
+    2
+    >>> plt.close(fig)
     """
     from ..control.analysis import closed_loop_step
     from ..uncertain.uncertainty import perturbed_state_space
@@ -302,10 +482,51 @@ def _unit_line(ax, label="gain 1 (0 dB)"):
 def sensitivity_magnitudes(
     K, factors, vertices=(), worst=None, omega=None, title: str = "", mark=None, speed=None, compare=None
 ):
-    """Figs 6–7: |S(jω)| of the perturbed loops at ``speed`` (absolute gain, log-log), optionally the worst case in red.
+    r"""Figs 6–7: :math:`|S(j\omega)|` of the perturbed loops at ``speed``, optionally the worst case in red.
 
-    ``compare`` maps labels to other controllers whose nominal |S| is drawn too (a re-run
-    of the study draws the paper's design beside its own).  The unit gain is dotted.
+    Absolute gain on log–log axes with :math:`|S| = 1` dotted (eq. 15).
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        The controller.
+    factors : sequence of array_like
+        Random samples of the uncertainty box (blue).
+    vertices : sequence of array_like
+        Vertices of the box (green, dashed).
+    worst : array_like, optional
+        Factors of the worst case over the box
+        (:func:`auvlib.uncertain.robust.optimise_worst_sensitivity`), drawn in red.
+    omega : array_like, optional
+        Frequencies (rad/s); default 1200 points from 1e-3 to 1e3.
+    title : str
+        Axes title.
+    mark : float, optional
+        A frequency (rad/s) to mark, e.g. the paper's 10² rad/s.
+    speed : float, optional
+        Forward speed U (m/s) of the perturbed plants.
+    compare : dict, optional
+        ``{label: controller}`` whose nominal :math:`|S|` is drawn too (a re-run of the study
+        draws the paper's design beside its own).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel, legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import sensitivity_magnitudes
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import sample_factors, vertex_factors
+    >>> K = hinf_design_for(paper_parameters()).K
+    >>> omega = np.logspace(-2, 3, 200)
+    >>> fig = sensitivity_magnitudes(K, sample_factors(2, seed=1), vertex_factors()[:2], omega=omega, mark=100.0)
+    >>> fig.axes[0].get_xscale(), fig.axes[0].get_yscale()
+    ('log', 'log')
+    >>> plt.close(fig)
     """
     from ..control.analysis import magnitude
     from ..control.loops import loop_functions
@@ -347,7 +568,29 @@ def worst_case_input_figure(response: dict, curves: dict, title: str = ""):
         From :func:`auvlib.control.theory.sinusoid_response` (``t``, ``w``, ``z``) for
         the left panel.
     curves : dict
-        ``{label: (T, ratio)}``: energy gain over [0, T] divided by ‖G‖∞.
+        ``{label: (T, ratio)}``: energy gain over [0, T] (T in s) divided by ‖G‖∞
+        (:func:`auvlib.control.theory.worst_case_input_gain`), for the right panel.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels, each in its own subfigure with its legend below it.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import worst_case_input_figure
+    >>> from auvlib.control import hinf_norm, second_order, sinusoid_response
+    >>> G0 = second_order(wn=1.0, zeta=0.1)
+    >>> w0 = hinf_norm(G0)[1]
+    >>> response = sinusoid_response(G0, w0, np.array([1.0]), t_final=20.0, n=501)
+    >>> fig = worst_case_input_figure(response, {"G0": (np.array([10.0, 100.0]), np.array([0.5, 0.9]))})
+    >>> len(fig.axes)
+    2
+    >>> plt.close(fig)
     """
     fig, subfigs, (a1, a2) = _panels(2, height=3.8)
     a1.plot(response["t"], response["w"][:, 0], color="C0", lw=1.0, label="input w(t)")
@@ -367,11 +610,43 @@ def worst_case_input_figure(response: dict, curves: dict, title: str = ""):
 
 
 def weights_versus_loops(loops, weights, gamma=None, omega=None, title: str = ""):
-    """|S|, |KS|, |T| against 1/|W1|, 1/|W2|, 1/|W3| (and γ/|Wi| if γ is given), eq. 16–18.
+    r""":math:`|S|`, :math:`|KS|`, :math:`|T|` against :math:`1/|W_i|` and :math:`\gamma/|W_i|`, eq. 16–18.
 
-    ``loops`` is a :class:`auvlib.control.loops.LoopFunctions`, ``weights`` a
-    :class:`auvlib.control.weights.Weights`.  Solid: the loop function; dashed: 1/|Wi|;
-    dotted: γ/|Wi| (one legend below the panels).
+    With γ given, :math:`\gamma/|W_i|` is drawn too.
+    Solid: the loop function; dashed: :math:`1/|W_i|`; dotted: :math:`\gamma/|W_i|` (one legend
+    below the panels). The weights are evaluated from their polynomials, because :math:`W_3` is
+    improper and has no state-space form.
+
+    Parameters
+    ----------
+    loops : auvlib.control.loops.LoopFunctions
+        S, KS and T of the loop (eq. 15).
+    weights : auvlib.control.weights.Weights
+        :math:`W_1`, :math:`W_2`, :math:`W_3` (eq. 18).
+    gamma : float, optional
+        The level γ of eq. 16.
+    omega : array_like, optional
+        Frequencies (rad/s); default 1400 points from 1e-3 to 1e4.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three panels sharing the frequency axis.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import weights_versus_loops
+    >>> from auvlib.control import loop_functions
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> study = paper_parameters()
+    >>> design = hinf_design_for(study)
+    >>> fig = weights_versus_loops(loop_functions(design.plant, design.K), study.weights(), gamma=design.gamma)
+    >>> [ax.get_title() for ax in fig.axes]
+    ['$|S|$ vs $1/|W_1|$', '$|KS|$ (rad/m) vs $1/|W_2|$', '$|T|$ vs $1/|W_3|$']
+    >>> plt.close(fig)
     """
     from ..control.analysis import magnitude
 
@@ -398,7 +673,38 @@ def weights_versus_loops(loops, weights, gamma=None, omega=None, title: str = ""
 
 
 def weighted_closed_loop(cl, gamma: float, levels: dict | None = None, omega=None, title: str = ""):
-    """|W1 S|, |W2 KS|, |W3 T| and σ_max of the stack ``cl`` (outputs z1, z2, z3) against γ (eq. 16–17)."""
+    """:math:`|W_1 S|`, :math:`|W_2 KS|`, :math:`|W_3 T|` and σ_max of the stack against γ (eq. 16–17).
+
+    Parameters
+    ----------
+    cl : control.StateSpace
+        The weighted closed loop with outputs z1, z2, z3 (eq. 17), e.g.
+        ``design.P_exact.lft(design.K, 1, 1)``.
+    gamma : float
+        The level γ, drawn dashed.
+    levels : dict, optional
+        ``{label: level}`` drawn dotted (e.g. γ_opt and the paper's γ).
+    omega : array_like, optional
+        Frequencies (rad/s); default 1600 points from 1e-4 to 1e4.
+    title : str
+        Axes title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel, legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import weighted_closed_loop
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> design = hinf_design_for(paper_parameters())
+    >>> fig = weighted_closed_loop(design.P_exact.lft(design.K, 1, 1), design.gamma, {"γ_opt": design.gamma_opt})
+    >>> len(fig.axes[0].lines)  # three channels, the stack, γ and γ_opt
+    6
+    >>> plt.close(fig)
+    """
     from ..control.norms import freqresp_matrix
 
     omega = np.logspace(-4, 4, 1600) if omega is None else omega
@@ -418,10 +724,45 @@ def weighted_closed_loop(cl, gamma: float, levels: dict | None = None, omega=Non
 
 
 def reduced_controller_figure(K, reduced: dict, closed_loops: dict, gamma: float, omega=None, title: str = ""):
-    """Controller reduction: |K(jω)| of the full and reduced controllers, and σ_max of their weighted closed loops.
+    r"""Controller reduction: :math:`|K(j\omega)|` of the controllers and σ_max of their weighted closed loops.
 
-    ``reduced`` maps a label to a reduced controller, ``closed_loops`` the same
-    labels (plus the full one) to the weighted closed loop on the exact plant.
+    The full and the reduced controllers on the left, on the right the largest singular value of
+    their weighted closed loops (eq. 17) against γ and 1 (eq. 16).
+
+    Parameters
+    ----------
+    K : control.StateSpace
+        The full controller.
+    reduced : dict
+        ``{label: reduced controller}``.
+    closed_loops : dict
+        The same labels (and the full one first) → weighted closed loop on the exact plant
+        (eq. 17), as :func:`auvlib.book.design_tables.reduction_study` returns them.
+    gamma : float
+        The level γ, drawn dotted beside 1 (eq. 16).
+    omega : array_like, optional
+        Frequencies (rad/s); default 1400 points from 1e-3 to 1e4.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two panels (controllers, weighted loops), each with its legend below it.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import reduced_controller_figure, reduction_study
+    >>> from auvlib.control import REDUCTION_METHODS
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> design = hinf_design_for(paper_parameters())
+    >>> _, reduced, closed = reduction_study(design, 4, REDUCTION_METHODS)
+    >>> fig = reduced_controller_figure(design.K, reduced, closed, design.gamma, omega=np.logspace(-2, 3, 200))
+    >>> len(fig.axes)
+    2
+    >>> plt.close(fig)
     """
     from ..control.analysis import magnitude
     from ..control.theory import sigma_max
@@ -445,13 +786,12 @@ def reduced_controller_figure(K, reduced: dict, closed_loops: dict, gamma: float
     return fig
 
 
-# --- mixed H2/H∞ chapter (Section 6, Fig. 10) ------------------------------------------------------
+# --- shared with the other figure modules -----------------------------------------------------------
+# (Fig. 10 and the Pareto fronts are in mixed_figures, μ in mu_figures: they import these helpers.)
 
-
-# --- robustness chapter: μ over frequency -------------------------------------------------------------
-
-#: Default frequency band (rad/s) of :func:`mu_figure`: two decades below the slowest μ feature of the
-#: study's loops (≈ 0.2 rad/s) to two decades above crossover (≈ 10 rad/s) and the μ peaks (10–25 rad/s).
+#: Default frequency band (rad/s) of :func:`~auvlib.book.mu_figures.mu_figure`: two decades below the
+#: slowest μ feature of the study's loops (≈ 0.2 rad/s) to two decades above crossover (≈ 10 rad/s)
+#: and the μ peaks (10–25 rad/s).
 MU_BAND = (1e-2, 1e3)
 
 
