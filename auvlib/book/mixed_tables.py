@@ -12,6 +12,16 @@ designs come out of a semidefinite program solved to the solver's tolerance and 
 controllers whose fast poles are ill-conditioned, so they get three (``"controller"``).
 Results of the stalled plain LMIs, condition numbers and pole decades are printed as
 bounds or at two digits (``"fast"``).
+
+Most functions take the search of :func:`auvlib.study.mixed_search.paper_mixed_search` (about
+110 LMI designs, too slow for an example): the examples below give them a few rows with the
+columns they read.
+
+Examples
+--------
+>>> from auvlib.book import objective_text, optimum_text
+>>> optimum_text(2.7316), objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1})
+('2.732', 'min 1·γ² + 0.1·ν²')
 """
 
 from __future__ import annotations
@@ -26,9 +36,23 @@ TOLERANCE = 1e-5
 
 
 def optimum_text(x: float) -> str:
-    """A single-objective optimum: ``"≈ 0"`` where K → 0 is optimal (below 1e-3),
-    ``"< 0.1"`` where only the pole disk and the solver's tolerance set it.
+    """A single-objective optimum as the chapter prints it.
 
+    ``"≈ 0"`` where K → 0 is optimal (below 1e-3), ``"< 0.1"`` where only the pole disk and the
+    solver's tolerance set it (the digits would differ between machines), four digits otherwise.
+
+    Parameters
+    ----------
+    x : float
+        A pure-H∞ or pure-H2 optimum.
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> from auvlib.book import optimum_text
     >>> optimum_text(2e-6), optimum_text(0.04), optimum_text(2.7316)
     ('≈ 0', '< 0.1', '2.732')
     """
@@ -37,9 +61,26 @@ def optimum_text(x: float) -> str:
 
 
 def objective_text(row) -> str:
-    """The objective of one search row (a mapping with ``objective``, ``alpha``,
-    ``beta``, ``gamma_limit``, ``kind``) as the chapter writes it.
+    """The objective of one search row as the chapter writes it.
 
+    The bound γ ≤ … is an input of the search (the paper's γ_p or a grid value), not a result,
+    so it is printed as given.
+
+    Parameters
+    ----------
+    row : mapping
+        A row of :func:`auvlib.study.mixed_search.paper_mixed_search` with ``objective``
+        (``"weighted"`` or ``"min_h2"``), ``alpha`` and ``beta`` (weighted) or ``gamma_limit``
+        and ``kind`` (``"min_h2@paper"`` marks the paper's γ_p).
+
+    Returns
+    -------
+    str
+        "min α·γ² + β·ν²" or "min ν, γ ≤ …".
+
+    Examples
+    --------
+    >>> from auvlib.book import objective_text
     >>> objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1})
     'min 1·γ² + 0.1·ν²'
     >>> objective_text({"objective": "min_h2", "gamma_limit": 1.5, "kind": "min_h2@paper"})
@@ -55,9 +96,30 @@ def objective_text(row) -> str:
 def plain_lmi_table(val: dict) -> pd.DataFrame:
     """The LMIs as published (``formulation="plain"``) against the Riccati optima.
 
-    ``val`` is :func:`auvlib.control.mixed.lmi_validation`. A stalled solve is not repeatable
-    to the digit: its optimum is printed at two digits, its excess over the Riccati
-    optimum and the condition number of its Lyapunov variable as decades.
+    A stalled solve is not repeatable to the digit: its optimum is printed at two digits, its
+    excess over the Riccati optimum and the condition number of its Lyapunov variable as decades.
+
+    Parameters
+    ----------
+    val : dict
+        :func:`auvlib.control.mixed.lmi_validation` (with ``include_plain=True``): ``val["plain"]``
+        gives ``hinf_lmi``, ``h2_lmi``, ``*_rel_err`` and ``*_cond``, ``val["paper"]``
+        ``hinf_riccati`` and ``h2_riccati``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row each for pure H∞ (γ) and pure H2 (ν): ``Problem (paper's plant, all three
+        outputs)``, ``Plain LMI``, ``Riccati``, ``Relative excess``, ``cond(Lyapunov)``.
+
+    Examples
+    --------
+    >>> from auvlib.book import plain_lmi_table
+    >>> plain = {"hinf_lmi": 0.93, "hinf_rel_err": 0.055, "hinf_cond": 4e9}
+    >>> plain.update(h2_lmi=2.9, h2_rel_err=0.06, h2_cond=2e10)
+    >>> val = {"plain": plain, "paper": {"hinf_riccati": 0.88108, "h2_riccati": 2.7316}}
+    >>> plain_lmi_table(val).iloc[0, 1:].tolist()
+    ['0.93', '0.8811', '~1e-01', '~1e+10']
     """
     plain, paper = val["plain"], val["paper"]
     rows = []
@@ -77,8 +139,32 @@ def plain_lmi_table(val: dict) -> pd.DataFrame:
 def validation_table(val: dict) -> pd.DataFrame:
     """Pure H∞ and pure H2 LMI optima against the Riccati routines, on both plants.
 
-    ``val`` is :func:`auvlib.control.mixed.lmi_validation`; the paper's H2 row is shown twice,
-    with the Riccati controller's norm on the exact and on the regularised plant.
+    The paper's H2 row is shown twice, with the Riccati controller's norm on the exact and on
+    the regularised plant (the one the LMI also uses); relative differences below
+    :data:`TOLERANCE` are solver tolerance and printed as a bound.
+
+    Parameters
+    ----------
+    val : dict
+        :func:`auvlib.control.mixed.lmi_validation`: per plant (``"paper"``, ``"textbook"``)
+        ``hinf_lmi``, ``hinf_riccati``, ``hinf_rel_err``, ``h2_lmi``, ``h2_riccati``,
+        ``h2_rel_err``, and for the paper's plant ``h2_riccati_regularised`` and
+        ``h2_rel_err_regularised``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Five rows: ``Plant``, ``Problem``, ``LMI``, ``Riccati``, ``Relative difference``.
+
+    Examples
+    --------
+    >>> from auvlib.book import validation_table
+    >>> plant = {"hinf_lmi": 0.88109, "hinf_riccati": 0.88108, "hinf_rel_err": 1e-5}
+    >>> plant.update(h2_lmi=2.7316, h2_riccati=2.7316, h2_rel_err=2e-6)
+    >>> paper = dict(plant, h2_riccati_regularised=2.7316, h2_rel_err_regularised=1e-7)
+    >>> t = validation_table({"paper": paper, "textbook": plant})
+    >>> t.shape, t.loc[0, "Relative difference"], t.loc[1, "Relative difference"]
+    ((5, 5), '~1e-05', '< 1e-05')
     """
     rows = []
     for plant, label in (("paper", "paper, eq. 18"), ("textbook", "S&P Ex. 2.11")):
@@ -110,10 +196,37 @@ def validation_table(val: dict) -> pd.DataFrame:
 
 
 def pure_optima(search: pd.DataFrame) -> tuple[pd.Series, pd.Series]:
-    """The single-objective optima of :func:`auvlib.control.mixed.paper_mixed_search`.
+    """The single-objective optima of :func:`auvlib.study.mixed_search.paper_mixed_search`.
 
-    Returns ``(pure_hinf, pure_h2)``: the pure-H∞ optimum γ per H∞ channel and the
-    pure-H2 optimum ν per H2 channel (Series indexed by channel, e.g. ``"z1+z3"``).
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        The search: rows of ``kind`` ``"pure_hinf"`` (``hinf_channels``, ``gamma_bound``) and
+        ``"pure_h2"`` (``h2_channels``, ``h2_bound``) are used.
+
+    Returns
+    -------
+    pure_hinf : pandas.Series
+        The pure-H∞ optimum γ per H∞ channel (indexed by channel, e.g. ``"z1+z3"``).
+    pure_h2 : pandas.Series
+        The pure-H2 optimum ν per H2 channel.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import pure_optima
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_hinf", "pure_h2", "weighted"],
+    ...         "hinf_channels": ["z1", "", "z1"],
+    ...         "h2_channels": ["", "z1+z2", "z1+z2"],
+    ...         "gamma_bound": [0.52, float("nan"), 0.9],
+    ...         "h2_bound": [float("nan"), 2.73, 3.0],
+    ...     }
+    ... )
+    >>> pure_hinf, pure_h2 = pure_optima(search)
+    >>> pure_hinf.to_dict(), pure_h2.to_dict()
+    ({'z1': 0.52}, {'z1+z2': 2.73})
     """
     pure_hinf = search[search["kind"] == "pure_hinf"].set_index("hinf_channels")
     pure_h2 = search[search["kind"] == "pure_h2"].set_index("h2_channels")
@@ -121,11 +234,40 @@ def pure_optima(search: pd.DataFrame) -> tuple[pd.Series, pd.Series]:
 
 
 def channel_optima_table(search: pd.DataFrame, unreachable) -> pd.DataFrame:
-    """Pure-H∞ and pure-H2 optimum of every channel, and whether ν_p is reachable.
+    r"""Pure-H∞ and pure-H2 optimum of every channel, and whether ν_p is reachable.
 
-    ``unreachable`` lists the H2 channels whose pure-H2 optimum is above the paper's
-    two norm (``summarise_paper_search(search)["unreachable_h2_channels"]``).
     Channels are ordered by size, then name.
+
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search` (the pure rows, as for
+        :func:`pure_optima`).
+    unreachable : collection of str
+        The H2 channels whose pure-H2 optimum is above the paper's two norm
+        (``summarise_paper_search(search)["unreachable_h2_channels"]``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Channel``, ``min $\|T\|_\infty$ (pure H∞)``, ``min $\|T\|_2$ (pure H2)``
+        (:func:`optimum_text`; "—" where not searched) and ``H2 channel can reach $\nu_p$``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import channel_optima_table
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_hinf", "pure_hinf", "pure_h2", "pure_h2"],
+    ...         "hinf_channels": ["z1+z2", "z1", "", ""],
+    ...         "h2_channels": ["", "", "z1", "z1+z2"],
+    ...         "gamma_bound": [0.88, 0.52, float("nan"), float("nan")],
+    ...         "h2_bound": [float("nan"), float("nan"), 0.04, 2.73],
+    ...     }
+    ... )
+    >>> channel_optima_table(search, ["z1+z2"]).to_numpy().tolist()
+    [['z1', '0.5200', '< 0.1', 'yes'], ['z1+z2', '0.8800', '2.730', 'no']]
     """
     pure_hinf, pure_h2 = pure_optima(search)
     chans = sorted(set(pure_hinf.index) | set(pure_h2.index), key=lambda c: (c.count("+"), c))
@@ -140,15 +282,70 @@ def channel_optima_table(search: pd.DataFrame, unreachable) -> pd.DataFrame:
 
 
 def mixed_rows(search: pd.DataFrame) -> pd.DataFrame:
-    """The mixed designs of the search (not the single-objective optima)."""
+    """The mixed designs of the search (not the single-objective optima).
+
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The rows whose ``kind`` is neither ``"pure_hinf"`` nor ``"pure_h2"``, in their order.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book.mixed_tables import mixed_rows
+    >>> mixed_rows(pd.DataFrame({"kind": ["pure_h2", "weighted", "min_h2"]}))["kind"].tolist()
+    ['weighted', 'min_h2']
+    """
     return search[~search["kind"].isin(["pure_hinf", "pure_h2"])]
 
 
 def closest_designs_table(search: pd.DataFrame, n: int = 8) -> pd.DataFrame:
-    """The ``n`` mixed designs nearest the paper's (γ_p, ν_p) by the distance d.
+    r"""The ``n`` mixed designs nearest the paper's (γ_p, ν_p) by the distance d.
 
-    ``search`` is :func:`auvlib.control.mixed.paper_mixed_search` (sorted by distance).
-    Norms and the 30-s step value are recomputed for each controller.
+    Norms and the 30-s step value are those recomputed for each controller, at three digits
+    (``"controller"``).
+
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search` (sorted by distance): ``kind``,
+        ``hinf_channels``, ``h2_channels``, the objective's columns (:func:`objective_text`),
+        ``hinf_norm``, ``h2_norm``, ``step_30s`` and ``dist_measured``.
+    n : int
+        Number of designs.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``H∞ channel``, ``H2 channel``, ``Objective``, ``$\|T_\infty\|_\infty$``,
+        ``$\|T_2\|_2$``, ``$z$(30 s) (m)``, ``Distance $d$``.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import closest_designs_table
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_h2", "weighted"],
+    ...         "hinf_channels": ["", "z1"],
+    ...         "h2_channels": ["z1", "z2+z3"],
+    ...         "objective": ["min_h2", "weighted"],
+    ...         "alpha": [float("nan"), 1.0],
+    ...         "beta": [float("nan"), 1.0],
+    ...         "gamma_limit": [float("nan"), float("nan")],
+    ...         "hinf_norm": [float("nan"), 0.9412],
+    ...         "h2_norm": [0.04, 1.6012],
+    ...         "step_30s": [0.0, 0.9331],
+    ...         "dist_measured": [float("nan"), 0.071],
+    ...     }
+    ... )
+    >>> closest_designs_table(search).iloc[0].tolist()  # the pure rows are left out
+    ['z1', 'z2+z3', 'min 1·γ² + 1·ν²', '0.941', '1.60', '0.933', '0.0710']
     """
     rows = mixed_rows(search).head(n)
     return pd.DataFrame(
@@ -167,9 +364,36 @@ def closest_designs_table(search: pd.DataFrame, n: int = 8) -> pd.DataFrame:
 def search_counts(search: pd.DataFrame, unreachable, nu_p: float) -> dict:
     """How the channel pairs tried at γ ≤ γ_p split.
 
-    Returns a dict with ``designs``, ``mixed``, ``pairs`` (pairs tried at γ_p),
-    ``unreachable`` (ν_p below the H2 channel's optimum), ``dominated`` (LMI front at
-    γ_p below ν_p) and ``inconclusive`` (neither).
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search` (``kind``, ``h2_channels``,
+        ``h2_bound``).
+    unreachable : collection of str
+        The H2 channels whose pure-H2 optimum is above ν_p.
+    nu_p : float
+        The paper's two norm ν_p.
+
+    Returns
+    -------
+    dict
+        ``designs``, ``mixed``, ``pairs`` (pairs tried at γ_p), ``unreachable`` (ν_p below the
+        H2 channel's optimum), ``dominated`` (LMI front at γ_p below ν_p: the paper's pair is
+        achievable, not optimal) and ``inconclusive`` (neither).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import search_counts
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_h2", "min_h2@paper", "min_h2@paper", "min_h2@paper"],
+    ...         "h2_channels": ["z1+z2", "z1+z2", "z1", "z3"],
+    ...         "h2_bound": [2.73, 3.09, 0.6, 1.9],
+    ...     }
+    ... )
+    >>> search_counts(search, ["z1+z2"], nu_p=1.54)
+    {'designs': 4, 'mixed': 3, 'pairs': 3, 'unreachable': 1, 'dominated': 1, 'inconclusive': 1}
     """
     at_paper = search[search["kind"] == "min_h2@paper"]
     out = at_paper["h2_channels"].isin(list(unreachable))
@@ -187,10 +411,40 @@ def search_counts(search: pd.DataFrame, unreachable, nu_p: float) -> dict:
 def step_metrics_table(designs: dict, steps: dict) -> pd.DataFrame:
     """Step metrics of Fig. 10's controllers with their order and fastest pole.
 
-    ``designs`` maps a label to a design (``K``, ``plant``), ``steps`` the same labels
-    to :func:`auvlib.control.analysis.closed_loop_step` responses. The columns of
-    :func:`auvlib.control.analysis.step_table`, then ``Order`` after the controller and the
-    decade of the fastest closed-loop pole.
+    The columns of :func:`auvlib.control.analysis.step_table`, then ``Order`` after the
+    controller and the decade of the fastest closed-loop pole; for an LMI design whose fastest
+    pole lies in its pole disk, the disk (the interior-point solution puts it elsewhere under
+    each BLAS kernel, so only the disk is portable).
+
+    Parameters
+    ----------
+    designs : dict
+        ``{label: design}``, each with ``K`` and ``plant`` (and ``info["pole_bound"]`` for an
+        LMI design).
+    steps : dict
+        The same labels → :func:`auvlib.control.analysis.closed_loop_step` responses.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``Order``, the step metrics and ``Fastest closed-loop pole, decade (rad/s)``.
+
+    Raises
+    ------
+    KeyError
+        If a label of ``steps`` is not in ``designs``.
+
+    Examples
+    --------
+    >>> from auvlib.book import step_metrics_table
+    >>> from auvlib.control import closed_loop_step
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> study = paper_parameters()
+    >>> designs = {"H∞": hinf_design_for(study)}
+    >>> steps = {"H∞": closed_loop_step(designs["H∞"].K, study.plant_ss())}
+    >>> t = step_metrics_table(designs, steps)
+    >>> t.loc[0, ["Controller", "Fastest closed-loop pole, decade (rad/s)"]].tolist(), int(t.loc[0, "Order"])
+    (['H∞', '~1e+03'], 5)
     """
     from ..control.analysis import step_table
 
@@ -219,6 +473,24 @@ def _fastest_pole_text(design) -> str:
 def verdict(h2_optimum: float, h2_front: float, nu_p: float) -> str:
     """Where the paper's pair lies for one channel pair.
 
+    Parameters
+    ----------
+    h2_optimum : float
+        The pure-H2 optimum of the H2 channel (a lower bound for any controller).
+    h2_front : float
+        The LMI front's ν at γ ≤ γ_p (an upper bound on the best achievable).
+    nu_p : float
+        The paper's two norm ν_p.
+
+    Returns
+    -------
+    str
+        "unreachable: …" when ν_p is below the optimum, "achievable, not optimal" when the
+        front is below ν_p, "below the LMI front" otherwise.
+
+    Examples
+    --------
+    >>> from auvlib.book.mixed_tables import verdict
     >>> verdict(2.73, 3.09, 1.54)
     'unreachable: ν_p below the pure-H2 optimum'
     >>> verdict(0.0, 0.60, 1.54)
@@ -232,8 +504,48 @@ def verdict(h2_optimum: float, h2_front: float, nu_p: float) -> str:
 
 
 def pareto_verdict_table(search: pd.DataFrame, pairs, nu_p: float) -> pd.DataFrame:
-    """For each (H∞ channels, H2 channels) pair of the Pareto figure: the LMI bound and
-    recomputed two norm at γ ≤ γ_p, the channel's pure-H2 optimum, and the verdict.
+    r"""Per channel pair of the Pareto figure: the LMI bound at γ ≤ γ_p, the pure-H2 optimum, the verdict.
+
+    For each (H∞ channels, H2 channels) pair: the LMI bound and the recomputed two norm at
+    γ ≤ γ_p, the H2 channel's pure-H2 optimum, and where the paper's pair lies (:func:`verdict`).
+
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search`: the ``"pure_h2"`` rows and the
+        ``"min_h2@paper"`` rows (``h2_bound``, ``h2_norm``) of the pairs are used.
+    pairs : sequence of (tuple of str, tuple of str)
+        Channel pairs, e.g. ``(("z1", "z2"), ("z3",))``.
+    nu_p : float
+        The paper's two norm ν_p.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``H∞ channel | H2 channel``, ``LMI $\nu$ at $\gamma \le \gamma_p$``,
+        ``Recomputed $\|T_2\|_2$``, ``Pure-H2 optimum``, ``Paper's pair``.
+
+    Raises
+    ------
+    KeyError
+        If a pair was not searched at γ_p, or its H2 channel has no pure-H2 row.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import pareto_verdict_table
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_h2", "min_h2@paper"],
+    ...         "hinf_channels": ["", "z1"],
+    ...         "h2_channels": ["z2+z3", "z2+z3"],
+    ...         "gamma_bound": [float("nan"), 0.94],
+    ...         "h2_bound": [2.73, 3.09],
+    ...         "h2_norm": [2.73, 3.0912],
+    ...     }
+    ... )
+    >>> pareto_verdict_table(search, [(("z1",), ("z2", "z3"))], nu_p=1.54).iloc[0].tolist()
+    ['z1 | z2+z3', '3.09', '3.09', '2.730', 'unreachable: ν_p below the pure-H2 optimum']
     """
     _, pure_h2 = pure_optima(search)
     at_paper = search[search["kind"] == "min_h2@paper"].set_index(["hinf_channels", "h2_channels"])
@@ -254,8 +566,33 @@ def pareto_verdict_table(search: pd.DataFrame, pairs, nu_p: float) -> pd.DataFra
 
 
 def long_time_table(designs: dict) -> pd.DataFrame:
-    """The step at 30 s and at 10⁷ s on the exact plant, the regularised T(0), the
-    slowest closed-loop pole and whether the controller is stable."""
+    """The step at 30 s and at 10⁷ s on the exact plant, the regularised T(0), the slowest pole.
+
+    The step values are exact (:func:`auvlib.control.mixed.step_value`, matrix exponential), the
+    regularised DC gain is that of the loop on the plant with the integrator at −ε
+    (:func:`auvlib.control.mixed.dc_gain_regularised`), and the slowest closed-loop pole and the
+    controller's stability come from :func:`auvlib.control.verify.verify_design`: together they
+    show that every loop creeps to 1 m, on the time scale of its near-cancelled integrator.
+
+    Parameters
+    ----------
+    designs : dict
+        ``{label: design}`` (H∞, H2 or mixed designs with ``K``, ``plant`` and ``shift``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``$z$(30 s) (m)``, ``Regularised $T(0)$``, ``$z$(10⁷ s) (m)``,
+        ``Slowest closed-loop pole (rad/s)``, ``Controller stable``.
+
+    Examples
+    --------
+    >>> from auvlib.book import long_time_table
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> t = long_time_table({"H∞": hinf_design_for(paper_parameters())})
+    >>> t.loc[0, ["$z$(30 s) (m)", "$z$(10⁷ s) (m)", "Controller stable"]].tolist()
+    ['0.934', '1.000', 'yes']
+    """
     from ..control.mixed import dc_gain_regularised, step_value
     from ..control.verify import verify_design
 
