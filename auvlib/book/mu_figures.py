@@ -1,4 +1,26 @@
-"""mu_figures."""
+"""The μ figure of the robustness chapter and the features of the μ curves it describes.
+
+:func:`mu_figure` draws the structured singular value of the uncertain loop (the paper's box
+of Section 6, three real parameters) over frequency; :func:`mu_features` finds, from the
+same analyses, where the curves dive to zero, where they have corners and where the plotted
+bound switches, for the text and for
+:func:`~auvlib.book.robustness_tables.mu_feature_table`. The figure follows the
+conventions of :mod:`auvlib.book.figures`.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> import numpy as np
+>>> from auvlib.book import mu_figure
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import mu_analysis
+>>> K = hinf_design_for(paper_parameters()).K
+>>> analysis = mu_analysis(K, speed=1.0, omega=np.geomspace(0.1, 100, 30), n_zoom=1)
+>>> fig = mu_figure({"H∞": analysis})
+>>> fig.axes[0].get_xlim() == (0.01, 1000.0), fig.mu_features["H∞"]["margin"] > 1
+(True, True)
+>>> plt.close(fig)
+"""
 
 from __future__ import annotations
 
@@ -26,21 +48,58 @@ def mu_features(analyses: dict, controllers: dict | None = None, speed=None, ban
     """What makes the μ curves of :func:`mu_figure` jump, per label of ``analyses``.
 
     The uncertainty enters the loop affinely: 1 + G K = 0 ⇔ q(jω, δ) = q0 + δ1 q1 + δ2 q2 + δ3 q3 = 0
-    (:func:`auvlib.uncertain.robust.zero_exclusion_margin`), with q1 ∝ K(jω) (fin moment) and q2 ∝ (jω)³ (added
-    mass), q3 ∝ jω (hydrostatic moment) purely imaginary.  For real δ both Re q = 0 and Im q = 0 must
-    hold, and the exact real μ is 1/min ‖δ‖∞ over those solutions.  Hence:
+    (:func:`auvlib.uncertain.margins.zero_exclusion_margin`), with q1 ∝ K(jω) (fin moment) and
+    q2 ∝ (jω)³ (added mass), q3 ∝ jω (hydrostatic moment) purely imaginary. For real δ both
+    Re q = 0 and Im q = 0 must hold, and the exact real μ is 1/min ‖δ‖∞ over those solutions.
+    Hence:
 
-    * ``notches``: frequencies where Re K(jω) = 0.  There only q0 has a real part, no real δ can cancel
-      it, and μ = 0; nearby μ dives towards 0 and, on the high side, climbs steeply to its peak.
-    * ``cusps``: frequencies where the smallest destabilising δ changes which parameters sit at their
-      bound ±α (``before``/``after``, parameter names).  μ is continuous there but not smooth; the
-      μ peak is such a cusp (a corner of the box is the worst case).
-    * ``bound_switches``: frequencies where :func:`auvlib.uncertain.robust.mu_bounds`' ``bound`` array switches
-      between the complex-μ bound (used where it already lies below the largest real bound found) and
-      the real-μ bound: steps of the *bound array*, not of μ, and the jumps of the old figure.
+    * ``notches``: frequencies where Re K(jω) = 0. There only q0 has a real part, no real δ can
+      cancel it, and μ = 0; nearby μ dives towards 0 and, on the high side, climbs steeply to
+      its peak.
+    * ``cusps``: frequencies where the smallest destabilising δ changes which parameters sit at
+      their bound ±α (``before``/``after``, parameter names). μ is continuous there but not
+      smooth; the μ peak is such a cusp (a corner of the box is the worst case).
+    * ``bound_switches``: frequencies where the ``bound`` array of
+      :func:`auvlib.uncertain.mu.mu_bounds` switches between the complex-μ bound (used where it
+      already lies below the largest real bound found) and the real-μ bound: steps of the
+      *bound array*, not of μ, and the jumps of the old figure.
 
-    ``notches``, ``cusps``, ``omega`` and ``mu_exact`` need ``controllers`` (same labels as
-    ``analyses``) and ``speed``; without them they are ``None``.
+    Parameters
+    ----------
+    analyses : dict
+        ``{label: analysis}``, each :func:`auvlib.uncertain.mu.mu_analysis` (``mu_peak``,
+        ``mu_peak_frequency``, ``margin`` and the ``grid`` of :func:`auvlib.uncertain.mu.mu_bounds`).
+    controllers : dict, optional
+        The same labels → controller; needed for ``notches``, ``cusps``, ``omega`` and
+        ``mu_exact``.
+    speed : float, optional
+        Forward speed U (m/s) of the loops (with ``controllers``).
+    band : (float, float)
+        Frequency band (rad/s) searched; default :data:`auvlib.book.figures.MU_BAND`.
+    n : int
+        Number of log-spaced frequencies of the exact μ in ``band`` (the refined μ peak is added).
+
+    Returns
+    -------
+    dict
+        ``{label: features}`` with ``mu_peak``, ``mu_peak_frequency`` (rad/s), ``margin`` (the
+        analysis's), ``bound_switches`` (rad/s), and ``notches`` (rad/s), ``cusps`` (dicts with
+        ``frequency``, ``before``, ``after``, ``mu``), ``omega`` and ``mu_exact`` (arrays), which
+        are None without a controller for the label.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.book import mu_features
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import mu_analysis
+    >>> K = hinf_design_for(paper_parameters()).K
+    >>> analysis = mu_analysis(K, speed=1.0, omega=np.geomspace(0.1, 100, 30), n_zoom=1)
+    >>> f = mu_features({"H∞": analysis}, {"H∞": K}, speed=1.0, n=101)["H∞"]
+    >>> len(f["notches"]), f["omega"].shape == f["mu_exact"].shape
+    (2, True)
+    >>> mu_features({"H∞": analysis})["H∞"]["cusps"] is None  # no controller: no exact μ
+    True
     """
     band = (float(band[0]), float(band[1]))
     out = {}
@@ -109,14 +168,47 @@ def mu_figure(
     speed=None,
     band=MU_BAND,
 ):
-    """μ of the uncertain loop over ``band`` (rad/s) for ``{label: mu.mu_analysis(...)}``; 1/μ is the box margin.
+    """μ of the uncertain loop over ``band`` (rad/s) for ``{label: mu_analysis(...)}``; 1/μ is the box margin.
 
-    Drawn per loop: the real-μ upper bound (D,G scalings) where :func:`auvlib.uncertain.robust.mu_bounds`
-    computed it (near the peaks; open circles if ``controllers`` is given, else a solid line) and the
-    complex-μ upper bound (dotted), as separate curves.  With ``controllers`` (the same labels →
-    controller, and ``speed``) also the exact real μ from zero exclusion (solid) and its notches to 0
-    (triangles).  ``fig.mu_features`` holds :func:`mu_features` (notch, cusp and bound-switch
-    frequencies) for the text.
+    Drawn per loop: the real-μ upper bound (D,G scalings) where :func:`auvlib.uncertain.mu.mu_bounds`
+    computed it (near the peaks; open circles if ``controllers`` is given, else a solid line) and
+    the complex-μ upper bound (dotted), as separate curves. With ``controllers`` (the same
+    labels → controller, and ``speed``) also the exact real μ from zero exclusion (solid) and its
+    notches to 0 (triangles). μ = 1 is the paper's box itself.
+
+    Parameters
+    ----------
+    analyses : dict
+        ``{label: auvlib.uncertain.mu.mu_analysis(...)}``; a label whose ``grid`` is None (a
+        nominally unstable loop) is not drawn.
+    title : str
+        Axes title.
+    controllers : dict, optional
+        The same labels → controller, for the exact real μ.
+    speed : float, optional
+        Forward speed U (m/s) of the loops.
+    band : (float, float)
+        Frequency band (rad/s); default :data:`auvlib.book.figures.MU_BAND`.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel, legend below. The attribute ``mu_features`` holds :func:`mu_features` (notch,
+        cusp and bound-switch frequencies) for the text.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import mu_figure
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import mu_analysis
+    >>> K = hinf_design_for(paper_parameters()).K
+    >>> analysis = mu_analysis(K, speed=1.0, omega=np.geomspace(0.1, 100, 30), n_zoom=1)
+    >>> fig = mu_figure({"H∞": analysis}, controllers={"H∞": K}, speed=1.0)
+    >>> len(fig.mu_features["H∞"]["notches"])
+    2
+    >>> plt.close(fig)
     """
     feats = mu_features(analyses, controllers, speed, band)
     fig, ax = _figure(height=4.9 if controllers else 4.4)
