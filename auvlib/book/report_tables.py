@@ -1,4 +1,18 @@
-"""report_tables."""
+"""The reproduction report as the book shows it: tables, legend and prose.
+
+The rows, their statuses and their explanations are decided in :mod:`auvlib.study.report_rows`
+and :mod:`auvlib.study.reproduce` from the measured values, the paper's values and the
+tolerances of ``data/``; this module only turns them into display strings (digits from
+:func:`auvlib.base.digits.shown`, badges from :class:`auvlib.base.verdict.Status`) and
+Markdown. :func:`auvlib.book.tables.styled_report` presents the tables.
+
+Examples
+--------
+>>> from auvlib.book import headline_table
+>>> from auvlib.study import paper_parameters
+>>> headline_table(paper_parameters()).columns.tolist()
+['Claim', 'Paper', 'This study', 'Unit', 'Difference', 'Status', 'Computed in']
+"""
 
 from __future__ import annotations
 
@@ -31,12 +45,28 @@ from ..study.study import StudyParameters
 def headline_table(study: StudyParameters):
     """The intro's short version of the reproduction report: the core numbers of Section 6.
 
+    γ_opt, γ, the controller order, the H2 norm and the frequency of the :math:`|S|` peak: the
+    rows that need neither the uncertainty analysis nor the mixed search
+    (:func:`auvlib.study.reproduce.core_measurements`), so that the intro is fast.
+
+    Parameters
+    ----------
+    study : auvlib.study.study.StudyParameters
+        The weights, speed and back-off of the design (the paper's by default in the book).
+
     Returns
     -------
     pandas.DataFrame
-        The columns of :func:`report_table` without ``Reading`` and ``Where``, for
-        γ_opt, γ, the controller order, the H2 norm and the frequency of the |S| peak
-        (the rows that need neither the uncertainty analysis nor the mixed search).
+        The columns of :func:`report_table` without ``Reading`` and ``Where``, one row per
+        core number.
+
+    Examples
+    --------
+    >>> from auvlib.book import headline_table
+    >>> from auvlib.study import paper_parameters
+    >>> table = headline_table(paper_parameters())
+    >>> table["Status"].tolist()
+    ['≈ explained', '✔ reproduced', '≈ explained', '✔ reproduced', '✘ not reproduced']
     """
     import pandas as pd
 
@@ -51,7 +81,30 @@ def headline_table(study: StudyParameters):
 
 
 def headline_findings(study: StudyParameters) -> str:
-    """The intro's findings on the core numbers, as Markdown bullets chosen by the computed verdicts."""
+    r"""The intro's findings on the core numbers, as Markdown bullets chosen by the computed verdicts.
+
+    The first bullet says whether γ_opt reproduces the paper's γ (or why not) and whether the
+    H2 (LQG) two norm reproduces, the second whether the sensitivity peak lies "near 10² rad/s";
+    each sentence is chosen by the status of its row, never typed.
+
+    Parameters
+    ----------
+    study : auvlib.study.study.StudyParameters
+        The design's parameters.
+
+    Returns
+    -------
+    str
+        Two Markdown bullets.
+
+    Examples
+    --------
+    >>> from auvlib.book import headline_findings
+    >>> from auvlib.study import paper_parameters
+    >>> text = headline_findings(paper_parameters())
+    >>> text.count("\n* "), "does not reproduce: |S| peaks near 10¹ rad/s" in text
+    (1, True)
+    """
     core = core_measurements(study)
     g = gamma_opt_row(core)
     paper_gamma = paper_values()[tolerance("hinf_gamma_opt")["compared_with"]]["value"]
@@ -117,7 +170,32 @@ def _difference(r) -> str:
 
 
 def display_row(r: dict) -> dict:
-    """One row of :func:`report_table` (display strings) from a row of :func:`rows_from_measurements`."""
+    """One row of :func:`report_table` (display strings) from a row of the report.
+
+    Parameters
+    ----------
+    r : dict
+        A row of :func:`auvlib.study.report_rows.rows_from_measurements`: ``key``, ``quantity``,
+        ``reading`` (empty for a printed number), ``paper``, ``measured`` (and optionally
+        ``measured_text`` and ``unit``), ``rel_difference``, ``status``, ``where`` and ``section``
+        (page, label).
+
+    Returns
+    -------
+    dict
+        ``Claim``, ``Reading``, ``Paper``, ``This study``, ``Unit``, ``Difference`` (a factor
+        for a frequency, a count of states for the order, a percentage otherwise), ``Status``
+        (badge), ``Where`` and ``Computed in``.
+
+    Examples
+    --------
+    >>> from auvlib.book.report_tables import display_row
+    >>> from auvlib.study import paper_parameters, rows_for
+    >>> row = rows_for(paper_parameters(), ["hinf_gamma"])["hinf_gamma"]
+    >>> shown = display_row({**row, "reading": "", "section": ("mixed_sensitivity", "sec-gamma")})
+    >>> shown["This study"], shown["Status"]
+    ('0.8855', '✔ reproduced')
+    """
     qualitative = bool(r["reading"])
     if r["key"] == "hinf_controller_order":
         ours = f"{r['central_order']} (central), {_number(r['key'], r['measured'])} reduced"
@@ -140,13 +218,32 @@ def display_row(r: dict) -> dict:
 def report_table(study: StudyParameters):
     """The reproduction report as a reader sees it: one row per claim of Section 6.
 
+    Every number is measured for ``study`` (:func:`auvlib.study.reproduce.measurements`: the
+    designs, the uncertainty analysis and the mixed search) and every status decided from it.
+
+    Parameters
+    ----------
+    study : auvlib.study.study.StudyParameters
+        The design's parameters.
+
     Returns
     -------
     pandas.DataFrame
-        Display strings: ``Claim``, ``Paper``, ``This study``, ``Unit``,
+        Display strings: ``Claim``, ``Reading``, ``Paper``, ``This study``, ``Unit``,
         ``Difference``, ``Status`` (symbol and word), ``Where`` (the paper's
         section or figure), ``Computed in`` (chapter and section label), in the
-        order of Section 6. Styled for the book by :func:`styled_report`.
+        order of Section 6. Styled for the book by :func:`auvlib.book.tables.styled_report`.
+
+    Examples
+    --------
+    The report measures every claim, including the uncertainty analysis and the mixed search
+    (about a minute), too long for a doctest; :func:`headline_table` shows the same columns for
+    the core numbers.
+
+    >>> from auvlib.book import report_table, styled_report
+    >>> from auvlib.study import paper_parameters
+    >>> table = report_table(paper_parameters())  # doctest: +SKIP
+    >>> html = styled_report(table.drop(columns=["Reading"])).to_html()  # doctest: +SKIP
     """
     import pandas as pd
 
@@ -154,7 +251,28 @@ def report_table(study: StudyParameters):
 
 
 def explanations_from_rows(rows: list[dict]) -> str:
-    """The report's explanations as Markdown prose: one paragraph per row, in the rows' order."""
+    """The report's explanations as Markdown prose: one paragraph per row, in the rows' order.
+
+    Parameters
+    ----------
+    rows : list of dict
+        Rows of :func:`auvlib.study.report_rows.rows_from_measurements` (``section``, ``reading``,
+        ``quantity`` or ``key``, ``status``, ``where`` and ``explanation``).
+
+    Returns
+    -------
+    str
+        Paragraphs "**badge name** (where; computed in {ref}`…`). explanation", separated by
+        blank lines.
+
+    Examples
+    --------
+    >>> from auvlib.book.report_tables import explanations_from_rows
+    >>> row = {"section": ("results", "sec-fig8"), "reading": "a hump", "quantity": "Fig. 8 hump"}
+    >>> row.update(status="reproduced", where="Fig. 8", explanation="There is one.")
+    >>> print(explanations_from_rows([row]))
+    **✔ Fig. 8 hump** (Fig. 8; computed in {ref}`results <sec-fig8>`). There is one.
+    """
     paragraphs = []
     for r in rows:
         page, label = r["section"]
@@ -167,12 +285,45 @@ def explanations_from_rows(rows: list[dict]) -> str:
 
 
 def report_explanations(study: StudyParameters) -> str:
-    """The report's explanations as Markdown prose: one paragraph per row, in the table's order."""
+    """The report's explanations as Markdown prose: one paragraph per row, in the table's order.
+
+    Parameters
+    ----------
+    study : auvlib.study.study.StudyParameters
+        The design's parameters.
+
+    Returns
+    -------
+    str
+        :func:`explanations_from_rows` of all the report's rows.
+
+    Examples
+    --------
+    Like :func:`report_table` this measures every claim (about a minute):
+
+    >>> from auvlib.book import report_explanations
+    >>> from auvlib.study import paper_parameters
+    >>> text = report_explanations(paper_parameters())  # doctest: +SKIP
+    """
     return explanations_from_rows(rows_from_measurements(measurements(study)))
 
 
 def status_legend() -> str:
-    """The report's legend as Markdown: what each badge means, with the tolerances of ``data/``."""
+    """The report's legend as Markdown: what each badge means, with the tolerances of ``data/``.
+
+    Returns
+    -------
+    str
+        One paragraph; the relative tolerances of the printed numbers are read from
+        ``data/paper_values.json``, not typed.
+
+    Examples
+    --------
+    >>> from auvlib.book import status_legend
+    >>> legend = status_legend()
+    >>> legend.startswith("*Status*: ✔ **reproduced**"), "never typed" in legend
+    (True, True)
+    """
     rtol = {tolerance(k)["rtol"] for k in paper_values() if "rtol" in paper_values()[k].get("tolerance", {})}
     rtol_text = " or ".join(_pct(x) for x in sorted(rtol))
     return (
@@ -187,7 +338,23 @@ def status_legend() -> str:
 
 
 def tolerance_table():
-    """The rules of the report, one row per claim: tolerance or margin, and the reason kept with it in ``data/``."""
+    """The rules of the report, one row per claim: tolerance or margin, and the reason kept with it.
+
+    The rows are those of the report in its order, then the round-off margins of
+    ``data/paper_values.json``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Claim``, ``Tolerance`` (the numbers of the rule, e.g. "rtol = 0.005") and ``Reason``.
+
+    Examples
+    --------
+    >>> from auvlib.book import tolerance_table
+    >>> table = tolerance_table()
+    >>> table.columns.tolist(), bool(table["Tolerance"].str.len().min() > 0)
+    (['Claim', 'Tolerance', 'Reason'], True)
+    """
     import pandas as pd
 
     rows = []
