@@ -1,4 +1,22 @@
-"""vehicle_figures."""
+"""Figures of the vehicle chapters: runs on the nonlinear REMUS 100, the design space, the box.
+
+Beyond the paper: depth changes of the autopilots on the nonlinear REMUS 100 model
+(:class:`auvlib.vehicle.depth_run.DepthRun`), the rejection of a fin bias, and the
+mixed-sensitivity designs over a grid of weights; Robust performance on the vehicle: the
+REMUS box against the robust design's weights and the histograms of its Monte Carlo. They
+follow the conventions of :mod:`auvlib.book.figures` and use its helpers.
+
+Examples
+--------
+>>> import matplotlib.pyplot as plt
+>>> from auvlib.book import vehicle_runs_figure
+>>> from auvlib.vehicle import run_autopilot
+>>> run, _ = run_autopilot("pid", speed=1.0, step=1.0, duration=20.0)
+>>> fig = vehicle_runs_figure({"PID": run}, "1 m at 1 m/s")
+>>> [ax.get_ylabel() for ax in fig.axes]
+['depth z (m)', 'pitch θ (°)', 'fin δs (°)', 'fin rate (°/s)']
+>>> plt.close(fig)
+"""
 
 from __future__ import annotations
 
@@ -16,7 +34,33 @@ from .figures import (
 
 
 def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
-    """Depth error after a constant fin bias (input disturbance), for ``{label: simulate_loop(...)}``."""
+    """Depth error after a constant fin bias (input disturbance), for ``{label: simulate_loop(...)}``.
+
+    Parameters
+    ----------
+    responses : dict
+        ``{label: response}``, each a dict with ``t`` (s) and ``z`` (m, the depth error for a
+        zero reference), as :func:`auvlib.control.simulate.simulate_loop` returns with
+        ``reference=0.0`` and an ``input_disturbance``.
+    fin_bias_deg : float
+        The bias (degrees), for the title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One panel with the zero reference dotted, legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import disturbance_figure
+    >>> t = np.linspace(0.0, 100.0, 201)
+    >>> fig = disturbance_figure({"integral action": {"t": t, "z": 0.05 * t * np.exp(-t / 10)}}, fin_bias_deg=1.0)
+    >>> fig.axes[0].get_title()
+    'Rejection of a 1° fin bias (input disturbance)'
+    >>> plt.close(fig)
+    """
     fig, ax = _figure(height=3.7)
     t_end = 0.0
     for i, (label, r) in enumerate(responses.items()):
@@ -36,9 +80,43 @@ def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
 def design_space_figure(df, mark=None, mark_label: str = "this design", title: str = ""):
     """Contour maps of γ_opt, step overshoot and peak fin angle over a sweep's (W1 scale, W2) grid.
 
-    ``df`` is a :func:`auvlib.study.sweep.run_sweep` table with one speed and one W3 scale; designs that
-    failed or are unstable leave holes. ``mark`` = (W1 scale, W2) is drawn as a star.  Each panel's
-    colour bar is below it; the legend is below the figure.
+    Designs that failed or whose loop is unstable leave holes; the γ_opt = 1 contour (eq. 16)
+    is drawn white where the panel crosses it, and the peak fin angle is on a log colour scale.
+    Each panel's colour bar is below it; the legend is below the figure.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        A :func:`auvlib.study.sweep.run_sweep` table with one speed and one W3 scale: columns
+        ``W1_scale``, ``W2``, ``gamma_opt``, ``overshoot`` (%), ``peak_fin_deg`` (positive) and
+        ``closed_loop_stable``, at least two values of each axis.
+    mark : (float, float), optional
+        (W1 scale, W2) of a design to mark with a star.
+    mark_label : str
+        Its legend entry.
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Three panels with their colour bars.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> import pandas as pd
+    >>> from auvlib.book import design_space_figure
+    >>> a, b = np.meshgrid([0.5, 1.0, 2.0], [5e-4, 1e-3, 2e-3])
+    >>> df = pd.DataFrame({"W1_scale": a.ravel(), "W2": b.ravel()})
+    >>> df["gamma_opt"] = 0.9 * np.sqrt(df["W1_scale"]) * (df["W2"] / 1e-3) ** 0.2
+    >>> df["overshoot"], df["peak_fin_deg"] = 20.0 * df["W1_scale"], 3e4 * 1e-3 / df["W2"]
+    >>> df["closed_loop_stable"] = True
+    >>> fig = design_space_figure(df, mark=(1.0, 1e-3), mark_label="paper's design")
+    >>> [ax.get_title() for ax in fig.axes[:3]]
+    ['γ_opt', 'step overshoot (%)', 'peak fin angle (deg)']
+    >>> plt.close(fig)
     """
     from matplotlib.colors import LogNorm
     from matplotlib.ticker import FixedLocator, FormatStrFormatter, NullLocator
@@ -99,7 +177,7 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
     Parameters
     ----------
     runs : dict
-        Label → :class:`auvlib.vehicle.remus.DepthRun`.
+        Label → :class:`auvlib.vehicle.depth_run.DepthRun`.
     title : str
         Figure title.
     t_max : float, optional
@@ -108,9 +186,20 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
     Returns
     -------
     matplotlib.figure.Figure
-        Four panels sharing the time axis: depth (with the reference), pitch, the
-        actual fin angle with the stern-plane limit, and the fin rate with the
-        servo's rate limit; one legend below.
+        Four panels sharing the time axis: depth (with the reference, deeper lower on the
+        page), pitch, the actual fin angle with the stern-plane limit, and the fin rate with the
+        servo's rate limit (if the vehicle has one); one legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import vehicle_runs_figure
+    >>> from auvlib.vehicle import run_autopilot
+    >>> run, _ = run_autopilot("pid", speed=1.0, step=1.0, duration=20.0)
+    >>> fig = vehicle_runs_figure({"PID": run}, t_max=10.0)
+    >>> len(fig.axes), fig.axes[3].get_xlim() == (0.0, 10.0)
+    (4, True)
+    >>> plt.close(fig)
     """
     fig, axes = _figure(4, 1, height=6.4, sharex=True)
     first = next(iter(runs.values()))
@@ -149,11 +238,39 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
 
 
 def box_weight_figure(coverage: dict, title: str = ""):
-    """The REMUS box spread against the study weights, per loop (:func:`~auvlib.study.box_study.weight_coverage`).
+    r"""The REMUS box spread against the study weights, per loop (:func:`auvlib.study.box_study.weight_coverage`).
 
-    Top row: the largest relative deviation |G/G0 − 1| of the box's plants from the nominal and
-    the design's |W3|/γ' (the multiplicative uncertainty the loop tolerates where |S| is small)
-    and |W1|/γ'.  Bottom row: the coverage ratio; the weights cover the box where it is ≤ 1.
+    Top row: the largest relative deviation :math:`|G/G_0 - 1|` of the box's plants from the
+    nominal and the design's :math:`|W_3|/\gamma'` (the multiplicative uncertainty the loop
+    tolerates where :math:`|S|` is small) and :math:`|W_1|/\gamma'`. Bottom row: the coverage
+    ratio; the weights cover the box where it is ≤ 1 (shaded where it is not).
+
+    Parameters
+    ----------
+    coverage : dict
+        ``omega`` (rad/s) and, for ``"inner"`` (pitch loop u → θ) and ``"outer"`` (depth loop
+        θ_ref → z), a dict with the arrays ``spread``, ``W3``, ``W1``, ``coverage`` and the
+        scalar ``gamma`` (γ′ of the loop's design).
+    title : str
+        Figure title.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        Two rows by two columns (pitch loop, depth loop), legend below.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import numpy as np
+    >>> from auvlib.book import box_weight_figure
+    >>> w = np.logspace(-2, 2, 50)
+    >>> loop = {"spread": 0.3 + 0 * w, "W3": w / (1 + w), "W1": 1 / (1 + w), "gamma": 0.9}
+    >>> loop["coverage"] = loop["spread"] / loop["W3"]
+    >>> fig = box_weight_figure({"omega": w, "inner": loop, "outer": loop})
+    >>> [ax.get_title() for ax in fig.axes[:2]]
+    ['pitch loop u → θ (γ′ = 0.90)', 'depth loop θ_ref → z (γ′ = 0.90)']
+    >>> plt.close(fig)
     """
     w = coverage["omega"]
     fig, axes = _figure(2, 2, height=5.6, sharex=True)
@@ -179,9 +296,50 @@ def box_weight_figure(coverage: dict, title: str = ""):
 def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = "", bins: int = 40):
     """Histograms of one metric of the box Monte Carlo: one panel per case (speed, step), every autopilot.
 
-    ``outcomes``: :func:`auvlib.study.box_study.requirement_outcomes` rows (controllable samples are drawn;
-    reversed ones are left out).  ``limit``: a number, or a column name of per-run limits whose
-    smallest value is drawn.
+    Only the controllable random samples are drawn (reversed ones and the corners are left out);
+    values beyond the bins are drawn in the edge bins.
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        :func:`auvlib.study.box_study.requirement_outcomes` rows: ``speed``, ``step``,
+        ``reversed``, ``set``, ``kind`` (``"study"``, ``"robust"``, ``"pid"``) and ``metric``.
+    metric : str
+        The column to histogram.
+    xlabel : str
+        Its axis label.
+    limit : float or str, optional
+        A limit drawn dashed: a number, or a column name of per-run limits whose smallest value
+        in the case is drawn.
+    title : str
+        Figure title.
+    bins : int
+        Number of bins.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One row per step (largest first), one column per speed, shared y per row.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> import pandas as pd
+    >>> from auvlib.book import box_histograms
+    >>> outcomes = pd.DataFrame(
+    ...     {
+    ...         "speed": [1.0, 1.0, 2.5, 2.5],
+    ...         "step": [10.0] * 4,
+    ...         "reversed": [False] * 4,
+    ...         "set": ["sample"] * 4,
+    ...         "kind": ["study", "pid", "study", "pid"],
+    ...         "max_pitch_deg": [18.0, 25.0, 12.0, 31.0],
+    ...     }
+    ... )
+    >>> fig = box_histograms(outcomes, "max_pitch_deg", "max |θ| (°)", limit=30.0, bins=5)
+    >>> [ax.get_title() for ax in fig.axes]
+    ['10 m at 1 m/s', '10 m at 2.5 m/s']
+    >>> plt.close(fig)
     """
     cases = list(dict.fromkeys(zip(outcomes["speed"], outcomes["step"], strict=True)))
     steps = sorted({s for _, s in cases}, reverse=True)
@@ -215,10 +373,34 @@ def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = 
 
 
 def plot_runs(runs: dict, path=None):
-    """Depth, pitch, fin angle and fin rate of runs (:func:`vehicle_runs_figure`).
+    """Depth, pitch, fin angle and fin rate of runs (:func:`vehicle_runs_figure`), optionally to a file.
 
-    ``runs`` maps a label to a :class:`auvlib.vehicle.remus.DepthRun`; with ``path`` the figure is
-    written there (PNG, Agg backend) and closed.
+    With ``path`` the Matplotlib backend is switched to Agg, the figure written there (PNG) and
+    closed: for the command line, which has no display.
+
+    Parameters
+    ----------
+    runs : dict
+        Label → :class:`auvlib.vehicle.depth_run.DepthRun`.
+    path : str or os.PathLike, optional
+        Where to write the figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure (closed if it was written).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from pathlib import Path
+    >>> from auvlib.book import plot_runs
+    >>> from auvlib.vehicle import run_autopilot
+    >>> run, _ = run_autopilot("pid", speed=1.0, step=1.0, duration=20.0)
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     fig = plot_runs({"PID": run}, Path(tmp) / "runs.png")
+    ...     (Path(tmp) / "runs.png").stat().st_size > 0
+    True
     """
     import matplotlib
 
