@@ -2,7 +2,17 @@
 
 Each function returns a :class:`pandas.DataFrame` of display strings (digits from
 :mod:`auvlib.base.digits`) for :func:`auvlib.book.tables.styled`; the numbers come from
-:mod:`auvlib.vehicle.remus` and ``data/remus100.json``.
+:mod:`auvlib.vehicle.remus`, :mod:`auvlib.study.autopilot_study`, :mod:`auvlib.study.remus_paper`
+and ``data/remus100.json``. The run tables take the DataFrames of
+:mod:`auvlib.study.autopilot_study` (minutes of nonlinear runs), so their examples give them a
+row with the columns they read. Requirements are decided by :func:`auvlib.base.verdict.verdict`
+with the band :func:`auvlib.vehicle.specification.verdict_band`, never typed.
+
+Examples
+--------
+>>> from auvlib.book import actuator_table
+>>> actuator_table()[["Actuator", "Value", "Unit"]].to_numpy().tolist()
+[['angle limit', '15', '°'], ['rate limit', '20', '°/s'], ['servo time constant', '0.1', 's']]
 """
 
 from __future__ import annotations
@@ -64,10 +74,21 @@ def _prose(text: str) -> str:
 def coefficient_table():
     """The REMUS 100 coefficients of ``data/remus100.json``: symbol, value, unit, meaning, source.
 
+    Code names in the data file's prose (``M_uwa``, ``Z_wdot``, ``delta_s``) are written as the
+    paper writes them.
+
     Returns
     -------
     pandas.DataFrame
-        ``Symbol`` (TeX), ``Value``, ``Unit``, ``Meaning``, ``Source``.
+        ``Symbol`` (TeX), ``Value``, ``Unit``, ``Meaning``, ``Source``; one row per coefficient
+        (gravity is left out).
+
+    Examples
+    --------
+    >>> from auvlib.book import coefficient_table
+    >>> table = coefficient_table()
+    >>> table.columns.tolist(), table.loc[0, "Symbol"]
+    (['Symbol', 'Value', 'Unit', 'Meaning', 'Source'], '$m$')
     """
     from ..vehicle.remus import remus_data
 
@@ -88,7 +109,19 @@ def coefficient_table():
 
 
 def actuator_table():
-    """Stern-plane limit, rate limit and servo lag of the model, with where each comes from."""
+    """Stern-plane limit, rate limit and servo lag of the model, with where each comes from.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Actuator``, ``Value``, ``Unit``, ``Source`` (``actuator`` of ``data/remus100.json``).
+
+    Examples
+    --------
+    >>> from auvlib.book import actuator_table
+    >>> actuator_table()["Actuator"].tolist()
+    ['angle limit', 'rate limit', 'servo time constant']
+    """
     from ..vehicle.remus import remus_data
 
     names = {
@@ -111,15 +144,32 @@ def actuator_table():
 
 
 def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 15.0):
-    """The paper's plant (eq. 7/9) against the REMUS 100 linearisation at each speed.
+    r"""The paper's plant (eq. 7/9) against the REMUS 100 linearisation at each speed.
+
+    Parameters
+    ----------
+    speeds : sequence of float
+        Forward speeds U (m/s).
+    fin_limit_deg : float
+        Fin angle (degrees) whose steady pitch is shown.
 
     Returns
     -------
     gains : pandas.DataFrame
-        Fin effectiveness q̇/δs, static pitch per fin, dive rate per degree of fin,
-        the steady pitch a ``fin_limit_deg`` fin holds, and the hard-over bound.
+        Per speed: fin effectiveness :math:`\dot q/\delta_s` (1/s²) of both models, dive rate
+        per degree of fin of both, the steady pitch a ``fin_limit_deg`` fin holds on the REMUS
+        ("none < 90°" if it holds none), and the hard-over bound of a 10 m change (s).
     roots : pandas.DataFrame
-        Poles and zeros of z/δs of both models.
+        Poles and zeros of :math:`z/\delta_s` of both models.
+
+    Examples
+    --------
+    >>> from auvlib.book import plant_comparison_tables
+    >>> gains, roots = plant_comparison_tables(speeds=(1.0,))
+    >>> gains.iloc[0, 1:3].tolist()  # the paper's fin is about six times the REMUS fin
+    ['-0.7093', '-4.160']
+    >>> roots.loc[0, "poles, paper"]
+    '-0.41 ± 0.722j, 0'
     """
     from ..study.remus_paper import compare_with_paper_plant
 
@@ -152,12 +202,28 @@ def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 
 
 
 def mdelta_table(evidence: dict):
-    """The M_δs evidence of :func:`auvlib.vehicle.remus.mdelta_evidence` as a table.
+    r"""The :math:`M_{\delta_s}` evidence of :func:`auvlib.study.remus_paper.mdelta_evidence` as a table.
+
+    What Table 1, eq. 7 and the REMUS 100 say about the fin moment, and the speeds and steady
+    pitch angles they imply (the modelling chapter's erratum).
+
+    Parameters
+    ----------
+    evidence : dict
+        :func:`auvlib.study.remus_paper.mdelta_evidence`.
 
     Returns
     -------
     pandas.DataFrame
         ``Quantity``, ``Value``, ``Unit``.
+
+    Examples
+    --------
+    >>> from auvlib.book import mdelta_table
+    >>> from auvlib.study import mdelta_evidence
+    >>> table = mdelta_table(mdelta_evidence())
+    >>> table["Value"].tolist()[:2]  # Table 1's value, and the one eq. 7's B needs
+    ['-3.460', '-34.65']
     """
     e = evidence
     rows = [
@@ -203,14 +269,46 @@ def _seconds(x: float, unit: str = "") -> str:
 
 
 def run_table(df):
-    """:func:`auvlib.vehicle.autopilot.compare_autopilots` as the book shows it.
+    """:func:`auvlib.study.autopilot_study.compare_autopilots` as the book shows it.
+
+    Nonlinear-run metrics have two digits (a saturated, rate-limited loop amplifies the last
+    bits of its controller's matrices into differences of about 1 %); values that should be zero
+    are printed as bounds.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        One row per run: ``autopilot``, ``speed U (m/s)``, ``step (m)``, ``overshoot (%)``,
+        ``settling 2 % (s)``, ``hard-over bound (s)``, ``max |θ| (deg)``, ``max |δs| (deg)``,
+        ``time at fin limit (s)`` and ``depth error at end (m)``.
 
     Returns
     -------
     pandas.DataFrame
-        Autopilot, U, step, overshoot, settling time against the hard-over bound,
-        largest pitch and fin, time at the fin limit, final depth error (cm; below
-        1 mm as "< 0.1").
+        Autopilot, U, step, overshoot, settling time against the hard-over bound ("never" if it
+        does not settle), largest pitch and fin, time at the fin limit, final depth error (cm;
+        below 1 mm as "< 0.1", above 1 m as "> 100").
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import run_table
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study"],
+    ...         "speed U (m/s)": [1.0],
+    ...         "step (m)": [10.0],
+    ...         "overshoot (%)": [0.004],
+    ...         "settling 2 % (s)": [float("inf")],
+    ...         "hard-over bound (s)": [47.31],
+    ...         "max |θ| (deg)": [27.9],
+    ...         "max |δs| (deg)": [15.0],
+    ...         "time at fin limit (s)": [0.0],
+    ...         "depth error at end (m)": [2e-4],
+    ...     }
+    ... )
+    >>> run_table(df).iloc[0].tolist()
+    ['study', '1', '10', '< 0.01', 'never', '47', '28', '15', '0', '< 0.1']
     """
     return pd.DataFrame(
         {
@@ -229,7 +327,28 @@ def run_table(df):
 
 
 def sample_time_display(df):
-    """:func:`auvlib.vehicle.autopilot.sample_time_table` with portable digits."""
+    """:func:`auvlib.study.autopilot_study.sample_time_table` with portable digits.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.sample_time_table`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Controller``, ``Order``, ``Fastest pole (rad/s)``, ``Sample time needed (ms)``,
+        ``|p| dt at 200 Hz``, ``Tustin image of that pole`` and the Tustin and ZOH errors (%)
+        of the frequency response, all at two digits.
+
+    Examples
+    --------
+    >>> from auvlib.book import sample_time_display
+    >>> from auvlib.study import sample_time_table
+    >>> table = sample_time_display(sample_time_table(dt=0.005, speeds=(1.0,)))
+    >>> table["Controller"].tolist()
+    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1 m/s']
+    """
     return pd.DataFrame(
         {
             "Controller": df["controller"],
@@ -246,7 +365,40 @@ def sample_time_display(df):
 
 
 def robust_display(df):
-    """:func:`auvlib.vehicle.autopilot.robust_stability_table` with portable digits."""
+    """:func:`auvlib.study.autopilot_study.robust_stability_table` with portable digits.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.robust_stability_table`: ``speed U (m/s)``,
+        ``inner γ``, ``outer γ``, ``syntheses verified``, ``worst spectral abscissa over vertices
+        (1/s)``, ``all 9 models stable``, ``min fin-loop phase margin (deg)`` and ``max
+        input-sensitivity peak``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The same per speed, as display strings (two digits, yes/no).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import robust_display
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "speed U (m/s)": [1.0],
+    ...         "inner γ": [0.912],
+    ...         "outer γ": [0.874],
+    ...         "syntheses verified": [True],
+    ...         "worst spectral abscissa over vertices (1/s)": [-0.0213],
+    ...         "all 9 models stable": [True],
+    ...         "min fin-loop phase margin (deg)": [48.2],
+    ...         "max input-sensitivity peak": [1.43],
+    ...     }
+    ... )
+    >>> robust_display(df).iloc[0].tolist()
+    ['1', '0.91', '0.87', 'yes', '-0.021', 'yes', '48', '1.4']
+    """
     return pd.DataFrame(
         {
             "U (m/s)": [f"{u:g}" for u in df["speed U (m/s)"]],
@@ -264,7 +416,37 @@ def robust_display(df):
 
 
 def noise_display(df):
-    """:func:`auvlib.vehicle.autopilot.noise_table` with portable digits."""
+    """:func:`auvlib.study.autopilot_study.noise_table` with portable digits.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.noise_table`: ``autopilot``, ``speed U (m/s)``,
+        ``fin RMS (deg)``, ``fin command RMS (deg)``, ``fin rate RMS (deg/s)`` and
+        ``depth RMS (cm)``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The same per run, at two digits.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import noise_display
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["pid"],
+    ...         "speed U (m/s)": [1.0],
+    ...         "fin RMS (deg)": [0.213],
+    ...         "fin command RMS (deg)": [0.482],
+    ...         "fin rate RMS (deg/s)": [7.61],
+    ...         "depth RMS (cm)": [0.134],
+    ...     }
+    ... )
+    >>> noise_display(df).iloc[0].tolist()
+    ['pid', '1', '0.21', '0.48', '7.6', '0.13']
+    """
     return pd.DataFrame(
         {
             "Autopilot": df["autopilot"],
@@ -278,7 +460,41 @@ def noise_display(df):
 
 
 def disturbance_display(df):
-    """:func:`auvlib.vehicle.autopilot.disturbance_table` with portable digits (errors below 0.01 cm as a bound)."""
+    """:func:`auvlib.study.autopilot_study.disturbance_table` with portable digits.
+
+    Steady-state errors below 0.01 cm are printed as a bound (round-off), above 100 cm too (a
+    failed run, whose size is set by chattering at the fin limits).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.disturbance_table`: ``autopilot``,
+        ``speed U (m/s)``, ``moment M_d (N m)``, ``steady-state error (cm)``,
+        ``settling 2 % (s)``, ``max |θ| (deg)`` and ``final fin (deg)``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The same per run as display strings.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import disturbance_display
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study", "paper"],
+    ...         "speed U (m/s)": [1.0, 1.0],
+    ...         "moment M_d (N m)": [1.0, 1.0],
+    ...         "steady-state error (cm)": [3e-5, 512.0],
+    ...         "settling 2 % (s)": [61.2, float("nan")],
+    ...         "max |θ| (deg)": [27.3, 88.0],
+    ...         "final fin (deg)": [4.93, 15.0],
+    ...     }
+    ... )
+    >>> disturbance_display(df)[["Steady-state error (cm)", "Settling 2 % (s)"]].to_numpy().tolist()
+    [['< 0.01', '61'], ['> 100', 'never']]
+    """
     return pd.DataFrame(
         {
             "Autopilot": df["autopilot"],
@@ -293,7 +509,29 @@ def disturbance_display(df):
 
 
 def runs_table(runs: dict):
-    """Metrics of runs on the REMUS 100 (label → :class:`auvlib.vehicle.remus.DepthRun`), as :func:`run_table`."""
+    """Metrics of runs on the REMUS 100, as :func:`run_table`.
+
+    The metrics of each run are :func:`auvlib.vehicle.depth_run.step_metrics` (nonlinear-run
+    digits: the chapter does not compare them between machines).
+
+    Parameters
+    ----------
+    runs : dict
+        Label → :class:`auvlib.vehicle.depth_run.DepthRun`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The columns of :func:`run_table`, one row per run, the label as ``Autopilot``.
+
+    Examples
+    --------
+    >>> from auvlib.book import runs_table
+    >>> from auvlib.vehicle import run_autopilot
+    >>> run, _ = run_autopilot("pid", speed=1.0, step=1.0, duration=20.0)
+    >>> runs_table({"PID": run}).iloc[0, :3].tolist()
+    ['PID', '1', '1']
+    """
     from ..vehicle.depth_run import step_metrics
 
     rows = []
@@ -317,7 +555,26 @@ def runs_table(runs: dict):
 
 
 def requirements() -> dict:
-    """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``)."""
+    """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``).
+
+    Design requirements, not results: the largest overshoot (%) and pitch (°), the settling-time
+    limits of the specified runs, the largest steady error under the disturbance (cm) and the
+    longest time at the fin limit after arrival (s).
+
+    Returns
+    -------
+    dict
+        ``max_overshoot_pct``, ``max_pitch_deg``, ``settling_limits_s`` (a list of
+        ``{"step_m", "speed_m_s", "limit_s"}``), ``max_disturbance_error_cm``,
+        ``max_fin_limit_after_arrival_s`` and their ``_comment`` entries.
+
+    Examples
+    --------
+    >>> from auvlib.book import requirements
+    >>> spec = requirements()
+    >>> spec["max_overshoot_pct"], spec["max_pitch_deg"], spec["settling_limits_s"][0]
+    (5.0, 30.0, {'step_m': 10.0, 'speed_m_s': 1.0, 'limit_s': 110.0})
+    """
     from ..vehicle.specification import autopilot_data
 
     return autopilot_data()["requirements"]
@@ -329,9 +586,10 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
     Parameters
     ----------
     df : pandas.DataFrame
-        :func:`auvlib.vehicle.autopilot.compare_autopilots` output with runs of both autopilots.
+        :func:`auvlib.study.autopilot_study.compare_autopilots` output with runs of both autopilots.
     disturbed : pandas.DataFrame, optional
-        :func:`auvlib.vehicle.autopilot.disturbance_table` output (rows of the disturbance requirement).
+        :func:`auvlib.study.autopilot_study.disturbance_table` output (rows of the disturbance
+        requirement).
     kind, baseline : str
         The autopilot under test and the one it must settle no later than.
 
@@ -340,10 +598,32 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
     pandas.DataFrame
         Numbers, not strings: ``requirement``, ``run``, ``limit``, ``unit``, ``study``,
         ``baseline`` (measured values; NaN where the requirement has no baseline value) and
-        ``study verdict``, ``baseline verdict`` (:func:`verdict` with :func:`verdict_band`;
-        "—" where the requirement is not the baseline's: settling against itself).
-        Settling limits apply to the runs named in ``requirements()["settling_limits_s"]``,
-        the rest to every run.
+        ``study verdict``, ``baseline verdict`` (:func:`auvlib.base.verdict.verdict` with
+        :func:`auvlib.vehicle.specification.verdict_band`: ✔, ✘ or undecided; "—" where the
+        requirement is not the baseline's: settling against itself). Settling limits apply to
+        the runs named in ``requirements()["settling_limits_s"]``, the rest to every run.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirement_verdicts
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study", "pid"],
+    ...         "speed U (m/s)": [1.0, 1.0],
+    ...         "step (m)": [10.0, 10.0],
+    ...         "overshoot (%)": [0.0, 7.5],
+    ...         "max |θ| (deg)": [27.0, 29.9],
+    ...         "settling 2 % (s)": [62.0, 80.0],
+    ...     }
+    ... )
+    >>> v = requirement_verdicts(df)
+    >>> for row in v[["requirement", "limit", "study verdict", "baseline verdict"]].to_numpy().tolist():
+    ...     print(row)
+    ['overshoot', 5.0, '✔', '✘']
+    ['max |θ|', 30.0, '✔', 'undecided']
+    ['settling 2 %', 110.0, '✔', '✔']
+    ['settling no later than pid', 80.0, '✔', '—']
     """
     spec = requirements()
     band = verdict_band()
@@ -400,13 +680,42 @@ def _limit_text(r) -> str:
 def requirements_table(verdicts, kind: str = "study", baseline: str = "pid"):
     """The verdicts of :func:`requirement_verdicts` as the book shows them (no measured digits).
 
+    The settling time against the baseline's is listed without the baseline's number: its
+    digits differ between machines, its verdict does not.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts`.
+    kind, baseline : str
+        Headers of the two verdict columns.
+
     Returns
     -------
     pandas.DataFrame
         ``Requirement``, ``Run``, ``Limit``, and ``kind`` and ``baseline`` verdicts (✔, ✘,
-        undecided, or — where the requirement is not the baseline's). The settling time
-        against the baseline's is listed without the baseline's number: its digits differ
-        between machines, its verdict does not.
+        undecided, or — where the requirement is not the baseline's).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_table
+    >>> verdicts = pd.DataFrame(
+    ...     {
+    ...         "requirement": ["overshoot", "settling no later than pid"],
+    ...         "run": ["10 m at 1 m/s"] * 2,
+    ...         "limit": [5.0, 80.0],
+    ...         "unit": ["%", "s"],
+    ...         "study": [0.0, 62.0],
+    ...         "baseline": [7.5, float("nan")],
+    ...         "study verdict": ["✔", "✔"],
+    ...         "baseline verdict": ["✘", "—"],
+    ...     }
+    ... )
+    >>> for row in requirements_table(verdicts).to_numpy().tolist():
+    ...     print(row)
+    ['overshoot', '10 m at 1 m/s', '≤ 5 %', '✔', '✘']
+    ['settling no later than pid', '10 m at 1 m/s', "≤ pid's", '✔', '—']
     """
     return pd.DataFrame(
         {
@@ -433,7 +742,38 @@ def _measured(x: float, unit: str) -> str:
 
 
 def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
-    """The measured values behind :func:`requirements_table` (digits of nonlinear runs: not portable)."""
+    """The measured values behind :func:`requirements_table` (digits of nonlinear runs: not portable).
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts`.
+    kind, baseline : str
+        Prefixes of the two measured columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Requirement``, ``Run``, ``Limit``, ``{kind} measured`` and ``{baseline} measured``
+        (two digits with the unit; "—" where there is no value).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_measured
+    >>> verdicts = pd.DataFrame(
+    ...     {
+    ...         "requirement": ["max |θ|"],
+    ...         "run": ["10 m at 1 m/s"],
+    ...         "limit": [30.0],
+    ...         "unit": ["°"],
+    ...         "study": [27.04],
+    ...         "baseline": [29.91],
+    ...     }
+    ... )
+    >>> requirements_measured(verdicts).iloc[0].tolist()
+    ['max |θ|', '10 m at 1 m/s', '≤ 30°', '27°', '30°']
+    """
     return pd.DataFrame(
         {
             "Requirement": verdicts["requirement"],
@@ -446,7 +786,30 @@ def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
 
 
 def requirements_summary(verdicts, kind: str = "study") -> str:
-    """One sentence from the verdicts: whether ``kind`` meets its specification, and what fails if not."""
+    """One sentence from the verdicts: whether ``kind`` meets its specification, and what fails if not.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts` (``requirement``, ``run`` and ``study verdict`` are used).
+    kind : str
+        The autopilot, for the sentence.
+
+    Returns
+    -------
+    str
+        "The {kind} design meets its specification: …" or "… does not meet its specification:
+        requirement on run (verdict); …."
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_summary
+    >>> verdicts = pd.DataFrame({"requirement": ["overshoot", "max |θ|"], "run": ["10 m at 1 m/s"] * 2})
+    >>> verdicts["study verdict"] = ["✔", "undecided"]
+    >>> requirements_summary(verdicts)
+    'The study design does not meet its specification: max |θ| on 10 m at 1 m/s (undecided).'
+    """
     bad = verdicts[verdicts["study verdict"] != "✔"]
     if bad.empty:
         return (
@@ -458,7 +821,39 @@ def requirements_summary(verdicts, kind: str = "study") -> str:
 
 
 def robust_nonlinear_display(df):
-    """:func:`~auvlib.vehicle.autopilot.robust_nonlinear_table` (worst of nominal and 8 vertices), portable digits."""
+    """:func:`~auvlib.study.autopilot_study.robust_nonlinear_table` (worst of nominal and 8 vertices), portable digits.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.robust_nonlinear_table`: ``autopilot``,
+        ``speed U (m/s)``, ``step (m)``, ``worst overshoot (%)``, ``worst settling 2 % (s)``,
+        ``worst max |θ| (deg)``, ``nominal hard-over bound (s)`` and ``any diverged``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The same per case as display strings.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import robust_nonlinear_display
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study"],
+    ...         "speed U (m/s)": [2.5],
+    ...         "step (m)": [10.0],
+    ...         "worst overshoot (%)": [1.23],
+    ...         "worst settling 2 % (s)": [21.7],
+    ...         "worst max |θ| (deg)": [24.6],
+    ...         "nominal hard-over bound (s)": [12.9],
+    ...         "any diverged": [False],
+    ...     }
+    ... )
+    >>> robust_nonlinear_display(df).iloc[0].tolist()
+    ['study', '2.5', '10', '1.2', '22', '25', '13', 'no']
+    """
     return pd.DataFrame(
         {
             "Autopilot": df["autopilot"],
