@@ -1,4 +1,4 @@
-"""The book's tables, figures and diagrams.
+r"""The book's tables, figures and diagrams.
 
 Each builds what one chapter shows from the numbers the other packages compute.
 
@@ -21,6 +21,25 @@ Modules:
 
 Every name below is importable from the package (``from auvlib.book import …``);
 a name is loaded from its module on first use, so importing the package costs nothing.
+
+Examples
+--------
+A chapter builds a table from the numbers the other packages compute and presents it with
+:func:`~auvlib.book.tables.styled`; a figure function returns the figure it drew:
+
+>>> import matplotlib.pyplot as plt
+>>> from auvlib.book import gamma_table, styled, weighted_closed_loop
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> design = hinf_design_for(paper_parameters())
+>>> table = gamma_table(design, paper_gamma=0.8851)
+>>> table["$\\gamma$"].tolist()
+['0.8811', '0.8855', '0.8851']
+>>> 'class="study-table"' in styled(table).to_html()
+True
+>>> fig = weighted_closed_loop(design.P_exact.lft(design.K, 1, 1), design.gamma)
+>>> len(fig.axes)
+1
+>>> plt.close(fig)
 """
 
 from importlib import import_module

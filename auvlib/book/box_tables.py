@@ -95,7 +95,7 @@ def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
     speeds : sequence of float
         Scheduled forward speeds U (m/s).
     samples : int
-        Number of random samples of the box (:meth:`auvlib.vehicle.remus_box.RemusBox.samples`);
+        Number of random samples of the box (``RemusBox.samples`` of :func:`auvlib.vehicle.remus_box.remus_box`);
         the 512 corners are always counted.
 
     Returns
@@ -104,6 +104,11 @@ def reversal_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000):
         One row per speed: ``U (m/s)``, ``ż/δs, Prestero (m/s per rad)`` (the steady dive rate
         per radian of fin of the nominal vehicle, :func:`auvlib.vehicle.remus_linear.depth_rate_per_fin`),
         ``reversed corners`` and ``reversed samples`` ("k of n").
+
+    Raises
+    ------
+    ParameterError
+        If a speed is not positive or ``samples`` is below 1 (:mod:`auvlib.base.errors`).
 
     Examples
     --------
@@ -158,6 +163,11 @@ def trim_table(speeds=(1.0, 1.5, 2.0, 2.5), samples: int = 1000, moment: float |
     pandas.DataFrame
         One row per speed: ``U (m/s)``, ``Prestero: fin, pitch (°)``, ``no trim: corners`` and
         ``no trim: samples`` ("k of n").
+
+    Raises
+    ------
+    ParameterError
+        If a speed is not positive or ``samples`` is below 1 (:mod:`auvlib.base.errors`).
 
     Examples
     --------
@@ -338,6 +348,12 @@ def design_table(speeds=(1.0, 1.5, 2.0, 2.5)):
         undecided ones within ±margin of the axis), ``robust: candidates c (kq = c/U)``,
         ``chosen kq (rad per rad/s)``, ``chosen θ_ref rate limit (°/s)``, ``controllable
         corners``, ``all stable with margin`` and ``design verified`` (yes/no).
+
+    Raises
+    ------
+    ParameterError
+        If a speed is outside the scheduled range of the study autopilot, 0.5 to 4 m/s
+        (:mod:`auvlib.base.errors`).
 
     Examples
     --------

@@ -411,7 +411,7 @@ def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
     columns : dict
         ``{header: (ratios, kind)}``: the gains over [0, T] divided by ‖G‖∞, one per horizon
         (:func:`auvlib.control.theory.worst_case_input_gain`), and a key of
-        :data:`auvlib.base.digits.ACCURACY` for their digits.
+        ``auvlib.base.digits.ACCURACY`` for their digits.
 
     Returns
     -------
@@ -422,7 +422,7 @@ def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
     ------
     ValueError
         If a column does not have one ratio per horizon, or its kind is not a key of
-        :data:`auvlib.base.digits.ACCURACY`.
+        ``auvlib.base.digits.ACCURACY``.
 
     Examples
     --------
@@ -483,7 +483,7 @@ def channel_table(CL, share) -> pd.DataFrame:
     r"""Per channel of the closed loop r → [W1 S; W2 KS; W3 T] (eq. 17): worst-case energy share and H2 norm.
 
     The H2 norm of :math:`W_2 KS` carries the controller's fast pole and is printed with the
-    ``"controller"`` digits, the other two with ``"robust"`` ones (:data:`CHANNELS`).
+    ``"controller"`` digits, the other two with ``"robust"`` ones (``CHANNELS``).
 
     Parameters
     ----------
@@ -537,7 +537,7 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
     design : auvlib.control.synthesis.Design
         The H∞ design whose plant and γ_opt are used.
     ratios : sequence of float
-        γ/γ_opt.
+        Levels γ/γ_opt.
 
     Returns
     -------

@@ -257,6 +257,11 @@ def reduction_study(design, order: int, methods):
     closed : dict
         ``"full"`` and each method whose loop is stable → weighted closed loop (eq. 17).
 
+    Raises
+    ------
+    ValueError
+        If a method is not one of :data:`auvlib.control.analysis.REDUCTION_METHODS`.
+
     Examples
     --------
     >>> from auvlib.book import reduction_study

@@ -207,9 +207,9 @@ def open_loop_responses(pitch_tf, depth_tf, t_final: float = 20.0, fin_deg: floa
     Parameters
     ----------
     pitch_tf : control.TransferFunction
-        θ/δs (eq. 9), e.g. :func:`auvlib.base.model.pitch_tf`.
+        Pitch per fin angle θ/δs (eq. 9), e.g. :func:`auvlib.base.model.pitch_tf`.
     depth_tf : control.TransferFunction
-        z/δs (eq. 9 × eq. 11), e.g. :func:`auvlib.base.model.depth_plant`.
+        Depth per fin angle z/δs (eq. 9 × eq. 11), e.g. :func:`auvlib.base.model.depth_plant`.
     t_final : float
         Horizon (s).
     fin_deg : float
@@ -312,6 +312,11 @@ def uncertain_open_loop_steps(factors, vertices, t_final: float = 30.0, fin_deg:
     -------
     matplotlib.figure.Figure
         One panel: samples (blue), vertices (red, dashed) and the nominal plant (black).
+
+    Raises
+    ------
+    ParameterError
+        If a perturbation is not three factors (:mod:`auvlib.base.errors`).
 
     Examples
     --------
@@ -431,6 +436,12 @@ def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0, spe
     matplotlib.figure.Figure
         One or two panels of depth (m), with the 1 m reference and a legend below.
 
+    Raises
+    ------
+    ParameterError
+        If a perturbation is not three factors, or ``speed`` is not positive
+        (:mod:`auvlib.base.errors`).
+
     Examples
     --------
     >>> import matplotlib.pyplot as plt
@@ -513,6 +524,12 @@ def sensitivity_magnitudes(
     -------
     matplotlib.figure.Figure
         One panel, legend below.
+
+    Raises
+    ------
+    ParameterError
+        If a perturbation is not three factors, or ``speed`` is not positive
+        (:mod:`auvlib.base.errors`).
 
     Examples
     --------

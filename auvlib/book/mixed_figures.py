@@ -49,10 +49,12 @@ def mixed_step_figure(
         (rad), from :func:`auvlib.control.analysis.closed_loop_step`.
     claimed : float, optional
         The value (m) at which the paper says its mixed design settles.
-    title, suptitle : str
-        Joined (on two lines) into the figure title.
+    title : str
+        First line of the figure title.
     claimed_label : str
         Legend entry of the claimed value; default "paper's settling value (… m)".
+    suptitle : str
+        Second line of the figure title.
     fin_t_max : float, optional
         The old name of ``zoom`` (used if given).
     zoom : float or None

@@ -49,6 +49,7 @@ def optimum_text(x: float) -> str:
     Returns
     -------
     str
+        "≈ 0", "< 0.1" or the optimum at four digits.
 
     Examples
     --------
@@ -141,7 +142,7 @@ def validation_table(val: dict) -> pd.DataFrame:
 
     The paper's H2 row is shown twice, with the Riccati controller's norm on the exact and on
     the regularised plant (the one the LMI also uses); relative differences below
-    :data:`TOLERANCE` are solver tolerance and printed as a bound.
+    ``TOLERANCE`` are solver tolerance and printed as a bound.
 
     Parameters
     ----------
@@ -507,7 +508,7 @@ def pareto_verdict_table(search: pd.DataFrame, pairs, nu_p: float) -> pd.DataFra
     r"""Per channel pair of the Pareto figure: the LMI bound at γ ≤ γ_p, the pure-H2 optimum, the verdict.
 
     For each (H∞ channels, H2 channels) pair: the LMI bound and the recomputed two norm at
-    γ ≤ γ_p, the H2 channel's pure-H2 optimum, and where the paper's pair lies (:func:`verdict`).
+    γ ≤ γ_p, the H2 channel's pure-H2 optimum, and where the paper's pair lies (``auvlib.book.mixed_tables.verdict``).
 
     Parameters
     ----------

@@ -75,7 +75,7 @@ def mu_features(analyses: dict, controllers: dict | None = None, speed=None, ban
     speed : float, optional
         Forward speed U (m/s) of the loops (with ``controllers``).
     band : (float, float)
-        Frequency band (rad/s) searched; default :data:`auvlib.book.figures.MU_BAND`.
+        Frequency band (rad/s) searched; default ``auvlib.book.figures.MU_BAND``.
     n : int
         Number of log-spaced frequencies of the exact μ in ``band`` (the refined μ peak is added).
 
@@ -86,6 +86,11 @@ def mu_features(analyses: dict, controllers: dict | None = None, speed=None, ban
         analysis's), ``bound_switches`` (rad/s), and ``notches`` (rad/s), ``cusps`` (dicts with
         ``frequency``, ``before``, ``after``, ``mu``), ``omega`` and ``mu_exact`` (arrays), which
         are None without a controller for the label.
+
+    Raises
+    ------
+    ParameterError
+        If ``speed`` is not positive (with ``controllers``; :mod:`auvlib.base.errors`).
 
     Examples
     --------
@@ -188,13 +193,18 @@ def mu_figure(
     speed : float, optional
         Forward speed U (m/s) of the loops.
     band : (float, float)
-        Frequency band (rad/s); default :data:`auvlib.book.figures.MU_BAND`.
+        Frequency band (rad/s); default ``auvlib.book.figures.MU_BAND``.
 
     Returns
     -------
     matplotlib.figure.Figure
         One panel, legend below. The attribute ``mu_features`` holds :func:`mu_features` (notch,
         cusp and bound-switch frequencies) for the text.
+
+    Raises
+    ------
+    ParameterError
+        If ``speed`` is not positive (with ``controllers``; :mod:`auvlib.base.errors`).
 
     Examples
     --------

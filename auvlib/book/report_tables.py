@@ -295,7 +295,7 @@ def report_explanations(study: StudyParameters) -> str:
     Returns
     -------
     str
-        :func:`explanations_from_rows` of all the report's rows.
+        ``explanations_from_rows`` of all the report's rows.
 
     Examples
     --------

@@ -117,7 +117,7 @@ def styled_report(table):
     :func:`~auvlib.book.report_tables.headline_table`. The ``Computed in`` column
     (``(page, label)`` pairs) becomes links to the sections that compute each row, the
     paper's place (``Where``, if present) goes under the claim in small type, and the
-    ``Status`` cells are coloured by their badge (:data:`auvlib.base.verdict.BADGE_COLOURS`).
+    ``Status`` cells are coloured by their badge (``auvlib.base.verdict.BADGE_COLOURS``).
 
     Parameters
     ----------

@@ -162,6 +162,11 @@ def plant_comparison_tables(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float = 
     roots : pandas.DataFrame
         Poles and zeros of :math:`z/\delta_s` of both models.
 
+    Raises
+    ------
+    ParameterError
+        If a speed is not a positive forward speed (:mod:`auvlib.base.errors`).
+
     Examples
     --------
     >>> from auvlib.book import plant_comparison_tables
