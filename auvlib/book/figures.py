@@ -79,8 +79,9 @@ def use_retina(shell=None) -> bool:
 
     The PNG has ``figure.dpi`` × 2 pixels per inch and ``{"width": w/2, "height": h/2}``
     metadata, which MyST-NB copies to the ``<img>`` element, so the figure keeps its
-    displayed size. Every figure function of the book calls it, so a chapter needs no
-    set-up cell.
+    displayed size. Every figure function that uses the helpers of this module calls it
+    (through the figure style), so a chapter needs no set-up cell; the block diagrams of
+    :mod:`auvlib.book.diagrams` do not.
 
     Parameters
     ----------
