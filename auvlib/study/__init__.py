@@ -4,11 +4,28 @@ The paper's parameters and designs, its mixed-design search, the reproduction re
 its claims, errata, the weight sweep, the vehicle comparisons and the Monte Carlo over
 the REMUS box.
 
+A chapter starts from a parameter set (the paper's, or a reader's variant), gets its
+designs, cached per set, and judges them against the paper's numbers:
+
+>>> from auvlib.study import StudyParameters, hinf_design_for, paper_parameters, reproduction_table
+>>> p = paper_parameters()
+>>> round(hinf_design_for(p).gamma_opt, 3)
+0.881
+>>> rows = reproduction_table(p, include_mixed=False, include_robust=False)
+>>> str(rows.set_index("key").loc["hinf_gamma", "status"])
+'reproduced'
+>>> variant = StudyParameters.from_values(W2=0.01)
+>>> variant.describe_differences()
+'W2 = 0.01 (paper: 0.001)'
+>>> str(reproduction_table(variant, include_mixed=False, include_robust=False).loc[0, "status"])
+'not reproduced'
+
 Modules:
 
 - :mod:`auvlib.study.autopilot_study`
 - :mod:`auvlib.study.better`
 - :mod:`auvlib.study.box_study`
+- ``auvlib.study.claim_rows`` (the qualitative rows of the report; no public names)
 - :mod:`auvlib.study.errata`
 - :mod:`auvlib.study.mixed_search`
 - :mod:`auvlib.study.remus_paper`
