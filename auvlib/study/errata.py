@@ -1,4 +1,10 @@
-"""Evidence for the paper's errata, computed from ``data/`` (modelling and reproduction chapters)."""
+"""Evidence for the paper's errata, computed from ``data/`` (modelling and reproduction chapters).
+
+Two errata are numeric and their evidence is computed here from the values the paper
+prints (``data/model.json``, ``data/table1.csv``): Table 1's fin moment M_δs against
+eq. 7's B (:func:`erratum_fin_moment`) and eq. 7's A(2,3) against eq. 11's speed
+(:func:`erratum_speed`). :func:`errata_table` lists every erratum in one form.
+"""
 
 from __future__ import annotations
 
@@ -6,10 +12,29 @@ from ..base.params import design_speed, model_data, table1_params, table1_rows
 
 
 def erratum_fin_moment() -> dict:
-    """Table 1's M_δs = −3.46 versus eq. 7's B = −4.16.
+    r"""Table 1's M_δs = −3.46 versus eq. 7's B = −4.16.
 
-    Returns the B entry implied by the printed value, the M_δs that eq. 7
-    implies, and their ratio (a factor of ten).
+    Eq. 6 gives the fin entry of B as :math:`B_1 = M_{\delta s}/(I_{yy} - M_{\dot q})`.
+    With Table 1 as printed that is −0.415, while eq. 7 prints −4.16: the two differ by
+    a factor of ten, a decimal slip in one of them. The study uses eq. 7's value (as do
+    eq. 9 and the paper's designs).
+
+    Returns
+    -------
+    dict
+        ``Mdelta_printed`` (Table 1's M_δs), ``B_from_table1`` (B_1 from Table 1, 1/s²),
+        ``B_eq7`` (eq. 7's B_1), ``Mdelta_implied_by_eq7`` (the M_δs that eq. 7 implies,
+        N m/rad), ``ratio`` (implied / printed, about ten) and ``Mdelta_used`` (the
+        corrected value the study uses).
+
+    Examples
+    --------
+    >>> from auvlib.study import erratum_fin_moment
+    >>> e = erratum_fin_moment()
+    >>> e["Mdelta_printed"], e["B_eq7"]
+    (-3.46, -4.16)
+    >>> round(e["B_from_table1"], 3), round(e["Mdelta_implied_by_eq7"], 1), round(e["ratio"], 1)
+    (-0.415, -34.7, 10.0)
     """
     printed = table1_params(corrected=False)
     b_printed = float(model_data()["eq7_printed"]["B"][0][0])
@@ -26,13 +51,36 @@ def erratum_fin_moment() -> dict:
 
 
 def erratum_speed() -> dict:
-    """Eq. 7 prints A(2,3) = −1.54, i.e. U = 1.54 m/s, while eq. 11 uses U = 1 m/s."""
+    """Eq. 7 prints A(2,3) = −1.54, i.e. U = 1.54 m/s, while eq. 11 uses U = 1 m/s.
+
+    In eq. 6 the entry A(2,3) is −U, so the numeric A of eq. 7 belongs to another speed
+    than the transfer function of eq. 11 that the paper designs with.
+
+    Returns
+    -------
+    dict
+        ``A23_eq7`` (eq. 7's entry), ``U_implied_by_eq7`` (m/s) and ``U_eq11`` (the design
+        speed, m/s).
+
+    Examples
+    --------
+    >>> from auvlib.study import erratum_speed
+    >>> erratum_speed()
+    {'A23_eq7': -1.54, 'U_implied_by_eq7': 1.54, 'U_eq11': 1.0}
+    """
     a23 = float(model_data()["eq7_printed"]["A"][1][2])
     return {"A23_eq7": a23, "U_implied_by_eq7": -a23, "U_eq11": design_speed()}
 
 
 def erratum_duplicate_labels() -> dict:
-    """Table 1 labels two different rows "M_q"; the first is the added inertia M_q̇."""
+    """Table 1 labels two different rows "M_q"; the first is the added inertia M_q̇.
+
+    Returns
+    -------
+    dict
+        ``duplicated_labels`` (the labels printed more than once) and ``rows`` (symbol,
+        value, units, description of each row carrying one of them).
+    """
     labels = [r["paper_label"] for r in table1_rows()]
     dups = sorted({x for x in labels if labels.count(x) > 1})
     rows = [r for r in table1_rows() if r["paper_label"] in dups]
@@ -40,7 +88,14 @@ def erratum_duplicate_labels() -> dict:
 
 
 def erratum_eq7_vs_table1() -> dict:
-    """Eq. 7's first row against Table 1 (rounding only)."""
+    """Eq. 7's first row against Table 1 (rounding only).
+
+    Returns
+    -------
+    dict
+        ``A11_eq7``, ``A13_eq7`` (as printed) and ``A11_table1`` = M_q/(I_yy − M_q̇),
+        ``A13_table1`` = M_θ/(I_yy − M_q̇) (from Table 1, eq. 6).
+    """
     p = table1_params()
     A = model_data()["eq7_printed"]["A"]
     return {
@@ -52,15 +107,29 @@ def erratum_eq7_vs_table1() -> dict:
 
 
 def errata_table():
-    """All errata of the paper in one form: where, what is printed, what it should read, evidence.
+    r"""All errata of the paper in one form: where, what is printed, what it should read, evidence.
 
-    The numeric evidence is computed from ``data/`` by the functions above; the
+    The numeric evidence is computed from ``data/`` by :func:`erratum_fin_moment`,
+    :func:`erratum_speed` and the checks of Table 1's labels and of eq. 7's first row; the
     wording slips (velocity vector, eq. 13, names) are stated with their reason.
 
     Returns
     -------
     pandas.DataFrame
-        Columns ``No.``, ``Where``, ``Printed``, ``Should read``, ``Evidence``.
+        Columns ``No.``, ``Where``, ``Printed``, ``Should read``, ``Evidence``; one row per
+        erratum, in the paper's order of discovery (Table 1 and eq. 7 first). The cells
+        hold Markdown with ``$...$`` math.
+
+    Examples
+    --------
+    >>> from auvlib.study import errata_table
+    >>> t = errata_table()
+    >>> t.shape
+    (9, 5)
+    >>> t["Where"].tolist()[:4]
+    ['Table 1', 'Eq. 7', 'Table 1', 'Eq. 7, first row']
+    >>> t.loc[0, "Should read"]
+    '$M_{\\delta_s} = -34.65$'
     """
     import pandas as pd
 

@@ -47,11 +47,12 @@ def compare_with_paper_plant(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float =
     """REMUS 100 (Prestero's coefficients) against the paper's plant (eq. 7/9) at the same speeds.
 
     For each U: the fin effectiveness (q̇ per rad of fin at trim: the B entry of
-    eq. 7 for the paper; for the REMUS the q̇ row of ``linearise().B``), the
-    static pitch per fin and dive rate per fin (the DC gain of s·z/δs), the poles
-    and zeros of z/δs, the steady pitch reachable with the fin at its limit
-    (θ_max(U); the paper's model is linear, so its value is the DC gain times the
-    limit) and, for the REMUS, the hard-over bound of a ``step`` change.
+    eq. 7 for the paper; for the REMUS the q̇ row of
+    :func:`~auvlib.vehicle.remus_linear.linearise`'s B), the static pitch per fin and
+    dive rate per fin (the DC gain of s·z/δs), the poles and zeros of z/δs, the steady
+    pitch reachable with the fin at its limit (θ_max(U); the paper's model is linear, so
+    its value is the DC gain times the limit) and, for the REMUS, the hard-over bound
+    (:func:`~auvlib.vehicle.depth_run.hard_over_bound`) of a ``step`` change.
 
     Parameters
     ----------
@@ -65,12 +66,26 @@ def compare_with_paper_plant(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float =
     Returns
     -------
     pandas.DataFrame
-        One row per speed, default integer index; headers with units.
+        One row per speed, default integer index; headers with units. Poles and zeros
+        are strings of three significant digits (an integrator shows as ``0``).
 
     Raises
     ------
-    ParameterError
-        Bad speed or fin limit.
+    auvlib.base.errors.ParameterError
+        A speed that is not a positive number of m/s, or a fin limit outside (0, 90]
+        degrees.
+
+    Examples
+    --------
+    >>> from auvlib.study import compare_with_paper_plant
+    >>> t = compare_with_paper_plant(speeds=(1.0, 2.0))
+    >>> t["U (m/s)"].tolist(), t.shape[1]
+    ([1.0, 2.0], 14)
+    >>> row = t.iloc[0]
+    >>> float(row["paper B = q̇/δs (1/s² per rad)"]), round(float(row["REMUS q̇/δs (1/s² per rad)"]), 2)
+    (-4.16, -0.71)
+    >>> row["paper poles of z/δs (1/s)"], row["paper zeros of z/δs (1/s)"]
+    ('-0.41 ± 0.722j, 0', 'none')
     """
     import control as ct
     import pandas as pd
@@ -123,9 +138,16 @@ def _speed_for_pitch(theta_deg: float, fin_limit_deg: float) -> float:
 def mdelta_evidence(fin_limit_deg: float = 15.0) -> dict:
     """What a REMUS 100 says about the paper's M_δs: Table 1's −3.46 or eq. 7's B = −4.16 (M_δs = −34.6)?
 
-    The paper's model has B = M_δs/(I_yy − M_q̇) (eq. 6, :func:`auvlib.base.model.depth_plane_ss`);
+    The paper's model has B = M_δs/(I_yy − M_q̇) (eq. 6, :func:`~auvlib.base.model.depth_plane_ss`);
     Prestero's fin moment is M_δs = M_uuδs U² with M_uuδs = −6.15 kg/rad.  All
-    numbers are computed from ``data/``.
+    numbers are computed from ``data/`` (the paper's side from
+    :func:`~auvlib.study.errata.erratum_fin_moment` and
+    :func:`~auvlib.study.errata.erratum_speed`).
+
+    Parameters
+    ----------
+    fin_limit_deg : float
+        Fin limit (deg) of the steady-pitch comparisons.
 
     Returns
     -------
@@ -133,18 +155,35 @@ def mdelta_evidence(fin_limit_deg: float = 15.0) -> dict:
         ``Mdelta_table1`` (−3.46), ``B_eq7`` (−4.16), ``Mdelta_eq7`` (B·(I_yy − M_q̇)),
         ``inertia`` (I_yy − M_q̇), ``Muuds``; the REMUS at 1 m/s: ``Mdelta_remus_1ms``,
         ``B_remus_1ms`` (eq. 6's formula) and ``B_remus_1ms_coupled`` (with the heave
-        coupling of the mass matrix, ``linearise``); ``ratio_eq7_to_remus`` and
-        ``ratio_remus_to_table1`` (at 1 m/s); ``U_for_table1`` and ``U_for_eq7`` (the
-        speeds at which M_uuδs U² equals the two values); ``U_eq7_A23`` (1.54, eq.
-        7's own speed) with ``Mdelta_remus_at_U_eq7`` and ``Muuds_U4_at_U_eq7``
-        (M_uuδs U⁴, the U² applied twice); ``Muwa`` (Prestero's Munk-moment
-        coefficient) and ``Munk_from_added_mass`` (−(Z_ẇ − X_u̇)); the steady pitch
-        with the fin at ``fin_limit_deg`` for Table 1 (``theta_max_table1_deg``,
-        M_δs/M_θ with the printed values), eq. 7 (linear), the REMUS fin moment
-        alone against z_G W (``theta_max_remus_fin_only_deg``) and the full
-        nonlinear REMUS (``theta_max_remus_deg``), and ``U_remus_holds_table1_pitch``;
-        ``Mtheta_table1`` vs ``Mtheta_remus`` (−z_G W); ``verdict``, a sentence built
+        coupling of the mass matrix, :func:`~auvlib.vehicle.remus_linear.linearise`);
+        ``ratio_eq7_to_remus`` and ``ratio_remus_to_table1`` (at 1 m/s); ``U_for_table1``
+        and ``U_for_eq7`` (the speeds at which M_uuδs U² equals the two values);
+        ``U_eq7_A23`` (1.54, eq. 7's own speed) with ``Mdelta_remus_at_U_eq7``,
+        ``B_remus_at_U_eq7`` and ``Muuds_U4_at_U_eq7`` (M_uuδs U⁴, the U² applied twice);
+        ``Muwa`` (Prestero's Munk-moment coefficient) and ``Munk_from_added_mass``
+        (−(Z_ẇ − X_u̇)); the steady pitch with the fin at ``fin_limit_deg`` for Table 1
+        (``theta_max_table1_deg``, M_δs/M_θ with the printed values), eq. 7
+        (``theta_max_eq7_deg``, linear), the REMUS fin moment alone against z_G W
+        (``theta_max_remus_fin_only_deg``) and the full nonlinear REMUS
+        (``theta_max_remus_deg``), and ``U_remus_holds_table1_pitch``; ``Mtheta_table1``
+        vs ``Mtheta_remus`` (−z_G W); ``fin_limit_deg``; ``verdict``, a sentence built
         from these numbers.
+
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        A fin limit outside (0, 90] degrees.
+
+    Examples
+    --------
+    >>> from auvlib.study import mdelta_evidence
+    >>> e = mdelta_evidence()
+    >>> e["Mdelta_table1"], e["B_eq7"], e["Muuds"]
+    (-3.46, -4.16, -6.15)
+    >>> round(e["ratio_eq7_to_remus"], 1), round(e["U_for_eq7"], 2)
+    (5.6, 2.37)
+    >>> e["verdict"].startswith("At 1 m/s a REMUS 100 has M_δs = -6.15 N m/rad")
+    True
     """
     import control as ct
 
