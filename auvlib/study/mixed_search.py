@@ -1,4 +1,12 @@
-"""mixed_search."""
+"""The search for the paper's mixed H2/H∞ design (Section 6, Fig. 10).
+
+The paper reports the two norm and the infinity norm of its mixed design (1.5356 and
+1.8244) and a step that settles at 1.5 m, but names neither the channels of the two
+objectives nor the objective. :func:`paper_mixed_search` designs every plausible reading
+(:func:`~auvlib.control.mixed.mixed_design`, LMI synthesis),
+:func:`summarise_paper_search` condenses it into the facts the book states, and
+:func:`pareto_front` traces the H2-versus-H∞ trade-off of one reading.
+"""
 
 from __future__ import annotations
 
@@ -89,7 +97,7 @@ def paper_mixed_search(
     """Try the plausible readings of the paper's mixed design (Section 6).
 
     The paper's point (two norm ν_p, infinity norm γ_p, step settling value)
-    is read from :func:`auvlib.base.params.paper_values`.  Candidates, on the
+    is read from :func:`~auvlib.base.params.paper_values`.  Candidates, on the
     eq. 18 plant (channel pairs in which no channel contains z1 = W1 S are
     left out: nothing then asks for tracking and the optimum is K → 0):
 
@@ -107,8 +115,10 @@ def paper_mixed_search(
 
     Parameters
     ----------
-    G, weights
-        Plant and weights (default the paper's).
+    G : control.TransferFunction, optional
+        Plant (default the paper's, eq. 9–11).
+    weights : auvlib.control.weights.Weights, optional
+        Weights (default eq. 18).
     alphas_betas : sequence of (float, float)
         (α, β) pairs for the weighted objective.
     gamma_grid : sequence of float
@@ -153,10 +163,27 @@ def paper_mixed_search(
       pole in the right half plane.  So Fig. 10's 1.5 m is not reachable by
       any stable 1-DOF design, mixed or not.
 
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        A channel pair, (α, β) or γ bound that :func:`~auvlib.control.mixed.mixed_design`
+        refuses for a reason other than infeasibility (such candidates are not skipped).
+
     Examples
     --------
-    >>> df = paper_mixed_search()                        # doctest: +SKIP
-    >>> summarise_paper_search(df)["n_step_near_paper"]  # doctest: +SKIP
+    The full search takes some seconds; one channel pair and no partitions keep the
+    example short (the 14 single-objective optima are always designed):
+
+    >>> from auvlib.study import paper_mixed_search, summarise_paper_search
+    >>> df = paper_mixed_search(pairs=[(("z1",), ("z2", "z3"))], partitions=[])
+    >>> sorted(df["kind"].unique())
+    ['min_h2@paper', 'pure_h2', 'pure_hinf', 'weighted']
+    >>> s = summarise_paper_search(df)
+    >>> s["paper"]
+    {'h2': 1.5356, 'hinf': 1.8244, 'step': 1.5}
+    >>> s["unreachable_h2_channels"], s["front_below_paper"]
+    (['z1+z2', 'z1+z2+z3', 'z1+z3'], ['z1 | z2+z3'])
+    >>> s["n_step_near_paper"]
     0
     """
     import pandas as pd
@@ -193,6 +220,14 @@ def paper_mixed_search(
 def summarise_paper_search(df) -> dict:
     """Condense :func:`paper_mixed_search` into the facts the book states.
 
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        A search of :func:`paper_mixed_search` (its columns ``kind``,
+        ``hinf_channels``, ``h2_channels``, ``h2_bound``, ``exact_stable``,
+        ``step_30s``, ``dist_measured`` and ``dist_bounds`` are read), with at least one
+        candidate that is not a single-objective optimum.
+
     Returns
     -------
     dict
@@ -206,6 +241,31 @@ def summarise_paper_search(df) -> dict:
         ``step_range`` (min/max of ``step_30s`` over exactly stable designs)
         and ``n_step_near_paper`` (designs whose 30-s step value is within
         0.05 of the paper's).
+
+    Examples
+    --------
+    A made-up search of four candidates, with two norms set against the paper's ν_p:
+
+    >>> import math
+    >>> import pandas as pd
+    >>> from auvlib.base import paper_values
+    >>> from auvlib.study import summarise_paper_search
+    >>> nu = paper_values()["mixed_h2_norm"]["value"]
+    >>> df = pd.DataFrame({
+    ...     "kind": ["pure_h2", "pure_h2", "min_h2@paper", "weighted"],
+    ...     "hinf_channels": ["-", "-", "z1", "z1"],
+    ...     "h2_channels": ["z1+z2", "z2+z3", "z2+z3", "z2+z3"],
+    ...     "h2_bound": [2 * nu, nu / 100, nu / 2, nu],
+    ...     "exact_stable": [True, True, True, True],
+    ...     "step_30s": [0.91, 0.04, 0.86, 0.88],
+    ...     "dist_measured": [math.inf, math.inf, 0.5, 0.3],
+    ...     "dist_bounds": [math.inf, math.inf, 0.4, 0.6],
+    ... })
+    >>> s = summarise_paper_search(df)
+    >>> s["unreachable_h2_channels"], s["front_below_paper"], s["n_step_near_paper"]
+    (['z1+z2'], ['z1 | z2+z3'], 0)
+    >>> s["closest_measured"]["kind"], s["closest_bounds"]["kind"], s["step_range"]
+    ('weighted', 'min_h2@paper', (0.04, 0.91))
     """
     h2p, hip, stp = _paper_point()
     pure = df[df["kind"] == "pure_h2"]
@@ -233,15 +293,17 @@ def pareto_front(hinf_channels=CHANNELS, h2_channels=CHANNELS, gammas=None, G=No
     Parameters
     ----------
     hinf_channels, h2_channels : sequence of {"z1", "z2", "z3"}
-        Channels (both non-empty).
+        Channels (both non-empty) of augw's outputs z1 = W1 S, z2 = W2 KS, z3 = W3 T (eq. 17).
     gammas : sequence of float, optional
         γ bounds; default 12 values from 1.02·γ_opt (pure-H∞ LMI optimum of
         the H∞ channel) to 4·γ_opt, geometrically spaced.  When the H2
         channel contains z2 (D_K = 0 forced) the H2 cost grows without bound
         as γ → γ_opt and the solver can fail within ~1 % of γ_opt; such
         points get ``status="failed"``.
-    G, weights
-        Plant and weights (default the paper's).
+    G : control.TransferFunction, optional
+        Plant (default the paper's, eq. 9–11).
+    weights : auvlib.control.weights.Weights, optional
+        Weights (default eq. 18).
 
     Returns
     -------
@@ -249,13 +311,32 @@ def pareto_front(hinf_channels=CHANNELS, h2_channels=CHANNELS, gammas=None, G=No
         Columns ``gamma_limit``, ``gamma_bound``, ``h2_bound`` (LMI),
         ``hinf_norm``, ``h2_norm`` (recomputed), ``feasible`` and
         ``status`` (``"ok"``, ``"infeasible"`` or ``"failed"`` for a solver
-        failure); rows that are not ``"ok"`` have NaN norms.  Draw ``h2_bound`` against ``gamma_limit`` (the
-        front) with the paper's point from :func:`auvlib.base.params.paper_values`.
+        failure); rows that are not ``"ok"`` have NaN norms.  Draw ``h2_bound``
+        against ``gamma_limit`` (the front) with the paper's point from
+        :func:`~auvlib.base.params.paper_values`.
 
     Raises
     ------
-    ParameterError
+    auvlib.base.errors.ParameterError
         Bad channels or γ values (before any solver runs).
+
+    Examples
+    --------
+    >>> from auvlib.study import pareto_front
+    >>> f = pareto_front(("z1",), ("z2", "z3"), gammas=[1.5, 2.0, 3.0])
+    >>> f["status"].tolist()
+    ['ok', 'ok', 'ok']
+
+    A looser H∞ bound buys a smaller two norm, and each design meets its bound:
+
+    >>> bool(f["h2_bound"].is_monotonic_decreasing)
+    True
+    >>> bool((f["hinf_norm"] <= f["gamma_limit"] * (1 + 1e-6)).all())
+    True
+    >>> pareto_front(("z4",), ("z2",))
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: hinf_channels: unknown output name(s) ['z4']; allowed ('z1', 'z2', 'z3')
     """
     import pandas as pd
 

@@ -3,13 +3,13 @@
 ``python -m auvlib sweep --W1-scale LO:HI:N --W2 LO:HI:N`` (see :mod:`auvlib.cli`) builds,
 for every grid point, the mixed-sensitivity design of Section 5 with W1 scaled by
 ``W1_scale`` and the constant W2, verifies it on the exact plant (the checks of
-:func:`auvlib.control.verify.verify_design`), and then analyses all designs of a chunk *together*:
+:func:`~auvlib.control.verify.verify_design`), and then analyses all designs of a chunk *together*:
 
 * closed-loop poles of the exact loop (one batched eigenvalue call);
 * the unit depth step over 30 s (exact zero-order-hold recursion of all loops at once);
 * ‖S‖∞ (batched frequency response, vectorised golden-section refinement);
 * the exact robust-stability margin over the uncertainty box of Section 6 by zero
-  exclusion (:func:`auvlib.uncertain.robust.zero_exclusion_margin`, here for all designs at once).
+  exclusion (:func:`~auvlib.uncertain.margins.zero_exclusion_margin`, here for all designs at once).
 
 A chunk is one task: local processes by default, or a Dask cluster (``scheduler``). A
 design that cannot be made or verified is a row with its ``error``; it never stops a sweep.
@@ -44,16 +44,47 @@ COLUMNS = (
     "robust_margin",
     "error",
 )
+#: Largest grid :func:`grid` builds (a typo in an axis should not start a week of designs).
 MAX_DESIGNS = 100_000
 
 
 def parse_axis(text, name: str) -> np.ndarray:
     """An axis ``LO:HI:N`` (linear) or ``LO:HI:N:log``; a single number is one point.
 
+    The syntax of the ``sweep`` command's axes (``--W1-scale``, ``--W2``, ...).
+
+    Parameters
+    ----------
+    text : str or float
+        ``"LO:HI:N"`` (N points, evenly spaced), ``"LO:HI:N:log"`` (geometrically spaced)
+        or a single number.
+    name : str
+        The axis, for the error message.
+
+    Returns
+    -------
+    numpy.ndarray
+        The N values, from LO to HI.
+
     Raises
     ------
-    ParameterError
-        ``name: ...`` for anything else (0 < LO ≤ HI finite, 1 ≤ N ≤ 10 000).
+    auvlib.base.errors.ParameterError
+        ``name: ...`` for anything else (0 < LO ≤ HI finite, 1 ≤ N ≤ 10 000, LO < HI when
+        N > 1).
+
+    Examples
+    --------
+    >>> from auvlib.study import parse_axis
+    >>> parse_axis("0.5:2:4", "W1-scale").tolist()
+    [0.5, 1.0, 1.5, 2.0]
+    >>> parse_axis("1e-3:1e-1:3:log", "W2").round(6).tolist()
+    [0.001, 0.01, 0.1]
+    >>> parse_axis("2", "speed").tolist()
+    [2.0]
+    >>> parse_axis("0:1:3", "W2")
+    Traceback (most recent call last):
+    ...
+    auvlib.base.errors.ParameterError: W2: needs 0 < LO <= HI (finite), got '0:1:3'
     """
     parts = str(text).strip().split(":")
     try:
@@ -80,7 +111,34 @@ def parse_axis(text, name: str) -> np.ndarray:
 
 @dataclass(frozen=True)
 class SweepPoint:
-    """One grid point: the weights of eq. 18 (or of a weights file) changed as named."""
+    """One grid point: the weights of eq. 18 (or of a weights file) changed as named.
+
+    The design of a point is the mixed-sensitivity H∞ design of Section 5 with the
+    weights of :meth:`expressions` at the point's speed.
+
+    Parameters
+    ----------
+    W1_scale : float
+        Factor on the base W1.
+    W2 : float
+        The constant control weight W2 (it replaces the base W2).
+    W3_scale : float
+        Factor on the base W3.
+    speed : float
+        Forward speed U (m/s) of the plant (eq. 10).
+
+    Attributes
+    ----------
+    W1_scale, W2, W3_scale, speed : float
+        As given.
+
+    Examples
+    --------
+    >>> from auvlib.study import SweepPoint
+    >>> pt = SweepPoint(W1_scale=2.0, W2=0.01, W3_scale=1.0, speed=1.0)
+    >>> pt.expressions({"W1": "40/(s^2+4*s+3)", "W3": "(s^2+5*s+8)/200"})["W1"]
+    '2.0*(40/(s^2+4*s+3))'
+    """
 
     W1_scale: float
     W2: float
@@ -88,6 +146,25 @@ class SweepPoint:
     speed: float
 
     def expressions(self, base: dict) -> dict:
+        """The point's weights as expressions in ``s``.
+
+        Parameters
+        ----------
+        base : dict
+            Expressions ``W1`` and ``W3`` that the scales multiply.
+
+        Returns
+        -------
+        dict
+            ``{"W1": "scale*(base W1)", "W2": "W2", "W3": "scale*(base W3)"}`` (numbers as
+            their ``repr``, so the expressions reproduce the floats exactly).
+
+        Examples
+        --------
+        >>> from auvlib.study import SweepPoint
+        >>> SweepPoint(1.5, 0.001, 1.0, 1.0).expressions({"W1": "40/(s^2+4*s+3)", "W3": "(s^2+5*s+8)/200"})
+        {'W1': '1.5*(40/(s^2+4*s+3))', 'W2': '0.001', 'W3': '1.0*((s^2+5*s+8)/200)'}
+        """
         return {
             "W1": f"{self.W1_scale!r}*({base['W1']})",
             "W2": repr(self.W2),
@@ -96,7 +173,31 @@ class SweepPoint:
 
 
 def grid(W1_scale, W2, W3_scale=(1.0,), speed=(1.0,)) -> list[SweepPoint]:
-    """All combinations, W1 scale slowest."""
+    """All combinations, W1 scale slowest.
+
+    Parameters
+    ----------
+    W1_scale, W2, W3_scale, speed : float or sequence of float
+        The axes (:func:`parse_axis` makes them from the command line's text).
+
+    Returns
+    -------
+    list of SweepPoint
+        One point per combination, in the order of nested loops over W1 scale, W2,
+        W3 scale and speed (the last fastest).
+
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        More than ``MAX_DESIGNS`` (100 000) points.
+
+    Examples
+    --------
+    >>> from auvlib.study import grid
+    >>> pts = grid([1.0, 2.0], [0.001, 0.01])
+    >>> len(pts), pts[1]
+    (4, SweepPoint(W1_scale=1.0, W2=0.01, W3_scale=1.0, speed=1.0))
+    """
     pts = [
         SweepPoint(float(a), float(b), float(c), float(u))
         for a in np.atleast_1d(W1_scale)
@@ -243,7 +344,7 @@ def _sensitivity_peaks(K, speed: float, grid_w):
 def _robust_margins(K, speed: float, n_minima: int = 3):
     """Exact real stability margin (zero exclusion) of every design.
 
-    As :func:`auvlib.uncertain.robust.zero_exclusion_margin`, for all designs at once: α(ω) on the μ
+    As :func:`~auvlib.uncertain.margins.zero_exclusion_margin`, for all designs at once: α(ω) on the μ
     grid, its ``n_minima`` smallest local minima per design refined together by golden
     section in log ω (the dips of α(ω) are narrower than the grid), and the inertia limit.
     """
@@ -332,19 +433,47 @@ def _analyse_chunk(points, base: dict) -> list[dict]:
 
 
 def run_sweep(points, base: dict | None = None, workers: int | None = None, scheduler=None, progress=None):
-    """All rows of a sweep as a pandas DataFrame (columns :data:`COLUMNS`), in grid order.
+    """All rows of a sweep as a pandas DataFrame (columns ``COLUMNS``), in grid order.
+
+    The points are cut into chunks of 8 to 64 designs; each chunk is one task
+    (``analyse_chunk``): the designs are made and verified one by one, then analysed in
+    batches (closed-loop poles, the unit step, ‖S‖∞, the zero-exclusion margin over the
+    Section 6 box). A design that cannot be made or verified is a row with its ``error``.
 
     Parameters
     ----------
     points : list of SweepPoint
+        The grid (:func:`grid`).
     base : dict, optional
         Expressions ``W1``, ``W3`` that the scales multiply (default eq. 18).
     workers : int, optional
-        Local processes (default: the machine's cores). Ignored with ``scheduler``.
+        Local processes (default: the machine's cores; 1: in this process). Ignored with
+        ``scheduler``.
     scheduler : str, optional
         Address of a Dask scheduler (``tcp://host:port``) to run the chunks on.
     progress : callable, optional
         ``progress(done, total)`` after every chunk.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per point: the point, ``W1`` (its expression), ``gamma_opt``, ``gamma``,
+        ``verified``, ``closed_loop_stable``, the step's ``overshoot`` (%),
+        ``settling_time`` (s), ``final_value`` (z at 30 s, m) and ``peak_fin_deg``,
+        ``sensitivity_peak`` with its frequency (rad/s), ``robust_margin`` (the smallest
+        scaling of the box that destabilises the loop; > 1: stable over the whole box) and ``error``
+        (``None``, or why the design failed).
+
+    Examples
+    --------
+    >>> from auvlib.study import grid, parse_axis, run_sweep
+    >>> rows = run_sweep(grid(parse_axis("1:2:2", "W1-scale"), 0.001), workers=1)
+    >>> rows["W1_scale"].tolist(), rows["verified"].tolist(), rows["error"].tolist()
+    ([1.0, 2.0], [True, True], [None, None])
+    >>> rows["gamma_opt"].round(2).tolist()
+    [0.88, 1.35]
+    >>> bool((rows["robust_margin"] > 1).all())
+    True
     """
     import os
 
