@@ -1,4 +1,9 @@
-"""claim_rows."""
+"""The qualitative rows of the reproduction report: the claims of Section 6 and their readings.
+
+Each claim of ``data/claims.json`` (:func:`~auvlib.study.reproduce.claims`) is judged on
+the measurements ``core`` and ``claims`` of :func:`~auvlib.study.reproduce.measurements`;
+a reading within the claim's round-off margin is undecided.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,15 @@
-"""report_rows."""
+"""The rows of the reproduction report: statuses and sentences decided from measurements.
+
+The second step of :mod:`auvlib.study.reproduce`: every row's status
+(:class:`~auvlib.base.verdict.Status`) and every sentence that states a conclusion is a
+function of the measurements of :func:`~auvlib.study.reproduce.measurements`, the paper's
+value and the tolerance kept with it in ``data/paper_values.json`` (numbered rows) or
+``data/claims.json`` (qualitative rows, ``auvlib.study.claim_rows``).
+
+* :func:`reproduction_table`: the numbered rows of Section 6;
+* :func:`rows_from_measurements`, :func:`report_rows`: the whole report, in Section 6's order;
+* :func:`rows_for`: the rows a chapter discusses, measuring only what they need.
+"""
 
 from __future__ import annotations
 
@@ -44,7 +55,11 @@ def _row(key, measured, status, explanation, **extra):
 
 
 def gamma_opt_row(core: dict) -> dict:
-    """γ_opt against the γ the paper calls optimal (rule: ``hinf_gamma_opt`` tolerance)."""
+    """γ_opt against the γ the paper calls optimal (rule: ``hinf_gamma_opt`` tolerance).
+
+    Reproduced when γ_opt rounds to the paper's γ; explained when the paper's γ lies above
+    γ_opt within the band at which MATLAB's γ-iteration stops by default.
+    """
     tol = tolerance("hinf_gamma_opt")
     paper = paper_values()[tol["compared_with"]]["value"]
     g = core["gamma_opt"]
@@ -315,7 +330,7 @@ def _mixed_rows(mix):
 
 
 def numbered_rows(m: dict) -> list[dict]:
-    """Rows of the numbers of Section 6 from measurements ``m`` (see :func:`measurements`).
+    """Rows of the numbers of Section 6 from measurements ``m`` (see :func:`~auvlib.study.reproduce.measurements`).
 
     The uncertainty rows come only when ``m`` has ``robust``, the mixed rows only with ``mixed``.
     """
@@ -331,17 +346,38 @@ def numbered_rows(m: dict) -> list[dict]:
 def reproduction_table(study: StudyParameters, include_mixed: bool = True, include_robust: bool = True):
     """Build the table ``quantity | paper | measured | rel. difference | status | explanation``.
 
+    The numbered rows of Section 6: γ, the controller order, ‖CL‖∞ < 1 (eq. 16), the
+    frequency of the sensitivity peak and the H2 norm, then (when asked for) the
+    uncertainty rows and the mixed H2/H∞ rows. The γ_opt row is the full report's
+    (:func:`rows_from_measurements`).
+
     Parameters
     ----------
     study : auvlib.study.study.StudyParameters
         The parameters of the design that is compared with the paper's values (the
-        paper's own, :func:`auvlib.study.study.paper_parameters`, in the main book).
+        paper's own, :func:`~auvlib.study.study.paper_parameters`, in the main book).
+    include_mixed : bool
+        Add the mixed H2/H∞ rows (they need the full search of
+        :func:`~auvlib.study.mixed_search.paper_mixed_search`, tens of seconds).
+    include_robust : bool
+        Add the uncertainty rows (2000 samples of the Section 6 box, about a second).
 
     Returns
     -------
     pandas.DataFrame
-        One row per number reported in Section 6; ``status`` is a
-        :class:`auvlib.base.verdict.Status` (a string) decided from the numbers.
+        One row per number reported in Section 6 (columns ``key``, ``quantity``,
+        ``where``, ``paper``, ``measured``, ``rel_difference``, ``status``,
+        ``explanation``); ``status`` is a :class:`~auvlib.base.verdict.Status` (a string)
+        decided from the numbers.
+
+    Examples
+    --------
+    >>> from auvlib.study import paper_parameters, reproduction_table
+    >>> t = reproduction_table(paper_parameters(), include_mixed=False, include_robust=False)
+    >>> t["key"].tolist()
+    ['hinf_gamma', 'hinf_controller_order', 'hinf_norm_below_one', 'sensitivity_peak_frequency', 'h2_norm']
+    >>> t["status"].map(str).tolist()
+    ['reproduced', 'explained', 'reproduced', 'not reproduced', 'reproduced']
     """
     import pandas as pd
 
@@ -350,11 +386,36 @@ def reproduction_table(study: StudyParameters, include_mixed: bool = True, inclu
 
 
 def rows_from_measurements(m: dict) -> list[dict]:
-    """All rows of the report from measurements ``m`` (:func:`measurements`), in Section 6's order.
+    """All rows of the report from measurements ``m``, in Section 6's order.
 
     The function of numbers behind the report: every status and every sentence that
     states a conclusion is decided here, from ``m``, the paper's values and the
-    tolerances in ``data/``.
+    tolerances in ``data/``. The tests feed it made-up measurements and check that each
+    verdict follows them.
+
+    Parameters
+    ----------
+    m : dict
+        Measurements of :func:`~auvlib.study.reproduce.measurements` with all four parts
+        (``core``, ``robust``, ``mixed``, ``claims``).
+
+    Returns
+    -------
+    list of dict
+        One row per key of the report, in its order: ``key``, ``quantity``, ``where``,
+        ``paper``, ``measured``, ``rel_difference``, ``status``, ``explanation``, ``unit``,
+        ``reading`` and ``measured_text`` (qualitative rows), ``section`` (chapter and
+        label of the section that computes the row).
+
+    Examples
+    --------
+    The full measurements include the mixed search (tens of seconds), so this example is
+    not run with the doctests:
+
+    >>> from auvlib.study import measurements, paper_parameters, rows_from_measurements
+    >>> rows = rows_from_measurements(measurements(paper_parameters()))  # doctest: +SKIP
+    >>> rows[0]["key"], str(rows[0]["status"])  # doctest: +SKIP
+    ('hinf_gamma_opt', 'explained')
     """
     numbered = {r["key"]: r for r in numbered_rows(m)}
     numbered["hinf_gamma_opt"] = gamma_opt_row(m["core"])
@@ -383,10 +444,34 @@ def rows_for(study: StudyParameters, keys, mixed_search=None) -> dict:
     so that it is not made twice; ``mixed_no_oscillation`` is the report's alone (it needs
     the closest mixed design recomputed).
 
+    Parameters
+    ----------
+    study : StudyParameters
+        The parameters of the design.
+    keys : iterable of str
+        Keys of the report's rows (``hinf_gamma_opt`` is the full report's alone).
+    mixed_search : pandas.DataFrame, optional
+        A search of :func:`~auvlib.study.mixed_search.paper_mixed_search` for the mixed
+        rows (default: the full search, made once per parameter set).
+
     Returns
     -------
     dict
         ``key → row`` (``status``, ``explanation``, ``measured``, …).
+
+    Raises
+    ------
+    KeyError
+        A key that is not a row outside the full report.
+
+    Examples
+    --------
+    >>> from auvlib.study import paper_parameters, rows_for
+    >>> rows = rows_for(paper_parameters(), ["hinf_gamma", "h2_norm"])
+    >>> {k: str(r["status"]) for k, r in rows.items()}
+    {'hinf_gamma': 'reproduced', 'h2_norm': 'reproduced'}
+    >>> rows["hinf_gamma"]["explanation"].startswith("The study designs at γ = 1.005·γ_opt")
+    True
     """
     keys = list(keys)
     robust_keys = {"uncertain_loops_stable", "worst_sensitivity_peak_frequency"}
@@ -407,12 +492,30 @@ def rows_for(study: StudyParameters, keys, mixed_search=None) -> dict:
 def report_rows(study: StudyParameters):
     """All rows of the reproduction report, numbered and qualitative, in Section 6's order.
 
+    :func:`rows_from_measurements` of the full :func:`~auvlib.study.reproduce.measurements`
+    of ``study``.
+
+    Parameters
+    ----------
+    study : StudyParameters
+        The parameters of the design.
+
     Returns
     -------
     pandas.DataFrame
         The columns of :func:`reproduction_table`, plus ``unit``, ``reading`` (the
         measurable reading of a qualitative claim), ``measured_text`` and
         ``section`` (chapter and label of the section that computes the row).
+
+    Examples
+    --------
+    The full report needs the mixed search (tens of seconds), so this example is not run
+    with the doctests:
+
+    >>> from auvlib.study import paper_parameters, report_rows
+    >>> t = report_rows(paper_parameters())  # doctest: +SKIP
+    >>> t.loc[t["key"] == "h2_norm", "status"].map(str).tolist()  # doctest: +SKIP
+    ['reproduced']
     """
     import pandas as pd
 

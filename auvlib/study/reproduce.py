@@ -5,7 +5,7 @@ The report is built in two steps, so that every verdict is a function of numbers
 1. *Measurements* (:func:`measurements`): plain numbers measured on the design of the
    parameters ``study`` (the paper's in the main book, another set in a ``make rerun``
    variant). Nothing here reads the paper's default design.
-2. *Rows* (:func:`rows_from_measurements`): each row's status and each sentence that
+2. *Rows* (:func:`~auvlib.study.report_rows.rows_from_measurements`): each row's status and each sentence that
    states a conclusion are chosen from those numbers, the paper's value and the
    tolerance kept with it in ``data/paper_values.json`` or ``data/claims.json`` (each
    with its reason). A yes/no within the round-off margin of its threshold is
@@ -30,7 +30,31 @@ from .study import StudyParameters
 
 
 def tolerance(key: str) -> dict:
-    """The rule of the numbered row ``key`` (``data/paper_values.json``, its ``tolerance``)."""
+    """The rule of the numbered row ``key`` (``data/paper_values.json``, its ``tolerance``).
+
+    Parameters
+    ----------
+    key : str
+        A numbered row of the report (a key of
+        :func:`~auvlib.base.params.paper_values`, e.g. ``"hinf_gamma"``).
+
+    Returns
+    -------
+    dict
+        The rule's numbers (``rtol``, ``near_factor``, ``atol``, ... as the row needs)
+        and its ``reason``.
+
+    Raises
+    ------
+    KeyError
+        A key that is not a numbered row.
+
+    Examples
+    --------
+    >>> from auvlib.study import tolerance
+    >>> tolerance("hinf_gamma")["rtol"], tolerance("sensitivity_peak_frequency")["near_factor"]
+    (0.005, 3.1623)
+    """
     return paper_values()[key]["tolerance"]
 
 
@@ -40,7 +64,26 @@ def round_off(name: str) -> float:
 
 
 def claims() -> dict:
-    """The qualitative claims of Section 6 with their readings (``data/claims.json``)."""
+    """The qualitative claims of Section 6 with their readings (``data/claims.json``).
+
+    Each claim is the paper's sentence (``quote``, ``where``) with the measurable reading
+    the study gives it (``reading``, a template filled from the claim's numbers), those
+    numbers, and the round-off ``margin`` within which a reading is left undecided.
+
+    Returns
+    -------
+    dict
+        ``{key: claim}`` in the order of the file (the ``_comment`` left out).
+
+    Examples
+    --------
+    >>> from auvlib.study import claims
+    >>> c = claims()
+    >>> list(c)[:3]
+    ['set_point_tracking', 'disturbance_rejection', 'input_disturbance']
+    >>> c["h2_oscillation"]["where"], c["h2_oscillation"]["swing_pct"]
+    ('Section 6, Fig. 9', 1)
+    """
     return {k: v for k, v in _read_json("claims.json").items() if not k.startswith("_")}
 
 
@@ -92,6 +135,36 @@ def core_results(study: StudyParameters) -> dict:
 
     Computed once per parameter set and process. ``study`` is required: a chapter
     re-run with other weights must never fall back to the paper's design.
+
+    The H∞ design of Section 5 (:func:`~auvlib.study.study.hinf_design_for`) and the H2
+    design of Section 6 (:func:`~auvlib.study.study.h2_design_for`), each verified on the
+    exact plant (:func:`~auvlib.control.verify.verify_design`); the H∞ controller reduced
+    by one state (modal residualisation of its fastest pole, the paper's order); the
+    sensitivity and control-sensitivity peaks (eq. 15).
+
+    Parameters
+    ----------
+    study : StudyParameters
+        The parameters of the design.
+
+    Returns
+    -------
+    dict
+        ``hinf``, ``h2``, ``reduced`` (designs), ``hinf_verification``,
+        ``h2_verification``, ``reduced_verification``
+        (:class:`~auvlib.control.verify.Verification`), ``sensitivity_peak`` and
+        ``sensitivity_peak_frequency`` (‖S‖∞ and rad/s), ``ks_peak`` and
+        ``ks_peak_frequency`` (‖KS‖∞), ``S_at_paper_frequency`` (``|S|`` at the paper's
+        10² rad/s).
+
+    Examples
+    --------
+    >>> from auvlib.study import core_results, hinf_design_for, paper_parameters
+    >>> r = core_results(paper_parameters())
+    >>> r["hinf"] is hinf_design_for(paper_parameters())
+    True
+    >>> r["hinf_verification"].ok, r["h2_verification"].ok, r["reduced"].K.nstates
+    (True, True, 4)
     """
     from ..control.analysis import magnitude, reduce_controller, sensitivity_peak
     from ..control.loops import loop_functions
@@ -127,7 +200,40 @@ def core_results(study: StudyParameters) -> dict:
 
 @cache
 def core_measurements(study: StudyParameters) -> dict:
-    """The numbers of :func:`core_results` that the H∞ and H2 rows judge (plain floats)."""
+    """The numbers of :func:`core_results` that the H∞ and H2 rows judge (plain floats).
+
+    Besides those of :func:`core_results`: the loop gain at the paper's frequency and the
+    ‖CL‖∞ of a balanced truncation to the paper's order (NaN when the controller is
+    unstable, ∞ when the truncated loop is).
+
+    Parameters
+    ----------
+    study : StudyParameters
+        The parameters of the design.
+
+    Returns
+    -------
+    dict
+        ``gamma_opt``, ``gamma``, ``shift`` (ε), ``backoff``, ``hinf_norm``,
+        ``closed_loop_stable``, ``slowest_pole``, ``controller_fastest_pole``,
+        ``central_order``, ``reduced_order``, ``reduced_hinf_norm``, ``reduced_stable``,
+        ``reduced_slowest_pole``, ``truncated_hinf_norm``, ``sensitivity_peak``,
+        ``sensitivity_peak_frequency``, ``S_at_paper_frequency``,
+        ``loop_gain_at_paper_frequency``, ``ks_peak``, ``ks_peak_frequency``, ``h2_norm``,
+        ``h2_stable``, ``h2_slowest_pole``, ``plant_integrates``: floats, ints and bools,
+        the ``core`` of :func:`measurements`.
+
+    Examples
+    --------
+    >>> from auvlib.study import core_measurements, paper_parameters
+    >>> m = core_measurements(paper_parameters())
+    >>> m["central_order"], m["reduced_order"], m["plant_integrates"]
+    (5, 4, True)
+    >>> round(m["gamma_opt"], 3), round(m["h2_norm"], 2)
+    (0.881, 2.73)
+    >>> m["hinf_norm"] < m["gamma"] < 1
+    True
+    """
     import control as ct
 
     from ..control.analysis import reduce_controller
@@ -195,7 +301,7 @@ def robust_results(study: StudyParameters) -> dict:
 
 
 def robust_measurements(study: StudyParameters) -> dict:
-    """The numbers of :func:`robust_results` that the uncertainty rows judge."""
+    """The numbers of ``robust_results`` that the uncertainty rows judge."""
     r = robust_results(study)
     s, vx, w = r["samples"], r["vertices"], r["worst"]
     return {
@@ -214,9 +320,9 @@ def robust_measurements(study: StudyParameters) -> dict:
 
 @cache
 def mixed_results(study: StudyParameters) -> dict:
-    """The systematic search for the paper's mixed H2/H∞ design (:func:`auvlib.control.mixed.paper_mixed_search`).
+    """The systematic search for the paper's mixed H2/H∞ design (:func:`~auvlib.study.mixed_search.paper_mixed_search`).
 
-    The summary of :func:`auvlib.control.mixed.summarise_paper_search`, plus ``step_values``
+    The summary of :func:`~auvlib.study.mixed_search.summarise_paper_search`, plus ``step_values``
     (30-s step values of the exactly stable searched designs) and ``front_pairs`` (the
     number of channel pairs whose trade-off front was computed at the paper's γ).
     """
@@ -226,7 +332,7 @@ def mixed_results(study: StudyParameters) -> dict:
 
 
 def mixed_summary(search) -> dict:
-    """:func:`mixed_results` of a search already made (:func:`auvlib.control.mixed.paper_mixed_search`)."""
+    """``mixed_results`` of a search already made (:func:`~auvlib.study.mixed_search.paper_mixed_search`)."""
     from .mixed_search import summarise_paper_search
 
     out = summarise_paper_search(search)
@@ -236,7 +342,7 @@ def mixed_summary(search) -> dict:
 
 
 def mixed_measurements(study: StudyParameters, search=None) -> dict:
-    """The numbers of :func:`mixed_results` (or of ``search``, when given) that the mixed rows judge."""
+    """The numbers of ``mixed_results`` (or of ``search``, when given) that the mixed rows judge."""
     m = mixed_results(study) if search is None else mixed_summary(search)
     c = m["closest_measured"]
     return {
@@ -279,7 +385,10 @@ def local_maxima(omega, mag, low: float, high: float) -> list[float]:
 
 
 def closest_mixed_design(study: StudyParameters):
-    """Recompute the searched mixed H2/H∞ design closest to the paper's norms (Fig. 10)."""
+    """Recompute the searched mixed H2/H∞ design closest to the paper's norms (Fig. 10).
+
+    Needs the full search of ``mixed_results`` (computed once per parameter set).
+    """
     from ..control.mixed import mixed_design
 
     best = mixed_results(study)["closest_measured"]
@@ -301,7 +410,7 @@ def qualitative_results(study: StudyParameters, with_mixed: bool = True) -> dict
     """The measurements behind the qualitative rows (nominal steps, W1 S, fin bias, σ(S), pitch).
 
     ``with_mixed=False`` leaves out the step of the closest mixed design (it needs the
-    mixed search of :func:`closest_mixed_design`), for a chapter that reads only the other rows.
+    mixed search of ``closest_mixed_design``), for a chapter that reads only the other rows.
 
     ``reversal_counts[name]`` counts the direction reversals of a step at the reading's
     swing minus, at and plus its margin (``data/claims.json``), so that a swing that
@@ -368,7 +477,7 @@ def qualitative_results(study: StudyParameters, with_mixed: bool = True) -> dict
 
 
 def claim_measurements(study: StudyParameters, with_mixed: bool = True) -> dict:
-    """The numbers of :func:`qualitative_results` that the qualitative rows judge."""
+    """The numbers of ``qualitative_results`` that the qualitative rows judge."""
     q = qualitative_results(study, with_mixed)
     m = q["metrics"]
     return {
@@ -389,13 +498,35 @@ def claim_measurements(study: StudyParameters, with_mixed: bool = True) -> dict:
 def measurements(study: StudyParameters, robust: bool = True, mixed: bool = True, qualitative: bool = True) -> dict:
     """Everything the report judges, measured on the design of ``study``.
 
+    Each part is computed once per parameter set and process. The robustness part
+    analyses 2000 random samples and the vertices of the Section 6 box and optimises the
+    worst case (about a second); the mixed part is the full search of
+    :func:`~auvlib.study.mixed_search.paper_mixed_search` (about a hundred LMI designs,
+    tens of seconds), which the qualitative part also needs for its mixed step.
+
+    Parameters
+    ----------
+    study : StudyParameters
+        The parameters of the design.
+    robust, mixed, qualitative : bool
+        Measure the uncertainty rows, the mixed rows and the qualitative claims.
+
     Returns
     -------
     dict
         ``core`` (:func:`core_measurements`) and, when asked for, ``robust``,
-        ``mixed`` and ``claims`` (:func:`robust_measurements`,
-        :func:`mixed_measurements`, :func:`claim_measurements`): plain numbers,
-        the only input of :func:`rows_from_measurements`.
+        ``mixed`` and ``claims`` (``robust_measurements``, ``mixed_measurements``,
+        ``claim_measurements``): plain numbers, the only input of
+        :func:`~auvlib.study.report_rows.rows_from_measurements`.
+
+    Examples
+    --------
+    >>> from auvlib.study import measurements, paper_parameters
+    >>> m = measurements(paper_parameters(), robust=True, mixed=False, qualitative=False)
+    >>> sorted(m)
+    ['core', 'robust']
+    >>> m["robust"]["samples"], m["robust"]["vertices"], m["robust"]["stable_fraction"]
+    (2000, 8, 1.0)
     """
     out = {"core": core_measurements(study)}
     if robust:
