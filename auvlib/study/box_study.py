@@ -1,27 +1,30 @@
 """Robust performance on the vehicle: the nonlinear Monte Carlo over the REMUS coefficient box.
 
-Every sample of the box (:mod:`auvlib.vehicle.remus_box`: ``montecarlo.samples`` random samples and
-the 512 corners) is flown by the study autopilot and by the PID baseline, each scheduled at
-the nominal speed of the case, for the 10 m and 1 m depth changes at 1, 1.5, 2 and 2.5 m/s,
-and once more for the 10 m change under a constant 1 N m pitch moment.  The runs are
-batched (:func:`auvlib.vehicle.fleet.simulate_fleet`: one compiled loop over the vehicles of a
+Every sample of the box (:mod:`auvlib.vehicle.remus_box`: ``montecarlo.samples`` random
+samples and the 512 corners) is flown by the study autopilot, by its version designed over
+the box (``"robust"``) and by the PID baseline, each scheduled at the nominal speed of the
+case, for the 10 m and 1 m depth changes at 1, 1.5, 2 and 2.5 m/s, and once more for the
+10 m change under a constant 1 N m pitch moment.  The runs are batched
+(:func:`~auvlib.vehicle.fleet.simulate_fleet`: one compiled loop over the vehicles of a
 batch); batches run one after another, on local processes or on a Dask cluster.
 
 The specification over the box (:func:`requirement_outcomes`) is the section-3 one of the
 chapter Beyond the paper, per sample: overshoot ≤ 5 %, no windup (the fin spends less than
-``max_fin_limit_after_arrival_s`` at its limit once the vehicle is in the 2 % band), max |θ| ≤
-30°, steady error under the moment < 1 cm, settling within the cap of the case
+``max_fin_limit_after_arrival_s`` at its limit once the vehicle is in the 2 % band),
+``max |θ|`` ≤ 30°, steady error under the moment < 1 cm, settling within the cap of the case
 (:func:`~auvlib.vehicle.specification.settling_cap`) or 1.5 × the
 sample's hard-over bound where that is larger, and no later than the PID on the same
-sample.  Each verdict is ✔, ✘ or undecided with the band of ``verdict_band`` (1 % of the
-limit), so that round-off cannot flip it.
+sample.  Each verdict is ✔, ✘ or undecided with the band of
+:func:`~auvlib.vehicle.specification.verdict_band` (1 % of the limit,
+:func:`~auvlib.base.verdict.verdict`), so that round-off cannot flip it.
 
 Samples whose stern plane reverses the steady depth rate
-(:func:`auvlib.vehicle.remus.control_reversed`) are counted apart: no controller with integral
-action stabilises both them and the nominal vehicle (their hard-over descent, a large-signal
-run, can still reach the new depth, slowly).  So are, for the steady error alone, the samples
-that no fin within its limit holds at depth under the moment (:func:`auvlib.vehicle.remus.depth_hold_trim`,
-column ``no trim under M_d``): there the error grows whatever the controller does.
+(:func:`~auvlib.vehicle.remus_linear.control_reversed`) are counted apart: no controller
+with integral action stabilises both them and the nominal vehicle (their hard-over descent,
+a large-signal run, can still reach the new depth, slowly).  So are, for the steady error
+alone, the samples that no fin within its limit holds at depth under the moment
+(:func:`~auvlib.vehicle.remus_linear.depth_hold_trim`, column ``no trim under M_d``): there
+the error grows whatever the controller does.
 """
 
 from __future__ import annotations
@@ -69,7 +72,23 @@ def _data() -> dict:
 
 
 def montecarlo_config() -> dict:
-    """``montecarlo`` of ``data/remus_box.json``: samples, speeds, steps, durations, disturbance, batch size."""
+    """``montecarlo`` of ``data/remus_box.json``: samples, speeds, steps, durations, disturbance, batch size.
+
+    Returns
+    -------
+    dict
+        A copy of the section: ``samples``, ``speeds_m_s``, ``steps_m``, ``durations_s``
+        (by step), ``disturbance_duration_s``, ``disturbance_step_m``,
+        ``disturbance_N_m``, ``bound_factor``, ``fin_limit_deg``, ``dt_s``, ``batch`` (and
+        the ``_comment`` that explains them).
+
+    Examples
+    --------
+    >>> from auvlib.study import montecarlo_config
+    >>> cfg = montecarlo_config()
+    >>> cfg["samples"], cfg["speeds_m_s"], cfg["steps_m"]
+    (1000, [1.0, 1.5, 2.0, 2.5], [10.0, 1.0])
+    """
     return dict(_data()["montecarlo"])
 
 
@@ -88,12 +107,18 @@ def tasks(
     vertices=True,
     cases: str = "all",
 ):
-    """The batches of a Monte Carlo: a list of dicts, each one :func:`run_task` call.
+    """The batches of a Monte Carlo: a list of dicts, each one ``run_task`` call.
 
     Each batch holds up to ``montecarlo.batch`` vehicles of one (autopilot, speed, step,
     disturbance) case; the vehicles are named by their set (``"sample"``/``"vertex"``) and index.
     ``cases``: ``"all"``, ``"steps"`` (the depth changes only) or ``"disturbance"`` (the disturbed
-    change only), so that a long Monte Carlo can be run in parts.
+    change only), so that a long Monte Carlo can be run in parts. The other arguments are
+    those of :func:`run_box_montecarlo`.
+
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        Unknown ``cases``, a sample count below 1 or a bad seed.
     """
     if cases not in ("all", "steps", "disturbance"):
         raise ParameterError(f"cases: expected 'all', 'steps' or 'disturbance', got {cases!r}")
@@ -137,7 +162,7 @@ def _duration(step: float) -> float:
 
 
 def run_task(task: dict) -> dict:
-    """Run one batch (:func:`tasks`) and return its metrics as lists (picklable, for processes and Dask)."""
+    """Run one batch (``tasks``) and return its metrics as lists (picklable, for processes and Dask)."""
     from ..vehicle import fleet
     from ..vehicle.autopilot import make_autopilot
     from ..vehicle.remus_box import remus_box
@@ -217,13 +242,32 @@ def run_box_montecarlo(
     progress : callable, optional
         ``progress(done_runs, total_runs)`` after every batch.
     cases : str
-        ``"all"``, ``"steps"`` or ``"disturbance"`` (:func:`tasks`).
+        ``"all"``, ``"steps"`` (the depth changes only) or ``"disturbance"`` (the disturbed
+        change only), so that a long Monte Carlo can be run in parts.
 
     Returns
     -------
     pandas.DataFrame
-        ``kind, speed, step, disturbance, set, index, reversed``, the nine box parameters and
-        the metrics of :class:`auvlib.vehicle.fleet.FleetRun`.
+        ``kind, speed, step, disturbance, set, index, reversed``, the depth-hold trim under
+        the moment (``hold_pitch_deg``, ``hold_fin_deg``), the nine box parameters and the
+        metrics of :class:`~auvlib.vehicle.fleet.FleetRun` (``overshoot_frac``,
+        ``settling_time``, ``max_pitch_deg``, ``time_at_fin_limit_s``,
+        ``fin_limit_after_band_s``, ``steady_state_error``, ``settling_lower_bound``,
+        ``diverged``), one row per run, batch by batch in the order of the cases.
+
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        Unknown ``cases``, a sample count below 1 or a bad seed (before anything runs).
+
+    Examples
+    --------
+    >>> from auvlib.study import run_box_montecarlo
+    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> runs[["kind", "step", "disturbance"]].drop_duplicates().values.tolist()
+    [['study', 1.0, 0.0], ['study', 10.0, 1.0], ['pid', 1.0, 0.0], ['pid', 10.0, 1.0]]
+    >>> len(runs), bool(runs["diverged"].any())
+    (8, False)
     """
     import pandas as pd
 
@@ -262,9 +306,29 @@ def run_box_montecarlo(
 
 
 def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
-    """Whether no depth-hold trim (:func:`auvlib.vehicle.remus.depth_hold_trim`, in degrees) lies within the fin
-    limit of the Monte Carlo and the pitch requirement, with the verdict band: a trim beyond a limit by
-    more than the band, or none at all (NaN), cannot be held by any controller."""
+    """Whether no depth-hold trim lies within the fin limit of the Monte Carlo and the pitch requirement.
+
+    The trim is :func:`~auvlib.vehicle.remus_linear.depth_hold_trim`, in degrees. It is
+    compared with the limits with the verdict band: a trim beyond a limit by more than the
+    band, or none at all (NaN), cannot be held by any controller.
+
+    Parameters
+    ----------
+    hold_fin_deg, hold_pitch_deg : array_like of float
+        Fin angle and pitch (deg) that hold the depth under the moment, per run (NaN: no
+        trim exists).
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        True where no trim within the limits exists.
+
+    Examples
+    --------
+    >>> from auvlib.study import no_trim_within_limits
+    >>> no_trim_within_limits([5.0, 20.0, float("nan")], [10.0, 10.0, 1.0]).tolist()
+    [False, True, True]
+    """
     from ..vehicle.specification import verdict_band
 
     band = verdict_band()
@@ -275,7 +339,7 @@ def no_trim_within_limits(hold_fin_deg, hold_pitch_deg) -> np.ndarray:
 
 
 def _verdict(values, limits, band: float) -> np.ndarray:
-    """✔ / ✘ / undecided per run (:func:`auvlib.book.vehicle_tables.verdict`), vectorised over runs."""
+    """✔ / ✘ / undecided per run (:func:`~auvlib.base.verdict.verdict`), vectorised over runs."""
     from ..base.verdict import verdict
 
     return np.array([verdict(float(v), float(lim), band) for v, lim in zip(values, limits, strict=True)], dtype=object)
@@ -287,6 +351,30 @@ def requirement_outcomes(runs):
     The 10 m rows get the steady error of the same sample's disturbed run; every row gets the
     PID's settling time on the same sample for the comparison (the PID's own rows compare
     with themselves and are ✔ there by definition: the requirement is the study's).
+
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        Runs of :func:`run_box_montecarlo` (with the PID among the autopilots for the
+        comparison, and the disturbed case for the steady error).
+
+    Returns
+    -------
+    pandas.DataFrame
+        The undisturbed runs, with ``settling limit (s)``, ``steady error (cm)``,
+        ``hold fin under M_d (deg)``, ``no trim under M_d``, ``pid settling (s)``, one
+        column per :data:`REQUIREMENTS` (✔, ✘, ``undecided`` or ``—`` where the
+        requirement does not apply) and ``all met``.
+
+    Examples
+    --------
+    >>> from auvlib.study import REQUIREMENTS, requirement_outcomes, run_box_montecarlo
+    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> out = requirement_outcomes(runs)
+    >>> out["kind"].tolist(), out["all met"].tolist()
+    (['study', 'study', 'pid', 'pid'], [True, True, False, False])
+    >>> out.loc[2, list(REQUIREMENTS)].tolist()
+    ['✘', '✔', '✔', '—', '✘', '—']
     """
     import pandas as pd
 
@@ -364,6 +452,31 @@ def box_summary(outcomes):
     (left out of the fractions), the fraction ✔ of each requirement and of all together among
     the rest, the undecided count, whether every controllable corner meets all, and the worst
     overshoot, settling time (as a multiple of its limit) and pitch.
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        The rows of :func:`requirement_outcomes`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``autopilot``, ``speed U (m/s)``, ``step (m)``, ``samples``, the reversed and
+        no-trim counts of samples and corners, ``<requirement> met`` for each of
+        :data:`REQUIREMENTS` (NaN where it applies to no sample), ``all met``,
+        ``undecided runs``, ``corners all met`` (``None`` without corners),
+        ``corners failing``, ``worst overshoot (%)``, ``worst settling / limit`` and
+        ``worst max |θ| (deg)``.
+
+    Examples
+    --------
+    >>> from auvlib.study import box_summary, requirement_outcomes, run_box_montecarlo
+    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> s = box_summary(requirement_outcomes(runs))
+    >>> s[["autopilot", "samples", "overshoot met", "all met"]].values.tolist()
+    [['study', 2, 1.0, 1.0], ['pid', 2, 0.0, 0.0]]
+    >>> bool(s.loc[0, "worst settling / limit"] < 1 < s.loc[1, "worst settling / limit"])
+    True
     """
     import pandas as pd
 
@@ -422,20 +535,60 @@ def _loop_plants(design, vehicle=None):
 
 
 def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = True) -> dict:
-    """The box's spread against what each H∞ loop of the study design tolerates, frequency by frequency.
+    r"""The box's spread against what each H∞ loop of the study design tolerates, frequency by frequency.
 
     A mixed-sensitivity design with ‖[W1 S; W3 T]‖∞ = γ' < 1 keeps the loop stable for every
-    plant G0 (1 + W3 Δ1)(1 + W1 Δ2)⁻¹ with ‖[Δ1 Δ2]‖∞ ≤ 1/γ' (small gain: the perturbed loop's
-    return difference is 1 + T W3 Δ1 + S W1 Δ2).  A plant G with r = G/G0 lies in that set at ω
-    when |r − 1| ≤ √(|W3|² + |r|²|W1|²)/γ'.  The *coverage ratio* of the box at ω is the largest
-    |r − 1| γ' / √(|W3|² + |r|²|W1|²) over its controllable corners and ``samples`` random samples:
-    ≤ 1 where the design's weights cover the box, > 1 where they do not.
+    plant
+
+    .. math::
+
+        G = G_0 \, (1 + W_3 \Delta_1)(1 + W_1 \Delta_2)^{-1},
+        \qquad \lVert [\Delta_1 \; \Delta_2] \rVert_\infty \le 1/\gamma'
+
+    (small gain: the perturbed loop's return difference is
+    :math:`1 + T W_3 \Delta_1 + S W_1 \Delta_2`).  A plant G with :math:`r = G/G_0` lies in
+    that set at ω when
+
+    .. math::
+
+        \lvert r - 1 \rvert \le \sqrt{\lvert W_3 \rvert^2 + \lvert r \rvert^2 \lvert W_1 \rvert^2} / \gamma'.
+
+    The *coverage ratio* of the box at ω is the largest
+    :math:`\lvert r - 1 \rvert \gamma' / \sqrt{\lvert W_3 \rvert^2 + \lvert r \rvert^2 \lvert W_1 \rvert^2}`
+    over its controllable corners and ``samples`` random samples: ≤ 1 where the design's
+    weights cover the box, > 1 where they do not.
+
+    Parameters
+    ----------
+    speed : float
+        Design and vehicle speed U (m/s).
+    samples : int
+        Random samples of the REMUS box, besides the controllable corners.
+    omega : array_like of float, optional
+        Frequencies (rad/s); default 400 points from 1e-3 to 1e2.
+    box : bool
+        Use the study design made over the box (``"robust"``; its first design takes
+        minutes) rather than the nominal one.
 
     Returns
     -------
     dict
-        ``omega``; per loop (``"inner"``, ``"outer"``): ``spread`` (largest |r − 1|), ``W3``
-        (|W3|/γ'), ``W1`` (|W1|/γ'), ``coverage`` (the ratio), ``gamma`` (γ').
+        ``omega``, ``vehicles`` (the number of vehicles compared); per loop (``"inner"``,
+        ``"outer"``): ``spread`` (largest :math:`\lvert r - 1 \rvert`), ``W3``
+        (:math:`\lvert W_3 \rvert / \gamma'`), ``W1`` (:math:`\lvert W_1 \rvert / \gamma'`),
+        ``coverage`` (the ratio), ``gamma`` (γ').
+
+    Examples
+    --------
+    The nominal study design at 1 m/s: its weights cover the box at low frequency, not
+    near the crossover:
+
+    >>> from auvlib.study import weight_coverage
+    >>> c = weight_coverage(1.0, samples=5, omega=[0.01, 1.0], box=False)
+    >>> sorted(c), c["inner"]["coverage"].shape
+    (['inner', 'omega', 'outer', 'vehicles'], (2,))
+    >>> (c["inner"]["coverage"] > 1).tolist(), (c["outer"]["coverage"] > 1).tolist()
+    ([False, True], [False, True])
     """
     from ..vehicle import autopilot as ap
     from ..vehicle.remus_box import remus_box
@@ -469,7 +622,36 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
 
 
 def box_json(outcomes, args: dict | None = None) -> dict:
-    """The object ``simulate --samples --json`` prints: per autopilot and case, the fractions and worst cases."""
+    """The object ``simulate --samples --json`` prints: per autopilot and case, the fractions and worst cases.
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        The rows of :func:`requirement_outcomes`.
+    args : dict, optional
+        The command's arguments; ``samples``, ``seed``, ``speeds``, ``steps`` and ``kinds``
+        are copied into the object, the others dropped.
+
+    Returns
+    -------
+    dict
+        The kept arguments, ``cases`` (one dict per row of :func:`box_summary`:
+        ``autopilot``, ``speed_m_s``, ``step_m``, the sample and corner counts,
+        ``fractions`` by requirement and ``all``, ``undecided_runs``,
+        ``corners_failing`` and the ``worst`` overshoot, settling over limit and pitch)
+        and, when the study autopilot was flown, ``study_meets_specification`` (the rows
+        of :func:`specification_verdicts`).
+
+    Examples
+    --------
+    >>> from auvlib.study import box_json, requirement_outcomes, run_box_montecarlo
+    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> j = box_json(requirement_outcomes(runs), {"samples": 2, "workers": 1})
+    >>> sorted(j), [c["autopilot"] for c in j["cases"]]
+    (['cases', 'samples', 'study_meets_specification'], ['study', 'pid'])
+    >>> j["cases"][0]["fractions"]["all"], j["study_meets_specification"][0]["Case"]
+    (1.0, '1 m at 1 m/s')
+    """
 
     summary = box_summary(outcomes)
     cases = []
@@ -509,6 +691,31 @@ def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99
     even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
     below ``fraction`` even if every undecided run were ✔, or a corner is not ✔ (✘ or undecided:
     the corners are a finite set that must each be shown to meet the limit); undecided otherwise.
+
+    Parameters
+    ----------
+    outcomes : pandas.DataFrame
+        The rows of :func:`requirement_outcomes`.
+    kind : str
+        The autopilot judged.
+    fraction : float
+        Share of the controllable random samples that must meet a requirement.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per case (``Case``: ``"<step> m at <speed> m/s"``) with one column per
+        :data:`REQUIREMENTS`: ✔, ✘, ``undecided``, or ``—`` where it applies to no run.
+
+    Examples
+    --------
+    >>> from auvlib.study import requirement_outcomes, run_box_montecarlo, specification_verdicts
+    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> v = specification_verdicts(requirement_outcomes(runs))
+    >>> v.iloc[0].tolist()
+    ['1 m at 1 m/s', '✔', '✔', '✔', '—', '✔', '✔']
+    >>> specification_verdicts(requirement_outcomes(runs), "pid").loc[0, "overshoot"]
+    '✘'
     """
     from ..study.box_study import REQUIREMENTS
 
