@@ -346,43 +346,38 @@ def numbered_rows(m: dict) -> list[dict]:
 def reproduction_table(study: StudyParameters, include_mixed: bool = True, include_robust: bool = True):
     """Build the table ``quantity | paper | measured | rel. difference | status | explanation``.
 
-        The numbered rows of Section 6: γ, the controller order, ‖CL‖∞ < 1 (eq. 16), the
-        frequency of the sensitivity peak and the H2 norm, then (when asked for) the
-        uncertainty rows and the mixed H2/H∞ rows. The γ_opt row is the full report's
-        (:func:`rows_from_measurements`).
+    The numbered rows of Section 6: γ, the controller order, ‖CL‖∞ < 1 (eq. 16), the
+    frequency of the sensitivity peak and the H2 norm, then (when asked for) the
+    uncertainty rows and the mixed H2/H∞ rows. The γ_opt row is the full report's
+    (:func:`rows_from_measurements`).
 
-        Parameters
-        ----------
-        study : auvlib.study.study.StudyParameters
-            The parameters of the design that is compared with the paper's values (the
-            paper's own, :func:`~auvlib.study.study.paper_parameters`, in the main book).
-        include_mixed : bool
-            Add the mixed H2/H∞ rows (they need the full search of
-            :func:`~auvlib.study.mixed_search.paper_mixed_search`, tens of seconds).
-        include_robust : bool
-            Add the uncertainty rows (2000 samples of the Section 6 box, about a second).
+    Parameters
+    ----------
+    study : auvlib.study.study.StudyParameters
+        The parameters of the design that is compared with the paper's values (the
+        paper's own, :func:`~auvlib.study.study.paper_parameters`, in the main book).
+    include_mixed : bool
+        Add the mixed H2/H∞ rows (they need the full search of
+        :func:`~auvlib.study.mixed_search.paper_mixed_search`, tens of seconds).
+    include_robust : bool
+        Add the uncertainty rows (2000 samples of the Section 6 box, about a second).
 
-        Returns
-        -------
-        pandas.DataFrame
-    <<<<<<< HEAD:auvlib/study/report_data.py
-            One row per number reported in Section 6; ``status`` is a
-            :class:`auvlib.base.verdicts.Status` (a string) decided from the numbers.
-    =======
-            One row per number reported in Section 6 (columns ``key``, ``quantity``,
-            ``where``, ``paper``, ``measured``, ``rel_difference``, ``status``,
-            ``explanation``); ``status`` is a :class:`~auvlib.base.verdicts.Status` (a string)
-            decided from the numbers.
+    Returns
+    -------
+    pandas.DataFrame
+        One row per number reported in Section 6 (columns ``key``, ``quantity``,
+        ``where``, ``paper``, ``measured``, ``rel_difference``, ``status``,
+        ``explanation``); ``status`` is a :class:`~auvlib.base.verdicts.Status` (a string)
+        decided from the numbers.
 
-        Examples
-        --------
-        >>> from auvlib.study import paper_parameters, reproduction_table
-        >>> t = reproduction_table(paper_parameters(), include_mixed=False, include_robust=False)
-        >>> t["key"].tolist()
-        ['hinf_gamma', 'hinf_controller_order', 'hinf_norm_below_one', 'sensitivity_peak_frequency', 'h2_norm']
-        >>> t["status"].map(str).tolist()
-        ['reproduced', 'explained', 'reproduced', 'not reproduced', 'reproduced']
-    >>>>>>> h-doc-study:auvlib/study/report_rows.py
+    Examples
+    --------
+    >>> from auvlib.study import paper_parameters, reproduction_table
+    >>> t = reproduction_table(paper_parameters(), include_mixed=False, include_robust=False)
+    >>> t["key"].tolist()
+    ['hinf_gamma', 'hinf_controller_order', 'hinf_norm_below_one', 'sensitivity_peak_frequency', 'h2_norm']
+    >>> t["status"].map(str).tolist()
+    ['reproduced', 'explained', 'reproduced', 'not reproduced', 'reproduced']
     """
     import pandas as pd
 
