@@ -389,12 +389,7 @@ def test_weights_file_decoder_limits(capsys, tmp_path, content, fragment):
 
 def test_robust_budget_estimate():
     from auvlib.base.errors import ParameterError
-    from auvlib.base.validate import (
-        ROBUST_MAX_SECONDS,
-        ROBUST_SECONDS_PER_SAMPLE,
-        check_robust_budget,
-        estimate_robust_cost,
-    )
+    from auvlib.base.budgets import ROBUST_MAX_SECONDS, ROBUST_SECONDS_PER_SAMPLE, check_robust_budget, estimate_robust_cost
 
     seconds, need = estimate_robust_cost(2000)
     assert seconds < 60 and need < 1e9  # the default run is cheap

@@ -5,6 +5,8 @@ number is printed with and the verdict rules.
 
 Modules:
 
+- :mod:`auvlib.base.design_checks`
+- :mod:`auvlib.base.budgets`
 - :mod:`auvlib.base.digits`
 - :mod:`auvlib.base.errors`
 - :mod:`auvlib.base.model`
@@ -56,19 +58,19 @@ _API = {
     "study_defaults": "params",
     "table1_params": "params",
     "table1_rows": "params",
-    "CHANNELS": "validate",
+    "CHANNELS": "design_checks",
     "check_autopilot_speed": "validate",
     "check_backoff": "validate",
-    "check_box_budget": "validate",
+    "check_box_budget": "budgets",
     "check_count": "validate",
     "check_fin_limit_deg": "validate",
-    "check_mixed_arguments": "validate",
+    "check_mixed_arguments": "design_checks",
     "check_range": "validate",
-    "check_robust_budget": "validate",
+    "check_robust_budget": "budgets",
     "check_sample_time": "validate",
     "check_shift": "validate",
     "check_speed": "validate",
-    "check_weight_polynomials": "validate",
+    "check_weight_polynomials": "design_checks",
     "Status": "verdicts",
     "below": "verdicts",
     "both": "verdicts",

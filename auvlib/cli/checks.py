@@ -47,7 +47,8 @@ def _check_simulate_args(a) -> dict:
 
 def _check_box_args(a) -> dict:
     """Every ``simulate --samples`` argument, and the cost estimate, before any design or run."""
-    from ..base.validate import _show, check_box_budget, check_count
+    from ..base.budgets import check_box_budget
+    from ..base.validate import _show, check_count
     from ..base.validate import check_range as ranged
 
     defaults = {"plot": None, "noise": "0", "duration": "300", "disturbance": "0", "fin_limit": "15"}
@@ -152,7 +153,7 @@ def _check_export_path(path, option: str = "export") -> None:
 
 def _check_mixed_args(a):
     """The library's own checks (numpy only), with option names as typed on the command line."""
-    from ..base.validate import check_mixed_arguments
+    from ..base.design_checks import check_mixed_arguments
 
     def chans(raw):
         return tuple(c.strip() for c in raw.split(",") if c.strip())
@@ -202,7 +203,8 @@ def _check_mixed_pole_bound(W1, bound: float) -> None:
 
 def _check_robust_args(a):
     """Sample count, seed and the cost estimate, before any synthesis."""
-    from ..base.validate import check_count, check_robust_budget
+    from ..base.budgets import check_robust_budget
+    from ..base.validate import check_count
 
     n = check_count(a.samples, "samples", 1)
     seed = None if a.seed is None else check_count(a.seed, "seed", 0)

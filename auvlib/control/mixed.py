@@ -122,8 +122,8 @@ import control as ct
 import numpy as np
 import scipy.linalg as la
 
+from ..base.design_checks import CHANNELS, FORMULATIONS, OBJECTIVES, check_mixed_arguments
 from ..base.errors import ParameterError
-from ..base.validate import CHANNELS, FORMULATIONS, OBJECTIVES, check_mixed_arguments
 from .lmi import (
     lmi_synthesis,
 )

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import numpy as np
 
+from ..base.design_checks import check_weight_polynomials
 from ..base.errors import ExpressionError, WeightError, WeightsFileError
 from ..base.params import default_weight_expressions
-from ..base.validate import check_weight_polynomials
 from .expr import format_tf, parse_rational
 
 _NAMES = ("W1", "W2", "W3")

@@ -15,8 +15,8 @@ import math
 
 import numpy as np
 
+from ..base.design_checks import CHANNELS, _check_positive_or_none, check_mixed_arguments
 from ..base.errors import WeightError
-from ..base.validate import CHANNELS, _check_positive_or_none, check_mixed_arguments
 from ..control.lmi import (
     closed_loop_norms,
 )
