@@ -15,6 +15,20 @@ Modules:
 
 Every name below is importable from the package (``from auvlib.uncertain import …``);
 a name is loaded from its module on first use, so importing the package costs nothing.
+
+Examples
+--------
+The paper's H∞ controller over the Section-6 box: Monte Carlo samples, then the exact
+margin (how far the box may be scaled before a closed-loop pole reaches the jω-axis).
+
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import monte_carlo, sample_factors, zero_exclusion_margin
+>>> design = hinf_design_for(paper_parameters())
+>>> res = monte_carlo(design, sample_factors(100))
+>>> res.stable_fraction
+1.0
+>>> zero_exclusion_margin(design)["scale"]
+4.34
 """
 
 from importlib import import_module

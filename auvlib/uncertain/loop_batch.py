@@ -1,4 +1,22 @@
-"""loop_batch."""
+"""Closed loops of one controller with N perturbed plants, as stacked arrays.
+
+The controller u = K e, e = r − z, is prepared once (:func:`prepare_controller`: its
+realisation and a Hessenberg form for K(jω) on arrays of frequencies), then closed with N
+perturbed plants of :mod:`auvlib.uncertain.uncertainty` at once
+(:func:`closed_loop_batch`: an ``(N, n, n)`` stack of state matrices, plant states
+``[q, z, θ]`` first).  :mod:`auvlib.uncertain.montecarlo`, :mod:`auvlib.uncertain.peaks`
+and :mod:`auvlib.uncertain.margins` work on these stacks.
+
+Examples
+--------
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import batch_poles, closed_loop_batch, vertex_factors
+>>> batch = closed_loop_batch(hinf_design_for(paper_parameters()), vertex_factors())
+>>> batch.size, batch.n
+(8, 8)
+>>> bool(batch_poles(batch.A).real.max() < 0)  # every vertex of the box is stable
+True
+"""
 
 from __future__ import annotations
 
@@ -43,7 +61,7 @@ def _as_ss(K) -> ct.StateSpace:
 
 @dataclass(frozen=True)
 class ControllerModel:
-    """A SISO controller prepared for batched use.
+    """A SISO controller prepared for batched use (made by :func:`prepare_controller`).
 
     The realisation is kept as given (no balancing: for the H∞ controller,
     whose entries reach ~1e6, diagonal balancing made the low-frequency
@@ -52,12 +70,32 @@ class ControllerModel:
     a vectorised LU with partial pivoting — the algorithm of
     :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
 
-    Attributes
+    Parameters
     ----------
-    A, B, C, D : numpy.ndarray
-        Realisation (n_K, n_K), (n_K,), (n_K,), scalar D as float.
+    A, B, C : numpy.ndarray
+        Realisation, shapes (n_K, n_K), (n_K,), (n_K,).
+    D : float
+        Feedthrough.
     H, Bh, Ch : numpy.ndarray
         Hessenberg form and transformed B, C.
+
+    Attributes
+    ----------
+    nstates : int
+        Controller order n_K.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import prepare_controller
+    >>> design = hinf_design_for(paper_parameters())
+    >>> Km = prepare_controller(design)
+    >>> Km.nstates
+    5
+    >>> w = np.array([0.1, 1.0, 10.0])
+    >>> bool(np.allclose(Km.freqresp(w), design.K(1j * w), rtol=1e-6))
+    True
     """
 
     A: np.ndarray
@@ -70,10 +108,22 @@ class ControllerModel:
 
     @property
     def nstates(self) -> int:
+        """Controller order n_K (int)."""
         return self.A.shape[0]
 
     def freqresp(self, omega) -> np.ndarray:
-        """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
+        """K(jω) on an array of frequencies.
+
+        Parameters
+        ----------
+        omega : array_like
+            Frequencies (rad/s), any shape.
+
+        Returns
+        -------
+        numpy.ndarray
+            Complex, same shape as ``omega``.
+        """
         w = np.asarray(omega, float)
         n = self.nstates
         if n == 0:
@@ -115,9 +165,30 @@ def prepare_controller(K) -> ControllerModel:
 
     Parameters
     ----------
-    K : control.StateSpace, control.TransferFunction or Design
-        Controller (u = K e); a :class:`~auvlib.control.synthesis.Design` is accepted,
-        and a :class:`ControllerModel` is returned as it is.
+    K : control.StateSpace, control.TransferFunction, Design or ControllerModel
+        Controller (u = K e); a :class:`~auvlib.control.synthesis.Design` is accepted
+        (its ``K`` is used), and a :class:`ControllerModel` is returned as it is.
+
+    Returns
+    -------
+    ControllerModel
+
+    Raises
+    ------
+    ParameterError
+        If ``K`` is none of these, or not a continuous-time SISO system.
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> from auvlib.uncertain import prepare_controller
+    >>> Km = prepare_controller(ct.tf([2.0, 1.0], [1.0, 10.0]))  # a lead network
+    >>> Km.nstates, Km.D
+    (1, 2.0)
+    >>> prepare_controller(ct.tf([1.0], [1.0, 1.0], dt=0.1))
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: K: must be a continuous-time SISO controller
     """
     if isinstance(K, ControllerModel):
         return K
@@ -135,9 +206,11 @@ def prepare_controller(K) -> ControllerModel:
 
 @dataclass(frozen=True)
 class ClosedLoopBatch:
-    """Closed-loop matrices of N perturbed loops with one controller.
+    """Closed-loop matrices of N perturbed loops with one controller (made by :func:`closed_loop_batch`).
 
-    Attributes
+    Indexing (``batch[idx]``) selects samples and returns a :class:`ClosedLoopBatch`.
+
+    Parameters
     ----------
     A : numpy.ndarray
         (N, n, n) state matrices, n = 3 + n_K; plant states ``[q, z, θ]`` first.
@@ -150,6 +223,24 @@ class ClosedLoopBatch:
     b, a1, a0 : numpy.ndarray
         (N,) plant coefficients (see :func:`auvlib.uncertain.uncertainty.plant_coefficients`).
     speed : float
+        Forward speed U (m/s).
+
+    Attributes
+    ----------
+    n : int
+        Closed-loop state dimension 3 + n_K.
+    size : int
+        Number of samples N.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import closed_loop_batch, vertex_factors
+    >>> batch = closed_loop_batch(hinf_design_for(paper_parameters()), vertex_factors())
+    >>> batch.A.shape, batch.C.shape
+    ((8, 8, 8), (3, 8))
+    >>> batch[:2].size
+    2
     """
 
     A: np.ndarray
@@ -172,6 +263,7 @@ class ClosedLoopBatch:
         return self.A.shape[0]
 
     def __getitem__(self, idx) -> ClosedLoopBatch:
+        """The samples ``idx`` (an index, slice or mask of the sample axis) as a batch."""
         return ClosedLoopBatch(
             self.A[idx], self.B[idx], self.C, self.D, self.b[idx], self.a1[idx], self.a0[idx], self.speed
         )
@@ -180,9 +272,13 @@ class ClosedLoopBatch:
 def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedLoopBatch:
     """Build the N closed-loop state matrices of ``e = r − z``, ``u = K e`` at once.
 
+    The plant of sample i is z/δs = −U b_i/(s (s² + a1_i s + a0_i)) (eq. 9 × eq. 10, see
+    :mod:`auvlib.uncertain.uncertainty`), in the states ``[q, z, θ]`` of eq. 7.
+
     Parameters
     ----------
-    K : control.StateSpace, ControllerModel or Design
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
     factors : array (N, 3) or list of dicts, optional
         Perturbations; ``None`` is the nominal plant.
     speed : float, optional
@@ -193,6 +289,22 @@ def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedL
     Returns
     -------
     ClosedLoopBatch
+        Input r (m); outputs z (m), θ (rad) and u (rad).
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller (see :func:`prepare_controller`), speed or factors.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import batch_poles, closed_loop_batch, vertex_factors
+    >>> batch = closed_loop_batch(hinf_design_for(paper_parameters()), vertex_factors())
+    >>> batch.A.shape  # 8 vertices, 3 plant + 5 controller states
+    (8, 8, 8)
+    >>> bool(batch_poles(batch.A).real.max() < 0)
+    True
     """
     Km = K if isinstance(K, ControllerModel) else prepare_controller(K)
     U = check_speed(design_speed() if speed is None else speed)
@@ -225,7 +337,25 @@ def closed_loop_batch(K, factors=None, speed=None, coefficients=None) -> ClosedL
 
 
 def batch_poles(A) -> np.ndarray:
-    """Eigenvalues of a stack of state matrices, shape (N, n)."""
+    """Eigenvalues of a stack of state matrices.
+
+    Parameters
+    ----------
+    A : array_like
+        Shape (N, n, n), e.g. ``ClosedLoopBatch.A``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape (N, n) (unsorted, as ``numpy.linalg.eigvals``).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.uncertain import batch_poles
+    >>> np.sort(batch_poles([[[-1.0, 0.0], [0.0, -2.0]]]).real).tolist()
+    [[-2.0, -1.0]]
+    """
     return np.linalg.eigvals(np.asarray(A, float))
 
 

@@ -1,4 +1,21 @@
-"""margins."""
+"""Exact and certified robust-stability margins of the uncertain loop (Section 6 box).
+
+Each δi enters the closed-loop characteristic polynomial affinely (after multiplying by
+the inertia factor 1 + c δ2), so the smallest scaling α of the box at which a closed-loop
+pole reaches the imaginary axis is found exactly, frequency by frequency, by zero
+exclusion (:func:`zero_exclusion_margin`).  Bisection on the closed-loop eigenvalues along
+a direction gives an explicit destabilising plant (:func:`destabilising_scale`), and
+:func:`stability_margin` brackets the margin between the μ bound of
+:func:`auvlib.uncertain.mu.mu_analysis` and that plant.
+
+Examples
+--------
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import zero_exclusion_margin
+>>> res = zero_exclusion_margin(hinf_design_for(paper_parameters()))
+>>> res["scale"]  # the box may grow 4.34-fold before a pole reaches the jω-axis
+4.34
+"""
 
 from __future__ import annotations
 
@@ -107,26 +124,62 @@ def _min_inf_norm(q0, Q):
 
 
 def zero_exclusion_margin(K, speed=None, omega=None) -> dict:
-    """Exact real stability margin of the box by zero exclusion.
+    r"""Exact real stability margin of the box by zero exclusion.
 
     The smallest scaling α of the box at which some perturbation puts a
     closed-loop pole on the imaginary axis: min over ω ≥ 0 of the least
-    ‖δ‖∞ solving q(jω, δ) = 0 (see :func:`_affine_terms`), together with
+    ‖δ‖∞ solving q(jω, δ) = 0, together with
     α = 1/c, where the pitch inertia I_yy − M_q̇ f2 vanishes and closed-loop
     poles leave through infinity.  Because δ enters q affinely this is the
     exact real μ of the rank-one LFT (1/α(ω) = μ(M(jω))), and a lower bound of
     every μ upper bound.
 
+    Here q is the return difference 1 + G K times the perturbed denominator,
+
+    .. math::
+
+        q(j\omega, \delta) = j\omegaig((1 + c\,\delta_2)(j\omega)^2 + a_1 j\omega
+        + a_0 (1 + r_3 \delta_3)ig) - U b\,(1 + r_1 \delta_1)\,K(j\omega),
+
+    with the printed coefficients b, a1, a0 of eq. 9 (see
+    :mod:`auvlib.uncertain.uncertainty`); each frequency is a small linear programme
+    in δ, and the smallest local minima of the grid are refined between their
+    neighbours.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    omega : array_like, optional
+        Frequency grid (rad/s); default :func:`~auvlib.uncertain.mu.mu_grid`.
+
     Returns
     -------
     dict
-        ``scale`` (α*), ``frequency`` (ω*, ``inf`` for the inertia limit),
+        ``scale`` (α*), ``frequency`` (ω* in rad/s, ``inf`` for the inertia limit),
         ``delta`` (normalised destabilising direction at α*), ``factors``,
         ``alpha_at_zero`` (= 1/r1: the fin effectiveness vanishes and the
-        slow pole reaches s = 0), ``slow_pole_scale`` / ``slow_pole_frequency``
-        (the smallest α for ω ≤ :data:`SLOW_BAND`, where the slow closed-loop
-        pole crosses), ``alpha_infinity``, and the per-frequency ``omega``,
-        ``alpha`` arrays.
+        slow pole reaches s = 0; NaN if the grid has no ω = 0),
+        ``slow_pole_scale`` / ``slow_pole_frequency`` (the smallest α for ω up to
+        ``SLOW_BAND`` of this module, where the slow closed-loop pole crosses),
+        ``alpha_infinity``, and the per-frequency ``omega``, ``alpha`` arrays.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import zero_exclusion_margin
+    >>> res = zero_exclusion_margin(hinf_design_for(paper_parameters()))
+    >>> res["scale"], round(res["frequency"])  # α* and ω* (rad/s)
+    (4.34, 22)
+    >>> res["alpha_at_zero"]  # 1/r1: the fin moment M_δs vanishes
+    5.0
     """
     Km = _controller(K)
     U = _speed(speed)
@@ -188,14 +241,45 @@ def destabilising_scale(
     """Smallest α > 0 at which δ = α·direction gives a provably unstable loop.
 
     Scans α on (0, alpha_max] and bisects the first change to instability
-    (:func:`unstable_certificate`) down to relative width ``rtol``.
+    (:func:`unstable_certificate`) down to relative width ``rtol``.  Along a direction
+    that lowers the pitch inertia the scan stops short of the scale where it vanishes.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    direction : array_like
+        Normalised direction δ (3,), scaled so that its largest entry has modulus 1.
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    alpha_max : float
+        Largest scaling scanned.
+    rtol : float
+        Relative width of the final bracket.
+    n_scan : int
+        Points of the scan before the bisection.
 
     Returns
     -------
     dict
         ``scale`` (the unstable end of the final bracket; NaN if none found),
         ``stable_scale`` (the stable end), ``factors`` at ``scale``,
-        ``spectral_abscissa`` there and ``certified`` (instability proven).
+        ``spectral_abscissa`` there (1/s) and ``certified`` (instability proven).
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
+    Examples
+    --------
+    Along the zero-exclusion direction the loop is lost at the exact margin:
+
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import destabilising_scale
+    >>> res = destabilising_scale(hinf_design_for(paper_parameters()), [1.0, -1.0, 1.0])
+    >>> res["scale"], res["certified"]
+    (4.34, True)
     """
     Km = _controller(K)
     U = _speed(speed)
@@ -236,7 +320,37 @@ def destabilising_scale(
 
 
 def vertex_destabilising_scale(K, speed=None, alpha_max: float = 20.0, rtol: float = 1e-6) -> dict:
-    """Smallest box scaling at which some *vertex* is unstable (bisection per vertex direction)."""
+    """Smallest box scaling at which some *vertex* is unstable (bisection per vertex direction).
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    alpha_max, rtol : float
+        As in :func:`destabilising_scale`.
+
+    Returns
+    -------
+    dict
+        The :func:`destabilising_scale` result of the vertex direction with the
+        smallest scale; ``{"scale": nan, "certified": False, "factors": None}`` if no
+        vertex direction is destabilised up to ``alpha_max``.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import vertex_destabilising_scale
+    >>> res = vertex_destabilising_scale(hinf_design_for(paper_parameters()))
+    >>> res["scale"]  # here the worst direction is a vertex: the exact margin again
+    4.34
+    """
     box = uncertainty_box()
     best = None
     for v in box.vertices():
@@ -249,6 +363,20 @@ def vertex_destabilising_scale(K, speed=None, alpha_max: float = 20.0, rtol: flo
 def stability_margin(K, speed=None, omega=None) -> dict:
     """Bracket of the robust-stability margin (box scaling) of the loop.
 
+    :func:`zero_exclusion_margin`, :func:`~auvlib.uncertain.mu.mu_analysis` (with the
+    zero-exclusion frequency added to its grid) and :func:`destabilising_scale` along
+    the zero-exclusion direction.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    omega : array_like, optional
+        Frequency grid (rad/s) of both analyses; default
+        :func:`~auvlib.uncertain.mu.mu_grid` (seconds of computation).
+
     Returns
     -------
     dict
@@ -257,7 +385,24 @@ def stability_margin(K, speed=None, omega=None) -> dict:
         (bisection on the closed-loop eigenvalues along the zero-exclusion
         direction: an explicit unstable plant), the destabilising frequency,
         μ peak frequency, and ``bracket_ok`` = k_m ≤ exact ≤ destabilising
-        (up to 1e-6 relative).
+        (up to 1e-6 relative); the full results under ``"mu"`` and
+        ``"zero_exclusion"``.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import stability_margin
+    >>> res = stability_margin(hinf_design_for(paper_parameters()), omega=np.logspace(0, 2, 21))
+    >>> res["mu_margin"], res["exact_margin"], res["destabilising_scale"]
+    (4.34, 4.34, 4.34)
+    >>> res["bracket_ok"]
+    True
     """
     Km = _controller(K)
     ze = zero_exclusion_margin(Km, speed, omega)
@@ -297,18 +442,74 @@ def _fdict(f) -> dict:
 
 
 def spectral_abscissa(K, factors, speed=None) -> np.ndarray:
-    """Largest real part of the closed-loop poles for each perturbation (N,)."""
+    """Largest real part of the closed-loop poles for each perturbation.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    factors : array_like
+        Perturbations, shape (3,) or (N, 3) (factors, not normalised).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (N,), in 1/s; negative for a stable loop.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, factors or speed.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import spectral_abscissa, vertex_factors
+    >>> sa = spectral_abscissa(hinf_design_for(paper_parameters()), vertex_factors())
+    >>> sa.shape, bool(sa.max() < 0)
+    ((8,), True)
+    """
     b = closed_loop_batch(_controller(K), np.atleast_2d(factors), _speed(speed))
     return np.max(batch_poles(b.A).real, axis=1)
 
 
 def unstable_certificate(K, factors, speed=None) -> np.ndarray:
-    """Boolean (N,): instability proven for each perturbation.
+    """Whether instability is proven, for each perturbation.
 
-    True if some closed-loop eigenvalue has real part > 1e-9·(1 + |λ|), or if
+    True if some closed-loop eigenvalue λ has real part > 1e-9·(1 + ``|λ|``), or if
     det(−A_cl) < 0 (the characteristic polynomial has a negative constant
     coefficient, hence a real positive root — exact also when that root is
     tiny, as for the slow pole near s = 0).
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    factors : array_like
+        Perturbations, shape (3,) or (N, 3).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        Shape (N,).
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, factors or speed.
+
+    Examples
+    --------
+    A reversed fin (factor −0.1 on M_δs) is certainly unstable:
+
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import unstable_certificate
+    >>> unstable_certificate(hinf_design_for(paper_parameters()), [[1.0, 1.0, 1.0], [-0.1, 1.0, 1.0]]).tolist()
+    [False, True]
     """
     b = closed_loop_batch(_controller(K), np.atleast_2d(factors), _speed(speed))
     lam = batch_poles(b.A)

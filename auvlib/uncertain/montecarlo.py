@@ -41,11 +41,23 @@ and then creeps to 1 with the slow closed-loop pole (≈ −9e-5 rad/s), so the
 ``settling_time_final`` (±2 % of the 30-s value) describes the visible
 transient of Figs 3–5.
 
+Notes
+-----
 Accuracy: against per-sample python-control (``step_response`` of the
 feedback loop, :func:`auvlib.control.norms.hinf_norm` of S) the step responses agree
 to ~1e-9 and ‖S‖∞ to ~1e-10 relative (``benchmarks/bench_montecarlo.py``).
 The slow pole itself is ill-conditioned: eigenvalue solvers place it only to
 ~1e-7 absolute, which never changes its sign inside the box.
+
+Examples
+--------
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import monte_carlo, sample_factors
+>>> res = monte_carlo(hinf_design_for(paper_parameters()), sample_factors(20))
+>>> res.stable_fraction
+1.0
+>>> res.frame.shape
+(20, 17)
 """
 
 from __future__ import annotations
@@ -75,8 +87,9 @@ from .uncertainty import (
 #: Outputs of the simulated closed loop, in row order.
 OUTPUTS = ("z", "theta", "u")
 
-#: Default step-response grid: 0–30 s (the horizon of Figs 3–5), 3001 points.
+#: Default step-response horizon (s): 0–30 s, the horizon of Figs 3–5.
 T_FINAL = 30.0
+#: Default step-response time step (s): with :data:`T_FINAL`, 3001 points.
 DT = 0.01
 
 #: Default fine grid for the initial fin-command transient: (window in s, steps).
@@ -124,6 +137,18 @@ _THETA13 = 5.371920351148152
 def batched_expm(M) -> np.ndarray:
     """Matrix exponential of a stack of matrices (..., n, n).
 
+    Parameters
+    ----------
+    M : array_like
+        Real matrices, shape (..., n, n).
+
+    Returns
+    -------
+    numpy.ndarray
+        exp(M) of each matrix, same shape; NaN for a matrix whose norm is not finite.
+
+    Notes
+    -----
     Scaling and squaring with the degree-13 Padé approximant (Higham 2005;
     scaling chosen from norms of matrix powers as in Al-Mohy & Higham 2009,
     the algorithm behind ``scipy.linalg.expm``), vectorised over the stack; each
@@ -138,6 +163,19 @@ def batched_expm(M) -> np.ndarray:
     matrices 70 ms against 147 ms; :func:`monte_carlo` on 10 000 samples
     1.30 s against 1.57 s.  The two agree to 4e-13 relative at dt = 0.01 s
     (``tests/test_robust.py`` checks 1e-9).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import scipy.linalg as la
+    >>> from auvlib.uncertain import batched_expm
+    >>> A = np.random.default_rng(0).normal(size=(4, 3, 3))
+    >>> E = batched_expm(A)
+    >>> E.shape
+    (4, 3, 3)
+    >>> ref = np.array([la.expm(a) for a in A])
+    >>> bool(np.max(np.abs(E - ref)) < 1e-12 * np.max(np.abs(ref)))
+    True
     """
     A = np.asarray(M, float)
     n = A.shape[-1]
@@ -219,7 +257,36 @@ def _augmented_power_tables(A, B, Ca, Da, dt, nsteps, block):
 
 
 def step_time_grid(t_final: float = T_FINAL, dt: float = DT) -> np.ndarray:
-    """The fixed time grid ``0, dt, ..., t_final`` (s)."""
+    """The fixed time grid ``0, dt, ..., t_final`` of the step responses.
+
+    Parameters
+    ----------
+    t_final : float
+        Horizon (s), a whole number of steps ``dt``.
+    dt : float
+        Time step (s).
+
+    Returns
+    -------
+    numpy.ndarray
+        ``k·dt`` for k = 0 … t_final/dt (s).
+
+    Raises
+    ------
+    ParameterError
+        If ``t_final`` or ``dt`` is not finite and positive, or ``t_final`` is not a
+        whole number of steps.
+
+    Examples
+    --------
+    >>> from auvlib.uncertain import step_time_grid
+    >>> step_time_grid(1.0, 0.25).tolist()
+    [0.0, 0.25, 0.5, 0.75, 1.0]
+    >>> step_time_grid(1.0, 0.3)
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: t_final: must be a whole number of steps dt=0.3, got 1.0
+    """
     t_final, dt = float(t_final), float(dt)
     if not (math.isfinite(t_final) and math.isfinite(dt) and t_final > 0 and dt > 0):
         raise ParameterError("t_final, dt: must be finite and > 0")
@@ -234,10 +301,46 @@ def step_outputs(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Unit-step responses ``z``, ``θ``, ``u`` of all samples on the fixed grid.
 
+    Exact for a step (zero-order-hold discretisation by :func:`batched_expm`), see the
+    module docstring for the blocked recursion.
+
+    Parameters
+    ----------
+    batch : ClosedLoopBatch
+        From :func:`auvlib.uncertain.loop_batch.closed_loop_batch`.
+    t_final, dt : float
+        Grid (s), see :func:`step_time_grid`.
+    block : int
+        Steps per block of the recursion (rounded up to a power of 2); results do not
+        depend on it beyond rounding.
+
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
-        Time grid (T,) and outputs (N, 3, T) in :data:`OUTPUTS` order.
+        Time grid (T,) in s and outputs (N, 3, T) in :data:`OUTPUTS` order: depth z (m)
+        and pitch θ (rad) per metre of reference step, fin command u (rad per m).
+
+    Raises
+    ------
+    ParameterError
+        For a bad grid (:func:`step_time_grid`).
+
+    Examples
+    --------
+    The same response as python-control's, for a vertex of the box:
+
+    >>> import numpy as np
+    >>> import control as ct
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import closed_loop_batch, perturbed_plant, step_outputs, vertex_factors
+    >>> design = hinf_design_for(paper_parameters())
+    >>> f = vertex_factors()
+    >>> t, Y = step_outputs(closed_loop_batch(design, f), t_final=5.0)
+    >>> t.shape, Y.shape
+    ((501,), (8, 3, 501))
+    >>> ref = ct.step_response(ct.feedback(perturbed_plant(f[0]) * design.K, 1), T=t).outputs
+    >>> bool(np.max(np.abs(Y[0, 0] - ref)) < 1e-8)
+    True
     """
     t = step_time_grid(t_final, dt)
     Y = _augmented_power_tables(batch.A, batch.B, batch.C, batch.D, dt, t.size - 1, block)
@@ -302,7 +405,13 @@ def _step_metrics(t, Y, reference=1.0, band=0.02):
 class MonteCarloResult:
     """Per-sample results of :func:`monte_carlo`.
 
-    Attributes
+    The metric columns of ``frame`` are :data:`METRIC_COLUMNS`: ``stable``,
+    ``spectral_abscissa`` (1/s), ``S_peak``, ``T_peak`` (‖S‖∞, ‖T‖∞) and their frequencies
+    ``S_freq``, ``T_freq`` (rad/s), and the unit-step figures ``peak_z`` (m),
+    ``overshoot`` (%), ``settling_time``, ``settling_time_final``, ``rise_time`` (s),
+    ``final_value`` (m), ``peak_u`` (rad) and ``peak_theta`` (rad).
+
+    Parameters
     ----------
     factors : numpy.ndarray
         (N, 3) multiplicative factors, columns :data:`~auvlib.uncertain.uncertainty.PARAMETER_NAMES`.
@@ -313,7 +422,23 @@ class MonteCarloResult:
     trajectories : dict or None
         ``{"z", "theta", "u"}`` arrays (N, T) if ``store=True``.
     info : dict
-        Timings (s) and numerical cross-checks.
+        Timings (s) and numerical cross-checks (``"S_statespace_mismatch"``: largest
+        relative difference of ‖S‖∞ against a state-space solve).
+
+    Attributes
+    ----------
+    stable_fraction : float
+        Share of stable samples (NaN for none).
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import monte_carlo, sample_factors
+    >>> res = monte_carlo(hinf_design_for(paper_parameters()), sample_factors(20), store=True)
+    >>> res.trajectories["z"].shape, float(res.t[-1])
+    ((20, 3001), 30.0)
+    >>> bool(res.info["S_statespace_mismatch"] < 1e-8)
+    True
     """
 
     factors: np.ndarray
@@ -324,6 +449,7 @@ class MonteCarloResult:
 
     @property
     def stable_fraction(self) -> float:
+        """Share of stable samples (float; NaN for an empty result)."""
         return float(self.frame["stable"].mean()) if len(self.frame) else float("nan")
 
 
@@ -367,6 +493,17 @@ def default_workers() -> int:
     otherwise 1: the stacked matrix products call OpenBLAS, whose own threads
     oversubscribe the cores when two chunks run at once, which measured
     slower than one thread on the 2-core study machine.
+
+    Returns
+    -------
+    int
+        1 or 2.
+
+    Examples
+    --------
+    >>> from auvlib.uncertain import default_workers
+    >>> default_workers() in (1, 2)
+    True
     """
     one_blas = "1" in (os.environ.get("OPENBLAS_NUM_THREADS"), os.environ.get("OMP_NUM_THREADS"))
     return max(1, min(2, os.cpu_count() or 1)) if one_blas else 1
@@ -385,7 +522,7 @@ def monte_carlo(
     check: bool = True,
     workers: int | None = None,
 ) -> MonteCarloResult:
-    """Batched step response, ‖S‖∞/‖T‖∞ and stability of N perturbed loops.
+    """Batched step response, ‖S‖∞/‖T‖∞ and stability of N perturbed loops (Section 6, Figs 3, 5–7).
 
     Parameters
     ----------
@@ -409,7 +546,7 @@ def monte_carlo(
     progress : callable, optional
         ``progress(done, total)`` after each chunk (called from the calling thread).
     check : bool
-        Cross-check ‖S‖∞ against a state-space solve (see :func:`sensitivity_peaks`).
+        Cross-check ‖S‖∞ against a state-space solve (see :func:`~auvlib.uncertain.peaks.sensitivity_peaks`).
     workers : int, optional
         Threads working on chunks concurrently (numpy releases the GIL in the
         heavy kernels); default :func:`default_workers`.  Results do not
@@ -418,6 +555,24 @@ def monte_carlo(
     Returns
     -------
     MonteCarloResult
+        One row per perturbation (the nominal plant alone for ``factors=None``).
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, factors, speed or time grid, before any computation.
+
+    Examples
+    --------
+    The eight vertices of the box with the paper's H∞ controller:
+
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import monte_carlo, vertex_factors
+    >>> res = monte_carlo(hinf_design_for(paper_parameters()), vertex_factors())
+    >>> res.stable_fraction
+    1.0
+    >>> float(res.frame["S_peak"].max())  # the worst ‖S‖∞ at a vertex
+    1.97
     """
     Km = prepare_controller(K)
     f = np.atleast_2d(as_factor_array(factors))

@@ -1,4 +1,22 @@
-"""mu."""
+"""The structured singular value μ of the uncertain loop (Section 6, paper's box as Δ).
+
+The plant LFT of :func:`auvlib.uncertain.uncertainty.plant_lft` closed with the
+controller gives M(s), the map w → z_Δ seen by Δ = diag(δ1, δ2, δ3)
+(:func:`closed_loop_lft`).  The loop is stable for every ``|δi| < k_m`` with
+k_m = 1/max_ω μ_Δ(M(jω)); an upper bound of the real μ from SLICOT ``AB13MD`` on a
+frequency grid (:func:`mu_bounds`), refined near its peaks, gives a guaranteed k_m
+(:func:`mu_analysis`).  :func:`auvlib.uncertain.margins.stability_margin` checks it
+against the exact margin of zero exclusion.
+
+Examples
+--------
+>>> import numpy as np
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import mu_analysis
+>>> res = mu_analysis(hinf_design_for(paper_parameters()), omega=np.logspace(0, 2, 41))
+>>> res["margin"]  # the box may grow 4.3-fold before stability is lost
+4.34
+"""
 
 from __future__ import annotations
 
@@ -29,7 +47,35 @@ def closed_loop_lft(K, speed=None) -> ct.StateSpace:
     The plant LFT is :func:`auvlib.uncertain.uncertainty.plant_lft`; with u = K(r − z),
     r = 0, the loop around Δ = diag(δ1, δ2, δ3) is w = Δ z_Δ and the
     perturbed closed loop is stable iff det(I − M(s)Δ) has no zeros in
-    Re s ≥ 0 (M stable).  States: plant ``[q, z, θ]`` then controller.
+    Re s ≥ 0 (M stable).
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+
+    Returns
+    -------
+    control.StateSpace
+        3 inputs w, 3 outputs z_Δ; states: plant ``[q, z, θ]`` then controller.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import closed_loop_lft
+    >>> M = closed_loop_lft(hinf_design_for(paper_parameters()))
+    >>> M.nstates, M.ninputs, M.noutputs
+    (8, 3, 3)
+    >>> bool(np.linalg.eigvals(M.A).real.max() < 0)  # M is stable: the nominal loop is
+    True
     """
     Km = _controller(K)
     P = plant_lft(speed).P
@@ -59,7 +105,23 @@ def _close_upper(M: ct.StateSpace, delta) -> np.ndarray:
 
 
 def mu_grid() -> np.ndarray:
-    """Default μ frequency grid (rad/s): 0, then 1e-8…1e5 with 100 points per decade."""
+    """Default μ frequency grid: ω = 0, then 1e-8…1e5 rad/s with 100 points per decade.
+
+    The grid starts at ω = 0 and is dense at low frequency for the slow closed-loop pole
+    (see :mod:`auvlib.uncertain.robust`).
+
+    Returns
+    -------
+    numpy.ndarray
+        Frequencies (rad/s), increasing.
+
+    Examples
+    --------
+    >>> from auvlib.uncertain import mu_grid
+    >>> w = mu_grid()
+    >>> w.size, float(w[0]), float(w[-1])
+    (1302, 0.0, 100000.0)
+    """
     return np.concatenate([[0.0], np.logspace(-8.0, 5.0, 1301)])
 
 
@@ -72,6 +134,25 @@ def _ab13md(Z, real=True):
 def mu_bounds(M: ct.StateSpace, omega) -> dict:
     """Real-μ upper bound of M(jω) on a grid, and the complex-μ upper bound.
 
+    Parameters
+    ----------
+    M : control.StateSpace
+        The uncertainty channels, e.g. :func:`closed_loop_lft`; Δ is taken as three
+        real scalars.
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    dict
+        ``omega``, ``mu_complex`` (all ω), ``mu_real`` (NaN where not needed),
+        ``bound`` (real where computed, else complex), ``peak``,
+        ``peak_frequency`` (rad/s), ``mu_infinity`` (real μ of D = M(j∞), exact:
+        largest modulus of an eigenvalue of the rank-revealing real matrix, via
+        AB13MD).
+
+    Notes
+    -----
     The complex-μ upper bound (``AB13MD`` with complex blocks) bounds the
     real μ from above and is cheap; the real bound (``AB13MD`` with real
     blocks, the Fan–Tits–Doyle D,G-scaling bound) is computed only where the
@@ -81,13 +162,17 @@ def mu_bounds(M: ct.StateSpace, omega) -> dict:
     seconds per call where M(jω) is nearly real and rank one, e.g. above
     1e4 rad/s here, which this ordering avoids).
 
-    Returns
-    -------
-    dict
-        ``omega``, ``mu_complex`` (all ω), ``mu_real`` (NaN where not needed),
-        ``bound`` (real where computed, else complex), ``peak``,
-        ``peak_frequency``, ``mu_infinity`` (real μ of D = M(j∞), exact:
-        largest |eigenvalue| of the rank-revealing real matrix, via AB13MD).
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import closed_loop_lft, mu_bounds
+    >>> M = closed_loop_lft(hinf_design_for(paper_parameters()))
+    >>> res = mu_bounds(M, np.logspace(0, 2, 41))
+    >>> res["peak"]  # largest real-μ bound on the grid
+    0.22
+    >>> bool(np.all(res["mu_complex"] >= res["bound"]))  # complex μ bounds real μ
+    True
     """
     w = np.asarray(omega, float)
     Mj = freqresp_matrix(M, w)
@@ -147,19 +232,24 @@ def _zoom_peak(M, lo, hi):
 def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3) -> dict:
     """Robust-stability margin k_m = 1/max_ω μ_ub(M(jω)) from the real-μ upper bound.
 
+    The loop is stable for every perturbation with ``|δi| < k_m`` (the paper's box
+    scaled by k_m).
+
     Parameters
     ----------
-    K : controller or Design
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
     speed : float, optional
+        Forward speed U (m/s); default the design speed.
     omega : array, optional
-        Frequency grid; default :func:`mu_grid` (ω = 0, then 1e-8…1e5 rad/s).
+        Frequency grid (rad/s); default :func:`mu_grid` (ω = 0, then 1e-8…1e5 rad/s).
     extra_frequencies : sequence of float
         Added to the grid, e.g. the frequency where the exact real μ peaks
-        (:func:`zero_exclusion_margin`).
+        (:func:`~auvlib.uncertain.margins.zero_exclusion_margin`).
     n_zoom : int
-        Number of largest local maxima of the grid refined by :func:`_bounded_max`
-        between their grid neighbours (real μ has cusp-like peaks that a grid
-        only approaches).
+        Number of largest local maxima of the grid refined by a bounded scalar
+        maximisation (``scipy.optimize.minimize_scalar``, in log ω) between their grid
+        neighbours (real μ has cusp-like peaks that a grid only approaches).
 
     Returns
     -------
@@ -171,8 +261,21 @@ def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3
     Notes
     -----
     The bound holds at the evaluated frequencies; between them it rests on
-    the refinement.  :func:`stability_margin` checks k_m against the exact
-    margin from zero exclusion, which bounds it from above.
+    the refinement.  :func:`~auvlib.uncertain.margins.stability_margin` checks k_m
+    against the exact margin from zero exclusion, which bounds it from above.
+    The default grid takes seconds (1302 frequencies); a grid around the
+    crossover gives the same peak for the paper's loop.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import mu_analysis
+    >>> res = mu_analysis(hinf_design_for(paper_parameters()), omega=np.logspace(0, 2, 41))
+    >>> res["margin"], round(res["mu_peak_frequency"])  # k_m and the μ peak (rad/s)
+    (4.34, 22)
+    >>> res["nominal_stable"]
+    True
     """
     M = closed_loop_lft(K, speed)
     nominal_stable = bool(np.max(np.linalg.eigvals(np.asarray(M.A)).real) < 0)

@@ -14,7 +14,7 @@ further, with four complementary views of the same uncertainty box:
     upper bound of the real structured singular value μ_Δ(M(jω)) from
     SLICOT ``AB13MD`` (via slycot) over a frequency grid that contains ω = 0,
     a dense band around the slow closed-loop pole (~1e-4 rad/s) and ω = ∞.
-    k_m = 1/max_ω μ_ub: the loop is stable for every |δi| < k_m.
+    k_m = 1/max_ω μ_ub: the loop is stable for every ``|δi| < k_m``.
 (d) **Destabilising perturbation** — because every δi enters the
     closed-loop characteristic polynomial *affinely* (after multiplying by
     the inertia factor 1 + c δ2), the smallest destabilising scaling is
@@ -31,6 +31,16 @@ fin effectiveness M_δs vanishes (δ1 = −1/r1): at ω = 0 the loop gain is
 and is dense over 1e-8…1e-1 rad/s; instability at the slow pole is
 certified by the sign of det(−A_cl) (a real eigenvalue has crossed 0),
 which is exact where eigenvalue real parts of order 1e-10 are not.
+
+Examples
+--------
+>>> from auvlib.study import hinf_design_for, paper_parameters
+>>> from auvlib.uncertain import robust_report
+>>> rep = robust_report(hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False)
+>>> rep["stable_fraction"], rep["vertices_stable"]
+(1.0, True)
+>>> rep["vertex_worst_sensitivity_peak"]  # the worst ‖S‖∞ over the vertices
+1.97
 """
 
 from __future__ import annotations
@@ -72,6 +82,12 @@ def _values(f) -> dict:
 def summarise(result: MonteCarloResult) -> dict:
     """Summary of a Monte Carlo or vertex run (Section 6, Figs 3, 5–7).
 
+    Parameters
+    ----------
+    result : MonteCarloResult
+        From :func:`~auvlib.uncertain.montecarlo.monte_carlo`, :func:`vertex_analysis`
+        or :func:`sample_analysis`.
+
     Returns
     -------
     dict
@@ -80,7 +96,19 @@ def summarise(result: MonteCarloResult) -> dict:
         (factors) / ``worst_parameter_values``, ``worst_complementary_peak``
         (‖T‖∞) and frequency, ``nominal``-free step statistics over the stable
         samples (max overshoot %, max settling time to the 30-s value,
-        range of the 30-s value, max |fin command|, max |pitch|).
+        range of the 30-s value, largest fin command and pitch in modulus, rad).
+        With an unstable sample the worst peak is ∞ and the worst parameters are
+        those of the least stable sample.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import monte_carlo, sample_factors, summarise
+    >>> s = summarise(monte_carlo(hinf_design_for(paper_parameters()), sample_factors(20)))
+    >>> s["samples"], s["stable_fraction"]
+    (20, 1.0)
+    >>> s["worst_sensitivity_peak"]
+    1.91
     """
     df = result.frame
     n = len(df)
@@ -122,12 +150,72 @@ def summarise(result: MonteCarloResult) -> dict:
 
 
 def vertex_analysis(K, speed=None, **kw) -> MonteCarloResult:
-    """Batched analysis of the 8 vertices of the box (:func:`auvlib.uncertain.montecarlo.monte_carlo`)."""
+    """Batched analysis of the 8 vertices of the box (:func:`auvlib.uncertain.montecarlo.monte_carlo`).
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    **kw
+        Passed to :func:`~auvlib.uncertain.montecarlo.monte_carlo`.
+
+    Returns
+    -------
+    MonteCarloResult
+        One row per vertex, in the order of
+        :func:`~auvlib.uncertain.uncertainty.vertex_factors`.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, speed or grid.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import vertex_analysis
+    >>> res = vertex_analysis(hinf_design_for(paper_parameters()))
+    >>> len(res.frame), res.stable_fraction
+    (8, 1.0)
+    """
     return monte_carlo(_controller(K), uncertainty_box().vertices(), speed=speed, **kw)
 
 
 def sample_analysis(K, samples: int = 2000, seed=None, speed=None, **kw) -> MonteCarloResult:
-    """Batched analysis of ``samples`` uniform random plants (seeded, reproducible)."""
+    """Batched analysis of ``samples`` uniform random plants of the box (seeded, reproducible).
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    samples : int
+        Number of plants.
+    seed : int, optional
+        Seed of the sampling; ``None`` uses the study seed of ``data/model.json``.
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    **kw
+        Passed to :func:`~auvlib.uncertain.montecarlo.monte_carlo`.
+
+    Returns
+    -------
+    MonteCarloResult
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, seed, speed or grid.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import sample_analysis
+    >>> res = sample_analysis(hinf_design_for(paper_parameters()), samples=50)
+    >>> len(res.frame), res.stable_fraction
+    (50, 1.0)
+    """
     f = uncertainty_box().sample(samples, seed)
     return monte_carlo(_controller(K), f, speed=speed, **kw)
 
@@ -137,7 +225,22 @@ def sample_analysis(K, samples: int = 2000, seed=None, speed=None, **kw) -> Mont
 
 
 def sensitivity_peak_at(K, factors, speed=None) -> np.ndarray:
-    """‖S‖∞ for each perturbation (N,), ∞ where the loop is unstable."""
+    """‖S‖∞ for each perturbation, ∞ where the loop is unstable.
+
+    Parameters
+    ----------
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
+    factors : array_like
+        Perturbations, shape (3,) or (N, 3).
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+
+    Returns
+    -------
+    numpy.ndarray
+        Shape (N,).
+    """
     Km = _controller(K)
     b = closed_loop_batch(Km, np.atleast_2d(factors), _speed(speed))
     return sensitivity_peaks(Km, b, check=False)["S_peak"]
@@ -146,25 +249,47 @@ def sensitivity_peak_at(K, factors, speed=None) -> np.ndarray:
 def optimise_worst_sensitivity(
     K, starts=None, speed=None, n_starts: int = 6, fd_step: float = 1e-6, maxiter: int = 100
 ) -> dict:
-    """Maximise ‖S‖∞ over the box by multi-start L-BFGS-B (bounds |δi| ≤ 1).
+    """Maximise ‖S‖∞ over the box by multi-start L-BFGS-B (bounds ``|δi| ≤ 1``).
 
     Parameters
     ----------
-    K : controller or Design
+    K : control.StateSpace, control.TransferFunction, ControllerModel or Design
+        Controller, u = K (r − z).
     starts : array (M, 3) of factors, optional
         Starting points, e.g. the worst vertices and samples (best first);
         default the 8 vertices and the nominal point.  The first
         ``n_starts`` distinct ones are used.
+    speed : float, optional
+        Forward speed U (m/s); default the design speed.
+    n_starts : int
+        Number of starts.
     fd_step : float
         Step of the central finite differences (in δ); the gradient of all
         starts' evaluation points is computed in one batched call.
+    maxiter : int
+        Iterations per start.
 
     Returns
     -------
     dict
-        ``peak``, ``frequency``, ``factors`` (dict), ``values`` (dict),
-        ``delta`` (normalised coordinates), ``evaluations``, ``starts``; if
+        ``peak``, ``frequency`` (rad/s), ``factors`` (dict), ``values`` (dict, Table-1
+        units), ``delta`` (normalised coordinates), ``evaluations``, ``starts``; if
         an unstable point is met, ``peak`` is ∞ and ``factors`` is that point.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, starts or speed.
+
+    Examples
+    --------
+    From one start the search ends on the worst vertex:
+
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import optimise_worst_sensitivity
+    >>> res = optimise_worst_sensitivity(hinf_design_for(paper_parameters()), n_starts=1)
+    >>> res["peak"], [round(d) for d in res["delta"]]
+    (1.97, [1, -1, 1])
     """
     Km = _controller(K)
     U = _speed(speed)
@@ -262,6 +387,10 @@ def robust_report(
 ) -> dict:
     """Robustness report of a controller over the Section-6 box (Figs 3, 5, 6, 7).
 
+    Runs :func:`~auvlib.uncertain.montecarlo.monte_carlo` on ``samples`` plants, the
+    vertices and the nominal plant, then (optionally) :func:`optimise_worst_sensitivity`
+    and :func:`~auvlib.uncertain.margins.stability_margin` (seconds each).
+
     Parameters
     ----------
     design_or_K : Design, control.StateSpace or control.TransferFunction
@@ -294,6 +423,21 @@ def robust_report(
         and ``inertia_limit_scale`` (I_yy − M_q̇ = 0), ``destabilising_scale``
         and ``destabilising_parameters``, ``paper_sensitivity_peak_frequency``
         (the paper's "near 10^2 rad/sec", for comparison), ``timings``.
+
+    Raises
+    ------
+    ParameterError
+        For a bad controller, ``samples``, ``seed`` or speed, before any computation.
+
+    Examples
+    --------
+    >>> from auvlib.study import hinf_design_for, paper_parameters
+    >>> from auvlib.uncertain import robust_report
+    >>> rep = robust_report(hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False)
+    >>> rep["samples"], rep["stable_fraction"], len(rep["vertices"])
+    (20, 1.0, 8)
+    >>> rep["nominal_sensitivity_peak"]
+    1.66
     """
     from ..base.validate import check_count
 
