@@ -1,4 +1,19 @@
-"""depth_run."""
+"""Depth changes of the nonlinear REMUS 100 under an autopilot, one run at a time.
+
+:func:`simulate_depth_change` integrates the vehicle of :mod:`auvlib.vehicle.remus` with
+its stern-plane servo under any object with ``reset``/``step`` (the autopilots of
+:mod:`auvlib.vehicle.autopilot`); :func:`step_metrics` gives the figures of merit of a run
+and :func:`hard_over_bound` the fastest any controller with the same fin could reach the
+new depth.  :mod:`auvlib.vehicle.fleet` runs many vehicles at once.
+
+Examples
+--------
+>>> from auvlib.vehicle import make_autopilot, simulate_depth_change, step_metrics
+>>> run = simulate_depth_change(make_autopilot("study"), step=1.0, duration=30.0)
+>>> m = step_metrics(run)
+>>> m["diverged"], bool(m["overshoot"] < 0.05)  # overshoot: a fraction of the step
+(False, True)
+"""
 
 from __future__ import annotations
 
@@ -47,12 +62,21 @@ class DepthRun:
     step, speed, fin_limit, initial_depth : float
         Depth change (m), U (m/s), fin limit (rad), starting depth (m).
     diverged : bool
-        The run ended early: non-finite state or command, |θ| > 90°, or the
+        The run ended early: non-finite state or command, ``|θ| > 90°``, or the
         depth more than ``10·|step| + 100`` m from the reference.
     vehicle : Remus100
         The vehicle simulated (for :func:`step_metrics`'s hard-over bound).
     dt : float
         Step (s).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import make_autopilot, simulate_depth_change
+    >>> run = simulate_depth_change(make_autopilot("study"), step=1.0, duration=30.0)
+    >>> run.t.shape == run.depth.shape == (6001,)
+    True
+    >>> float(run.reference[0]), bool(abs(run.depth[-1] - run.reference[-1]) < 0.1)
+    (21.0, True)
     """
 
     t: np.ndarray
@@ -165,12 +189,25 @@ def simulate_depth_change(
 
     Examples
     --------
+    Any object with ``reset`` and ``step`` is an autopilot; a zero fin keeps the trim:
+
+    >>> from auvlib.vehicle import make_autopilot, simulate_depth_change
     >>> class Hold:
     ...     def reset(self, depth, pitch): pass
     ...     def step(self, ref, z, th, q): return 0.0
     >>> run = simulate_depth_change(Hold(), step=0.0, duration=1.0)
     >>> float(abs(run.depth - 20.0).max())
     0.0
+
+    The study's H∞ autopilot on a 1 m change:
+
+    >>> run = simulate_depth_change(make_autopilot("study"), step=1.0, duration=30.0)
+    >>> run.diverged, bool(abs(run.depth[-1] - 21.0) < 0.1)
+    (False, True)
+    >>> simulate_depth_change(object())
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: autopilot: needs methods reset(depth, pitch) and step(...), object has no reset()
     """
     veh = Remus100() if vehicle is None else vehicle
     if not isinstance(veh, Remus100):
@@ -290,7 +327,7 @@ def hard_over_bound(
     step : float
         Depth change (m), nonzero.
     fin_limit_deg, fin_rate_deg_s, servo_tau, params, factors, net_buoyancy
-        As in :class:`Remus100`.
+        As in :class:`~auvlib.vehicle.remus.Remus100`.
     dt : float
         Integration step (s).
     max_time : float, optional
@@ -312,8 +349,11 @@ def hard_over_bound(
 
     Examples
     --------
-    >>> round(hard_over_bound(1.0, 10.0))
+    >>> from auvlib.vehicle import hard_over_bound
+    >>> round(hard_over_bound(1.0, 10.0))  # s, a 10 m dive at 1 m/s with the 15° fin
     23
+    >>> round(hard_over_bound(2.5, 10.0))
+    6
     """
     veh = _vehicle_from(speed, fin_limit_deg, fin_rate_deg_s, servo_tau, params, factors, net_buoyancy)
     step = _finite_float(step, "step", "a depth change in m")
@@ -357,19 +397,36 @@ def _hard_over(veh, step, dt, t_max):
 def step_metrics(res: DepthRun) -> dict:
     """Figures of merit of a :class:`DepthRun`.
 
+    Parameters
+    ----------
+    res : DepthRun
+        A run of :func:`simulate_depth_change`.
+
     Returns
     -------
     dict
-        ``max_fin_deg`` (max |fin|), ``time_at_fin_limit_s`` (time with |fin| within
-        0.1 % of the limit), ``max_fin_rate_deg_s``, ``max_pitch_deg`` (max |θ|),
-        ``overshoot`` (largest excursion beyond the new depth, fraction of |step|,
-        >= 0), ``settling_time`` (s; first time after which the depth stays within
-        2 % of |step| of the reference; ``inf`` if it never does or the run
-        diverged), ``settling_lower_bound`` (:func:`hard_over_bound` of the same
-        vehicle and step), ``depth_error_at_end`` (reference − depth at the end, m),
-        ``steady_state_error`` (mean of reference − depth over the last 10 % of the
-        run, m), ``diverged``.  With ``step == 0`` the step-relative entries
-        (overshoot, settling, bound) are ``None``.
+        ``max_fin_deg`` (largest fin angle in modulus), ``time_at_fin_limit_s`` (time
+        with the fin within 0.1 % of its limit), ``max_fin_rate_deg_s``,
+        ``max_pitch_deg`` (largest pitch in modulus), ``overshoot`` (largest excursion
+        beyond the new depth, fraction of the step size, >= 0), ``settling_time`` (s;
+        first time after which the depth stays within 2 % of the step size of the
+        reference; ``inf`` if it never does or the run diverged),
+        ``settling_lower_bound`` (:func:`hard_over_bound` of the same vehicle and step),
+        ``depth_error_at_end`` (reference − depth at the end, m), ``steady_state_error``
+        (mean of reference − depth over the last 10 % of the run, m), ``diverged``.
+        With ``step == 0`` the step-relative entries (overshoot, settling, bound) are
+        ``None``.
+
+    Examples
+    --------
+    A 10 m dive at 1 m/s: the study autopilot settles within 10 s of the hard-over bound.
+
+    >>> from auvlib.vehicle import make_autopilot, simulate_depth_change, step_metrics
+    >>> m = step_metrics(simulate_depth_change(make_autopilot("study"), step=10.0, duration=40.0))
+    >>> round(m["settling_lower_bound"]), bool(m["settling_time"] < m["settling_lower_bound"] + 10.0)
+    (23, True)
+    >>> bool(m["max_fin_deg"] <= 15.0)
+    True
     """
     t, z, r = res.t, res.depth, res.reference
     e = r - z

@@ -3,8 +3,8 @@
 :func:`simulate_fleet` runs N vehicles (each with its own coefficients, servo lag,
 fin limit and fin rate: a Monte Carlo sample of :class:`auvlib.vehicle.remus.Remus100`)
 under one autopilot design of :func:`auvlib.vehicle.autopilot.make_autopilot` (``"study"``
-or ``"pid"``), and returns the figures of merit of :func:`auvlib.vehicle.remus.step_metrics`
-for each.  It is :func:`auvlib.vehicle.remus.simulate_depth_change` (noise free, with the
+or ``"pid"``), and returns the figures of merit of :func:`auvlib.vehicle.depth_run.step_metrics`
+for each.  It is :func:`auvlib.vehicle.depth_run.simulate_depth_change` (noise free, with the
 optional pitch-moment disturbance), the autopilot's ``step`` and ``step_metrics``,
 compiled: the same operations in the same order, on chunks of eight vehicles run in
 lockstep (one chunk per parallel loop iteration, the time loop inside), the metrics
@@ -12,12 +12,12 @@ accumulated on the fly (running maxima, the last sample outside the settling ban
 ring buffer of the last 10 % of the depth error), so that 1 000 runs of 60 000 steps
 need no 60 000-long arrays unless ``record_every`` asks for the trajectories.
 
-:func:`hard_over_bounds` is :func:`auvlib.vehicle.remus.hard_over_bound` for many vehicles.
+:func:`hard_over_bounds` is :func:`auvlib.vehicle.depth_run.hard_over_bound` for many vehicles.
 
 Notes
 -----
 **Why the kernel copies OpenBLAS's summation order.**  The study autopilot's
-:class:`~auvlib.vehicle.autopilot.DiscreteController` computes ``Cd x + Dd y`` and
+:class:`~auvlib.vehicle.controllers.DiscreteController` computes ``Cd x + Dd y`` and
 ``[Ad Bd] [x; y]`` with numpy, i.e. with OpenBLAS ``ddot`` and ``dgemv``.  Its
 conditional anti-windup holds the slow states when ``excess = u − u_applied`` is
 nonzero and the slow update pushes the same way.  The inner loop is told
@@ -37,6 +37,21 @@ BLAS builds).  The PID autopilot is scalar Python arithmetic, reproduced as writ
 
 The mean of the last 10 % of the depth error (``steady_state_error``) is summed
 pairwise as numpy's ``mean`` does, so that it too is the same number.
+
+The kernels are compiled on first use and cached by numba next to the source
+(``cache=True``): the first call on a fresh checkout compiles for about a minute.
+
+Examples
+--------
+A Monte Carlo of the coefficient box under the study autopilot:
+
+>>> from auvlib.vehicle import make_autopilot, simulate_fleet
+>>> from auvlib.vehicle.remus_box import remus_box
+>>> box = remus_box()
+>>> vehicles = [box.vehicle(s, speed=1.0) for s in box.samples(4)]
+>>> run = simulate_fleet(make_autopilot("study"), vehicles, step=1.0, duration=30.0)
+>>> len(run), run.diverged.tolist()
+(4, [False, False, False, False])
 """
 
 from __future__ import annotations
@@ -244,7 +259,7 @@ def _hard_over_steps(vehicles, step, dt, max_time):
 
 
 def hard_over_bounds(vehicles, step: float, dt: float = 0.005, max_time: float | None = None) -> np.ndarray:
-    """:func:`auvlib.vehicle.remus.hard_over_bound` of each vehicle for one depth change, in one compiled pass.
+    """:func:`auvlib.vehicle.depth_run.hard_over_bound` of each vehicle for one depth change, in one compiled pass.
 
     Parameters
     ----------
@@ -256,7 +271,7 @@ def hard_over_bounds(vehicles, step: float, dt: float = 0.005, max_time: float |
         Integration step (s).
     max_time : float, optional
         Give up after this time (s); default ``60 + 50·|step|/U`` per vehicle, as
-        :func:`~auvlib.vehicle.remus.hard_over_bound`.
+        :func:`~auvlib.vehicle.depth_run.hard_over_bound`.
 
     Returns
     -------
@@ -273,9 +288,12 @@ def hard_over_bounds(vehicles, step: float, dt: float = 0.005, max_time: float |
 
     Examples
     --------
-    >>> from auvlib.vehicle.remus import Remus100
-    >>> [round(t) for t in hard_over_bounds([Remus100(1.0), Remus100(2.5)], 10.0)]
+    >>> from auvlib.vehicle import Remus100, hard_over_bound, hard_over_bounds
+    >>> bounds = hard_over_bounds([Remus100(1.0), Remus100(2.5)], 10.0)
+    >>> [round(t) for t in bounds]
     [23, 6]
+    >>> bool(abs(bounds[0] - hard_over_bound(1.0, 10.0)) < 1e-9)
+    True
     """
     vehicles = _check_vehicles(vehicles)
     step = _finite_float(step, "step", "a depth change in m")
@@ -296,15 +314,16 @@ class FleetRun:
     Attributes
     ----------
     overshoot, settling_time, settling_lower_bound : numpy.ndarray
-        As in :func:`auvlib.vehicle.remus.step_metrics` (fraction of |step|; s, ``inf`` if not
-        settled or diverged; the hard-over bound, s); ``nan`` for ``step == 0``.
+        As in :func:`auvlib.vehicle.depth_run.step_metrics` (fraction of the step size; s,
+        ``inf`` if not settled or diverged; the hard-over bound, s); ``nan`` for
+        ``step == 0``.
     max_pitch_deg, max_fin_deg, max_fin_rate_deg_s, time_at_fin_limit_s : numpy.ndarray
-        Largest |θ| and |δs| (deg), largest fin rate (deg/s), time with |δs| within
-        0.1 % of the vehicle's fin limit (s).
+        Largest pitch and fin angle in modulus (deg), largest fin rate (deg/s), time with
+        the fin within 0.1 % of the vehicle's fin limit (s).
     fin_limit_after_band_s : numpy.ndarray
         Time at the fin limit after the depth first entered the 2 % band (s): a fin driven back
         to its limit once the vehicle has arrived is wound-up integral action (``nan`` for
-        ``step == 0``).  Not a metric of :func:`auvlib.vehicle.remus.step_metrics`.
+        ``step == 0``).  Not a metric of :func:`auvlib.vehicle.depth_run.step_metrics`.
     steady_state_error, depth_error_at_end : numpy.ndarray
         Mean of reference − depth over the last 10 % of the recorded samples, and its
         last value (m).
@@ -320,6 +339,19 @@ class FleetRun:
         (N, len(t)) depth (m), pitch and fin angle (rad) every ``record_every`` samples;
         ``nan`` after a diverged run's end.
     record_every : int or None
+        The recording interval in samples (``None``: no trajectories).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import Remus100, make_autopilot, simulate_fleet
+    >>> vehicles = [Remus100(1.0), Remus100(1.0, factors={"Mdelta": 0.8})]
+    >>> run = simulate_fleet(make_autopilot("study"), vehicles, step=1.0, duration=30.0, record_every=200)
+    >>> run.t.shape, run.depth.shape  # every 200 samples: once a second
+    ((31,), (2, 31))
+    >>> bool(run.overshoot.max() < 0.05)
+    True
+    >>> sorted(run.metrics()[0]) == sorted(run.metrics()[1])
+    True
     """
 
     overshoot: np.ndarray
@@ -345,12 +377,18 @@ class FleetRun:
     record_every: int | None = None
 
     def __len__(self) -> int:
+        """Number of runs N."""
         return int(self.diverged.shape[0])
 
     def metrics(self) -> list[dict]:
-        """One dict per run with the keys and types of :func:`auvlib.vehicle.remus.step_metrics`.
+        """One dict per run with the keys and types of :func:`auvlib.vehicle.depth_run.step_metrics`.
 
         With ``step == 0`` the step-relative entries are ``None``, as there.
+
+        Returns
+        -------
+        list of dict
+            Keys :data:`~auvlib.vehicle.fleet_kernel.METRIC_KEYS`.
         """
         rows = []
         for j in range(len(self)):
@@ -380,9 +418,9 @@ def simulate_fleet(
 ) -> FleetRun:
     """Depth change of many REMUS 100 vehicles under one autopilot design, compiled and in parallel.
 
-    Each run is :func:`auvlib.vehicle.remus.simulate_depth_change` with that vehicle, a fresh
+    Each run is :func:`auvlib.vehicle.depth_run.simulate_depth_change` with that vehicle, a fresh
     copy of ``autopilot`` (reset at the initial depth) and no sensor noise, followed
-    by :func:`auvlib.vehicle.remus.step_metrics`; the results agree with those one-by-one
+    by :func:`auvlib.vehicle.depth_run.step_metrics`; the results agree with those one-by-one
     runs to round-off (see the module notes for the one condition).
 
     Parameters
@@ -394,7 +432,7 @@ def simulate_fleet(
     vehicles : sequence of Remus100
         One vehicle per run; each its own coefficients, fin limit, servo lag and rate.
     step, duration, dt, initial_depth, disturbance, disturbance_time : float
-        As in :func:`auvlib.vehicle.remus.simulate_depth_change` (m, s, s, m, N m, s).
+        As in :func:`auvlib.vehicle.depth_run.simulate_depth_change` (m, s, s, m, N m, s).
     record_every : int, optional
         Also keep depth, pitch and fin every ``record_every`` samples (1: all).
 
@@ -413,12 +451,16 @@ def simulate_fleet(
 
     Examples
     --------
-    >>> from auvlib.vehicle.autopilot import make_autopilot
-    >>> from auvlib.vehicle.remus import Remus100
+    The fleet's runs are the one-by-one runs:
+
+    >>> from auvlib.vehicle import Remus100, make_autopilot, simulate_depth_change, simulate_fleet, step_metrics
     >>> ap = make_autopilot("pid", speed=1.0, dt=0.005)
     >>> run = simulate_fleet(ap, [Remus100(1.0), Remus100(1.0, servo_tau=0.2)], step=1.0, duration=60.0)
     >>> run.diverged.tolist()
     [False, False]
+    >>> one = step_metrics(simulate_depth_change(ap, Remus100(1.0), step=1.0, duration=60.0))
+    >>> bool(abs(run.max_pitch_deg[0] - one["max_pitch_deg"]) < 1e-3)
+    True
     """
     vehicles = _check_vehicles(vehicles)
     step, duration, dt, z0, dist, t_d, _ = _check_run(
@@ -494,6 +536,19 @@ def matches_numpy_products(autopilot=None, trials: int = 200, seed: int = 0) -> 
     Returns
     -------
     bool
+        True where the study autopilot's fleet runs are the one-by-one runs to round-off;
+        it depends on the BLAS and the CPU, not on the autopilot's numbers.
+
+    Raises
+    ------
+    ParameterError
+        For an autopilot that is neither a study nor a PID autopilot.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import matches_numpy_products
+    >>> isinstance(matches_numpy_products(), bool)  # True or False depends on the machine
+    True
     """
     if autopilot is None:
         from .autopilot import make_autopilot

@@ -20,7 +20,7 @@ from numba.extending import intrinsic
 #: Largest number of recorded samples per trajectory array (N × samples), about 0.4 GB each.
 _MAX_RECORD = 5.0e7
 
-#: The metrics of :func:`auvlib.vehicle.remus.step_metrics`, in its order; FleetRun has one array per key.
+#: The metrics of :func:`auvlib.vehicle.depth_run.step_metrics`, in its order; FleetRun has one array per key.
 METRIC_KEYS = (
     "max_fin_deg",
     "time_at_fin_limit_s",

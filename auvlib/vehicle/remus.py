@@ -2,9 +2,11 @@
 
 The paper designs on a three-state linear model whose coefficients it takes from its
 reference [3] (Table 1, eq. 7/9).  This module gives the study an independent plant:
-the REMUS 100 of Prestero {cite}`prestero_2001` (the vehicle Fossen's handbook
-{cite}`fossen_2011` also describes), with the coefficients of ``data/remus100.json``,
-at a constant forward speed U held by the propeller.
+the REMUS 100 of Prestero :cite:p:`prestero_2001` (the vehicle Fossen's handbook
+:cite:p:`fossen_2011` also describes), with the coefficients of ``data/remus100.json``,
+at a constant forward speed U held by the propeller.  Simulation, linearisation and
+steady states live in :mod:`auvlib.vehicle.depth_run` and
+:mod:`auvlib.vehicle.remus_linear`.
 
 Equations (origin at the centre of buoyancy, x_G = 0, NED: z down, θ nose up, a
 positive stern-plane angle δs pitches the nose down and the vehicle dives)::
@@ -30,14 +32,25 @@ restoring lift), and the linearised heave–pitch model has a pair of unstable
 poles at every speed of the study (0.21 ± 0.44j rad/s at 1 m/s).  The paper's
 three-state model (eq. 7) is stable; an autopilot for this vehicle must
 stabilise pitch.  This is a property of the published coefficients, not of
-the simulator (see :func:`linearise`).
+the simulator (see :func:`~auvlib.vehicle.remus_linear.linearise`).
 
 The same Munk moment makes the fin far more effective in steady state than
 the paper's Table 1 suggests: with a 15° fin the REMUS holds about 34° of
-pitch at 1 m/s (:func:`steady_pitch`), and from about 1.5 m/s no steady pitch
-below 90° exists (a held hard-over fin loops the vehicle).  The hard-over
-bound of a 10 m change at 1 m/s is therefore about 23 s, not the ≈ 80 s that
-Table 1's printed M_δs (9° of pitch) implies; see :func:`mdelta_evidence`.
+pitch at 1 m/s (:func:`~auvlib.vehicle.remus_linear.steady_pitch`), and from about
+1.5 m/s no steady pitch below 90° exists (a held hard-over fin loops the vehicle).
+The hard-over bound of a 10 m change at 1 m/s
+(:func:`~auvlib.vehicle.depth_run.hard_over_bound`) is therefore about 23 s, not the
+≈ 80 s that Table 1's printed M_δs (9° of pitch) implies; see
+:func:`~auvlib.study.remus_paper.mdelta_evidence`.
+
+Examples
+--------
+>>> import math
+>>> from auvlib.vehicle import Remus100
+>>> veh = Remus100(speed=1.0)
+>>> w_dot, q_dot, z_dot, theta_dot = veh.derivatives(0.0, 0.0, 0.0, 0.0, math.radians(5.0))
+>>> bool(q_dot < 0)  # a positive stern plane pitches the nose down
+True
 """
 
 from __future__ import annotations
@@ -84,7 +97,22 @@ _MAX_SAMPLES = 2.0e7
 
 @cache
 def remus_data() -> dict:
-    """Contents of ``data/remus100.json`` (coefficients with symbol, value, unit, source)."""
+    """Contents of ``data/remus100.json`` (cached).
+
+    Returns
+    -------
+    dict
+        ``"coefficients"`` (each with symbol, value, unit, source and description),
+        ``"actuator"`` (default fin limit, fin rate and servo lag) and ``"noise"`` (the
+        sensor-noise seed).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import remus_data
+    >>> fin = remus_data()["coefficients"]["Muuds"]
+    >>> fin["value"], fin["unit"]
+    (-6.15, 'kg/rad')
+    """
     with open(DATA_DIR / "remus100.json", encoding="utf-8") as f:
         return json.load(f)
 
@@ -93,9 +121,28 @@ def remus_data() -> dict:
 class RemusParams:
     """REMUS 100 depth-plane coefficients (SI units, see ``data/remus100.json``).
 
-    Attributes are named as the keys of ``data/remus100.json`` (``Zuw`` is Z_uw,
-    ``Muuds`` is M_uuδs, ...).  ``B_measured`` is only used with
-    ``net_buoyancy="measured"``.
+    Fields are named as the keys of ``data/remus100.json`` (``Zuw`` is Z_uw,
+    ``Muuds`` is M_uuδs, ...): mass ``m`` (kg), weight ``W`` and measured buoyancy
+    ``B_measured`` (N), ``zG`` (m), ``Iyy`` (kg m²), the added masses, the linear,
+    quadratic and fin coefficients of Prestero's equations (module docstring), the
+    Munk moment ``Muwa`` and ``g`` (m/s²).  ``B_measured`` is only used with
+    ``net_buoyancy="measured"``.  Made by :func:`remus_params`.
+
+    Attributes
+    ----------
+    Mtheta : float
+        Hydrostatic pitch stiffness −z_G W (N m/rad), the paper's M_θ.
+    pitch_inertia : float
+        I_yy − M_q̇ (kg m²), the paper's effective pitch inertia.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import remus_params
+    >>> p = remus_params()
+    >>> p.Mtheta, p.pitch_inertia
+    (-5.86, 8.33)
+    >>> p.scaled(Muuds=0.5).Muuds  # half Prestero's fin moment
+    -3.075
     """
 
     m: float
@@ -132,16 +179,32 @@ class RemusParams:
         return self.Iyy - self.Mqdot
 
     def scaled(self, **factors: float) -> RemusParams:
-        """Copy with some coefficients multiplied by factors, e.g. ``scaled(Muuds=1.2)``."""
+        """Copy with some coefficients multiplied by factors, e.g. ``scaled(Muuds=1.2)``.
+
+        Parameters
+        ----------
+        **factors : float
+            Field name → multiplicative factor.
+
+        Returns
+        -------
+        RemusParams
+        """
         return replace(self, **{k: getattr(self, k) * v for k, v in factors.items()})
 
 
 @cache
 def remus_params() -> RemusParams:
-    """Prestero's REMUS 100 coefficients from ``data/remus100.json``.
+    """Prestero's REMUS 100 coefficients from ``data/remus100.json`` (cached).
+
+    Returns
+    -------
+    RemusParams
+        SI units; e.g. ``Muuds`` is M_uuδs in N m per rad at 1 m/s (kg/rad).
 
     Examples
     --------
+    >>> from auvlib.vehicle import remus_params
     >>> remus_params().Muuds
     -6.15
     """
@@ -235,6 +298,15 @@ class Remus100:
         B − W in N (positive: buoyant, the vehicle rises at zero fin); default 0
         (neutral).  ``"measured"`` uses Prestero's measured B − W = 7 N.
 
+    Attributes
+    ----------
+    fin_limit, fin_rate : float
+        Fin angle limit (rad) and rate limit (rad/s, ``inf`` for none).
+    effective : RemusParams
+        Coefficients with the uncertainty factors applied.
+    key : tuple
+        Hashable description of the vehicle (for caches).
+
     Raises
     ------
     ParameterError
@@ -242,9 +314,18 @@ class Remus100:
 
     Examples
     --------
+    >>> from auvlib.vehicle import Remus100
     >>> veh = Remus100(speed=1.0)
     >>> round(veh.fin_limit, 4)
     0.2618
+    >>> veh.fin_rate_deg_s, veh.servo_tau  # the servo of data/remus100.json
+    (20.0, 0.1)
+    >>> Remus100(1.0, factors={"Mdelta": 1.2}).effective.Muuds
+    -7.38
+    >>> Remus100(speed=0.0)
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: speed: must be a positive forward speed in m/s, got 0.0
     """
 
     speed: float = 1.0
@@ -344,7 +425,30 @@ class Remus100:
         )
 
     def derivatives(self, w, q, z, theta, delta, moment=0.0) -> tuple[float, float, float, float]:
-        """(ẇ, q̇, ż, θ̇) of the vehicle for fin angle ``delta`` (rad) and pitch disturbance ``moment`` (N m)."""
+        """Right-hand side (ẇ, q̇, ż, θ̇) of the equations of motion (module docstring).
+
+        Parameters
+        ----------
+        w, q : float
+            Heave velocity (m/s) and pitch rate (rad/s).
+        z, theta : float
+            Depth (m, down; it does not enter) and pitch (rad, nose up).
+        delta : float
+            Stern-plane angle (rad), as applied (no servo).
+        moment : float
+            External pitch moment M_d (N m).
+
+        Returns
+        -------
+        tuple of float
+            ẇ (m/s²), q̇ (rad/s²), ż (m/s), θ̇ (rad/s).
+
+        Examples
+        --------
+        >>> from auvlib.vehicle import Remus100
+        >>> Remus100(1.0).derivatives(0.0, 0.0, 0.0, 0.0, 0.0)  # level trim
+        (0.0, 0.0, 0.0, 0.0)
+        """
         return _rhs4(self._c, float(w), float(q), float(theta), float(delta), float(moment))
 
 

@@ -4,13 +4,14 @@
 lift and moment (0.5–1.2 × Prestero's), the share of the Munk moment in M_uw (0–100 %),
 the metacentric height z_G (1–3 cm), heave and pitch damping and added mass (±30 %), the
 servo lag (0.05–0.2 s) and the forward speed (±10 % of the speed the autopilot is
-scheduled for).  A *sample* is a dict ``{name: value}`` of the nine; :func:`vehicle` turns
-it into the :class:`~auvlib.vehicle.remus.Remus100` it describes.  The box is far wider than the
+scheduled for).  A *sample* is a dict ``{name: value}`` of the nine; :meth:`RemusBox.vehicle`
+turns it into the :class:`~auvlib.vehicle.remus.Remus100` it describes.  The box is far wider than the
 paper's Section 6 box (M_δs ±20 %, M_q̇ and M_θ ±25 %): published REMUS 100 models
 disagree by that much.
 
 Examples
 --------
+>>> from auvlib.vehicle.remus_box import remus_box
 >>> box = remus_box()
 >>> [p.name for p in box.parameters][:3]
 ['fin', 'munk', 'zG']
@@ -46,9 +47,27 @@ _INSIDE_RTOL = 1e-9
 class BoxParameter:
     """One uncertain parameter of the box (an entry of ``data/remus_box.json``).
 
-    ``kind``: ``"factor"`` multiplies the listed coefficients; ``"munk_fraction"`` sets
-    M_uw = (M_uw − M_uwa) + f·M_uwa; ``"value"`` sets the coefficient; ``"servo_tau"`` is the
-    servo lag in s; ``"speed_factor"`` multiplies the scheduled speed.
+    Parameters
+    ----------
+    name, label : str
+        Key of the parameter in a sample, and a description for tables and messages.
+    kind : str
+        ``"factor"`` multiplies the listed coefficients; ``"munk_fraction"`` sets
+        M_uw = (M_uw − M_uwa) + f·M_uwa; ``"value"`` sets the coefficient; ``"servo_tau"``
+        is the servo lag in s; ``"speed_factor"`` multiplies the scheduled speed.
+    coefficients : tuple of str
+        The :class:`~auvlib.vehicle.remus.RemusParams` fields it changes.
+    low, high, nominal : float
+        Range and Prestero's value (unit of the kind: a factor, a fraction, m or s).
+    reason : str
+        Why the range is what it is (from the data file).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle.remus_box import remus_box
+    >>> fin = remus_box().parameter("fin")
+    >>> fin.kind, fin.coefficients, (fin.low, fin.high)
+    ('factor', ('Zuuds', 'Muuds'), (0.5, 1.2))
     """
 
     name: str
@@ -63,35 +82,77 @@ class BoxParameter:
 
 @dataclass(frozen=True)
 class RemusBox:
-    """The box: its parameters and the seed of its Monte Carlo samples."""
+    """The box: its parameters and the seed of its Monte Carlo samples (made by :func:`remus_box`).
+
+    Parameters
+    ----------
+    parameters : tuple of BoxParameter
+        The nine parameters, in the order of ``data/remus_box.json``.
+    seed : int
+        Default seed of :meth:`samples`.
+
+    Attributes
+    ----------
+    names : tuple of str
+        The parameter names.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle.remus_box import remus_box
+    >>> box = remus_box()
+    >>> s = box.samples(2)
+    >>> len(s), sorted(s[0]) == sorted(box.names)
+    (2, True)
+    >>> box.as_array(s).shape
+    (2, 9)
+    >>> box.params({**box.nominal(), "fin": 0.5}).Muuds  # half Prestero's fin moment
+    -3.075
+    """
 
     parameters: tuple
     seed: int
 
     @property
     def names(self) -> tuple:
+        """Parameter names, in the box's order (tuple of str)."""
         return tuple(p.name for p in self.parameters)
 
     def parameter(self, name: str) -> BoxParameter:
+        """The parameter called ``name`` (:class:`BoxParameter`); ParameterError if there is none."""
         for p in self.parameters:
             if p.name == name:
                 return p
         raise ParameterError(f"sample: unknown box parameter {name!r}; the box has {', '.join(self.names)}")
 
     def nominal(self) -> dict:
-        """Prestero's vehicle at the scheduled speed, as a sample."""
+        """Prestero's vehicle at the scheduled speed, as a sample (dict of the nominal values)."""
         return {p.name: p.nominal for p in self.parameters}
 
     def vertices(self) -> list[dict]:
-        """Every corner of the box (2⁹ = 512 samples), in a fixed order."""
+        """Every corner of the box (2⁹ = 512 samples, list of dict), in a fixed order (last parameter fastest)."""
         lows_highs = [(p.low, p.high) for p in self.parameters]
         return [dict(zip(self.names, v, strict=True)) for v in itertools.product(*lows_highs)]
 
     def samples(self, n: int, seed=None) -> list[dict]:
         """``n`` samples drawn uniformly and independently in every parameter.
 
-        ``seed`` (a whole number; default the box's seed in ``data/remus_box.json``) fixes
-        the draw: the same seed gives the same samples on every machine.
+        Parameters
+        ----------
+        n : int
+            Number of samples (>= 1).
+        seed : int, optional
+            A whole number; default the box's seed in ``data/remus_box.json``.  It fixes
+            the draw: the same seed gives the same samples on every machine.
+
+        Returns
+        -------
+        list of dict
+            One sample per entry.
+
+        Raises
+        ------
+        ParameterError
+            For a bad ``n`` or ``seed``.
         """
         n = check_count(n, "samples")
         seed = self.seed if seed is None else seed
@@ -104,7 +165,33 @@ class RemusBox:
         return [dict(zip(self.names, map(float, row), strict=True)) for row in x]
 
     def check_sample(self, sample) -> dict:
-        """The sample as floats, every parameter present and inside its range (else ParameterError)."""
+        """The sample as floats, every parameter present and inside its range.
+
+        Parameters
+        ----------
+        sample : dict
+            ``{name: value}`` of every box parameter.
+
+        Returns
+        -------
+        dict
+            The same keys, float values.
+
+        Raises
+        ------
+        ParameterError
+            For a non-dict, an unknown or missing parameter, or a value outside its range
+            (beyond a relative slack of 1e-9).
+
+        Examples
+        --------
+        >>> from auvlib.vehicle.remus_box import remus_box
+        >>> box = remus_box()
+        >>> box.check_sample({**box.nominal(), "fin": 2.0})
+        Traceback (most recent call last):
+            ...
+        auvlib.base.errors.ParameterError: sample['fin']: must be in [0.5, 1.2] (...), got 2.0
+        """
         if not isinstance(sample, dict):
             raise ParameterError(f"sample: expected a dict of the box parameters, got {_show(sample)}")
         unknown = [k for k in sample if k not in self.names]
@@ -126,7 +213,18 @@ class RemusBox:
         return out
 
     def params(self, sample):
-        """The :class:`~auvlib.vehicle.remus.RemusParams` of a sample (the coefficients it changes)."""
+        """The :class:`~auvlib.vehicle.remus.RemusParams` of a sample (the coefficients it changes).
+
+        Parameters
+        ----------
+        sample : dict
+            A sample of the box (checked by :meth:`check_sample`).
+
+        Returns
+        -------
+        RemusParams
+            Prestero's coefficients with those of the sample replaced.
+        """
         from .remus import remus_params
 
         s = self.check_sample(sample)
@@ -145,7 +243,35 @@ class RemusBox:
         return replace(base, **new)
 
     def vehicle(self, sample, speed: float, fin_limit_deg: float = 15.0, fin_rate_deg_s=None):
-        """The :class:`~auvlib.vehicle.remus.Remus100` of ``sample`` when the autopilot is scheduled at ``speed``."""
+        """The :class:`~auvlib.vehicle.remus.Remus100` of ``sample`` when the autopilot is scheduled at ``speed``.
+
+        Parameters
+        ----------
+        sample : dict
+            A sample of the box (checked by :meth:`check_sample`).
+        speed : float
+            The scheduled speed (m/s); the vehicle flies at ``speed_factor`` times it.
+        fin_limit_deg : float
+            Fin angle limit (deg).
+        fin_rate_deg_s : float, optional
+            Fin rate limit (deg/s); default that of ``data/remus100.json``.
+
+        Returns
+        -------
+        Remus100
+
+        Raises
+        ------
+        ParameterError
+            For a bad sample, speed or fin argument.
+
+        Examples
+        --------
+        >>> from auvlib.vehicle.remus_box import remus_box
+        >>> box = remus_box()
+        >>> box.vehicle({**box.nominal(), "speed_factor": 1.1}, speed=1.0).speed
+        1.1
+        """
         from ..base.validate import check_speed
         from .remus import Remus100
 
@@ -161,7 +287,7 @@ class RemusBox:
         )
 
     def as_array(self, samples) -> np.ndarray:
-        """Samples as an (n, 9) array, columns in :attr:`names` order."""
+        """Samples as an (n, 9) array (numpy.ndarray), columns in :attr:`names` order; each checked."""
         return np.array([[self.check_sample(s)[k] for k in self.names] for s in samples], dtype=float)
 
 
@@ -183,5 +309,23 @@ def _load(path) -> RemusBox:
 
 @cache
 def remus_box() -> RemusBox:
-    """The box of ``data/remus_box.json``."""
+    """The REMUS 100 coefficient box of ``data/remus_box.json`` (cached).
+
+    Returns
+    -------
+    RemusBox
+        Nine parameters with their ranges, and the seed of its samples.
+
+    Raises
+    ------
+    ParameterError
+        If the data file has an unknown kind or a range without its nominal value.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle.remus_box import remus_box
+    >>> box = remus_box()
+    >>> len(box.parameters), len(box.vertices())
+    (9, 512)
+    """
     return _load(DATA_DIR / "remus_box.json")

@@ -1,4 +1,19 @@
-"""remus_linear."""
+"""Small-signal and steady-state properties of the nonlinear REMUS 100 (:mod:`auvlib.vehicle.remus`).
+
+The analytic linearisation about level trim (:func:`linearise`, :func:`depth_tf`) and its
+check against the nonlinear simulation (:func:`small_signal_check`); the steady states a
+held fin or a constant pitch moment lead to (:func:`steady_pitch`, :func:`depth_hold_trim`);
+and the sign of the steady depth rate per fin, whose change is control reversal
+(:func:`depth_rate_per_fin`, :func:`control_reversed`).
+
+Examples
+--------
+>>> import numpy as np
+>>> from auvlib.vehicle import linearise
+>>> sys = linearise(1.0)
+>>> bool(np.linalg.eigvals(sys.A).real.max() > 0)  # the Munk moment: unstable in pitch
+True
+"""
 
 from __future__ import annotations
 
@@ -32,15 +47,17 @@ def linearise(speed=1.0, fin_limit_deg=15.0, params=None, factors=None, actuator
     The Jacobian of the equations of motion at trim: the quadratic drags
     w|w|, q|q|, the m z_G terms and the net buoyancy have zero slope there, so
     ``M [ẇ, q̇]ᵀ = [Z_uw U, (Z_uq + m) U; M_uw U, M_uq U] [w, q]ᵀ + [0; −z_G W] θ
-    + [Z_uuδs; M_uuδs] U² δs`` with the mass matrix M of :class:`Remus100`, and
-    ``ż = w − U θ``, ``θ̇ = q``.
+    + [Z_uuδs; M_uuδs] U² δs`` with the mass matrix M of
+    :class:`~auvlib.vehicle.remus.Remus100`, and ``ż = w − U θ``, ``θ̇ = q`` (the
+    counterpart of the paper's eq. 6–7 for this vehicle).
 
     Parameters
     ----------
     speed : float or Remus100
         Forward speed (m/s) or a vehicle.
     fin_limit_deg, params, factors
-        As in :class:`Remus100` (the fin limit does not enter the linear model).
+        As in :class:`~auvlib.vehicle.remus.Remus100` (the fin limit does not enter the
+        linear model).
     actuator : bool
         If true, append the servo lag as a fifth state ``delta`` with input
         ``delta_cmd`` (no rate limit).  Default false: the input is the fin angle.
@@ -54,7 +71,7 @@ def linearise(speed=1.0, fin_limit_deg=15.0, params=None, factors=None, actuator
     Notes
     -----
     Small signal means small: the cross-flow pitch damping M_qq q|q| (M_qq =
-    −188 kg m²) exceeds the linear damping M_uq U q once |q| > |M_uq| U/|M_qq|
+    −188 kg m²) exceeds the linear damping M_uq U q once ``|q| > |M_uq| U/|M_qq|``
     (0.011 rad/s at 1 m/s).  Against the nonlinear simulation of a 0.01° fin step
     at 1 m/s the depth and pitch agree to 2 % of their peak over 5 s, and the
     mismatch shrinks in proportion to the step (``tests/test_remus.py``).  The
@@ -69,9 +86,15 @@ def linearise(speed=1.0, fin_limit_deg=15.0, params=None, factors=None, actuator
 
     Examples
     --------
+    >>> import numpy as np
+    >>> from auvlib.vehicle import linearise
     >>> sys = linearise(1.0)
     >>> sys.nstates, sys.output_labels
     (4, ['z', 'theta', 'q', 'w'])
+    >>> bool(np.linalg.eigvals(sys.A).real.max() > 0)  # statically unstable in pitch
+    True
+    >>> linearise(1.0, actuator=True).input_labels
+    ['delta_cmd']
     """
     import control as ct
 
@@ -119,8 +142,19 @@ def depth_rate_per_fin(vehicle) -> float:
     vehicle : Remus100 or float
         A vehicle, or a speed (Prestero's vehicle at that speed).
 
+    Returns
+    -------
+    float
+        ż/δs in m/s per rad.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
     Examples
     --------
+    >>> from auvlib.vehicle import depth_rate_per_fin
     >>> round(depth_rate_per_fin(1.0), 2)
     2.09
     """
@@ -133,7 +167,33 @@ def depth_rate_per_fin(vehicle) -> float:
 
 
 def control_reversed(vehicle) -> bool:
-    """Whether a positive stern plane makes the vehicle rise in steady state (:func:`depth_rate_per_fin` < 0)."""
+    """Whether a positive stern plane makes the vehicle rise in steady state (:func:`depth_rate_per_fin` < 0).
+
+    Parameters
+    ----------
+    vehicle : Remus100 or float
+        A vehicle, or a speed (Prestero's vehicle at that speed).
+
+    Returns
+    -------
+    bool
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    Slow, with a stiff hydrostatic moment (z_G = 3 cm) and half the fin moment, the fin
+    no longer dives the vehicle:
+
+    >>> from auvlib.vehicle import Remus100, control_reversed
+    >>> control_reversed(1.0)
+    False
+    >>> control_reversed(Remus100(0.5, params={"zG": 0.03}, factors={"Mdelta": 0.5}))
+    True
+    """
     return depth_rate_per_fin(vehicle) < 0.0
 
 
@@ -146,8 +206,8 @@ def depth_hold_trim(vehicle, moment: float) -> tuple[float, float]:
     ``M_uw U w + M_ww w|w| − z_G W sin θ + M_uuδs U² δs + moment = 0``, solved on (−80°, 80°)
     (the root nearest level flight).  A depth controller with integral action can only
     remove the depth error of that moment if ``|δs|`` is within the fin limit: this is the
-    disturbance's counterpart of :func:`hard_over_bound`, a property of the vehicle that no
-    controller changes.  The vehicle must be neutrally buoyant.
+    disturbance's counterpart of :func:`~auvlib.vehicle.depth_run.hard_over_bound`, a property
+    of the vehicle that no controller changes.  The vehicle must be neutrally buoyant.
 
     Parameters
     ----------
@@ -162,11 +222,21 @@ def depth_hold_trim(vehicle, moment: float) -> tuple[float, float]:
         ``(theta, delta)`` in rad; ``(nan, nan)`` when no steady pitch within ±80° balances
         the moment.
 
+    Raises
+    ------
+    ParameterError
+        For a bad speed or moment, or a vehicle that is not neutrally buoyant.
+
     Examples
     --------
+    >>> import math
+    >>> from auvlib.vehicle import depth_hold_trim
     >>> th, d = depth_hold_trim(1.0, 0.0)
     >>> th == 0.0 and d == 0.0
     True
+    >>> th, d = depth_hold_trim(1.0, 5.0)  # 5 N m nose down: beyond the 15° fin at 1 m/s
+    >>> round(math.degrees(d))
+    28
     """
     veh = _as_vehicle(vehicle)
     if veh.net_buoyancy != 0:
@@ -218,7 +288,7 @@ def steady_pitch(speed, fin_deg: float | None = None, moment: float = 0.0, **veh
     moment : float
         Constant pitch-moment disturbance (N m).
     **vehicle_kw
-        Passed to :class:`Remus100` when ``speed`` is a number.
+        Passed to :class:`~auvlib.vehicle.remus.Remus100` when ``speed`` is a number.
 
     Returns
     -------
@@ -227,10 +297,20 @@ def steady_pitch(speed, fin_deg: float | None = None, moment: float = 0.0, **veh
         pitch below 90° exists (fin moment and Munk moment exceed the
         hydrostatic moment z_G W: the vehicle loops).
 
+    Raises
+    ------
+    ParameterError
+        For bad vehicle arguments, fin angle or moment, or a vehicle that is not
+        neutrally buoyant.
+
     Examples
     --------
+    >>> import math
+    >>> from auvlib.vehicle import steady_pitch
     >>> round(math.degrees(steady_pitch(0.5)))
     -8
+    >>> math.isnan(steady_pitch(2.5))  # a held 15° fin loops the vehicle at 2.5 m/s
+    True
     """
     veh = _as_vehicle(speed, **vehicle_kw)
     if veh.net_buoyancy != 0:
@@ -251,8 +331,28 @@ def steady_pitch(speed, fin_deg: float | None = None, moment: float = 0.0, **veh
 def depth_tf(speed=1.0, **vehicle_kw):
     """Fin-to-depth transfer function z/δs of the linearised REMUS 100 (minimal, SI units).
 
+    The REMUS counterpart of the paper's eq. 9 × eq. 10.
+
+    Parameters
+    ----------
+    speed : float or Remus100
+        Forward speed (m/s) or a vehicle.
+    **vehicle_kw
+        Passed to :class:`~auvlib.vehicle.remus.Remus100` when ``speed`` is a number.
+
+    Returns
+    -------
+    control.TransferFunction
+        z/δs in m per rad, from :func:`linearise`.
+
+    Raises
+    ------
+    ParameterError
+        As :func:`linearise`.
+
     Examples
     --------
+    >>> from auvlib.vehicle import depth_tf
     >>> depth_tf(1.0).den[0][0].size - 1
     4
     """
@@ -271,11 +371,34 @@ def small_signal_check(fin_deg: float = 0.01, speed: float = 1.0, duration: floa
     (the quadratic cross-flow drag), so a tangent that is right shows a mismatch
     that scales with ``fin_deg``.
 
+    Parameters
+    ----------
+    fin_deg : float
+        Fin step (deg).
+    speed : float
+        Forward speed (m/s).
+    duration : float
+        Length of the comparison (s); the open-loop vehicle is unstable, so a few seconds.
+
     Returns
     -------
     dict
         ``depth_mismatch``, ``pitch_mismatch`` (fractions of the peak), ``fin_deg``,
         ``speed``, ``duration``.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or duration.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import small_signal_check
+    >>> small = small_signal_check(0.01)
+    >>> bool(small["depth_mismatch"] < 0.02)
+    True
+    >>> round(small_signal_check(0.1)["depth_mismatch"] / small["depth_mismatch"])  # ∝ the step
+    9
     """
     import control as ct
 
