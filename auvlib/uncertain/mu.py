@@ -258,6 +258,11 @@ def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3
         peak is M(j∞)), ``mu_infinity``, ``mu_at_zero``, ``nominal_stable``,
         and the grid arrays of :func:`mu_bounds` under ``"grid"``.
 
+    Raises
+    ------
+    ParameterError
+        For a bad controller or speed.
+
     Notes
     -----
     The bound holds at the evaluated frequencies; between them it rests on

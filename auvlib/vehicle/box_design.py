@@ -1,4 +1,18 @@
-"""box_design."""
+"""The box design of the study autopilot: its rate damper chosen over the REMUS coefficient box.
+
+The ``"robust"`` autopilot (:func:`auvlib.vehicle.hinf_autopilot.study_design` with
+``box=True``) keeps the two H∞ loops of the study design but picks the rate-damper gain and
+the pitch-reference rate limit so that the linear cascade is stable, with a margin, at
+every controllable corner of the coefficient box of :mod:`auvlib.vehicle.remus_box`
+(:func:`box_stability`, :func:`box_input_sensitivity`), and the nonlinear runs on a design
+set of vehicles (:func:`box_design_vehicles`) miss the specification least.
+
+Examples
+--------
+>>> from auvlib.vehicle import box_vehicles
+>>> len(box_vehicles(1.0)), len(box_vehicles(1.0, "controllable"))
+(512, 384)
+"""
 
 from __future__ import annotations
 
@@ -31,8 +45,32 @@ from .specification import (
 def box_vehicles(speed: float, which: str = "vertices") -> list:
     """The REMUS 100 vehicles of the coefficient box (:mod:`auvlib.vehicle.remus_box`) at scheduled ``speed``.
 
-    ``which``: ``"vertices"`` (the 512 corners) or ``"controllable"`` (the corners whose fin
-    still dives the vehicle in steady state, :func:`auvlib.vehicle.remus.depth_rate_per_fin` > 0).
+    Parameters
+    ----------
+    speed : float
+        Speed (m/s) the autopilot is scheduled for (each corner flies at its own
+        ``speed_factor`` times it).
+    which : str
+        ``"vertices"`` (the 512 corners) or ``"controllable"`` (the corners whose fin
+        still dives the vehicle in steady state,
+        :func:`auvlib.vehicle.remus_linear.depth_rate_per_fin` > 0).
+
+    Returns
+    -------
+    list of Remus100
+        In the order of :meth:`~auvlib.vehicle.remus_box.RemusBox.vertices`.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import box_vehicles
+    >>> vehicles = box_vehicles(1.0, "controllable")
+    >>> len(vehicles), type(vehicles[0]).__name__
+    (384, 'Remus100')
     """
     from .remus_box import remus_box
 
@@ -60,7 +98,42 @@ def _abcd(K):
 
 
 def box_stability(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=None) -> np.ndarray:
-    """Spectral abscissa (1/s) of the linear cascade on each vehicle of the box (default: the controllable corners)."""
+    """Spectral abscissa (1/s) of the linear cascade on each vehicle of the box.
+
+    Parameters
+    ----------
+    speed : float
+        Scheduled speed (m/s).
+    inner_K, outer_K : control.StateSpace
+        Pitch and depth controllers.
+    kq : float
+        Rate-damper gain (rad per rad/s).
+    servo_tau : float
+        Unused: each vehicle brings its own servo lag.
+    vehicles : sequence of Remus100, optional
+        Default: the controllable corners (:func:`box_vehicles`), whose models are
+        computed once per speed.
+
+    Returns
+    -------
+    numpy.ndarray
+        One abscissa per vehicle; negative: that loop is stable.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    On Prestero's vehicle it is :func:`~auvlib.vehicle.cascade.cascade_check`'s:
+
+    >>> from auvlib.vehicle import Remus100, box_stability, cascade_check, study_design
+    >>> d = study_design(1.0)
+    >>> ab = box_stability(1.0, d.inner.K, d.outer.K, d.kq, vehicles=[Remus100(1.0)])
+    >>> bool(abs(ab[0] - cascade_check(1.0, d.inner.K, d.outer.K, d.kq)["spectral_abscissa"]) < 1e-9)
+    True
+    """
     models = (
         _box_models(float(speed)) if vehicles is None else [vehicle_linear_model(speed, vehicle=v) for v in vehicles]
     )
@@ -74,7 +147,39 @@ def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=N
 
     The classical robustness measure of a loop: a peak M_s guarantees a gain margin of at least
     M_s/(M_s − 1) and a phase margin of at least 2 arcsin(1/(2 M_s)).  The loop gain is that of
-    :func:`fin_loop_margins`.  Default vehicles: the controllable corners (:func:`box_vehicles`).
+    :func:`~auvlib.vehicle.cascade.fin_loop_margins`.
+
+    Parameters
+    ----------
+    speed : float
+        Scheduled speed (m/s).
+    inner_K, outer_K : control.StateSpace
+        Pitch and depth controllers.
+    kq : float
+        Rate-damper gain (rad per rad/s).
+    servo_tau : float
+        Unused: each vehicle brings its own servo lag.
+    vehicles : sequence of Remus100, optional
+        Default: the controllable corners (:func:`box_vehicles`).
+    omega : array_like, optional
+        Frequency grid (rad/s); default 400 points from 1e-3 to 10^2.5 rad/s.
+
+    Returns
+    -------
+    numpy.ndarray
+        The peak M_s on the grid, one per vehicle.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import Remus100, box_input_sensitivity, study_design
+    >>> d = study_design(1.0)
+    >>> float(box_input_sensitivity(1.0, d.inner.K, d.outer.K, d.kq, vehicles=[Remus100(1.0)])[0])
+    1.28
     """
     omega = np.logspace(-3, 2.5, 400) if omega is None else np.asarray(omega, float)
     models = (
@@ -96,10 +201,38 @@ def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=N
 
 
 def box_design_vehicles(speed: float) -> list:
-    """The design set of the box design at scheduled ``speed``: the nominal vehicle, the corners of
-    ``study.box_design.design_set.parameters`` (the other box parameters at their nominal values)
-    and ``random_samples`` samples of the whole box drawn with the design set's own ``seed`` (not
-    the Monte Carlo's: the design is then checked on samples it was not chosen on)."""
+    """The design set of the box design at scheduled ``speed``.
+
+    The nominal vehicle, the corners of ``study.box_design.design_set.parameters`` (the other
+    box parameters at their nominal values) and ``random_samples`` samples of the whole box
+    drawn with the design set's own ``seed`` (not the Monte Carlo's: the design is then
+    checked on samples it was not chosen on), all of ``data/autopilot.json``; vehicles whose
+    fin is reversed are left out.
+
+    Parameters
+    ----------
+    speed : float
+        Scheduled speed (m/s).
+
+    Returns
+    -------
+    list of Remus100
+        The nominal vehicle first.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import box_design_vehicles, control_reversed
+    >>> vehicles = box_design_vehicles(1.0)
+    >>> len(vehicles), any(control_reversed(v) for v in vehicles)
+    (59, False)
+    >>> vehicles[0].params.Muw  # Prestero's vehicle first
+    24.0
+    """
     import itertools
 
     from .remus_box import remus_box

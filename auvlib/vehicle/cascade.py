@@ -1,4 +1,19 @@
-"""cascade."""
+"""Linear models and loops of the depth autopilots on the REMUS 100 linearisation.
+
+The vehicle of :func:`auvlib.vehicle.remus_linear.linearise` with the servo lag in front
+(:func:`vehicle_linear_model`), the rate damper and the design plants of the study's two H∞
+loops (:func:`pitch_plant`, :func:`outer_plant`), the whole cascade closed
+(:func:`cascade_closed_loop`, :func:`cascade_check`, :func:`fin_loop_margins`), the paper's
+depth-error loop on this vehicle (:func:`depth_error_loop_check`), and the PID tuning by
+successive loop closure (:func:`pid_gains`, :func:`pid_inner_poles`).
+
+Examples
+--------
+>>> from auvlib.vehicle import cascade_check, study_design
+>>> d = study_design(1.0)
+>>> cascade_check(1.0, d.inner.K, d.outer.K, d.kq)["stable"]
+True
+"""
 
 from __future__ import annotations
 
@@ -24,9 +39,33 @@ def vehicle_linear_model(speed: float, servo_tau: float = 0.1, factors=None, veh
     Prestero's vehicle at ``speed``; its own speed and servo lag are then used and ``speed``,
     ``servo_tau`` and ``factors`` are ignored.
 
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    servo_tau : float
+        Servo lag (s); 0 leaves it out (the input is then the fin angle).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+    vehicle : Remus100, optional
+        Another vehicle, see above.
+
     Returns
     -------
-    (A, B, C) : numpy arrays; C has the rows z, θ, q (states w, q, z, θ, then the lag's δ).
+    tuple of numpy.ndarray
+        ``(A, B, C)``; C has the rows z, θ, q (states w, q, z, θ, then the lag's δ).
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or factors.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import vehicle_linear_model
+    >>> A, B, C = vehicle_linear_model(1.0)
+    >>> A.shape, B.shape, C.shape  # w, q, z, θ and the servo's fin angle
+    ((5, 5), (5, 1), (3, 5))
     """
     if vehicle is not None:
         servo_tau = vehicle.servo_tau
@@ -74,19 +113,62 @@ def _tf_of(A, B, c, D=0.0):
 
 
 def rate_damping_gain(speed: float) -> float:
-    """Static pitch-rate gain kq (rad of fin per rad/s) of the study's inner loop: ``kq0 / U``."""
+    """Static pitch-rate gain kq (rad of fin per rad/s) of the study's inner loop: ``kq0 / U``.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed U (m/s).
+
+    Returns
+    -------
+    float
+        kq, with kq0 = ``study.rate_gain_kq0`` of ``data/autopilot.json``.
+    """
     return float(autopilot_data()["study"]["rate_gain_kq0"]) / float(speed)
 
 
 def damped_vehicle(speed: float, servo_tau: float = 0.1, factors=None, kq: float | None = None):
-    """(A, B, C) of the vehicle with the rate damper δ_cmd = u + kq q closed (input u)."""
+    """(A, B, C) of the vehicle with the rate damper δ_cmd = u + kq q closed (input u).
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+    kq : float, optional
+        Rate-damper gain; default :func:`rate_damping_gain`.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        As :func:`vehicle_linear_model`.
+    """
     A, B, C = vehicle_linear_model(speed, servo_tau, factors)
     k = rate_damping_gain(speed) if kq is None else kq
     return A + B @ (k * C[2:3]), B, C
 
 
 def pitch_plant(speed: float, servo_tau: float = 0.1, kq: float | None = None):
-    """u → θ of the rate-damped vehicle (servo lag included), the inner H∞ design plant."""
+    """u → θ of the rate-damped vehicle (servo lag included), the inner H∞ design plant.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    servo_tau : float
+        Servo lag (s).
+    kq : float, optional
+        Rate-damper gain; default :func:`rate_damping_gain`.
+
+    Returns
+    -------
+    control.TransferFunction
+        Minimal, rad per rad.
+    """
     A, B, C = damped_vehicle(speed, servo_tau, kq=kq)
     return _tf_of(A, B, C[1])
 
@@ -103,8 +185,39 @@ def _close_inner(A, B, C, K):
 
 
 def pid_inner_poles(speed: float, kp: float, kd: float, ki: float, servo_tau: float = 0.1, factors=None):
-    """Closed-loop poles of the PID pitch loop δ = kp θ + kd q + ki ∫θ on the REMUS linearisation
-    (heave coupling and servo lag included; the depth state, which does not feed back, left out)."""
+    """Closed-loop poles of the PID pitch loop δ = kp θ + kd q + ki ∫θ on the REMUS linearisation.
+
+    Heave coupling and servo lag are included; the depth state, which does not feed back,
+    is left out.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    kp, kd, ki : float
+        Pitch-loop gains (see :class:`~auvlib.vehicle.controllers.PIDGains`).
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex poles (1/s).
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or factors.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import pid_gains, pid_inner_poles
+    >>> g = pid_gains(1.0)
+    >>> bool(pid_inner_poles(1.0, g.kp, g.kd, g.ki).real.max() < 0)
+    True
+    """
     A, B, C = vehicle_linear_model(speed, servo_tau, factors)
     n = A.shape[0]
     Acl = np.zeros((n + 1, n + 1))
@@ -157,6 +270,31 @@ def pid_gains(speed: float, pitch_limit_deg: float | None = None) -> PIDGains:
     inner loop give the loop gain kz U/s, so kz = ω_o/U sets the crossover ω_o =
     ``outer_bandwidth`` (five times below the inner ω) and kzi = α_o ω_o kz puts the PI
     zero α_o = ``outer_integral_ratio`` times lower.  θ_ref is clipped at the pitch limit.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s) the gains are scheduled for.
+    pitch_limit_deg : float, optional
+        Clip of θ_ref (deg); default ``pitch_limit_deg`` of ``data/autopilot.json``.
+
+    Returns
+    -------
+    PIDGains
+
+    Raises
+    ------
+    ParameterError
+        For a speed outside the autopilots' range (the gains scale as 1/U and 1/U²).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import pid_gains
+    >>> g1, g2 = pid_gains(1.0), pid_gains(2.0)
+    >>> g1.kz, g2.kz  # ω_o/U
+    (0.3, 0.15)
+    >>> g2.kp / g1.kp  # (U₀/U)²: the fin lift grows as U²
+    0.25
     """
     from ..base.validate import check_autopilot_speed
 
@@ -197,6 +335,26 @@ def outer_plant(speed: float, inner_K, servo_tau: float = 0.1, factors=None, red
     map is (1/s)·H(s) with H = θ_ref → ż stable; H is reduced by balanced truncation to
     ``reduce_to`` states (None: not reduced), rescaled to the exact DC gain, before the
     integrator is put back.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    inner_K : control.StateSpace
+        Pitch controller (θ_ref − θ → u).
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+    reduce_to : int, optional
+        States of the reduced H.
+    kq : float, optional
+        Rate-damper gain; default :func:`rate_damping_gain`.
+
+    Returns
+    -------
+    control.TransferFunction
+        θ_ref → z (m per rad).
     """
     import control as ct
 
@@ -218,6 +376,24 @@ def inner_step_overshoot(speed, inner_K, kq, servo_tau=0.1, duration=None) -> fl
     The rate-damped REMUS linearisation with the servo lag and the inner controller, simulated
     exactly (ZOH of the step) for ``duration`` s (default 60/U: the slow tail of the loop's
     integral action, which holds the peak at speed, is over by then).
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    inner_K : control.StateSpace
+        Pitch controller.
+    kq : float
+        Rate-damper gain.
+    servo_tau : float
+        Servo lag (s).
+    duration : float, optional
+        Length of the step response (s).
+
+    Returns
+    -------
+    float
+        Overshoot, a fraction of the step.
     """
     A, B, C = damped_vehicle(speed, servo_tau, None, kq)
     Acl, Bcl, Ccl = _close_inner(A, B, C, inner_K)
@@ -236,7 +412,26 @@ def inner_step_overshoot(speed, inner_K, kq, servo_tau=0.1, duration=None) -> fl
 
 
 def descent_gain(speed, inner_K, kq, servo_tau=0.1, factors=None) -> float:
-    """ż/θ_ref at DC of the closed inner loop on the (unreduced) REMUS linearisation (m/s per rad)."""
+    """ż/θ_ref at DC of the closed inner loop on the (unreduced) REMUS linearisation (m/s per rad).
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    inner_K : control.StateSpace
+        Pitch controller.
+    kq : float
+        Rate-damper gain.
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+
+    Returns
+    -------
+    float
+        Negative: nose down dives.
+    """
     A, B, C = damped_vehicle(speed, servo_tau, factors, kq)
     Acl, Bcl, Ccl = _close_inner(A, B, C, inner_K)
     cz = Ccl[0]
@@ -251,8 +446,41 @@ def cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None
     """State matrix and (r → z, θ, q, δ_cmd) of the whole study loop on the REMUS linearisation.
 
     δ_cmd = kq q + Ki (θ_ref − θ), θ_ref = Ko (r − z): no limits (the small-signal loop).
-    ``vehicle``: another REMUS (a box sample), see :func:`vehicle_linear_model`.
-    Returns ``(A, B, C, D)`` with outputs z, θ, q, δ_cmd.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    inner_K, outer_K : control.StateSpace
+        Pitch controller (θ_ref − θ → u) and depth controller (r − z → θ_ref).
+    kq : float
+        Rate-damper gain (rad per rad/s).
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+    vehicle : Remus100, optional
+        Another REMUS (a box sample), see :func:`vehicle_linear_model`.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(A, B, C, D)``, input r (m), outputs z (m), θ (rad), q (rad/s), δ_cmd (rad);
+        states: vehicle, inner controller, outer controller.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or factors.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.vehicle import cascade_closed_loop, study_design
+    >>> d = study_design(1.0)
+    >>> A, B, C, D = cascade_closed_loop(1.0, d.inner.K, d.outer.K, d.kq)
+    >>> C.shape[0], bool(np.linalg.eigvals(A).real.max() < 0)
+    (4, True)
     """
     return _cascade_matrices(vehicle_linear_model(speed, servo_tau, factors, vehicle), inner_K, outer_K, kq)
 
@@ -286,10 +514,47 @@ def _cascade_matrices(model, inner_K, outer_K, kq):
 
 
 def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, omega=None, vehicle=None) -> dict:
-    """Loop broken at the fin command: gain and phase margins and the peak of the input sensitivity.
+    """Loop broken at the fin command: the phase margin and the peak of the input sensitivity.
 
-    The loop gain L(jω) = −(controller from [z, θ, q] to δ_cmd)·(vehicle from δ_cmd to [z, θ, q]).
-    ``vehicle``: another REMUS (a box sample), see :func:`vehicle_linear_model`.
+    The loop gain L(jω) = −(controller from [z, θ, q] to δ_cmd)·(vehicle from δ_cmd to [z, θ, q]),
+    evaluated on a frequency grid.
+
+    Parameters
+    ----------
+    speed : float
+        Forward speed (m/s).
+    inner_K, outer_K : control.StateSpace
+        Pitch and depth controllers.
+    kq : float
+        Rate-damper gain (rad per rad/s).
+    servo_tau : float
+        Servo lag (s).
+    factors : dict, optional
+        Uncertainty factors of :class:`~auvlib.vehicle.remus.Remus100`.
+    omega : array_like, optional
+        Frequency grid (rad/s); default 1500 points from 1e-3 to 10^2.5 rad/s.
+    vehicle : Remus100, optional
+        Another REMUS (a box sample), see :func:`vehicle_linear_model`.
+
+    Returns
+    -------
+    dict
+        ``input_sensitivity_peak`` (max of ``|1/(1 + L)|`` on the grid),
+        ``peak_frequency`` (rad/s) and ``phase_margin`` (deg, smallest over the
+        crossings of ``|L| = 1``; ``inf`` without a crossing).
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or factors.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import fin_loop_margins, study_design
+    >>> d = study_design(1.0)
+    >>> m = fin_loop_margins(1.0, d.inner.K, d.outer.K, d.kq)
+    >>> m["input_sensitivity_peak"], round(m["phase_margin"])
+    (1.28, 48)
     """
     A, B, C = vehicle_linear_model(speed, servo_tau, factors, vehicle)
     omega = np.logspace(-3, 2.5, 1500) if omega is None else np.asarray(omega, float)
@@ -312,7 +577,20 @@ def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, o
 
 
 def continuous_mimo(A, B, C, D, omega) -> np.ndarray:
-    """C (jωI − A)⁻¹ B + D on a frequency grid, shape (len(ω), p, m)."""
+    """C (jωI − A)⁻¹ B + D on a frequency grid.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Realisation.
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape (len(ω), p, m).
+    """
     import control as ct
 
     from ..control.norms import freqresp_matrix
@@ -321,7 +599,31 @@ def continuous_mimo(A, B, C, D, omega) -> np.ndarray:
 
 
 def cascade_check(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, vehicle=None) -> dict:
-    """Closed-loop stability of the whole cascade on the REMUS linearisation (independent of the syntheses)."""
+    """Closed-loop stability of the whole cascade on the REMUS linearisation (independent of the syntheses).
+
+    Parameters
+    ----------
+    speed, inner_K, outer_K, kq, servo_tau, factors, vehicle
+        As in :func:`cascade_closed_loop`.
+
+    Returns
+    -------
+    dict
+        ``stable`` (bool) and ``spectral_abscissa`` (1/s).
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed or factors.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import cascade_check, study_design
+    >>> d = study_design(1.0)
+    >>> res = cascade_check(1.0, d.inner.K, d.outer.K, d.kq)
+    >>> res["stable"], bool(res["spectral_abscissa"] < 0)
+    (True, True)
+    """
     Acl = cascade_closed_loop(speed, inner_K, outer_K, kq, servo_tau, factors, vehicle)[0]
     ev = np.linalg.eigvals(Acl)
     return {"stable": bool(np.max(ev.real) < 0), "spectral_abscissa": float(np.max(ev.real))}
@@ -330,9 +632,37 @@ def cascade_check(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, vehi
 def depth_error_loop_check(K, speed: float, servo_tau: float = 0.1) -> dict:
     """A depth-error controller u = K (r − z) closed around the REMUS linearisation (with the servo lag).
 
-    Returns the spectral abscissa (1/s), whether the small-signal loop is stable, and the
-    fin command per metre of a reference step at t = 0⁺ (rad/m): the paper's controller asks
-    for hundreds of radians, so on the real fin it runs saturated from the first millimetre.
+    Parameters
+    ----------
+    K : control.StateSpace or control.TransferFunction
+        Controller, e.g. :func:`~auvlib.vehicle.autopilot.paper_controller`.
+    speed : float
+        Forward speed (m/s).
+    servo_tau : float
+        Servo lag (s).
+
+    Returns
+    -------
+    dict
+        ``spectral_abscissa`` (1/s), ``stable`` (whether the small-signal loop is
+        stable), and ``peak_fin_per_m_rad``, the largest fin command per metre of a
+        reference step over the first 2 s (rad/m): the paper's controller asks for
+        hundreds of radians, so on the real fin it runs saturated from the first
+        millimetre.
+
+    Raises
+    ------
+    ParameterError
+        For a bad speed.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import depth_error_loop_check, paper_controller
+    >>> res = depth_error_loop_check(paper_controller(), 1.0)
+    >>> res["stable"], bool(res["peak_fin_per_m_rad"] > 100.0)
+    (True, True)
+    >>> depth_error_loop_check(paper_controller(), 2.5)["stable"]  # fin lift and Munk moment ∝ U²
+    False
     """
     import control as ct
 

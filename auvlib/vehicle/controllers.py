@@ -1,4 +1,24 @@
-"""controllers."""
+"""Run-time controllers of the autopilots: discretisation, anti-windup, reference filter, loops.
+
+Everything an autopilot of :func:`auvlib.vehicle.autopilot.make_autopilot` runs, sample by
+sample, in plain numpy: :func:`discretise` (Tustin or ZOH) and :class:`DiscreteController`
+(with conditional-integration or observer anti-windup), the study's depth reference filter
+:class:`ReferenceTrajectory`, and the three autopilots behind the common interface
+:class:`Autopilot`: :class:`DepthErrorAutopilot` (the paper's loop, u = K (r − z)),
+:class:`CascadeAutopilot` (the study's H∞ cascade) and :class:`PIDAutopilot` (the classical
+cascade, gains :class:`PIDGains`).
+
+Examples
+--------
+>>> from auvlib.vehicle import Autopilot, make_autopilot
+>>> ap = make_autopilot("study", speed=1.0, dt=0.005)
+>>> isinstance(ap, Autopilot), type(ap).__name__
+(True, 'CascadeAutopilot')
+>>> ap.reset(depth=20.0, pitch=0.0)
+>>> delta = ap.step(30.0, 20.0, 0.0, 0.0)  # 10 m above the new depth: dive
+>>> bool(0.0 < delta <= ap.fin_limit)
+True
+"""
 
 from __future__ import annotations
 
@@ -17,8 +37,42 @@ _FIN_15 = math.radians(15.0)
 def discretise(A, B, C, D, dt: float, method: str = "tustin"):
     """Discrete matrices (Ad, Bd, Cd, Dd) of a continuous controller at sample time ``dt``.
 
-    ``method`` is ``"tustin"`` (bilinear, s = 2/dt (z−1)/(z+1)) or ``"zoh"`` (exact for a
-    piecewise-constant input).
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Continuous-time realisation.
+    dt : float
+        Sample time (s).
+    method : str
+        ``"tustin"`` (bilinear, s = 2/dt (z−1)/(z+1)) or ``"zoh"`` (exact for a
+        piecewise-constant input).
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(Ad, Bd, Cd, Dd)`` with x[k+1] = Ad x[k] + Bd y[k], u[k] = Cd x[k] + Dd y[k]; a
+        static controller is returned as it is.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``method``.
+
+    Examples
+    --------
+    The lag 1/(s + 1) at dt = 0.1 s: ZOH maps its pole to e^(−0.1).
+
+    >>> import math
+    >>> from auvlib.vehicle import discretise
+    >>> Ad, Bd, Cd, Dd = discretise([[-1.0]], [[1.0]], [[1.0]], [[0.0]], 0.1, "zoh")
+    >>> bool(abs(Ad[0, 0] - math.exp(-0.1)) < 1e-15)
+    True
+    >>> float(discretise([[-1.0]], [[1.0]], [[1.0]], [[0.0]], 0.1, "tustin")[0][0, 0])
+    0.905
+    >>> discretise([[-1.0]], [[1.0]], [[1.0]], [[0.0]], 0.1, "euler")
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: method: expected 'tustin' or 'zoh', got 'euler'
     """
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
     n, m = A.shape[0], B.shape[1]
@@ -41,7 +95,22 @@ def discretise(A, B, C, D, dt: float, method: str = "tustin"):
 
 
 def discrete_frequency_response(Ad, Bd, Cd, Dd, dt: float, omega) -> np.ndarray:
-    """Response Kd(e^{jωdt}) of a discretised SISO (first input) controller at the frequencies ω (rad/s)."""
+    """Response Kd(e^{jωdt}) of a discretised SISO (first input) controller at the frequencies ω (rad/s).
+
+    Parameters
+    ----------
+    Ad, Bd, Cd, Dd : numpy.ndarray
+        Discrete realisation, e.g. from :func:`discretise`.
+    dt : float
+        Sample time (s).
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, one value per frequency.
+    """
     omega = np.atleast_1d(np.asarray(omega, float))
     n = Ad.shape[0]
     out = np.empty(omega.size, complex)
@@ -52,7 +121,20 @@ def discrete_frequency_response(Ad, Bd, Cd, Dd, dt: float, omega) -> np.ndarray:
 
 
 def continuous_frequency_response(A, B, C, D, omega) -> np.ndarray:
-    """Response K(jω) of a continuous SISO (first input) controller."""
+    """Response K(jω) of a continuous SISO (first input) controller.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Continuous realisation.
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, one value per frequency.
+    """
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
     omega = np.atleast_1d(np.asarray(omega, float))
     n = A.shape[0]
@@ -68,7 +150,27 @@ def required_sample_time(A, pole_factor: float = 0.2) -> float:
     ``|p| dt = 0.2`` Tustin's frequency warping of that pole is 0.3 % and ZOH's pole is
     e^{−0.2}, both close to the continuous behaviour; above ``|p| dt = 2`` a Tustin pole
     lands on the negative real axis (a sign-alternating mode the continuous controller does
-    not have).  Returns ``inf`` for a static controller.
+    not have).
+
+    Parameters
+    ----------
+    A : array_like
+        State matrix of the continuous controller (n, n).
+    pole_factor : float
+        Largest ``|p| dt`` accepted.
+
+    Returns
+    -------
+    float
+        The sample time (s); ``inf`` for a static controller or one whose poles are all at 0.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import paper_controller, required_sample_time
+    >>> required_sample_time([[-10.0]])
+    0.02
+    >>> bool(required_sample_time(paper_controller().A) < 0.005)  # its pole near −900 rad/s
+    True
     """
     A = np.atleast_2d(np.asarray(A, float))
     if A.size == 0:
@@ -79,6 +181,9 @@ def required_sample_time(A, pole_factor: float = 0.2) -> float:
 
 class DiscreteController:
     """A discretised LTI controller u = K y (one output), with optional anti-windup.
+
+    Each sample: :meth:`output` gives u for the measurement y, the caller limits it, and
+    :meth:`update` advances the state told the output that was actually applied.
 
     Parameters
     ----------
@@ -91,7 +196,7 @@ class DiscreteController:
     anti_windup : None, "conditional" or "observer"
         ``None``: the controller as it is.  ``"conditional"`` (the study's scheme): the
         realisation is split, by a block-diagonalising similarity transform, into its slow
-        modes (|p| < ``aw_speed``: the integrators and near-integrators of W1) and the rest;
+        modes (``|p| < aw_speed``: the integrators and near-integrators of W1) and the rest;
         while the output is limited, the slow states are held whenever their update would
         push the output further into the limit (conditional integration, generalised to
         state space), and the fast part runs freely (it is stable and forgets in a few
@@ -99,13 +204,46 @@ class DiscreteController:
         eigenvalues of Ad − L Cd at the controller's poles, the slow ones moved to about
         −aw_speed (Åström & Rundqwist's observer form, "the controller sees the saturated
         output"); kept for comparison: when the proportional part alone exceeds the limit
-        it drives the slow states to the opposite sign, which then take 1/|p| to unwind.
+        it drives the slow states to the opposite sign, which then take ``1/|p|`` to unwind.
     aw_speed : float
         Threshold (rad/s) between slow and fast modes, see ``anti_windup``.
     zone_speed : float, optional
         Modes slower than this (rad/s; below ``aw_speed``) are the ones :meth:`update`'s
         ``hold_slow`` holds (the integral action an integrator zone keeps out of a large
         manoeuvre); default: all slow modes.
+
+    Attributes
+    ----------
+    Ad, Bd, Cd, Dd : numpy.ndarray
+        The discrete realisation run (slow modes first with ``"conditional"``).
+    n, n_slow, n_zone : int
+        Order, number of slow modes and of modes held by ``hold_slow``.
+    L : numpy.ndarray or None
+        Observer gain (``"observer"`` only).
+    x : numpy.ndarray
+        Current state.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``anti_windup`` or ``method``.
+
+    Examples
+    --------
+    An integrator with a proportional part, u = (2 + 1/s) y, under conditional
+    integration: its state is held while the output is limited.
+
+    >>> from auvlib.vehicle import DiscreteController
+    >>> ctrl = DiscreteController([[0.0]], [[1.0]], [[1.0]], [[2.0]], 0.1, "tustin", anti_windup="conditional")
+    >>> ctrl.n_slow
+    1
+    >>> u = ctrl.output(1.0)
+    >>> ctrl.update(1.0)  # limited to 1: the integrator would push further, so it holds
+    >>> ctrl.x.tolist()
+    [0.0]
+    >>> ctrl.update(ctrl.output(1.0))  # not limited: it integrates
+    >>> ctrl.x.tolist()
+    [0.1]
     """
 
     def __init__(self, A, B, C, D, dt: float, method: str = "tustin", anti_windup=None, aw_speed=0.3, zone_speed=None):
@@ -154,7 +292,13 @@ class DiscreteController:
         self.reset()
 
     def reset(self, x0=None):
-        """Zero state (the trim: zero error gives zero output), or ``x0``."""
+        """Set the state to zero (the trim: zero error gives zero output), or to ``x0``.
+
+        Parameters
+        ----------
+        x0 : array_like, optional
+            State in the run-time realisation (:attr:`x`).
+        """
         n = self.n
         self._xy = np.zeros(n + self.Bd.shape[1])  # [x; y], so that each step is one product
         if x0 is not None:
@@ -165,11 +309,22 @@ class DiscreteController:
 
     @property
     def x(self) -> np.ndarray:
-        """Controller state (in the realisation used at run time)."""
+        """Controller state (numpy.ndarray, a copy, in the realisation used at run time)."""
         return self._xy[: self.n].copy()
 
     def output(self, y) -> float:
-        """Controller output for measurement ``y`` (scalar or vector), before any limit."""
+        """Controller output for a measurement, before any limit.
+
+        Parameters
+        ----------
+        y : float or array_like
+            Measurement(s), one per column of B.
+
+        Returns
+        -------
+        float
+            u = Cd x + Dd y.
+        """
         n = self.n
         if isinstance(y, float):
             self._xy[n] = y
@@ -181,8 +336,14 @@ class DiscreteController:
     def update(self, u_applied: float, hold_slow: bool = False) -> None:
         """Advance the state one sample, told the output that was actually applied.
 
-        ``hold_slow`` (conditional scheme): hold the slow modes this sample regardless (an
-        integrator zone: the caller knows the error is outside the loop's linear range).
+        Parameters
+        ----------
+        u_applied : float
+            The output after the caller's limits (equal to the last :meth:`output` when
+            nothing limited it).
+        hold_slow : bool
+            Conditional scheme: hold the slow modes this sample regardless (an integrator
+            zone: the caller knows the error is outside the loop's linear range).
         """
         n = self.n
         if not n:
@@ -204,10 +365,21 @@ class DiscreteController:
 
 
 def split_slow_modes(A, B, C, speed: float):
-    """Similarity transform of (A, B, C) to block-diagonal form: modes with |p| < ``speed`` first.
+    """Similarity transform of (A, B, C) to block-diagonal form: modes with ``|p| < speed`` first.
 
-    Returns ``(A', B', C', k)`` with ``A' = diag(A_slow (k×k), A_fast)``: ordered real Schur form,
-    then the Sylvester equation that removes the coupling block.
+    Ordered real Schur form, then the Sylvester equation that removes the coupling block.
+
+    Parameters
+    ----------
+    A, B, C : numpy.ndarray
+        Realisation.
+    speed : float
+        Threshold (rad/s) on the modulus of a pole.
+
+    Returns
+    -------
+    tuple
+        ``(A', B', C', k)`` with ``A' = diag(A_slow (k×k), A_fast)``.
     """
     T, Z, k = la.schur(A, output="real", sort=lambda re, im: np.hypot(re, im) < speed)
     if k == 0:
@@ -233,6 +405,22 @@ def observer_gain(Ad, Cd, A_cont, dt: float, aw_speed: float = 0.5) -> np.ndarra
     ``aw_speed`` rad/s (integrators and the near-integrators of W1) replaced by distinct real
     poles near −aw_speed, mapped to z = e^{p dt}.  Falls back to a discrete Kalman-type gain
     if the pole placement fails (a controller realisation that is not observable).
+
+    Parameters
+    ----------
+    Ad, Cd : numpy.ndarray
+        Discrete state and output matrices.
+    A_cont : numpy.ndarray
+        Continuous state matrix (its poles are the targets).
+    dt : float
+        Sample time (s).
+    aw_speed : float
+        Threshold (rad/s) of the slow poles that are moved.
+
+    Returns
+    -------
+    numpy.ndarray
+        L, shape (n,).
     """
     from scipy.signal import place_poles
 
@@ -270,7 +458,25 @@ class ReferenceTrajectory:
     ``offset`` of the target this is the plain first-order prefilter, whose lag cancels
     the overshoot the integral action of a type-2 depth loop (plant and controller each with
     an integrator) otherwise gives on a small step (∫e dt = 0 for the unfiltered loop).
-    Returns (r_f, ṙ_f).
+    Calling it with the reference r returns (r_f, ṙ_f).
+
+    Parameters
+    ----------
+    tau : float
+        Time constant (s) of the first-order filter; 0 or less: no filter (r_f = r).
+    offset : float
+        Largest distance (m) between r_f and r.
+    dt : float
+        Sample time (s).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import ReferenceTrajectory
+    >>> traj = ReferenceTrajectory(6.0, 2.0, 0.005)
+    >>> traj.reset(20.0)
+    >>> rf, rate = traj(30.0)  # a 10 m step: at once to 2 m from the target, then the lag
+    >>> rf
+    28.0
     """
 
     def __init__(self, tau: float, offset: float, dt: float):
@@ -279,9 +485,22 @@ class ReferenceTrajectory:
         self.r = 0.0
 
     def reset(self, r0: float):
+        """Start the filter at ``r0`` (m), e.g. the depth at the start of a run."""
         self.r = float(r0)
 
     def __call__(self, r: float) -> tuple[float, float]:
+        """One sample of the filter.
+
+        Parameters
+        ----------
+        r : float
+            Reference (m).
+
+        Returns
+        -------
+        (float, float)
+            Filtered reference r_f (m) and its rate over the sample (m/s).
+        """
         if self.tau <= 0:
             self.r = float(r)
             return self.r, 0.0
@@ -292,20 +511,68 @@ class ReferenceTrajectory:
 
 
 class Autopilot:
-    """Interface of every autopilot (see the module docstring)."""
+    """Interface of every autopilot (see :mod:`auvlib.vehicle.autopilot`).
+
+    :func:`~auvlib.vehicle.depth_run.simulate_depth_change` calls :meth:`reset` once and
+    :meth:`step` every ``dt``.  Signs: depth positive down, pitch positive nose up, a
+    positive fin pitches the nose down.
+
+    Attributes
+    ----------
+    kind : str
+        Name of the autopilot for tables (``"paper"``, ``"study"``, ``"pid"`` …).
+    dt : float
+        Call interval = sample time (s).
+    fin_limit : float
+        The autopilot's own clip of the fin command (rad).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import Autopilot, make_autopilot
+    >>> ap = make_autopilot("paper")
+    >>> isinstance(ap, Autopilot), ap.describe()["kind"]
+    (True, 'paper')
+    """
 
     kind = "autopilot"
     dt: float
     fin_limit: float
 
     def reset(self, depth: float = 20.0, pitch: float = 0.0) -> None:  # pragma: no cover - interface
+        """Start a run trimmed at ``depth`` (m) and ``pitch`` (rad): controller states to the trim.
+
+        Parameters
+        ----------
+        depth, pitch : float
+            The first measurements of the run.
+        """
         raise NotImplementedError
 
     def step(self, depth_ref: float, depth: float, pitch: float, pitch_rate: float) -> float:  # pragma: no cover
+        """One sample: the stern-plane command for the measurements.
+
+        Parameters
+        ----------
+        depth_ref : float
+            Depth reference (m).
+        depth, pitch, pitch_rate : float
+            Measured depth (m), pitch (rad) and pitch rate (rad/s).
+
+        Returns
+        -------
+        float
+            Fin command (rad), within the autopilot's own limits.
+        """
         raise NotImplementedError
 
     def describe(self) -> dict:
-        """Facts about the autopilot for tables (kind, sample time, method...)."""
+        """Facts about the autopilot for tables (kind, sample time, method...).
+
+        Returns
+        -------
+        dict
+            At least ``kind``, ``dt_s`` (s) and ``fin_limit_deg`` (deg).
+        """
         return {"kind": self.kind, "dt_s": self.dt, "fin_limit_deg": math.degrees(self.fin_limit)}
 
 
@@ -322,6 +589,24 @@ class DepthErrorAutopilot(Autopilot):
         Clip of the command (rad).
     anti_windup : None, "conditional" or "observer"
         See :class:`DiscreteController`; ``None`` (the paper's controller "as it is").
+    kind : str, optional
+        Name for tables (default ``"depth-error"``).
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``method`` or ``anti_windup``.
+
+    Examples
+    --------
+    The paper's controller asks for hundreds of radians per metre: one metre of error
+    saturates the fin at once.
+
+    >>> from auvlib.vehicle import DepthErrorAutopilot, paper_controller
+    >>> ap = DepthErrorAutopilot(paper_controller(), dt=0.005, method="tustin")
+    >>> ap.reset()
+    >>> ap.step(21.0, 20.0, 0.0, 0.0) == ap.fin_limit
+    True
     """
 
     kind = "depth-error"
@@ -334,15 +619,18 @@ class DepthErrorAutopilot(Autopilot):
             self.kind = kind
 
     def reset(self, depth=20.0, pitch=0.0):
+        """Zero the controller state (see :meth:`Autopilot.reset`)."""
         self.ctrl.reset()
 
     def step(self, depth_ref, depth, pitch, pitch_rate):
+        """Fin command K (r − z), clipped at the fin limit (rad); see :meth:`Autopilot.step`."""
         u = self.ctrl.output(depth_ref - depth)
         us = _clip(u, self.fin_limit)
         self.ctrl.update(us)
         return us
 
     def describe(self):
+        """:meth:`Autopilot.describe` with ``method``, ``controller_order`` and ``anti_windup``."""
         d = super().describe()
         d.update(method=self.method, controller_order=self.ctrl.n, anti_windup=self.ctrl.anti_windup or "none")
         return d
@@ -356,7 +644,52 @@ class CascadeAutopilot(Autopilot):
     command after the autopilot's own fin clip and rate limit minus the rate damper's share
     (so its states match what the servo can do).  The reference goes through ``trajectory``
     (:class:`ReferenceTrajectory`); the depth loop's slow modes are held while the filtered
-    error exceeds ``integral_zone`` (m).
+    error exceeds ``integral_zone`` (m).  Built from a
+    :class:`~auvlib.vehicle.hinf_autopilot.StudyDesign` by
+    :func:`~auvlib.vehicle.autopilot.make_autopilot` (``"study"``, ``"robust"``).
+
+    Parameters
+    ----------
+    outer, inner : DiscreteController
+        Depth controller (r_f − z → θ_ref) and pitch controller (θ_ref − θ → u).
+    pitch_limit, fin_limit : float
+        Clips of θ_ref and of the fin command (rad).
+    fin_rate : float, optional
+        Rate limit of the fin command (rad/s); ``None`` for none.
+    trajectory : ReferenceTrajectory, optional
+        Depth reference filter; ``None``: the raw reference.
+    descent_gain : float, optional
+        ż/θ_ref at DC (m/s per rad) for the pitch feedforward θ_ff = ṙ_f/descent_gain;
+        ``None``: no feedforward.
+    dt : float
+        Sample time (s).
+    kq : float
+        Rate-damper gain (rad of fin per rad/s of pitch rate).
+    info : dict, optional
+        Facts added to :meth:`describe`.
+    pitch_rate_limit : float, optional
+        Rate limit of θ_ref (rad/s).
+    integral_zone : float, optional
+        Depth error (m) beyond which the depth loop's integral action is held while the
+        vehicle closes on the target.
+    speed : float
+        Forward speed (m/s) of the kinematic closing rate.
+    zone_closing_speed : float
+        Closing rate (m/s) above which the zone holds.
+    zone_rate_window : float, optional
+        Window (s) of the measured closing rate that a long hold must also show.
+    zone_rate_fraction : float
+        Share of ``zone_closing_speed`` that the measured rate must exceed.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import make_autopilot
+    >>> ap = make_autopilot("study")
+    >>> ap.kind, type(ap.inner).__name__
+    ('study', 'DiscreteController')
+    >>> ap.reset(depth=20.0, pitch=0.0)
+    >>> bool(abs(ap.step(30.0, 20.0, 0.0, 0.0)) <= ap.fin_limit)
+    True
     """
 
     kind = "study"
@@ -399,6 +732,7 @@ class CascadeAutopilot(Autopilot):
         self._u = 0.0
 
     def reset(self, depth=20.0, pitch=0.0):
+        """Zero both controllers and start the reference filter at ``depth`` (see :meth:`Autopilot.reset`)."""
         self.outer.reset()
         self.inner.reset()
         if self.trajectory is not None:
@@ -412,6 +746,7 @@ class CascadeAutopilot(Autopilot):
         self._held_for = 0  # samples the zone has held the integral action without a break
 
     def step(self, depth_ref, depth, pitch, pitch_rate):
+        """Fin command of the cascade (rad), clipped and rate limited; see :meth:`Autopilot.step`."""
         if self.zone_rate_samples is not None:
             old = self._depths[self._k_depth]
             self._depths[self._k_depth] = depth
@@ -440,7 +775,7 @@ class CascadeAutopilot(Autopilot):
         return us
 
     def _in_manoeuvre(self, e: float, pitch: float) -> bool:
-        """Integrator zone: hold the depth loop's integral action while |e| exceeds the zone *and* the
+        """Integrator zone: hold the depth loop's integral action while ``|e|`` exceeds the zone *and* the
         vehicle is closing on the target (kinematic depth rate −U sin θ towards it above ``zone_speed``).
 
         A standing error outside the zone (a disturbance the proportional part cannot remove) is
@@ -465,6 +800,7 @@ class CascadeAutopilot(Autopilot):
         return math.copysign(1.0, e) * self._depth_rate > self.zone_rate_speed
 
     def describe(self):
+        """:meth:`Autopilot.describe` with the method, pitch limit, controller orders, filter and ``info``."""
         d = super().describe()
         d.update(
             method=self.inner.method,
@@ -480,9 +816,31 @@ class CascadeAutopilot(Autopilot):
 
 @dataclass
 class PIDGains:
-    """Gains of the cascade PID autopilot at one speed (see :func:`pid_gains`).
+    """Gains of the cascade PID autopilot at one speed (see :func:`~auvlib.vehicle.cascade.pid_gains`).
 
     Inner: δ = kp (θ − θ_ref) + kd q + ki ∫(θ − θ_ref); outer: θ_ref = −sat(kz e + kzi ∫e).
+
+    Parameters
+    ----------
+    speed : float
+        Speed (m/s) the gains are scheduled for.
+    kp, ki, kd : float
+        Pitch-loop gains (rad of fin per rad, per rad s, per rad/s).
+    kz, kzi : float
+        Depth-loop gains (rad of pitch per m, per m s).
+    pitch_limit : float
+        Clip of θ_ref (rad).
+    tracking_time : float
+        Back-calculation time constant T_t of the pitch integrator (s).
+    notes : dict
+        How the gains were found (tuning speed, schedule, first guess, pole miss).
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import pid_gains
+    >>> g = pid_gains(1.0)
+    >>> g.speed, g.kz
+    (1.0, 0.3)
     """
 
     speed: float
@@ -506,6 +864,25 @@ class PIDAutopilot(Autopilot):
     pushes it further: during a long dive the proportional term alone is far beyond the
     pitch limit, and back-calculation would then drive that integrator to the opposite
     sign and leave a slow tail once the limit is left.
+
+    Parameters
+    ----------
+    gains : PIDGains
+        From :func:`~auvlib.vehicle.cascade.pid_gains`.
+    dt : float
+        Sample time (s).
+    fin_limit : float
+        Clip of the fin command (rad).
+    fin_rate : float, optional
+        Rate limit of the fin command (rad/s); ``None`` for none.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import PIDAutopilot, pid_gains
+    >>> ap = PIDAutopilot(pid_gains(1.0))
+    >>> ap.reset(20.0)
+    >>> ap.step(30.0, 20.0, 0.0, 0.0) == ap.fin_limit  # 10 m to go, no rate limit: hard over
+    True
     """
 
     kind = "pid"
@@ -516,12 +893,14 @@ class PIDAutopilot(Autopilot):
         self.reset()
 
     def reset(self, depth=20.0, pitch=0.0):
+        """Zero both integrators (see :meth:`Autopilot.reset`)."""
         self.iz = 0.0  # ∫ e dt (m s)
         self.ith = 0.0  # ∫ (θ − θ_ref) dt (rad s)
         self._ez = self._eth = None
         self._u = 0.0
 
     def step(self, depth_ref, depth, pitch, pitch_rate):
+        """Fin command of the PID cascade (rad), clipped and rate limited; see :meth:`Autopilot.step`."""
         g, dt = self.g, self.dt
         e = depth_ref - depth
         v = g.kz * e + g.kzi * self.iz
@@ -544,6 +923,7 @@ class PIDAutopilot(Autopilot):
         return us
 
     def describe(self):
+        """:meth:`Autopilot.describe` with the gains and the pitch limit."""
         d = super().describe()
         g = self.g
         d.update(method="trapezoidal integrators", kp=g.kp, ki=g.ki, kd=g.kd, kz=g.kz, kzi=g.kzi)
@@ -552,7 +932,41 @@ class PIDAutopilot(Autopilot):
 
 
 def discretisation_error(A, B, C, D, dt: float, method: str, omega) -> np.ndarray:
-    """|Kd(e^{jω dt}) − K(jω)| / |K(jω)| on the frequencies ω (rad/s)."""
+    """Relative error ``|Kd(e^{jω dt}) − K(jω)| / |K(jω)|`` of a discretised controller.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Continuous realisation.
+    dt : float
+        Sample time (s).
+    method : str
+        ``"tustin"`` or ``"zoh"`` (see :func:`discretise`).
+    omega : array_like
+        Frequencies (rad/s).
+
+    Returns
+    -------
+    numpy.ndarray
+        One relative error per frequency.
+
+    Raises
+    ------
+    ParameterError
+        For an unknown ``method``.
+
+    Examples
+    --------
+    The paper's controller at 200 Hz: Tustin keeps its low-frequency response, ZOH does not.
+
+    >>> from auvlib.vehicle import discretisation_error, paper_controller
+    >>> K = paper_controller()
+    >>> w = [0.01, 0.1, 1.0]
+    >>> bool(discretisation_error(K.A, K.B, K.C, K.D, 0.005, "tustin", w).max() < 1e-4)
+    True
+    >>> bool(discretisation_error(K.A, K.B, K.C, K.D, 0.005, "zoh", w).min() > 0.5)
+    True
+    """
     Kc = continuous_frequency_response(A, B, C, D, omega)
     Kd = discrete_frequency_response(*discretise(A, B, C, D, dt, method), dt, omega)
     return np.abs(Kd - Kc) / np.abs(Kc)

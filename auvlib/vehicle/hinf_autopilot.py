@@ -1,4 +1,20 @@
-"""hinf_autopilot."""
+"""The study's H∞ depth autopilot for the REMUS 100: two mixed-sensitivity loops in cascade.
+
+:func:`study_design` synthesises, at one speed, a pitch loop and a depth loop with
+:func:`auvlib.control.synthesis.hinf_design` (the mixed-sensitivity problem of the paper's
+Section 5 with the weights of ``data/autopilot.json``, scaled with the speed) on the
+linearisations of :mod:`auvlib.vehicle.cascade`, and checks each synthesis
+(:func:`verify_loop`) and the whole cascade; the result is a :class:`StudyDesign`, from
+which :func:`auvlib.vehicle.autopilot.make_autopilot` builds the run-time
+:class:`~auvlib.vehicle.controllers.CascadeAutopilot`.
+
+Examples
+--------
+>>> from auvlib.vehicle import study_design
+>>> d = study_design(1.0)
+>>> d.verified, d.cascade["stable"]
+(True, True)
+"""
 
 from __future__ import annotations
 
@@ -69,22 +85,48 @@ class StudyDesign:
     inner_verification, outer_verification : auvlib.control.verify.Verification
         :func:`verify_loop` (:func:`auvlib.control.verify.verify_design`) on each loop's exact design plant.
     cascade : dict
-        :func:`cascade_check` of the whole loop on the full REMUS linearisation.
+        :func:`~auvlib.vehicle.cascade.cascade_check` of the whole loop on the full REMUS
+        linearisation.
     pitch_limit : float
         Clip of θ_ref (rad): ``study.pitch_limit_deg``, lowered to
         ``study.pitch_peak_deg / (1 + inner_overshoot)`` where the pitch loop overshoots more.
     inner_overshoot : float
         Overshoot of the closed pitch loop's linear step response θ_ref → θ (fraction), see
-        :func:`inner_step_overshoot`.
+        :func:`~auvlib.vehicle.cascade.inner_step_overshoot`.
     descent_gain : float
         ż/θ_ref of the closed inner loop at DC (m/s per rad, negative: nose down dives), from
         the unreduced linearisation; the pitch feedforward is θ_ff = v_f / descent_gain.
     trajectory_tau, trajectory_offset : float
-        :class:`ReferenceTrajectory` time constant (s) and offset (m) at this speed.
+        :class:`~auvlib.vehicle.controllers.ReferenceTrajectory` time constant (s) and
+        offset (m) at this speed.
     servo_tau : float
+        Servo lag (s) of the design plants.
+    box_abscissae, box_input_peaks : numpy.ndarray
+        Box design only (else empty): spectral abscissa (1/s) of the linear cascade and
+        peak of its input sensitivity at each controllable corner of the coefficient box.
+    rate_gain_tried : tuple of dict
+        Box design only: the candidates (rate gain, pitch-reference rate) and their scores.
+    box_margin : float
+        Stability margin (1/s) the box design asks of every corner.
+    box_designed : bool
+        Whether this is the box design (``study_design(..., box=True)``).
     pitch_ref_rate : float or None
         Rate limit of θ_ref (rad/s), None for none: ``study.pitch_ref_rate_deg_s``, or the box
         design's choice.
+    box_robust, linear_checks_passed, within_specified_speed_range, verified : bool
+        See the properties below.
+
+    Examples
+    --------
+    >>> import math
+    >>> from auvlib.vehicle import study_design
+    >>> d = study_design(1.0)
+    >>> d.linear_checks_passed, d.within_specified_speed_range, d.box_designed
+    (True, True, False)
+    >>> d.kq  # the rate damper's kq0/U
+    3.0
+    >>> bool(math.degrees(d.pitch_limit) < 30.0)
+    True
     """
 
     speed: float
@@ -122,7 +164,10 @@ class StudyDesign:
 
     @property
     def within_specified_speed_range(self) -> bool:
-        """Whether the design speed lies in :func:`specified_speed_range` (where the nonlinear runs meet the spec)."""
+        """Whether the design speed lies in :func:`~auvlib.vehicle.specification.specified_speed_range`.
+
+        There the nonlinear runs meet the specification.
+        """
         lo, hi = specified_speed_range()
         return bool(lo <= self.speed <= hi)
 
@@ -130,9 +175,9 @@ class StudyDesign:
     def verified(self) -> bool:
         """The linear checks passed *and* the speed is one at which the nonlinear runs meet the specification.
 
-        Outside :func:`specified_speed_range` the linear checks can all pass while the
-        nonlinear runs overshoot and pitch beyond the limits (4 m/s), so such a design is not
-        called verified.
+        Outside :func:`~auvlib.vehicle.specification.specified_speed_range` the linear checks
+        can all pass while the nonlinear runs overshoot and pitch beyond the limits (4 m/s),
+        so such a design is not called verified.
         """
         return self.linear_checks_passed and self.within_specified_speed_range
 
@@ -150,6 +195,23 @@ def verify_loop(design):
     stability verdict is always that of :func:`auvlib.control.loops.loop_functions`. (The generalised
     plant now keeps one copy of the integrator, :func:`auvlib.control.plant.mixed_sensitivity_plant`,
     so this fallback is kept only for plants given in another realisation.)
+
+    Parameters
+    ----------
+    design : auvlib.control.synthesis.Design
+        An H∞ design (with its exact generalised plant ``P_exact``).
+
+    Returns
+    -------
+    auvlib.control.verify.Verification
+        Stability of the closed loop and its norm against the design's γ.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import study_design, verify_loop
+    >>> v = verify_loop(study_design(1.0).inner)
+    >>> v.ok, v.closed_loop_stable
+    (True, True)
     """
     import control as ct
 
@@ -248,17 +310,49 @@ def study_design(speed: float = 1.0, servo_tau: float = 0.1, box: bool = False) 
     1. rate damper δ_cmd = u + kq q (pitch rate is measured; the Munk moment makes the nominal
        hull statically unstable): kq = ``study.rate_gain_kq0``/U, tuned on Prestero's vehicle;
        with ``box=True`` (the ``"robust"`` autopilot) kq = c/U with c chosen over the
-       coefficient box (:mod:`auvlib.vehicle.remus_box`, :func:`_box_design`): a multi-model choice,
-       the box's controllable corners as design models;
+       coefficient box (:mod:`auvlib.vehicle.remus_box`, the box design of
+       :mod:`auvlib.vehicle.box_design`): a multi-model choice, the box's controllable
+       corners as design models;
     2. inner H∞ pitch loop u = Ki(s)(θ_ref − θ) on servo lag × damped vehicle, weights
        ``study.inner`` scaled with U (bandwidth ∝ U like the instability); its integral
        action rejects a pitch-moment disturbance at the pitch level;
     3. outer H∞ depth loop θ_ref = sat(Ko(s)(r_f − z)) on the closed inner loop × depth
        kinematics (balanced truncation to ``outer_plant_order`` states), weights
-       ``study.outer``; θ_ref is clipped at the pitch limit, so |θ| stays within 30°;
+       ``study.outer``; θ_ref is clipped at the pitch limit, so ``|θ|`` stays within 30°;
        its integral action removes the depth offset of the disturbance's heave force.
 
-    The whole loop is then checked on the full linearisation (:func:`cascade_check`).
+    The whole loop is then checked on the full linearisation
+    (:func:`~auvlib.vehicle.cascade.cascade_check`).
+
+    Parameters
+    ----------
+    speed : float
+        Design speed (m/s), rounded to 1e-6 for the cache.
+    servo_tau : float
+        Servo lag (s) in the design plants.
+    box : bool
+        The box design (the ``"robust"`` autopilot): minutes of nonlinear runs on its
+        design set the first time.
+
+    Returns
+    -------
+    StudyDesign
+
+    Raises
+    ------
+    ParameterError
+        For a speed outside the autopilots' range, before any synthesis.
+
+    Examples
+    --------
+    >>> from auvlib.vehicle import study_design
+    >>> d = study_design(1.0)
+    >>> d.verified, study_design(1.0) is d  # cached
+    (True, True)
+    >>> study_design(0.1)
+    Traceback (most recent call last):
+        ...
+    auvlib.base.errors.ParameterError: speed: must be in [0.5, 4], got 0.1
     """
     from ..base.validate import check_autopilot_speed
 
