@@ -160,7 +160,7 @@ def _row_kinds(nrow: int) -> np.ndarray:
 def _controller_arrays(ctrl, where: str):
     if not _unmodified(ctrl, DiscreteController, "output", "update", "reset"):
         raise ParameterError(
-            f"autopilot: {where} must be an auvlib.vehicle.autopilot.DiscreteController, got {_show(ctrl)}"
+            f"autopilot: {where} must be an auvlib.vehicle.DiscreteController, got {_show(ctrl)}"
         )
     M = np.ascontiguousarray(np.hstack([ctrl.Ad, ctrl.Bd]), dtype=float)
     G = np.ascontiguousarray(np.hstack([ctrl.Cd, ctrl.Dd])[0], dtype=float)
@@ -199,7 +199,7 @@ def _design(autopilot, dt):
             mode, toff, ta, tdt = (1.0 if tr.tau <= 0 else 2.0), tr.offset, tr.a, tr.dt
         else:
             raise ParameterError(
-                f"autopilot: trajectory must be an auvlib.vehicle.autopilot.ReferenceTrajectory, got {_show(tr)}"
+                f"autopilot: trajectory must be an auvlib.vehicle.ReferenceTrajectory, got {_show(tr)}"
             )
         p = np.zeros(19)
         p[_S_PITCH_LIMIT], p[_S_FIN_LIMIT] = ap.pitch_limit, ap.fin_limit
