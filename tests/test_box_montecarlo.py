@@ -15,7 +15,7 @@ import numpy as np
 import pytest
 
 from auvlib.base.errors import ParameterError
-from auvlib.study import box_study
+from auvlib.study import box_study, box_verdicts
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import depth_run, fleet, remus, remus_linear, specification
 from auvlib.vehicle.coefficient_box import remus_box
@@ -127,14 +127,14 @@ def test_specification_verdict_rules():
         return pd.DataFrame(full)
 
     ok = [{"overshoot": "✔"}] * 995
-    assert box_study.specification_verdicts(table(ok + [{"overshoot": "✘"}] * 5, []))["overshoot"][0] == "✔"
-    assert box_study.specification_verdicts(table(ok + [{"overshoot": "✘"}] * 15, []))["overshoot"][0] == "✘"
-    und = box_study.specification_verdicts(table(ok[:985] + [{"overshoot": "undecided"}] * 15, []))
+    assert box_verdicts.specification_verdicts(table(ok + [{"overshoot": "✘"}] * 5, []))["overshoot"][0] == "✔"
+    assert box_verdicts.specification_verdicts(table(ok + [{"overshoot": "✘"}] * 15, []))["overshoot"][0] == "✘"
+    und = box_verdicts.specification_verdicts(table(ok[:985] + [{"overshoot": "undecided"}] * 15, []))
     assert und["overshoot"][0] == "undecided"
-    bad_corner = box_study.specification_verdicts(table(ok, [{"overshoot": "✘"}]))
+    bad_corner = box_verdicts.specification_verdicts(table(ok, [{"overshoot": "✘"}]))
     assert bad_corner["overshoot"][0] == "✘"
     # a corner inside the band is not shown to meet the limit: the same verdict as a failing one
-    edge_corner = box_study.specification_verdicts(table(ok, [{"overshoot": "undecided"}]))
+    edge_corner = box_verdicts.specification_verdicts(table(ok, [{"overshoot": "undecided"}]))
     assert edge_corner["overshoot"][0] == "✘"
 
 

@@ -6,7 +6,7 @@ import pytest
 
 from auvlib.base import model, params
 from auvlib.book import chapter_tables as ct_tables
-from auvlib.book import robustness_tables
+from auvlib.book import robustness_tables, theory_tables
 from auvlib.book.tables import styled
 from auvlib.control import theory
 from auvlib.control.norms import hinf_norm
@@ -101,7 +101,7 @@ def G0():
 
 
 def test_hinf_norm_table(G0):
-    df = ct_tables.hinf_norm_table({"G0": G0})
+    df = theory_tables.hinf_norm_table({"G0": G0})
     assert list(df.columns) == [
         "System",
         r"$\|G\|_\infty$ (Hamiltonian)",
@@ -114,7 +114,7 @@ def test_hinf_norm_table(G0):
 
 def test_crossings_table(G0):
     n0, _ = hinf_norm(G0)
-    df = ct_tables.crossings_table(G0, {"below": 0.9 * n0, "above": 1.05 * n0})
+    df = theory_tables.crossings_table(G0, {"below": 0.9 * n0, "above": 1.05 * n0})
     assert list(df.columns) == ["Level", "γ", "Crossings ω (rad/s)", r"$\sigma_{\max}/\gamma$ there"]
     below, above = df.iloc[0], df.iloc[1]
     assert below["Crossings ω (rad/s)"] == "0.9400, 1.037"
@@ -124,29 +124,29 @@ def test_crossings_table(G0):
 
 def test_hamiltonian_test_table(G0):
     n0, _ = hinf_norm(G0)
-    df = ct_tables.hamiltonian_test_table(G0, n0, (0.9, 0.999, 1.001, 1.1))
+    df = theory_tables.hamiltonian_test_table(G0, n0, (0.9, 0.999, 1.001, 1.1))
     assert df.iloc[:, 0].tolist() == ["0.9", "0.999", "1.001", "1.1"]
     assert df.iloc[:, 1].tolist() == ["yes", "yes", "no", "no"]
     assert df.iloc[:, 2].tolist() == ["no", "no", "yes", "yes"]
 
 
 def test_worst_case_gain_table():
-    df = ct_tables.worst_case_gain_table([3, 10], {"a": ([0.5985, 0.87331], "robust"), "b": ([0.96, 0.99], "fast")})
+    df = theory_tables.worst_case_gain_table([3, 10], {"a": ([0.5985, 0.87331], "robust"), "b": ([0.96, 0.99], "fast")})
     assert list(df.columns) == ["Horizon (periods)", "a", "b"]
     assert df.to_numpy().tolist() == [[3, "0.5985", "0.96"], [10, "0.8733", "0.99"]]
     with pytest.raises(ValueError):
-        ct_tables.worst_case_gain_table([3], {"a": ([1.0, 2.0], "robust")})
+        theory_tables.worst_case_gain_table([3], {"a": ([1.0, 2.0], "robust")})
 
 
 def test_h2_norm_table(G0):
-    df = ct_tables.h2_norm_table({"G0": G0}, {"G0": theory.second_order_h2(1.0, 0.1)})
+    df = theory_tables.h2_norm_table({"G0": G0}, {"G0": theory.second_order_h2(1.0, 0.1)})
     assert list(df.columns) == ["System", "Closed form", "Lyapunov", "Impulse energy"]
     assert df.iloc[0].tolist() == ["G0", "1.581", "1.581", "1.581"]
-    assert ct_tables.h2_norm_table({"G0": G0})["Closed form"].iloc[0] == "—"
+    assert theory_tables.h2_norm_table({"G0": G0})["Closed form"].iloc[0] == "—"
 
 
 def test_gamma_shift_table():
-    df = ct_tables.gamma_shift_table([(1.0, 0.8813), (1e-2, 0.88110001), (1e-4, 0.8811)])
+    df = theory_tables.gamma_shift_table([(1.0, 0.8813), (1e-2, 0.88110001), (1e-4, 0.8811)])
     assert list(df.columns) == ["Shift ε (rad/s)", r"$\gamma_\mathrm{opt}$", "Relative change from ε = 1e-04"]
     assert df["Shift ε (rad/s)"].tolist() == ["1", "0.01", "0.0001"]
     assert df.iloc[:, 2].tolist() == ["0.00023", "< 1e-04", "< 1e-04"]
@@ -156,18 +156,18 @@ def test_hinf_design_tables(hinf):
     CL = hinf.P_exact.lft(hinf.K, 1, 1)
     _, _, u = theory.worst_case_direction(CL, hinf_norm(CL)[1])
     share = np.abs(u) ** 2
-    df = ct_tables.channel_table(CL, share)
+    df = theory_tables.channel_table(CL, share)
     assert df["Channel"].tolist() == ["$W_1 S$", "$W_2 KS$", "$W_3 T$"]
     assert df.iloc[:, 1].tolist() == ["0.80", "0.019", "0.18"]
     with pytest.raises(ValueError):
-        ct_tables.channel_table(CL, share[:2])
+        theory_tables.channel_table(CL, share[:2])
 
-    g = ct_tables.gamma_level_table(hinf, (0.99, 1.05))
+    g = theory_tables.gamma_level_table(hinf, (0.99, 1.05))
     assert g.iloc[:, 0].tolist() == ["0.99", "1.05"]
     assert g["Loop stable"].tolist() == ["no", "yes"]
     assert g.iloc[0, -1] == "∞"
 
-    e = ct_tables.output_injection_table({"exact": hinf.P_exact, "regularised": hinf.P})
+    e = theory_tables.output_injection_table({"exact": hinf.P_exact, "regularised": hinf.P})
     assert e.iloc[0, 1].startswith("0, ") and e.iloc[1, 1].startswith("−0.0001, ")
 
 

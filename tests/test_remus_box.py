@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from auvlib.base.errors import ParameterError
-from auvlib.book import box_tables
+from auvlib.book import box_tables, box_texts
 from auvlib.study import box_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import box_design, cascade, depth_run, remus, remus_linear, specification
@@ -283,7 +283,7 @@ def test_steady_error_and_comparison_texts_count_what_the_outcomes_say():
     out = box_study.requirement_outcomes(runs)
     g = out[~out["reversed"] & ~out["no trim under M_d"]]
     miss = int((g["steady error under M_d"] != "✔").sum())
-    text = box_tables.steady_error_text(out, "study")
+    text = box_texts.steady_error_text(out, "study")
     assert f"at 1 m/s {miss} of {len(g)}," in text
     rows = [
         {"autopilot": k, "speed U (m/s)": 1.0, "step (m)": st, "samples": 100, "all met": v}
@@ -293,6 +293,6 @@ def test_steady_error_and_comparison_texts_count_what_the_outcomes_say():
         {"autopilot": k, "speed U (m/s)": 2.0, "step (m)": 1.0, "samples": 100, "all met": v}
         for k, v in (("robust", 0.501), ("study", 0.5))  # less than one sample apart: equal
     ]
-    c = box_tables.comparison_text(pd.DataFrame(rows))
+    c = box_texts.comparison_text(pd.DataFrame(rows))
     assert "in 1 of 2 cases that differ (10 m at 1 m/s)" in c
     assert "smaller share in 1 m at 1 m/s." in c

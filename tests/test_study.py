@@ -6,14 +6,8 @@ import pytest
 
 from auvlib.base.errors import AuvlibInputError
 from auvlib.base.params import study_defaults
-from auvlib.study.study import (
-    PAPER,
-    PARAMETER_NAMES,
-    StudyParameters,
-    comparison_table,
-    load_parameters_file,
-    paper_parameters,
-)
+from auvlib.study.comparison import comparison_table
+from auvlib.study.study import PAPER, PARAMETER_NAMES, StudyParameters, load_parameters_file, paper_parameters
 
 
 def test_defaults_come_from_weights_json():

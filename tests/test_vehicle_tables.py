@@ -1,6 +1,6 @@
 """Tables of the chapter Beyond the paper (auvlib.book.vehicle_tables)."""
 
-from auvlib.book import vehicle_tables
+from auvlib.book import requirement_tables, vehicle_tables
 from auvlib.vehicle import specification
 from auvlib.vehicle.remus import remus_data
 
@@ -75,26 +75,29 @@ def test_run_tables_and_requirements_read_the_runs():
     t = vehicle_tables.run_table(df)
     assert list(t["Settling 2 % (s)"]) == ["30", "never"]
     assert list(t["Error at end (cm)"]) == ["< 0.1", "2.0"]
-    v = vehicle_tables.requirement_verdicts(df)
+    v = requirement_tables.requirement_verdicts(df)
     assert set(v["run"]) == {"10 m at 1 m/s"}
-    req = vehicle_tables.requirements_table(v)
+    req = requirement_tables.requirements_table(v)
     assert list(req.columns) == ["Requirement", "Run", "Limit", "study", "pid"]
     met = dict(zip(req["Requirement"], req["study"], strict=True))
     assert met["overshoot"] == "✔" and met["settling 2 %"] == "✔"
     assert met["settling no later than pid"] == "✔"  # the PID never settles
     pid = dict(zip(req["Requirement"], req["pid"], strict=True))
     assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than pid"] == "—"
-    assert "meets its specification" in vehicle_tables.requirements_summary(v)
+    assert "meets its specification" in requirement_tables.requirements_summary(v)
     # within the band of its limit a verdict is undecided, beyond it ✘; the summary names what fails
     band = specification.verdict_band()
     edge = df.assign(**{"overshoot (%)": [5.0 * (1 + band / 2), 0.5]})
-    assert vehicle_tables.requirements_table(vehicle_tables.requirement_verdicts(edge))["study"].iloc[0] == "undecided"
-    bad = vehicle_tables.requirement_verdicts(df.assign(**{"overshoot (%)": [6.0, 0.5]}))
+    assert (
+        requirement_tables.requirements_table(requirement_tables.requirement_verdicts(edge))["study"].iloc[0]
+        == "undecided"
+    )
+    bad = requirement_tables.requirement_verdicts(df.assign(**{"overshoot (%)": [6.0, 0.5]}))
     assert bad["study verdict"].iloc[0] == "✘"
-    assert "does not meet" in vehicle_tables.requirements_summary(
+    assert "does not meet" in requirement_tables.requirements_summary(
         bad
-    ) and "overshoot" in vehicle_tables.requirements_summary(bad)
-    shown = vehicle_tables.requirements_measured(v)
+    ) and "overshoot" in requirement_tables.requirements_summary(bad)
+    shown = requirement_tables.requirements_measured(v)
     assert shown["study measured"].iloc[0] == "1.0 %"
 
 

@@ -30,68 +30,10 @@ import numpy as np
 import pandas as pd
 
 from ..base.digits import bound, shown
+from .mixed_texts import objective_text, optimum_text
 
 #: Relative differences below this are solver tolerance, not information.
 TOLERANCE = 1e-5
-
-
-def optimum_text(x: float) -> str:
-    """A single-objective optimum as the chapter prints it.
-
-    ``"≈ 0"`` where K → 0 is optimal (below 1e-3), ``"< 0.1"`` where only the pole disk and the
-    solver's tolerance set it (the digits would differ between machines), four digits otherwise.
-
-    Parameters
-    ----------
-    x : float
-        A pure-H∞ or pure-H2 optimum.
-
-    Returns
-    -------
-    str
-        "≈ 0", "< 0.1" or the optimum at four digits.
-
-    Examples
-    --------
-    >>> from auvlib.book import optimum_text
-    >>> optimum_text(2e-6), optimum_text(0.04), optimum_text(2.7316)
-    ('≈ 0', '< 0.1', '2.732')
-    """
-    x = float(x)
-    return "≈ 0" if x < 1e-3 else "< 0.1" if x < 0.1 else shown(x)
-
-
-def objective_text(row) -> str:
-    """The objective of one search row as the chapter writes it.
-
-    The bound γ ≤ … is an input of the search (the paper's γ_p or a grid value), not a result,
-    so it is printed as given.
-
-    Parameters
-    ----------
-    row : mapping
-        A row of :func:`auvlib.study.mixed_search.paper_mixed_search` with ``objective``
-        (``"weighted"`` or ``"min_h2"``), ``alpha`` and ``beta`` (weighted) or ``gamma_limit``
-        and ``kind`` (``"min_h2@paper"`` marks the paper's γ_p).
-
-    Returns
-    -------
-    str
-        "min α·γ² + β·ν²" or "min ν, γ ≤ …".
-
-    Examples
-    --------
-    >>> from auvlib.book import objective_text
-    >>> objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1})
-    'min 1·γ² + 0.1·ν²'
-    >>> objective_text({"objective": "min_h2", "gamma_limit": 1.5, "kind": "min_h2@paper"})
-    'min ν, γ ≤ 1.5 (γ_p)'
-    """
-    if row["objective"] == "weighted":
-        return f"min {row['alpha']:g}·γ² + {row['beta']:g}·ν²"
-    paper = " (γ_p)" if row.get("kind") == "min_h2@paper" else ""
-    # the bound is an input of the search (the paper's γ_p or a grid value), not a result
-    return f"min ν, γ ≤ {row['gamma_limit']:g}{paper}"
 
 
 def plain_lmi_table(val: dict) -> pd.DataFrame:
@@ -362,53 +304,6 @@ def closest_designs_table(search: pd.DataFrame, n: int = 8) -> pd.DataFrame:
     )
 
 
-def search_counts(search: pd.DataFrame, unreachable, nu_p: float) -> dict:
-    """How the channel pairs tried at γ ≤ γ_p split.
-
-    Parameters
-    ----------
-    search : pandas.DataFrame
-        :func:`auvlib.study.mixed_search.paper_mixed_search` (``kind``, ``h2_channels``,
-        ``h2_bound``).
-    unreachable : collection of str
-        The H2 channels whose pure-H2 optimum is above ν_p.
-    nu_p : float
-        The paper's two norm ν_p.
-
-    Returns
-    -------
-    dict
-        ``designs``, ``mixed``, ``pairs`` (pairs tried at γ_p), ``unreachable`` (ν_p below the
-        H2 channel's optimum), ``dominated`` (LMI front at γ_p below ν_p: the paper's pair is
-        achievable, not optimal) and ``inconclusive`` (neither).
-
-    Examples
-    --------
-    >>> import pandas as pd
-    >>> from auvlib.book import search_counts
-    >>> search = pd.DataFrame(
-    ...     {
-    ...         "kind": ["pure_h2", "min_h2@paper", "min_h2@paper", "min_h2@paper"],
-    ...         "h2_channels": ["z1+z2", "z1+z2", "z1", "z3"],
-    ...         "h2_bound": [2.73, 3.09, 0.6, 1.9],
-    ...     }
-    ... )
-    >>> search_counts(search, ["z1+z2"], nu_p=1.54)
-    {'designs': 4, 'mixed': 3, 'pairs': 3, 'unreachable': 1, 'dominated': 1, 'inconclusive': 1}
-    """
-    at_paper = search[search["kind"] == "min_h2@paper"]
-    out = at_paper["h2_channels"].isin(list(unreachable))
-    dominated = ~out & (at_paper["h2_bound"] < nu_p)
-    return {
-        "designs": len(search),
-        "mixed": len(mixed_rows(search)),
-        "pairs": len(at_paper),
-        "unreachable": int(out.sum()),
-        "dominated": int(dominated.sum()),
-        "inconclusive": int((~out & ~dominated).sum()),
-    }
-
-
 def step_metrics_table(designs: dict, steps: dict) -> pd.DataFrame:
     """Step metrics of Fig. 10's controllers with their order and fastest pole.
 
@@ -611,3 +506,50 @@ def long_time_table(designs: dict) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+def search_counts(search: pd.DataFrame, unreachable, nu_p: float) -> dict:
+    """How the channel pairs tried at γ ≤ γ_p split.
+
+    Parameters
+    ----------
+    search : pandas.DataFrame
+        :func:`auvlib.study.mixed_search.paper_mixed_search` (``kind``, ``h2_channels``,
+        ``h2_bound``).
+    unreachable : collection of str
+        The H2 channels whose pure-H2 optimum is above ν_p.
+    nu_p : float
+        The paper's two norm ν_p.
+
+    Returns
+    -------
+    dict
+        ``designs``, ``mixed``, ``pairs`` (pairs tried at γ_p), ``unreachable`` (ν_p below the
+        H2 channel's optimum), ``dominated`` (LMI front at γ_p below ν_p: the paper's pair is
+        achievable, not optimal) and ``inconclusive`` (neither).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import search_counts
+    >>> search = pd.DataFrame(
+    ...     {
+    ...         "kind": ["pure_h2", "min_h2@paper", "min_h2@paper", "min_h2@paper"],
+    ...         "h2_channels": ["z1+z2", "z1+z2", "z1", "z3"],
+    ...         "h2_bound": [2.73, 3.09, 0.6, 1.9],
+    ...     }
+    ... )
+    >>> search_counts(search, ["z1+z2"], nu_p=1.54)
+    {'designs': 4, 'mixed': 3, 'pairs': 3, 'unreachable': 1, 'dominated': 1, 'inconclusive': 1}
+    """
+    at_paper = search[search["kind"] == "min_h2@paper"]
+    out = at_paper["h2_channels"].isin(list(unreachable))
+    dominated = ~out & (at_paper["h2_bound"] < nu_p)
+    return {
+        "designs": len(search),
+        "mixed": len(mixed_rows(search)),
+        "pairs": len(at_paper),
+        "unreachable": int(out.sum()),
+        "dominated": int(dominated.sum()),
+        "inconclusive": int((~out & ~dominated).sum()),
+    }

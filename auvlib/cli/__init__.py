@@ -209,7 +209,8 @@ def _run_box(a) -> int:
     args = _check_box_args(a)
     from tqdm import tqdm
 
-    from ..study.box_study import box_json, requirement_outcomes, run_box_montecarlo
+    from ..study.box_study import requirement_outcomes, run_box_montecarlo
+    from ..study.box_verdicts import box_json
 
     with tqdm(total=1, file=sys.stderr, unit="run", disable=not sys.stderr.isatty(), leave=False) as bar:
 

@@ -22,6 +22,9 @@ designs, cached per set, and judges them against the paper's numbers:
 
 Modules:
 
+- :mod:`auvlib.study.comparison`
+- :mod:`auvlib.study.box_verdicts`
+- :mod:`auvlib.study.box_weights`
 - :mod:`auvlib.study.autopilot_study`
 - :mod:`auvlib.study.better`
 - :mod:`auvlib.study.box_study`
@@ -53,14 +56,14 @@ _API = {
     "disturbance_design": "better",
     "prefiltered_step": "better",
     "REQUIREMENTS": "box_study",
-    "box_json": "box_study",
+    "box_json": "box_verdicts",
     "box_summary": "box_study",
     "montecarlo_config": "box_study",
     "no_trim_within_limits": "box_study",
     "requirement_outcomes": "box_study",
     "run_box_montecarlo": "box_study",
-    "specification_verdicts": "box_study",
-    "weight_coverage": "box_study",
+    "specification_verdicts": "box_verdicts",
+    "weight_coverage": "box_weights",
     "errata_table": "errata",
     "erratum_fin_moment": "errata",
     "erratum_speed": "errata",
@@ -82,8 +85,8 @@ _API = {
     "PAPER": "study",
     "PARAMETER_NAMES": "study",
     "StudyParameters": "study",
-    "comparison_table": "study",
-    "design_figures_of_merit": "study",
+    "comparison_table": "comparison",
+    "design_figures_of_merit": "comparison",
     "h2_design_for": "study",
     "hinf_design_for": "study",
     "load_parameters_file": "study",

@@ -40,12 +40,10 @@ import pandas as pd
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
 from ..base.validate import check_count
-from ..vehicle import box_design, cascade
 from ..vehicle.specification import settling_cap
 
 __all__ = [
     "REQUIREMENTS",
-    "specification_verdicts",
     "box_summary",
     "montecarlo_config",
     "no_trim_within_limits",
@@ -269,7 +267,6 @@ def run_box_montecarlo(
     >>> len(runs), bool(runs["diverged"].any())
     (8, False)
     """
-    import pandas as pd
 
     todo = tasks(samples, seed, kinds, speeds, steps, vertices, cases)
     total = sum(len(t["members"]) for t in todo)
@@ -376,7 +373,6 @@ def requirement_outcomes(runs):
     >>> out.loc[2, list(REQUIREMENTS)].tolist()
     ['✘', '✔', '✔', '—', '✘', '—']
     """
-    import pandas as pd
 
     from ..base.verdicts import verdict
     from ..vehicle.specification import verdict_band
@@ -478,7 +474,6 @@ def box_summary(outcomes):
     >>> bool(s.loc[0, "worst settling / limit"] < 1 < s.loc[1, "worst settling / limit"])
     True
     """
-    import pandas as pd
 
     rows = []
     for (kind, U, step), g in outcomes.groupby(["kind", "speed", "step"], sort=False):
@@ -515,232 +510,3 @@ def box_summary(outcomes):
 
 
 # --------------------------------------------------------------------------- the box against the design's weights
-
-
-def _frequency_response(A, B, c, omega) -> np.ndarray:
-    import control as ct
-
-    from ..control.norms import freqresp_matrix
-
-    return freqresp_matrix(ct.ss(A, B, np.atleast_2d(c), 0.0), omega)[:, 0, 0]
-
-
-def _loop_plants(design, vehicle=None):
-    """(inner plant u → θ, outer plant θ_ref → z) of the study cascade on ``vehicle`` as (A, B, c) triples."""
-
-    A, B, C = cascade.vehicle_linear_model(design.speed, design.servo_tau, vehicle=vehicle)
-    Ad = A + B @ (design.kq * C[2:3])
-    Acl, Bcl, Ccl = cascade._close_inner(Ad, B, C, design.inner.K)
-    return (Ad, B, C[1]), (Acl, Bcl, Ccl[0])
-
-
-def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = True) -> dict:
-    r"""The box's spread against what each H∞ loop of the study design tolerates, frequency by frequency.
-
-    A mixed-sensitivity design with ‖[W1 S; W3 T]‖∞ = γ' < 1 keeps the loop stable for every
-    plant
-
-    .. math::
-
-        G = G_0 \, (1 + W_3 \Delta_1)(1 + W_1 \Delta_2)^{-1},
-        \qquad \lVert [\Delta_1 \; \Delta_2] \rVert_\infty \le 1/\gamma'
-
-    (small gain: the perturbed loop's return difference is
-    :math:`1 + T W_3 \Delta_1 + S W_1 \Delta_2`).  A plant G with :math:`r = G/G_0` lies in
-    that set at ω when
-
-    .. math::
-
-        \lvert r - 1 \rvert \le \sqrt{\lvert W_3 \rvert^2 + \lvert r \rvert^2 \lvert W_1 \rvert^2} / \gamma'.
-
-    The *coverage ratio* of the box at ω is the largest
-    :math:`\lvert r - 1 \rvert \gamma' / \sqrt{\lvert W_3 \rvert^2 + \lvert r \rvert^2 \lvert W_1 \rvert^2}`
-    over its controllable corners and ``samples`` random samples: ≤ 1 where the design's
-    weights cover the box, > 1 where they do not.
-
-    Parameters
-    ----------
-    speed : float
-        Design and vehicle speed U (m/s).
-    samples : int
-        Random samples of the REMUS box, besides the controllable corners.
-    omega : array_like of float, optional
-        Frequencies (rad/s); default 400 points from 1e-3 to 1e2.
-    box : bool
-        Use the study design made over the box (``"robust"``; its first design takes
-        minutes) rather than the nominal one.
-
-    Returns
-    -------
-    dict
-        ``omega``, ``vehicles`` (the number of vehicles compared); per loop (``"inner"``,
-        ``"outer"``): ``spread`` (largest :math:`\lvert r - 1 \rvert`), ``W3``
-        (:math:`\lvert W_3 \rvert / \gamma'`), ``W1`` (:math:`\lvert W_1 \rvert / \gamma'`),
-        ``coverage`` (the ratio), ``gamma`` (γ').
-
-    Examples
-    --------
-    The nominal study design at 1 m/s: its weights cover the box at low frequency, not
-    near the crossover:
-
-    >>> from auvlib.study import weight_coverage
-    >>> c = weight_coverage(1.0, samples=5, omega=[0.01, 1.0], box=False)
-    >>> sorted(c), c["inner"]["coverage"].shape
-    (['inner', 'omega', 'outer', 'vehicles'], (2,))
-    >>> (c["inner"]["coverage"] > 1).tolist(), (c["outer"]["coverage"] > 1).tolist()
-    ([False, True], [False, True])
-    """
-    from ..vehicle import autopilot as ap
-    from ..vehicle.coefficient_box import remus_box
-    from ..vehicle.remus_linear import control_reversed
-
-    omega = np.logspace(-3, 2, 400) if omega is None else np.asarray(omega, float)
-    d = ap.study_design(speed, box=box)
-    rbox = remus_box()
-    vehicles = box_design.box_vehicles(speed, "controllable")
-    vehicles += [v for v in (rbox.vehicle(s, speed) for s in rbox.samples(samples)) if not control_reversed(v)]
-    nominal = _loop_plants(d)
-    perturbed = [_loop_plants(d, v) for v in vehicles]
-    out = {"omega": omega, "vehicles": len(vehicles)}
-    for k, (name, loop) in enumerate((("inner", d.inner), ("outer", d.outer))):
-        g0 = _frequency_response(*nominal[k], omega)
-        K = loop.K
-        kr = _frequency_response(K.A, K.B, K.C, omega) + float(np.atleast_2d(K.D)[0, 0])
-        S = 1.0 / (1.0 + g0 * kr)
-        T = 1.0 - S
-        W1 = np.abs(loop.weights.W1(1j * omega)).ravel()
-        W3 = np.abs(loop.weights.W3(1j * omega)).ravel()
-        gamma = float(np.sqrt(np.abs(W1 * S) ** 2 + np.abs(W3 * T) ** 2).max())
-        spread = np.zeros_like(omega)
-        cover = np.zeros_like(omega)
-        for p in perturbed:
-            r = _frequency_response(*p[k], omega) / g0
-            spread = np.maximum(spread, np.abs(r - 1.0))
-            cover = np.maximum(cover, np.abs(r - 1.0) * gamma / np.sqrt(W3**2 + np.abs(r) ** 2 * W1**2))
-        out[name] = {"spread": spread, "W3": W3 / gamma, "W1": W1 / gamma, "coverage": cover, "gamma": gamma}
-    return out
-
-
-def box_json(outcomes, args: dict | None = None) -> dict:
-    """The object ``simulate --samples --json`` prints: per autopilot and case, the fractions and worst cases.
-
-    Parameters
-    ----------
-    outcomes : pandas.DataFrame
-        The rows of :func:`requirement_outcomes`.
-    args : dict, optional
-        The command's arguments; ``samples``, ``seed``, ``speeds``, ``steps`` and ``kinds``
-        are copied into the object, the others dropped.
-
-    Returns
-    -------
-    dict
-        The kept arguments, ``cases`` (one dict per row of :func:`box_summary`:
-        ``autopilot``, ``speed_m_s``, ``step_m``, the sample and corner counts,
-        ``fractions`` by requirement and ``all``, ``undecided_runs``,
-        ``corners_failing`` and the ``worst`` overshoot, settling over limit and pitch)
-        and, when the study autopilot was flown, ``study_meets_specification`` (the rows
-        of :func:`specification_verdicts`).
-
-    Examples
-    --------
-    >>> from auvlib.study import box_json, requirement_outcomes, run_box_montecarlo
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
-    >>> j = box_json(requirement_outcomes(runs), {"samples": 2, "workers": 1})
-    >>> sorted(j), [c["autopilot"] for c in j["cases"]]
-    (['cases', 'samples', 'study_meets_specification'], ['study', 'pid'])
-    >>> j["cases"][0]["fractions"]["all"], j["study_meets_specification"][0]["Case"]
-    (1.0, '1 m at 1 m/s')
-    """
-
-    summary = box_summary(outcomes)
-    cases = []
-    for r in summary.to_dict("records"):
-        cases.append(
-            {
-                "autopilot": r["autopilot"],
-                "speed_m_s": r["speed U (m/s)"],
-                "step_m": r["step (m)"],
-                "samples": r["samples"],
-                "reversed_samples": r["reversed samples"],
-                "reversed_corners": r["reversed corners"],
-                "no_trim_samples": r["no trim samples"],
-                "no_trim_corners": r["no trim corners"],
-                "fractions": {**{req: r[f"{req} met"] for req in REQUIREMENTS}, "all": r["all met"]},
-                "undecided_runs": r["undecided runs"],
-                "corners_failing": r["corners failing"],
-                "worst": {
-                    "overshoot_pct": r["worst overshoot (%)"],
-                    "settling_over_limit": r["worst settling / limit"],
-                    "max_pitch_deg": r["worst max |θ| (deg)"],
-                },
-            }
-        )
-    out = {k: v for k, v in (args or {}).items() if k in ("samples", "seed", "speeds", "steps", "kinds")}
-    out["cases"] = cases
-    if "study" in set(outcomes["kind"]):
-        verdicts = specification_verdicts(outcomes, "study")
-        out["study_meets_specification"] = verdicts.to_dict(orient="records")
-    return out
-
-
-def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99):
-    """Point by point whether ``kind`` meets the specification over the box: per case and requirement.
-
-    ✔ when, among the controllable random samples, the share of ✔ runs is at least ``fraction``
-    even if every undecided run were ✘, and every controllable corner is ✔; ✘ when the share is
-    below ``fraction`` even if every undecided run were ✔, or a corner is not ✔ (✘ or undecided:
-    the corners are a finite set that must each be shown to meet the limit); undecided otherwise.
-
-    Parameters
-    ----------
-    outcomes : pandas.DataFrame
-        The rows of :func:`requirement_outcomes`.
-    kind : str
-        The autopilot judged.
-    fraction : float
-        Share of the controllable random samples that must meet a requirement.
-
-    Returns
-    -------
-    pandas.DataFrame
-        One row per case (``Case``: ``"<step> m at <speed> m/s"``) with one column per
-        :data:`REQUIREMENTS`: ✔, ✘, ``undecided``, or ``—`` where it applies to no run.
-
-    Examples
-    --------
-    >>> from auvlib.study import requirement_outcomes, run_box_montecarlo, specification_verdicts
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
-    >>> v = specification_verdicts(requirement_outcomes(runs))
-    >>> v.iloc[0].tolist()
-    ['1 m at 1 m/s', '✔', '✔', '✔', '—', '✔', '✔']
-    >>> specification_verdicts(requirement_outcomes(runs), "pid").loc[0, "overshoot"]
-    '✘'
-    """
-    from ..study.box_study import REQUIREMENTS
-
-    rows = []
-    g0 = outcomes[(outcomes["kind"] == kind) & ~outcomes["reversed"]]
-    for (U, step), g in g0.groupby(["speed", "step"], sort=False):
-        row = {"Case": f"{step:g} m at {U:g} m/s"}
-        for req in REQUIREMENTS:
-            s = g[(g["set"] == "sample") & (g[req] != "—")][req]
-            v = g[(g["set"] == "vertex") & (g[req] != "—")][req]
-            if s.empty and v.empty:
-                row[req] = "—"
-                continue
-            n = len(s)
-            yes, und = int((s == "✔").sum()), int((s == "undecided").sum())
-            low, high = (yes / n, (yes + und) / n) if n else (1.0, 1.0)
-            # every corner must clear the limit by the band: a corner inside the band (undecided) is
-            # not shown to meet it and counts as failing, so a corner that rounding moves between ✘ and
-            # undecided cannot move the case's verdict
-            corners_fail = bool((v != "✔").any())
-            if low >= fraction and not corners_fail:
-                row[req] = "✔"
-            elif high < fraction or corners_fail:
-                row[req] = "✘"
-            else:
-                row[req] = "undecided"
-        rows.append(row)
-    return pd.DataFrame(rows)

@@ -159,9 +159,7 @@ def _row_kinds(nrow: int) -> np.ndarray:
 
 def _controller_arrays(ctrl, where: str):
     if not _unmodified(ctrl, DiscreteController, "output", "update", "reset"):
-        raise ParameterError(
-            f"autopilot: {where} must be an auvlib.vehicle.DiscreteController, got {_show(ctrl)}"
-        )
+        raise ParameterError(f"autopilot: {where} must be an auvlib.vehicle.DiscreteController, got {_show(ctrl)}")
     M = np.ascontiguousarray(np.hstack([ctrl.Ad, ctrl.Bd]), dtype=float)
     G = np.ascontiguousarray(np.hstack([ctrl.Cd, ctrl.Dd])[0], dtype=float)
     n, cols = M.shape[0], G.shape[0]

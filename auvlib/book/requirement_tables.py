@@ -1,0 +1,282 @@
+"""requirement_tables."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+
+from ..base.digits import shown
+from ..base.verdicts import verdict
+from ..vehicle.specification import verdict_band
+from .vehicle_tables import (
+    _RUN,
+    _seconds,
+    _small,
+)
+
+
+def requirements() -> dict:
+    """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``).
+
+    Design requirements, not results: the largest overshoot (%) and pitch (°), the settling-time
+    limits of the specified runs, the largest steady error under the disturbance (cm) and the
+    longest time at the fin limit after arrival (s).
+
+    Returns
+    -------
+    dict
+        ``max_overshoot_pct``, ``max_pitch_deg``, ``settling_limits_s`` (a list of
+        ``{"step_m", "speed_m_s", "limit_s"}``), ``max_disturbance_error_cm``,
+        ``max_fin_limit_after_arrival_s`` and their ``_comment`` entries.
+
+    Examples
+    --------
+    >>> from auvlib.book import requirements
+    >>> spec = requirements()
+    >>> spec["max_overshoot_pct"], spec["max_pitch_deg"], spec["settling_limits_s"][0]
+    (5.0, 30.0, {'step_m': 10.0, 'speed_m_s': 1.0, 'limit_s': 110.0})
+    """
+    from ..vehicle.specification import autopilot_data
+
+    return autopilot_data()["requirements"]
+
+
+def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid"):
+    """Every requirement on ``kind``, measured on its runs and on ``baseline``'s, with verdicts.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        :func:`auvlib.study.autopilot_study.compare_autopilots` output with runs of both autopilots.
+    disturbed : pandas.DataFrame, optional
+        :func:`auvlib.study.autopilot_study.disturbance_table` output (rows of the disturbance
+        requirement).
+    kind, baseline : str
+        The autopilot under test and the one it must settle no later than.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Numbers, not strings: ``requirement``, ``run``, ``limit``, ``unit``, ``study``,
+        ``baseline`` (measured values; NaN where the requirement has no baseline value) and
+        ``study verdict``, ``baseline verdict`` (:func:`auvlib.base.verdicts.verdict` with
+        :func:`auvlib.vehicle.specification.verdict_band`: ✔, ✘ or undecided; "—" where the
+        requirement is not the baseline's: settling against itself). Settling limits apply to
+        the runs named in ``requirements()["settling_limits_s"]``, the rest to every run.
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirement_verdicts
+    >>> df = pd.DataFrame(
+    ...     {
+    ...         "autopilot": ["study", "pid"],
+    ...         "speed U (m/s)": [1.0, 1.0],
+    ...         "step (m)": [10.0, 10.0],
+    ...         "overshoot (%)": [0.0, 7.5],
+    ...         "max |θ| (deg)": [27.0, 29.9],
+    ...         "settling 2 % (s)": [62.0, 80.0],
+    ...     }
+    ... )
+    >>> v = requirement_verdicts(df)
+    >>> for row in v[["requirement", "limit", "study verdict", "baseline verdict"]].to_numpy().tolist():
+    ...     print(row)
+    ['overshoot', 5.0, '✔', '✘']
+    ['max |θ|', 30.0, '✔', 'undecided']
+    ['settling 2 %', 110.0, '✔', '✔']
+    ['settling no later than pid', 80.0, '✔', '—']
+    """
+    spec = requirements()
+    band = verdict_band()
+    limits = {(x["step_m"], x["speed_m_s"]): x["limit_s"] for x in spec["settling_limits_s"]}
+    over, pitch = spec["max_overshoot_pct"], spec["max_pitch_deg"]
+    rows = []
+    runs = df[df["autopilot"] == kind]
+    base = df[df["autopilot"] == baseline].set_index(["speed U (m/s)", "step (m)"])
+
+    def add(req, run, limit, unit, v, vb, base_applies=True):
+        rows.append(
+            {
+                "requirement": req,
+                "run": run,
+                "limit": float(limit),
+                "unit": unit,
+                "study": float(v),
+                "baseline": math.nan if vb is None else float(vb),
+                "study verdict": verdict(float(v), float(limit), band),
+                "baseline verdict": verdict(float(vb), float(limit), band) if base_applies and vb is not None else "—",
+            }
+        )
+
+    for r in runs.to_dict("records"):
+        U, step = r["speed U (m/s)"], r["step (m)"]
+        run = f"{step:g} m at {U:g} m/s"
+        b = base.loc[(U, step)] if (U, step) in base.index else None
+        add("overshoot", run, over, "%", r["overshoot (%)"], None if b is None else b["overshoot (%)"])
+        add("max |θ|", run, pitch, "°", r["max |θ| (deg)"], None if b is None else b["max |θ| (deg)"])
+        ts = r["settling 2 % (s)"]
+        if (step, U) in limits:
+            tb = None if b is None else b["settling 2 % (s)"]
+            add("settling 2 %", run, limits[(step, U)], "s", ts, tb)
+        if b is not None:
+            add(f"settling no later than {baseline}", run, b["settling 2 % (s)"], "s", ts, None, False)
+    if disturbed is not None:
+        lim = spec["max_disturbance_error_cm"]
+        dis = disturbed.set_index(["autopilot", "speed U (m/s)", "moment M_d (N m)"])["steady-state error (cm)"]
+        for r in disturbed[disturbed["autopilot"] == kind].to_dict("records"):
+            U, md = r["speed U (m/s)"], r["moment M_d (N m)"]
+            key = (baseline, U, md)
+            vb = abs(dis[key]) if key in dis.index else None
+            run = f"10 m at {U:g} m/s, M_d = {md:g} N m"
+            add("|steady-state error|", run, lim, "cm", abs(r["steady-state error (cm)"]), vb)
+    return pd.DataFrame(rows)
+
+
+def _limit_text(r) -> str:
+    if r["requirement"].startswith("settling no later"):
+        return f"≤ {_seconds(r['limit'], ' s')}"
+    return f"≤ {r['limit']:g} {r['unit']}".replace(" °", "°")
+
+
+def requirements_table(verdicts, kind: str = "study", baseline: str = "pid"):
+    """The verdicts of :func:`requirement_verdicts` as the book shows them (no measured digits).
+
+    The settling time against the baseline's is listed without the baseline's number: its
+    digits differ between machines, its verdict does not.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts`.
+    kind, baseline : str
+        Headers of the two verdict columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Requirement``, ``Run``, ``Limit``, and ``kind`` and ``baseline`` verdicts (✔, ✘,
+        undecided, or — where the requirement is not the baseline's).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_table
+    >>> verdicts = pd.DataFrame(
+    ...     {
+    ...         "requirement": ["overshoot", "settling no later than pid"],
+    ...         "run": ["10 m at 1 m/s"] * 2,
+    ...         "limit": [5.0, 80.0],
+    ...         "unit": ["%", "s"],
+    ...         "study": [0.0, 62.0],
+    ...         "baseline": [7.5, float("nan")],
+    ...         "study verdict": ["✔", "✔"],
+    ...         "baseline verdict": ["✘", "—"],
+    ...     }
+    ... )
+    >>> for row in requirements_table(verdicts).to_numpy().tolist():
+    ...     print(row)
+    ['overshoot', '10 m at 1 m/s', '≤ 5 %', '✔', '✘']
+    ['settling no later than pid', '10 m at 1 m/s', "≤ pid's", '✔', '—']
+    """
+    return pd.DataFrame(
+        {
+            "Requirement": verdicts["requirement"],
+            "Run": verdicts["run"],
+            "Limit": [
+                f"≤ {baseline}'s" if r["requirement"].startswith("settling no later") else _limit_text(r)
+                for r in verdicts.to_dict("records")
+            ],
+            kind: verdicts["study verdict"],
+            baseline: verdicts["baseline verdict"],
+        }
+    )
+
+
+def _measured(x: float, unit: str) -> str:
+    if x is None or (isinstance(x, float) and math.isnan(x)):
+        return "—"
+    if unit == "s":
+        return _seconds(x, " s")
+    if unit == "cm":
+        return _small(x, 0.01, ceiling=100.0) + " cm"
+    return f"{shown(x, _RUN)} {unit}".replace(" °", "°")
+
+
+def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
+    """The measured values behind :func:`requirements_table` (digits of nonlinear runs: not portable).
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts`.
+    kind, baseline : str
+        Prefixes of the two measured columns.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Requirement``, ``Run``, ``Limit``, ``{kind} measured`` and ``{baseline} measured``
+        (two digits with the unit; "—" where there is no value).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_measured
+    >>> verdicts = pd.DataFrame(
+    ...     {
+    ...         "requirement": ["max |θ|"],
+    ...         "run": ["10 m at 1 m/s"],
+    ...         "limit": [30.0],
+    ...         "unit": ["°"],
+    ...         "study": [27.04],
+    ...         "baseline": [29.91],
+    ...     }
+    ... )
+    >>> requirements_measured(verdicts).iloc[0].tolist()
+    ['max |θ|', '10 m at 1 m/s', '≤ 30°', '27°', '30°']
+    """
+    return pd.DataFrame(
+        {
+            "Requirement": verdicts["requirement"],
+            "Run": verdicts["run"],
+            "Limit": [_limit_text(r) for r in verdicts.to_dict("records")],
+            f"{kind} measured": [_measured(r["study"], r["unit"]) for r in verdicts.to_dict("records")],
+            f"{baseline} measured": [_measured(r["baseline"], r["unit"]) for r in verdicts.to_dict("records")],
+        }
+    )
+
+
+def requirements_summary(verdicts, kind: str = "study") -> str:
+    """One sentence from the verdicts: whether ``kind`` meets its specification, and what fails if not.
+
+    Parameters
+    ----------
+    verdicts : pandas.DataFrame
+        :func:`requirement_verdicts` (``requirement``, ``run`` and ``study verdict`` are used).
+    kind : str
+        The autopilot, for the sentence.
+
+    Returns
+    -------
+    str
+        "The {kind} design meets its specification: …" or "… does not meet its specification:
+        requirement on run (verdict); …."
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> from auvlib.book import requirements_summary
+    >>> verdicts = pd.DataFrame({"requirement": ["overshoot", "max |θ|"], "run": ["10 m at 1 m/s"] * 2})
+    >>> verdicts["study verdict"] = ["✔", "undecided"]
+    >>> requirements_summary(verdicts)
+    'The study design does not meet its specification: max |θ| on 10 m at 1 m/s (undecided).'
+    """
+    bad = verdicts[verdicts["study verdict"] != "✔"]
+    if bad.empty:
+        return (
+            f"The {kind} design meets its specification: every requirement holds on every run with "
+            f"more than the stated band of {100 * verdict_band():g} % of its limit."
+        )
+    items = [f"{r['requirement']} on {r['run']} ({r['study verdict']})" for r in bad.to_dict("records")]
+    return f"The {kind} design does not meet its specification: " + "; ".join(items) + "."
