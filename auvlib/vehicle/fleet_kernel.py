@@ -3,7 +3,9 @@
 Eight vehicles run in lockstep in each chunk.
 
 The arithmetic follows the one-by-one run operation by operation (see the notes of
-:mod:`auvlib.vehicle.fleet` for why the small matrix products copy OpenBLAS's order).
+:mod:`auvlib.vehicle.fleet` for why the small matrix products copy OpenBLAS's order);
+the vehicle's RK4 step, :func:`_rk4` on the right-hand side :func:`_rhs`, is the one the
+one-by-one run itself takes.
 Nothing here checks its input: :func:`auvlib.vehicle.fleet.simulate_fleet` does.
 """
 
@@ -224,39 +226,94 @@ def _update_lanes(M, XY, X, kinds, ci, cds, Lg, u_out, u_applied, hold_slow):
             XY[j, ln] = X[j, ln]
 
 
-@njit(cache=True)
-def _rk4(c, v, dt, w, q, z, th, d, md):
-    """remus._make_stepper's RK4 step for vehicle ``v`` (row of ``c``), the same expressions in the same order."""
-    i11, i12, i21, i22, zw, zq = c[v, 0], c[v, 1], c[v, 2], c[v, 3], c[v, 4], c[v, 5]
-    zww, zqq, mzg, zd, wmb, mw = c[v, 6], c[v, 7], c[v, 8], c[v, 9], c[v, 10], c[v, 11]
-    mq, mww, mqq, bg, mdl, U = c[v, 12], c[v, 13], c[v, 14], c[v, 15], c[v, 16], c[v, 17]
-    h2, h6 = 0.5 * dt, dt / 6.0
-    zf = zd * d
-    mf = mdl * d + md
+# --------------------------------------------------------------------------- equations of motion
+#
+# The one right-hand side of the REMUS 100 (Remus100.derivatives, the one-by-one stepper of
+# remus._make_stepper and the kernels below all call these two).  They live in this file, not
+# in remus.py, because numba's cache is invalidated only by a change to the file of the cached
+# function: a kernel cached here that inlined equations written in another file would go on
+# running the old ones after they were edited.  Both are inlined where they are called (numba's
+# inline="always"): the row of coefficients a kernel passes is then a plain load, with no view
+# to reference-count at every step.
+
+
+@njit(cache=True, inline="always")
+def _rhs(c, w, q, th, d, md):
+    """(ẇ, q̇, ż, θ̇) of the REMUS 100 depth plane (the equations of :mod:`auvlib.vehicle.remus`).
+
+    Heave force Z and pitch moment M of Prestero's depth-plane equations, then
+    ``[ẇ, q̇] = A⁻¹ [Z, M]`` with the inverse of the mass matrix ``A = [[m − Z_ẇ, −Z_q̇],
+    [−M_ẇ, I_yy − M_q̇]]``, ż = w cos θ − U sin θ and θ̇ = q: the heave and pitch rows of
+    the paper's eq. (4) with u = U, v = p = r = 0, x_G = 0, whose linear three-state
+    reduction without heave is the paper's eq. (5)–(6).  Plain float arithmetic in a fixed
+    order and without fused multiply-adds, so that the one-by-one and the batched runs
+    agree bit for bit.
+
+    Parameters
+    ----------
+    c : numpy.ndarray
+        The 18 coefficients of :meth:`auvlib.vehicle.remus.Remus100._coefficients` as a
+        float64 array: ``A⁻¹`` (4, row by row), Z_uw U, (Z_uq + m) U, Z_ww, Z_qq, m z_G,
+        Z_uuδs U², W − B, M_uw U, M_uq U, M_ww, M_qq, z_G W, M_uuδs U², U.
+    w, q, th, d, md : float
+        w, q, θ, δs and M_d as :meth:`~auvlib.vehicle.remus.Remus100.derivatives` takes them
+        (ż does not depend on the depth z).
+
+    Returns
+    -------
+    tuple of float
+        ``(ẇ, q̇, ż, θ̇)``, the derivatives of :meth:`~auvlib.vehicle.remus.Remus100.derivatives`.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.vehicle.remus import Remus100
+    >>> veh = Remus100(1.0)
+    >>> _rhs(np.array(veh._c), 0.1, 0.0, 0.0, 0.0, 0.0) == veh.derivatives(0.1, 0.0, 20.0, 0.0, 0.0)
+    True
+    """
     s, co = math.sin(th), math.cos(th)
-    Z = zw * w + zq * q + zww * w * abs(w) + zqq * q * abs(q) + mzg * q * q + zf + wmb * co
-    M = mw * w + mq * q + mww * w * abs(w) + mqq * q * abs(q) - mzg * w * q - bg * s + mf
-    k1w, k1q, k1z, k1t = i11 * Z + i12 * M, i21 * Z + i22 * M, w * co - U * s, q
-    w2, q2, t2 = w + h2 * k1w, q + h2 * k1q, th + h2 * k1t
-    s, co = math.sin(t2), math.cos(t2)
-    Z = zw * w2 + zq * q2 + zww * w2 * abs(w2) + zqq * q2 * abs(q2) + mzg * q2 * q2 + zf + wmb * co
-    M = mw * w2 + mq * q2 + mww * w2 * abs(w2) + mqq * q2 * abs(q2) - mzg * w2 * q2 - bg * s + mf
-    k2w, k2q, k2z, k2t = i11 * Z + i12 * M, i21 * Z + i22 * M, w2 * co - U * s, q2
-    w3, q3, t3 = w + h2 * k2w, q + h2 * k2q, th + h2 * k2t
-    s, co = math.sin(t3), math.cos(t3)
-    Z = zw * w3 + zq * q3 + zww * w3 * abs(w3) + zqq * q3 * abs(q3) + mzg * q3 * q3 + zf + wmb * co
-    M = mw * w3 + mq * q3 + mww * w3 * abs(w3) + mqq * q3 * abs(q3) - mzg * w3 * q3 - bg * s + mf
-    k3w, k3q, k3z, k3t = i11 * Z + i12 * M, i21 * Z + i22 * M, w3 * co - U * s, q3
-    w4, q4, t4 = w + dt * k3w, q + dt * k3q, th + dt * k3t
-    s, co = math.sin(t4), math.cos(t4)
-    Z = zw * w4 + zq * q4 + zww * w4 * abs(w4) + zqq * q4 * abs(q4) + mzg * q4 * q4 + zf + wmb * co
-    M = mw * w4 + mq * q4 + mww * w4 * abs(w4) + mqq * q4 * abs(q4) - mzg * w4 * q4 - bg * s + mf
-    k4w, k4q, k4z = i11 * Z + i12 * M, i21 * Z + i22 * M, w4 * co - U * s
+    # Z_uw U w + (Z_uq + m) U q + Z_ww w|w| + Z_qq q|q| + m z_G q² + Z_uuδs U² δs + (W − B) cos θ
+    Z = c[4] * w + c[5] * q + c[6] * w * abs(w) + c[7] * q * abs(q) + c[8] * q * q + c[9] * d + c[10] * co
+    # M_uw U w + M_uq U q + M_ww w|w| + M_qq q|q| − m z_G w q − z_G W sin θ + (M_uuδs U² δs + M_d)
+    M = c[11] * w + c[12] * q + c[13] * w * abs(w) + c[14] * q * abs(q) - c[8] * w * q - c[15] * s + (c[16] * d + md)
+    return c[0] * Z + c[1] * M, c[2] * Z + c[3] * M, w * co - c[17] * s, q
+
+
+@njit(cache=True, inline="always")
+def _rk4(c, dt, w, q, z, th, d, md):
+    """One classical RK4 step of (w, q, z, θ) over ``dt`` with the fin ``d`` and the moment ``md`` held.
+
+    The step of :func:`auvlib.vehicle.depth_run.simulate_depth_change` (called from Python
+    through :func:`auvlib.vehicle.remus._make_stepper`) and of the fleet kernels, four
+    evaluations of :func:`_rhs`.
+
+    Parameters
+    ----------
+    c : numpy.ndarray
+        The 18 coefficients (see :func:`_rhs`).
+    dt : float
+        Step (s).
+    w, q, z, th : float
+        State at the start of the step.
+    d, md : float
+        Fin angle (rad) and pitch moment (N m) over the step.
+
+    Returns
+    -------
+    tuple of float
+        ``(w, q, z, θ)`` at the end of the step.
+    """
+    h2, h6 = 0.5 * dt, dt / 6.0
+    k1w, k1q, k1z, k1t = _rhs(c, w, q, th, d, md)
+    k2w, k2q, k2z, k2t = _rhs(c, w + h2 * k1w, q + h2 * k1q, th + h2 * k1t, d, md)
+    k3w, k3q, k3z, k3t = _rhs(c, w + h2 * k2w, q + h2 * k2q, th + h2 * k2t, d, md)
+    k4w, k4q, k4z, k4t = _rhs(c, w + dt * k3w, q + dt * k3q, th + dt * k3t, d, md)
     return (
         w + h6 * (k1w + 2.0 * (k2w + k3w) + k4w),
         q + h6 * (k1q + 2.0 * (k2q + k3q) + k4q),
         z + h6 * (k1z + 2.0 * (k2z + k3z) + k4z),
-        th + h6 * (k1t + 2.0 * (k2t + k3t) + q4),
+        th + h6 * (k1t + 2.0 * (k2t + k3t) + k4t),
     )
 
 
@@ -486,7 +543,7 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
             d_new[ln] = _servo(delta[ln], cmd[ln], lim[ln], alpha[ln], dmax[ln])
         for ln in range(nl):
             w[ln], q[ln], z[ln], th[ln] = _rk4(
-                cf, ln, dt, w[ln], q[ln], z[ln], th[ln], 0.5 * (delta[ln] + d_new[ln]), md
+                cf[ln], dt, w[ln], q[ln], z[ln], th[ln], 0.5 * (delta[ln] + d_new[ln]), md
             )
             delta[ln] = d_new[ln]
         for ln in range(nl):
@@ -544,7 +601,7 @@ def _hard_over_fleet(veh, n_v, step, dt, band, max_pitch, out):
         res = np.inf
         for k in range(n_v[i]):
             d_new = _servo(delta, cmd, lim, alpha, dmax)
-            w, q, z, th = _rk4(C, i, dt, w, q, z, th, 0.5 * (delta + d_new), 0.0)
+            w, q, z, th = _rk4(C[i], dt, w, q, z, th, 0.5 * (delta + d_new), 0.0)
             delta = d_new
             e = sgn * (step - z)  # distance still to go
             if e <= band:
