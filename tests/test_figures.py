@@ -26,6 +26,7 @@ from auvlib.book import (
     mixed_figures,
     mu_figures,
     theory_figures,
+    uncertain_figures,
     vehicle_figures,
 )
 from auvlib.control import analysis  # noqa: E402
@@ -156,8 +157,8 @@ def _figures(lead, lead_step, paper_step, limited_step, factors, hinf):
         "mixed_step_figure": mixed_figures.mixed_step_figure(
             {"lead": lead_step, "H∞": paper_step}, claimed=1.5, title="Fig. 10", suptitle="mixed"
         ),
-        "uncertain_closed_loop_steps": figures.uncertain_closed_loop_steps(lead, samples, vertices),
-        "sensitivity_magnitudes": figures.sensitivity_magnitudes(
+        "uncertain_closed_loop_steps": uncertain_figures.uncertain_closed_loop_steps(lead, samples, vertices),
+        "sensitivity_magnitudes": uncertain_figures.sensitivity_magnitudes(
             lead, samples, vertices, worst=list(vertices[0]), mark=100.0, title="Fig. 7"
         ),
         "singular_value_plot": theory_figures.singular_value_plot(_loops(lead)),

@@ -12,7 +12,8 @@ from auvlib.control.loops import loop_functions
 from auvlib.control.peak import maximise
 from auvlib.uncertain import mu, peaks
 from auvlib.uncertain.loop_batch import closed_loop_batch, prepare_controller
-from auvlib.uncertain.uncertainty import perturbed_plant, sample_factors
+from auvlib.uncertain.perturbed import perturbed_plant
+from auvlib.uncertain.uncertainty import sample_factors
 
 
 @pytest.fixture(scope="module")

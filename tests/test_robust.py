@@ -12,18 +12,15 @@ from auvlib.control.analysis import step_metrics
 from auvlib.control.loops import loop_functions
 from auvlib.control.norms import freqresp_matrix, hinf_norm
 from auvlib.control.synthesis import hinf_design
+from auvlib.uncertain.batched_step import FINE_WINDOW, batched_expm
 from auvlib.uncertain.loop_batch import batch_poles, closed_loop_batch, prepare_controller
-from auvlib.uncertain.margins import (
-    _affine_terms,
-    _min_inf_norm,
-    spectral_abscissa,
-    stability_margin,
-    unstable_certificate,
-)
-from auvlib.uncertain.montecarlo import FINE_WINDOW, batched_expm, monte_carlo
+from auvlib.uncertain.margins import _affine_terms, _min_inf_norm, spectral_abscissa, unstable_certificate
+from auvlib.uncertain.montecarlo import monte_carlo
 from auvlib.uncertain.mu import _close_upper, closed_loop_lft, mu_bounds, mu_grid
+from auvlib.uncertain.perturbed import perturbed_pitch_tf, perturbed_plant
 from auvlib.uncertain.robust import optimise_worst_sensitivity, robust_report, summarise, vertex_analysis
-from auvlib.uncertain.uncertainty import perturbed_pitch_tf, perturbed_plant, sample_factors, uncertainty_box
+from auvlib.uncertain.stability import stability_margin
+from auvlib.uncertain.uncertainty import sample_factors, uncertainty_box
 
 
 @pytest.fixture(scope="module")

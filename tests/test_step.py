@@ -12,7 +12,7 @@ import pytest
 
 from auvlib.base.errors import ParameterError
 from auvlib.control import analysis, step
-from auvlib.uncertain.montecarlo import _step_metrics
+from auvlib.uncertain.batched_step import _step_metrics
 from auvlib.vehicle.depth_run import simulate_depth_change
 from auvlib.vehicle.depth_run import step_metrics as run_metrics
 from auvlib.vehicle.remus import SETTLING_BAND, Remus100

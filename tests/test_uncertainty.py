@@ -8,16 +8,17 @@ from hypothesis import strategies as st
 from auvlib.base.errors import ParameterError
 from auvlib.base.model import depth_plane_ss, depth_plant, pitch_tf
 from auvlib.base.params import model_data, table1_params
-from auvlib.uncertain.uncertainty import (
-    PARAMETER_NAMES,
-    as_factor_array,
-    close_delta,
+from auvlib.uncertain.lft import close_delta, plant_lft
+from auvlib.uncertain.perturbed import (
     inertia_ratio,
     perturbed_pitch_tf,
     perturbed_plant,
     perturbed_state_space,
     plant_coefficients,
-    plant_lft,
+)
+from auvlib.uncertain.uncertainty import (
+    PARAMETER_NAMES,
+    as_factor_array,
     sample_factors,
     uncertainty_box,
     vertex_factors,

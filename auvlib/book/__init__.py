@@ -4,6 +4,8 @@ Each builds what one chapter shows from the numbers the other packages compute.
 
 Modules:
 
+- :mod:`auvlib.book.run_tables`
+- :mod:`auvlib.book.uncertain_figures`
 - :mod:`auvlib.book.mixed_texts`
 - :mod:`auvlib.book.box_texts`
 - :mod:`auvlib.book.theory_tables`
@@ -87,9 +89,9 @@ _API = {
     "closed_loop_step_figure": "figures",
     "open_loop_responses": "figures",
     "reduced_controller_figure": "design_figures",
-    "sensitivity_magnitudes": "figures",
-    "uncertain_closed_loop_steps": "figures",
-    "uncertain_open_loop_steps": "figures",
+    "sensitivity_magnitudes": "uncertain_figures",
+    "uncertain_closed_loop_steps": "uncertain_figures",
+    "uncertain_open_loop_steps": "uncertain_figures",
     "use_retina": "figures",
     "weighted_closed_loop": "design_figures",
     "weights_versus_loops": "design_figures",
@@ -135,19 +137,19 @@ _API = {
     "vehicle_runs_figure": "vehicle_figures",
     "actuator_table": "vehicle_tables",
     "coefficient_table": "vehicle_tables",
-    "disturbance_display": "vehicle_tables",
+    "disturbance_display": "run_tables",
     "mdelta_table": "vehicle_tables",
-    "noise_display": "vehicle_tables",
+    "noise_display": "run_tables",
     "plant_comparison_tables": "vehicle_tables",
     "requirement_verdicts": "requirement_tables",
     "requirements": "requirement_tables",
     "requirements_measured": "requirement_tables",
     "requirements_summary": "requirement_tables",
     "requirements_table": "requirement_tables",
-    "robust_display": "vehicle_tables",
-    "robust_nonlinear_display": "vehicle_tables",
+    "robust_display": "run_tables",
+    "robust_nonlinear_display": "run_tables",
     "run_table": "vehicle_tables",
-    "runs_table": "vehicle_tables",
+    "runs_table": "run_tables",
     "sample_time_display": "vehicle_tables",
 }
 

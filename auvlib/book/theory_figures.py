@@ -21,13 +21,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .figures import (
-    _figure,
-    _legend_below,
-    _panel_legend,
-    _panels,
-    _unit_line,
-)
+from .figures import _figure, _legend_below, _panel_legend, _panels
+from .uncertain_figures import _unit_line
 
 
 def _jw_label(label: str) -> str:

@@ -25,12 +25,8 @@ import math
 import matplotlib.pyplot as plt
 import numpy as np
 
-from .figures import (
-    _figure,
-    _legend_below,
-    _unique_handles,
-    _unit_line,
-)
+from .figures import _figure, _legend_below, _unique_handles
+from .uncertain_figures import _unit_line
 
 
 def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):

@@ -277,7 +277,7 @@ def _closed_loops(designs, speed: float):
 
 def _steps(A, B, C, D, t_final: float = 30.0, dt: float = 0.01):
     """Unit steps of all loops by the exact zero-order-hold recursion (Y: (N, 3, T))."""
-    from ..uncertain.montecarlo import batched_expm
+    from ..uncertain.batched_step import batched_expm
 
     N, m = A.shape[0], A.shape[1]
     M = np.zeros((N, m + 1, m + 1))

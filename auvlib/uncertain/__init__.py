@@ -5,6 +5,10 @@ and zero-exclusion margins.
 
 Modules:
 
+- :mod:`auvlib.uncertain.batched_step`
+- :mod:`auvlib.uncertain.stability`
+- :mod:`auvlib.uncertain.lft`
+- :mod:`auvlib.uncertain.perturbed`
 - :mod:`auvlib.uncertain.loop_batch`
 - :mod:`auvlib.uncertain.margins`
 - :mod:`auvlib.uncertain.montecarlo`
@@ -41,19 +45,19 @@ _API = {
     "batch_poles": "loop_batch",
     "closed_loop_batch": "loop_batch",
     "prepare_controller": "loop_batch",
-    "destabilising_scale": "margins",
+    "destabilising_scale": "stability",
     "spectral_abscissa": "margins",
-    "stability_margin": "margins",
+    "stability_margin": "stability",
     "unstable_certificate": "margins",
-    "vertex_destabilising_scale": "margins",
+    "vertex_destabilising_scale": "stability",
     "zero_exclusion_margin": "margins",
     "zero_exclusion_margins": "margins",
     "MonteCarloResult": "montecarlo",
-    "batched_expm": "montecarlo",
+    "batched_expm": "batched_step",
     "default_workers": "montecarlo",
     "monte_carlo": "montecarlo",
-    "step_outputs": "montecarlo",
-    "step_time_grid": "montecarlo",
+    "step_outputs": "batched_step",
+    "step_time_grid": "batched_step",
     "closed_loop_lft": "mu",
     "mu_analysis": "mu",
     "mu_bounds": "mu",
@@ -65,10 +69,10 @@ _API = {
     "summarise": "robust",
     "vertex_analysis": "robust",
     "PARAMETER_NAMES": "uncertainty",
-    "perturbed_plant": "uncertainty",
-    "perturbed_state_space": "uncertainty",
-    "plant_coefficients": "uncertainty",
-    "plant_lft": "uncertainty",
+    "perturbed_plant": "perturbed",
+    "perturbed_state_space": "perturbed",
+    "plant_coefficients": "perturbed",
+    "plant_lft": "lft",
     "sample_factors": "uncertainty",
     "uncertain_parameters": "uncertainty",
     "uncertainty_box": "uncertainty",

@@ -29,10 +29,8 @@ import scipy.linalg as la
 from ..base.errors import ParameterError
 from ..base.model import check_speed
 from ..base.params import design_speed
-from .uncertainty import (
-    as_factor_array,
-    plant_coefficients,
-)
+from .perturbed import plant_coefficients
+from .uncertainty import as_factor_array
 
 __all__ = [
     "ClosedLoopBatch",

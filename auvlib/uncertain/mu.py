@@ -28,10 +28,8 @@ import slycot
 
 from ..control.norms import freqresp_matrix
 from ..control.peak import maximise
+from .lft import plant_lft
 from .loop_batch import _controller
-from .uncertainty import (
-    plant_lft,
-)
 
 __all__ = [
     "closed_loop_lft",

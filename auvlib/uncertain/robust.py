@@ -54,13 +54,10 @@ import scipy.optimize as opt
 
 from ..base.params import paper_values
 from .loop_batch import _controller, closed_loop_batch
-from .margins import (
-    _fdict,
-    _speed,
-    stability_margin,
-)
+from .margins import _fdict, _speed
 from .montecarlo import MonteCarloResult, monte_carlo
 from .peaks import sensitivity_peaks
+from .stability import stability_margin
 from .uncertainty import (
     PARAMETER_NAMES,
     uncertainty_box,
