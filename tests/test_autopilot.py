@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from auvlib.base.errors import ParameterError
+from auvlib.control.frequency import frequency_response
 from auvlib.study import autopilot_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import cascade, controllers, specification
@@ -113,10 +114,7 @@ def test_split_slow_modes_keeps_the_transfer_function():
     assert k == 1 and np.allclose(A2[:k, k:], 0) and np.allclose(A2[k:, :k], 0)
     w = np.logspace(-3, 1, 20)
     D = np.asarray(K.D, float)
-    assert np.allclose(
-        controllers.continuous_frequency_response(A2, B2, C2, D, w),
-        controllers.continuous_frequency_response(A, B, C, D, w),
-    )
+    assert np.allclose(frequency_response(A2, B2, C2, D, w), frequency_response(A, B, C, D, w))
 
 
 # ----------------------------------------------------------------------------- anti-windup

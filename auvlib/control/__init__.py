@@ -1,13 +1,14 @@
 """General control tools.
 
 Rational expressions and weights, the mixed-sensitivity generalised plant, H∞ / H2
-synthesis with the γ search, LMI mixed H2/H∞ synthesis, norms, loop functions,
+synthesis with the γ search, LMI mixed H2/H∞ synthesis, frequency responses, norms, loop functions,
 independent verification, step and frequency analysis, loop simulation.
 
 Modules:
 
 - :mod:`auvlib.control.analysis`
 - :mod:`auvlib.control.expr`
+- :mod:`auvlib.control.frequency`
 - :mod:`auvlib.control.lmi`
 - :mod:`auvlib.control.loops`
 - :mod:`auvlib.control.mixed`
@@ -39,6 +40,8 @@ _API = {
     "format_tf": "expr",
     "parse_rational": "expr",
     "parse_tf": "expr",
+    "frequency_response": "frequency",
+    "hessenberg_realisation": "frequency",
     "DEFAULT_POLE_BOUND": "lmi",
     "LMIResult": "lmi",
     "closed_loop_norms": "lmi",

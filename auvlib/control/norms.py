@@ -14,6 +14,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
+from .frequency import frequency_response
+
 
 def _abcd(sys):
     if not hasattr(sys, "A"):  # a TransferFunction
@@ -30,33 +32,34 @@ def is_stable(sys, margin: float = 0.0) -> bool:
 
 
 def freqresp_matrix(sys, omega) -> np.ndarray:
-    """Frequency response ``G(jω)`` as an array of shape (len(ω), p, m).
+    """Frequency response ``G(jω)`` of a python-control system, shape (len(ω), p, m).
 
-    At a frequency where jωI − A is exactly singular to working precision (a
-    pole on the jω-axis, or one that rounding puts there) every entry is
-    ``inf``: the response is unbounded, which norm tests must read as "too
-    large", never as "small".
+    The system's realisation (a transfer function is realised first) evaluated by
+    :func:`auvlib.control.frequency.frequency_response`.  At a frequency where jωI − A is
+    exactly singular to working precision (a pole on the jω-axis, or one that rounding
+    puts there) every entry is ``inf``: the response is unbounded, which norm tests must
+    read as "too large", never as "small".
+
+    Parameters
+    ----------
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system.
+    omega : array_like
+        Frequencies (rad/s), a scalar or 1-D.
+
+    Returns
+    -------
+    numpy.ndarray
+        Complex, shape (len(ω), p, m).
+
+    Examples
+    --------
+    >>> import control as ct
+    >>> G = freqresp_matrix(ct.tf([1.0], [1.0, 0.0]), [0.0, 2.0])  # 1/s
+    >>> bool(np.isinf(G[0, 0, 0])), float(abs(G[1, 0, 0]))
+    (True, 0.5)
     """
-    A, B, C, D = _abcd(sys)
-    n = A.shape[0]
-    omega = np.atleast_1d(np.asarray(omega, float))
-    if n == 0:
-        return np.broadcast_to(D, (omega.size, *D.shape)).astype(complex)
-    # one Hessenberg reduction, then cheap solves per frequency
-    H, Q = la.hessenberg(A, calc_q=True)
-    Bq, Cq = Q.T @ B, C @ Q
-    M = 1j * omega[:, None, None] * np.eye(n)[None] - H[None]
-    try:
-        return Cq[None] @ np.linalg.solve(M, np.broadcast_to(Bq, (omega.size, *Bq.shape))) + D[None]
-    except np.linalg.LinAlgError:
-        pass  # some frequency is singular: solve one by one
-    G = np.empty((omega.size, *D.shape), complex)
-    for k in range(omega.size):
-        try:
-            G[k] = Cq @ np.linalg.solve(M[k], Bq) + D
-        except np.linalg.LinAlgError:
-            G[k] = np.inf
-    return G
+    return frequency_response(*_abcd(sys), np.atleast_1d(np.asarray(omega, float)))
 
 
 def _on_axis(lam):

@@ -37,6 +37,7 @@ import pandas as pd
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
 from ..base.validate import check_count
+from ..control.frequency import frequency_response
 from ..vehicle import box_design, cascade
 from ..vehicle.specification import settling_cap
 
@@ -404,21 +405,13 @@ def box_summary(outcomes):
 # --------------------------------------------------------------------------- the box against the design's weights
 
 
-def _frequency_response(A, B, c, omega) -> np.ndarray:
-    import control as ct
-
-    from ..control.norms import freqresp_matrix
-
-    return freqresp_matrix(ct.ss(A, B, np.atleast_2d(c), 0.0), omega)[:, 0, 0]
-
-
 def _loop_plants(design, vehicle=None):
-    """(inner plant u → θ, outer plant θ_ref → z) of the study cascade on ``vehicle`` as (A, B, c) triples."""
+    """(inner plant u → θ, outer plant θ_ref → z) of the study cascade on ``vehicle`` as (A, B, C, D) realisations."""
 
     A, B, C = cascade.vehicle_linear_model(design.speed, design.servo_tau, vehicle=vehicle)
     Ad = A + B @ (design.kq * C[2:3])
     Acl, Bcl, Ccl = cascade._close_inner(Ad, B, C, design.inner.K)
-    return (Ad, B, C[1]), (Acl, Bcl, Ccl[0])
+    return (Ad, B, C[1:2], 0.0), (Acl, Bcl, Ccl[0:1], 0.0)
 
 
 def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = True) -> dict:
@@ -450,9 +443,9 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
     perturbed = [_loop_plants(d, v) for v in vehicles]
     out = {"omega": omega, "vehicles": len(vehicles)}
     for k, (name, loop) in enumerate((("inner", d.inner), ("outer", d.outer))):
-        g0 = _frequency_response(*nominal[k], omega)
+        g0 = frequency_response(*nominal[k], omega)[:, 0, 0]
         K = loop.K
-        kr = _frequency_response(K.A, K.B, K.C, omega) + float(np.atleast_2d(K.D)[0, 0])
+        kr = frequency_response(K.A, K.B, K.C, K.D, omega)[:, 0, 0]
         S = 1.0 / (1.0 + g0 * kr)
         T = 1.0 - S
         W1 = np.abs(loop.weights.W1(1j * omega)).ravel()
@@ -461,7 +454,7 @@ def weight_coverage(speed: float, samples: int = 200, omega=None, box: bool = Tr
         spread = np.zeros_like(omega)
         cover = np.zeros_like(omega)
         for p in perturbed:
-            r = _frequency_response(*p[k], omega) / g0
+            r = frequency_response(*p[k], omega)[:, 0, 0] / g0
             spread = np.maximum(spread, np.abs(r - 1.0))
             cover = np.maximum(cover, np.abs(r - 1.0) * gamma / np.sqrt(W3**2 + np.abs(r) ** 2 * W1**2))
         out[name] = {"spread": spread, "W3": W3 / gamma, "W1": W1 / gamma, "coverage": cover, "gamma": gamma}

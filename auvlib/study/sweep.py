@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..base.errors import ParameterError
+from ..control.frequency import frequency_response
 
 #: Columns of a sweep row, in order.
 COLUMNS = (
@@ -194,30 +195,14 @@ def _steps(A, B, C, D, t_final: float = 30.0, dt: float = 0.01):
     return t, Y
 
 
-def _controller_response(Ak, Bk, Ck, Dk, w):
-    """K_i(jω) for every design i at the common frequencies ``w`` (F,): (N, F) complex."""
-    n = Ak.shape[1]
-    s = 1j * np.asarray(w, float)
-    M = s[None, :, None, None] * np.eye(n) - Ak[:, None]  # (N, F, n, n)
-    X = np.linalg.solve(M, np.broadcast_to(Bk[:, None], M.shape[:2] + (n, 1)))
-    return (Ck[:, None] @ X)[..., 0, 0] + Dk[:, None, 0, 0]
+def _plant_realisation(speed: float):
+    """(A, B, C, D) of the depth plant G(s) of eq. 9–11, the plant the designs are made on."""
+    import control as ct
 
-
-def _controller_at(Ak, Bk, Ck, Dk, w):
-    """K_i(jω_i), one frequency per design (N,): (N,) complex."""
-    n = Ak.shape[1]
-    M = (1j * np.asarray(w, float))[:, None, None] * np.eye(n) - Ak
-    return (Ck @ np.linalg.solve(M, Bk))[:, 0, 0] + Dk[:, 0, 0]
-
-
-def _plant_response(speed: float, w):
-    """G(jω) of the depth plant (eq. 9–11) at any array of frequencies."""
     from ..base.model import depth_plant
 
-    G = depth_plant(speed=speed)
-    num, den = (np.asarray(x, float).ravel() for x in (G.num[0][0], G.den[0][0]))
-    s = 1j * np.asarray(w, float)
-    return np.polyval(num, s) / np.polyval(den, s)
+    G = ct.ss(depth_plant(speed=speed))
+    return G.A, G.B, G.C, G.D
 
 
 def _sensitivity_peaks(K, speed: float, grid_w):
@@ -225,7 +210,9 @@ def _sensitivity_peaks(K, speed: float, grid_w):
     from ..uncertain.peaks import _golden_max
 
     Ak, Bk, Ck, Dk = K
-    S = np.abs(1.0 / (1.0 + _plant_response(speed, grid_w)[None] * _controller_response(Ak, Bk, Ck, Dk, grid_w)))
+    plant = _plant_realisation(speed)
+    Kg = frequency_response(Ak, Bk, Ck, Dk, grid_w)[..., 0, 0]  # (N, F): every design at the common grid
+    S = np.abs(1.0 / (1.0 + frequency_response(*plant, grid_w)[None, :, 0, 0] * Kg))
     k = np.argmax(S, axis=1)
     F, idx = grid_w.size, np.arange(Ak.shape[0])
     lo = np.log(grid_w[np.clip(k - 1, 0, F - 1)])
@@ -233,7 +220,8 @@ def _sensitivity_peaks(K, speed: float, grid_w):
 
     def fun(x):
         w = np.exp(x)
-        return np.abs(1.0 / (1.0 + _plant_response(speed, w) * _controller_at(Ak, Bk, Ck, Dk, w)))
+        Kw = frequency_response(Ak, Bk, Ck, Dk, w, paired=True)[:, 0, 0]  # design i at its own w[i]
+        return np.abs(1.0 / (1.0 + frequency_response(*plant, w)[:, 0, 0] * Kw))
 
     x, peak = _golden_max(fun, lo, hi, iters=24)
     refined = peak >= S[idx, k]
@@ -255,7 +243,7 @@ def _robust_margins(K, speed: float, n_minima: int = 3):
     Ak, Bk, Ck, Dk = K
     w = mu_grid()
     N, F = Ak.shape[0], w.size
-    q0, Q = _affine_terms_batch(_controller_response(Ak, Bk, Ck, Dk, w), speed, w)
+    q0, Q = _affine_terms_batch(frequency_response(Ak, Bk, Ck, Dk, w)[..., 0, 0], speed, w)
     alpha = _min_inf_norm(q0.reshape(-1), Q.reshape(-1, 3))[0].reshape(N, F)
     best = alpha.min(axis=1)
     left = np.concatenate([np.full((N, 1), np.inf), alpha[:, :-1]], axis=1)
@@ -271,7 +259,7 @@ def _robust_margins(K, speed: float, n_minima: int = 3):
 
         def neg_alpha(x):
             wx = np.exp(x)
-            Kj = _controller_at(Ak[rows], Bk[rows], Ck[rows], Dk[rows], wx)
+            Kj = frequency_response(Ak[rows], Bk[rows], Ck[rows], Dk[rows], wx, paired=True)[:, 0, 0]
             qq0, QQ = _affine_terms_batch(Kj, speed, wx)
             return -_min_inf_norm(qq0, QQ)[0]
 

@@ -6,11 +6,11 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import scipy.linalg as la
 
 from ..base.errors import ParameterError
 from ..base.model import check_speed
 from ..base.params import design_speed
+from ..control.frequency import frequency_response, hessenberg_realisation
 from .uncertainty import (
     as_factor_array,
     plant_coefficients,
@@ -47,10 +47,12 @@ class ControllerModel:
 
     The realisation is kept as given (no balancing: for the H∞ controller,
     whose entries reach ~1e6, diagonal balancing made the low-frequency
-    response *less* accurate).  An orthogonal Hessenberg form
-    ``H = Qᵀ A Q`` is kept for evaluating K(jω) on arrays of frequencies by
-    a vectorised LU with partial pivoting — the algorithm of
-    :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
+    response *less* accurate).  Its orthogonal Hessenberg form
+    ``H = Qᵀ A Q`` (:func:`auvlib.control.frequency.hessenberg_realisation`)
+    is kept, so that the many evaluations of K(jω) of a Monte Carlo skip the
+    reduction; they use the ``"structured"`` solver of
+    :func:`auvlib.control.frequency.frequency_response`, the fastest for one system
+    at many frequencies.
 
     Attributes
     ----------
@@ -74,40 +76,10 @@ class ControllerModel:
 
     def freqresp(self, omega) -> np.ndarray:
         """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
-        w = np.asarray(omega, float)
-        n = self.nstates
-        if n == 0:
-            return np.full(w.shape, self.D, complex)
-        s = (1j * w).reshape(-1)
-        # sI − H for every frequency: (n, n, P); partial pivoting on a Hessenberg
-        # matrix only ever compares rows k and k + 1
-        M = np.empty((n, n, s.size), complex)
-        M[:] = -self.H[:, :, None]
-        M[np.arange(n), np.arange(n)] += s
-        r = np.empty((n, s.size), complex)
-        r[:] = self.Bh[:, None]
-        for k in range(n - 1):
-            sw = np.abs(M[k + 1, k]) > np.abs(M[k, k])
-            top, bot = M[k, k:].copy(), M[k + 1, k:]
-            M[k, k:] = np.where(sw, bot, top)
-            M[k + 1, k:] = np.where(sw, top, bot)
-            rt = r[k].copy()
-            r[k] = np.where(sw, r[k + 1], rt)
-            r[k + 1] = np.where(sw, rt, r[k + 1])
-            f = M[k + 1, k] / M[k, k]
-            M[k + 1, k + 1 :] -= f * M[k, k + 1 :]
-            r[k + 1] -= f * r[k]
-        x = np.empty_like(r)
-        for i in range(n - 1, -1, -1):
-            acc = r[i].copy()
-            for j in range(i + 1, n):  # fixed order: results independent of P
-                acc -= M[i, j] * x[j]
-            x[i] = acc / M[i, i]
-        out = np.full(s.shape, self.D, complex)
-        for i in range(n):
-            out += self.Ch[i] * x[i]
-        out = out.reshape(w.shape)
-        return out
+        G = frequency_response(
+            self.H, self.Bh[:, None], self.Ch[None], [[self.D]], omega, method="structured", hessenberg=True
+        )
+        return G[..., 0, 0]
 
 
 def prepare_controller(K) -> ControllerModel:
@@ -125,8 +97,8 @@ def prepare_controller(K) -> ControllerModel:
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (Ks.A, Ks.B, Ks.C, Ks.D))
     n = Ks.nstates
     if n:
-        H, Q = la.hessenberg(A, calc_q=True)
-        Bh, Ch = (Q.T @ B)[:, 0], (C @ Q)[0]
+        H, Bh, Ch = hessenberg_realisation(A, B, C)
+        Bh, Ch = Bh[:, 0], Ch[0]
     else:
         A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
         H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)

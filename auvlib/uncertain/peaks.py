@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 
+from ..control.frequency import frequency_response
 from .loop_batch import (
     ClosedLoopBatch,
     ControllerModel,
@@ -161,11 +162,8 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
     if check and np.any(stable):
         sel = np.nonzero(stable)[0]
         ws = out["S_freq"][sel]
-        Ai = batch.A[sel]
-        n = Ai.shape[1]
-        M = 1j * ws[:, None, None] * np.eye(n)[None] - Ai
-        xs = np.linalg.solve(M, batch.B[sel][:, :, None].astype(complex))[:, :, 0]
-        S_ss = 1.0 - (xs @ batch.C[0] + batch.D[0])  # e = r − z
+        z = frequency_response(batch.A[sel], batch.B[sel][:, :, None], batch.C[:1], batch.D[:1, None], ws, paired=True)
+        S_ss = 1.0 - z[:, 0, 0]  # e = r − z
         ref = out["S_peak"][sel]
         out["S_statespace_mismatch"] = float(np.max(np.abs(np.abs(S_ss) - ref) / ref))
     return out

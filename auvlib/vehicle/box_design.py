@@ -8,10 +8,10 @@ from functools import lru_cache
 
 import numpy as np
 
+from ..control.frequency import frequency_response
 from . import remus_linear
 from .cascade import (
     _cascade_matrices,
-    continuous_mimo,
     vehicle_linear_model,
 )
 from .hinf_autopilot import (
@@ -80,16 +80,11 @@ def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=N
     models = (
         _box_models(float(speed)) if vehicles is None else [vehicle_linear_model(speed, vehicle=v) for v in vehicles]
     )
-    Ki = continuous_mimo(
-        *(np.atleast_2d(np.asarray(M, float)) for M in (inner_K.A, inner_K.B, inner_K.C, inner_K.D)), omega
-    )
-    Ko = continuous_mimo(
-        *(np.atleast_2d(np.asarray(M, float)) for M in (outer_K.A, outer_K.B, outer_K.C, outer_K.D)), omega
-    )
-    ki, ko = Ki[:, 0, 0], Ko[:, 0, 0]
+    ki = frequency_response(inner_K.A, inner_K.B, inner_K.C, inner_K.D, omega)[:, 0, 0]
+    ko = frequency_response(outer_K.A, outer_K.B, outer_K.C, outer_K.D, omega)[:, 0, 0]
     peaks = []
     for A, B, C in models:
-        G = continuous_mimo(A, B, C, np.zeros((3, 1)), omega)
+        G = frequency_response(A, B, C, np.zeros((3, 1)), omega)
         L = ki * ko * G[:, 0, 0] + ki * G[:, 1, 0] - kq * G[:, 2, 0]  # δ = kq q + Ki (Ko (0 − z) − θ), negated
         peaks.append(float(np.abs(1.0 / (1.0 + L)).max()))
     return np.array(peaks)

@@ -8,6 +8,7 @@ from functools import lru_cache
 import numpy as np
 import scipy.linalg as la
 
+from ..control.frequency import frequency_response
 from . import remus_linear
 from .controllers import (
     PIDGains,
@@ -293,11 +294,9 @@ def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, o
     """
     A, B, C = vehicle_linear_model(speed, servo_tau, factors, vehicle)
     omega = np.logspace(-3, 2.5, 1500) if omega is None else np.asarray(omega, float)
-    Gv = continuous_mimo(A, B, C, np.zeros((3, 1)), omega)  # (w, 3, 1)
-    Ai, Bi, Ci, Di = (np.atleast_2d(np.asarray(M, float)) for M in (inner_K.A, inner_K.B, inner_K.C, inner_K.D))
-    Ao, Bo, Co, Do = (np.atleast_2d(np.asarray(M, float)) for M in (outer_K.A, outer_K.B, outer_K.C, outer_K.D))
-    Ki = continuous_mimo(Ai, Bi, Ci, Di, omega)[:, 0, 0]
-    Ko = continuous_mimo(Ao, Bo, Co, Do, omega)[:, 0, 0]
+    Gv = frequency_response(A, B, C, np.zeros((3, 1)), omega)  # (w, 3, 1)
+    Ki = frequency_response(inner_K.A, inner_K.B, inner_K.C, inner_K.D, omega)[:, 0, 0]
+    Ko = frequency_response(outer_K.A, outer_K.B, outer_K.C, outer_K.D, omega)[:, 0, 0]
     # δ = kq q + Ki (Ko (0 − z) − θ)
     L = -(-Ki * Ko * Gv[:, 0, 0] - Ki * Gv[:, 1, 0] + kq * Gv[:, 2, 0])
     S = 1.0 / (1.0 + L)
@@ -309,15 +308,6 @@ def fin_loop_margins(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, o
         pm = min(pm, 180.0 - p if p > 180 else p)
     k = int(np.argmax(np.abs(S)))
     return {"input_sensitivity_peak": float(np.abs(S).max()), "peak_frequency": float(omega[k]), "phase_margin": pm}
-
-
-def continuous_mimo(A, B, C, D, omega) -> np.ndarray:
-    """C (jωI − A)⁻¹ B + D on a frequency grid, shape (len(ω), p, m)."""
-    import control as ct
-
-    from ..control.norms import freqresp_matrix
-
-    return freqresp_matrix(ct.ss(A, B, C, D), omega)
 
 
 def cascade_check(speed, inner_K, outer_K, kq, servo_tau=0.1, factors=None, vehicle=None) -> dict:

@@ -9,6 +9,7 @@ import numpy as np
 import scipy.linalg as la
 
 from ..base.errors import ParameterError
+from ..control.frequency import frequency_response
 
 #: 15° in rad, the default fin limit.
 _FIN_15 = math.radians(15.0)
@@ -17,48 +18,66 @@ _FIN_15 = math.radians(15.0)
 def discretise(A, B, C, D, dt: float, method: str = "tustin"):
     """Discrete matrices (Ad, Bd, Cd, Dd) of a continuous controller at sample time ``dt``.
 
-    ``method`` is ``"tustin"`` (bilinear, s = 2/dt (z−1)/(z+1)) or ``"zoh"`` (exact for a
-    piecewise-constant input).
+    ``"zoh"`` (exact for a piecewise-constant input) is :func:`scipy.signal.cont2discrete`'s:
+    the exponential of [[A, B], [0, 0]] dt, ``Cd = C``, ``Dd = D``.
+
+    ``"tustin"`` (bilinear, s = 2/dt (z−1)/(z+1)) is written out here, with a = dt/2 and
+    M = (I − a A)⁻¹ formed once: ``Ad = M (I + a A)``, ``Bd = M B dt`` (scaled so that
+    ``Cd = C M`` and ``Dd = D + a C M B`` give the exact bilinear map).  The library maps,
+    ``scipy.signal.cont2discrete(method="bilinear")`` and ``control.sample_system(method=
+    "tustin")`` (which calls it), give this same realisation in exact arithmetic but
+    compute it by solves instead of the inverse, so their matrices differ from these by
+    up to 9e-15 relative (the paper's controller; 2e-16–4e-16 for the study's).  The
+    realisation and its rounding matter, not only the transfer function: the run-time
+    controller's anti-windup (:class:`DiscreteController`) holds *states* on sign tests,
+    and the stored nonlinear runs (``run_autopilot``, the book's tables) depend on them.
+    Measured with the library map instead: the 10-m step of the study autopilot at
+    2.5 m/s changed its overshoot by 3 % and its steady-state error by 15 % (relative), at
+    1 m/s by 0.3 % and 1.5 %, far beyond round-off.  The transfer functions agree (tests).
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Continuous realisation.
+    dt : float
+        Sample time (s).
+    method : str
+        ``"tustin"`` or ``"zoh"``.
+
+    Returns
+    -------
+    tuple of numpy.ndarray
+        ``(Ad, Bd, Cd, Dd)``.
+
+    Raises
+    ------
+    ParameterError
+        If ``method`` is neither.
+
+    Examples
+    --------
+    >>> Ad, Bd, Cd, Dd = discretise([[-1.0]], [[1.0]], [[1.0]], [[0.0]], 0.1, "tustin")
+    >>> round(float(Ad[0, 0]), 6), round(float(Dd[0, 0]), 6)  # (1 − 0.05)/(1 + 0.05), 0.05/(1 + 0.05)
+    (0.904762, 0.047619)
     """
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
-    n, m = A.shape[0], B.shape[1]
+    n = A.shape[0]
     if n == 0:
         return A, B, C, D
     if method == "zoh":
-        M = np.zeros((n + m, n + m))
-        M[:n, :n], M[:n, n:] = A, B
-        E = la.expm(M * dt)
-        return E[:n, :n], E[:n, n:], C, D
+        from scipy.signal import cont2discrete
+
+        Ad, Bd, Cd, Dd, _ = cont2discrete((A, B, C, D), dt, method="zoh")
+        return Ad, Bd, Cd, Dd
     if method == "tustin":
         a = dt / 2.0
         Minv = np.linalg.inv(np.eye(n) - a * A)
         Ad = Minv @ (np.eye(n) + a * A)
-        Bd = Minv @ B * dt  # scaled so that Cd, Dd below give the exact bilinear map
+        Bd = Minv @ B * dt
         Cd = C @ Minv
         Dd = D + C @ Minv @ B * a
         return Ad, Bd, Cd, Dd
     raise ParameterError(f"method: expected 'tustin' or 'zoh', got {method!r}")
-
-
-def discrete_frequency_response(Ad, Bd, Cd, Dd, dt: float, omega) -> np.ndarray:
-    """Response Kd(e^{jωdt}) of a discretised SISO (first input) controller at the frequencies ω (rad/s)."""
-    omega = np.atleast_1d(np.asarray(omega, float))
-    n = Ad.shape[0]
-    out = np.empty(omega.size, complex)
-    for k, w in enumerate(omega):
-        zk = np.exp(1j * w * dt)
-        out[k] = (Cd @ np.linalg.solve(zk * np.eye(n) - Ad, Bd[:, :1]))[0, 0] + Dd[0, 0] if n else Dd[0, 0]
-    return out
-
-
-def continuous_frequency_response(A, B, C, D, omega) -> np.ndarray:
-    """Response K(jω) of a continuous SISO (first input) controller."""
-    A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
-    omega = np.atleast_1d(np.asarray(omega, float))
-    n = A.shape[0]
-    return np.array(
-        [(C @ np.linalg.solve(1j * w * np.eye(n) - A, B[:, :1]))[0, 0] + D[0, 0] if n else D[0, 0] for w in omega]
-    )
 
 
 def required_sample_time(A, pole_factor: float = 0.2) -> float:
@@ -552,7 +571,34 @@ class PIDAutopilot(Autopilot):
 
 
 def discretisation_error(A, B, C, D, dt: float, method: str, omega) -> np.ndarray:
-    """|Kd(e^{jω dt}) − K(jω)| / |K(jω)| on the frequencies ω (rad/s)."""
-    Kc = continuous_frequency_response(A, B, C, D, omega)
-    Kd = discrete_frequency_response(*discretise(A, B, C, D, dt, method), dt, omega)
+    """|Kd(e^{jω dt}) − K(jω)| / |K(jω)| on the frequencies ω (rad/s), from the first input to the output.
+
+    Parameters
+    ----------
+    A, B, C, D : array_like
+        Continuous controller.
+    dt : float
+        Sample time (s).
+    method : str
+        ``"tustin"`` or ``"zoh"`` (see :func:`discretise`).
+    omega : array_like
+        Frequencies (rad/s), 1-D.
+
+    Returns
+    -------
+    numpy.ndarray
+        The relative error at each frequency.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> e = discretisation_error([[-1.0]], [[1.0]], [[1.0]], [[0.0]], 0.01, "tustin", [0.1, 1.0])
+    >>> bool(np.all(e < 1e-4))
+    True
+    """
+    A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (A, B, C, D))
+    omega = np.atleast_1d(np.asarray(omega, float))
+    B, D = B[:, :1], D[:, :1]
+    Kc = frequency_response(A, B, C, D, omega, method="dense")[:, 0, 0]
+    Kd = frequency_response(*discretise(A, B, C, D, dt, method), omega, dt=dt, method="dense")[:, 0, 0]
     return np.abs(Kd - Kc) / np.abs(Kc)
