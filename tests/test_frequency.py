@@ -208,14 +208,14 @@ def test_tustin_is_the_library_realisation_to_rounding(dt):
         for name, x, pc, sp in zip("ABCD", got, (Kd.A, Kd.B, Kd.C, Kd.D), scipy_map, strict=True):
             assert _rel(x, pc) < 1e-13, (label, name)
             assert _rel(x, sp) < 1e-13, (label, name)
-        # the transfer functions: the library's, and the bilinear image of the continuous one
+        # the transfer functions: the library's, and the bilinear image of the continuous one.  Norm-wise
+        # (relative to the largest |K| on the grid): the paper controller's low-frequency gain is a
+        # cancellation of entries ~1e6, where any two evaluations differ at ~1e-6 of that small gain
         w = np.logspace(-3, 1, 30)
         Gd = frequency_response(*got, w, dt=dt)[:, 0, 0]
-        ref = np.asarray(Kd(np.exp(1j * w * dt))).ravel()
-        assert np.max(np.abs(Gd - ref) / np.abs(ref)) < 1e-8, label
+        assert _rel(Gd, np.asarray(Kd(np.exp(1j * w * dt))).ravel()) < 1e-10, label
         s = 2.0 / dt * np.tanh(1j * w * dt / 2.0)  # s = (2/dt)(z − 1)/(z + 1) at z = e^{jω dt}
-        Gc = np.asarray(K(s)).ravel()
-        assert np.max(np.abs(Gd - Gc) / np.abs(Gc)) < 1e-6, label
+        assert _rel(Gd, np.asarray(K(s)).ravel()) < 1e-10, label
 
 
 def test_zoh_is_the_library_map():

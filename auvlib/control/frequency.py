@@ -15,12 +15,14 @@ results were computed with it:
   which decides on σ_max values equal to γ to rounding: the book's designs depend on this
   path's rounding (measured: computing those norms with ``"structured"`` instead moved
   the γ of the paper design from 0.8854629259 to 0.8854626332 and its controller's fastest
-  pole from 875.77 to 875.83 rad/s).  It is not faster than ``"dense"`` (the LU does not
-  use the structure) nor more accurate (see ``"structured"``); it is kept for those results.
+  pole from 875.77 to 875.83 rad/s).  Against ``"dense"`` it is as fast within 8 % up to
+  1302 frequencies (the LU does not use the structure; 1.3x faster at 20 000 frequencies
+  for n = 12 and 30) and less accurate (see ``"structured"``): it is kept for those results.
 * ``"structured"`` (one system): the same reduction, then an LU with partial pivoting
   written for the Hessenberg structure and vectorised over the frequencies (O(n²) per
-  frequency instead of O(n³)); the Monte Carlo's (:class:`auvlib.uncertain.loop_batch.ControllerModel`),
-  which evaluates one controller at 10⁴–10⁵ points.  Measured (one core, best of 5, against
+  frequency instead of O(n³)); the Monte Carlo's
+  (:class:`auvlib.uncertain.loop_batch.ControllerModel`), which evaluates one controller
+  at 10⁴–10⁵ points.  Measured (one core of a shared 2-core machine, best of 5, against
   ``"dense"``): 1.7x faster at 400 frequencies, 2.5x at 1302 (the μ grid) and 3.4x at
   20 000 for the paper's H∞ controller (n = 5); 1.8–3.7x for random stable systems of
   order 12 and 30.  Its accuracy, against an exact rational evaluation on that controller
@@ -29,7 +31,11 @@ results were computed with it:
   1.5e-6 and 2e-11 (the reduction itself rounds at ‖A‖ eps).
 * ``"dense"`` (one system or a batch; the only solver for a batch): LAPACK's LU of the
   stacked ``sI − A_i``, no reduction (a batch would need one per system).  The sweep's,
-  the discretised controllers', the Monte Carlo's state-space check.
+  the discretised controllers', the Monte Carlo's state-space check.  Measured against
+  the ``"structured"`` solver called system by system (100 random systems of order 5):
+  1.1–1.8x faster at 401 common frequencies, 200x faster at one frequency per system (the
+  sweep's golden-section steps, 1000 systems), but 1.7x slower at the 1302 frequencies of
+  the μ grid; the sweep keeps it there because its stored results were computed with it.
 
 At a frequency where ``sI − A`` is exactly singular to working precision (a pole on the
 axis, or one that rounding puts there) every entry of the response is ``inf``, whichever

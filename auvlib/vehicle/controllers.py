@@ -575,12 +575,8 @@ def discretisation_error(A, B, C, D, dt: float, method: str, omega) -> np.ndarra
 
     Parameters
     ----------
-    A, B, C, D : array_like
-        Continuous controller.
-    dt : float
-        Sample time (s).
-    method : str
-        ``"tustin"`` or ``"zoh"`` (see :func:`discretise`).
+    A, B, C, D, dt, method
+        The continuous controller, sample time and map, as for :func:`discretise`.
     omega : array_like
         Frequencies (rad/s), 1-D.
 
