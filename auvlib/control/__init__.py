@@ -1,7 +1,7 @@
 """General control tools.
 
 Rational expressions and weights, the mixed-sensitivity generalised plant, H∞ / H2
-synthesis with the γ search, LMI mixed H2/H∞ synthesis, norms, loop functions,
+synthesis with the γ search, LMI mixed H2/H∞ synthesis, frequency responses, norms, loop functions,
 independent verification, step and frequency analysis (the step metrics and the peak search
 that every batch of the study shares), loop simulation.
 
@@ -9,6 +9,7 @@ Modules:
 
 - :mod:`auvlib.control.analysis`
 - :mod:`auvlib.control.expr`
+- :mod:`auvlib.control.frequency`
 - :mod:`auvlib.control.lmi`
 - :mod:`auvlib.control.loops`
 - :mod:`auvlib.control.mixed`
@@ -58,6 +59,8 @@ _API = {
     "format_tf": "expr",
     "parse_rational": "expr",
     "parse_tf": "expr",
+    "frequency_response": "frequency",
+    "hessenberg_realisation": "frequency",
     "DEFAULT_POLE_BOUND": "lmi",
     "LMIResult": "lmi",
     "closed_loop_norms": "lmi",

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..base.errors import ParameterError
+from ..control.frequency import frequency_response
 
 #: Columns of a sweep row, in order.
 COLUMNS = (
@@ -296,14 +297,20 @@ def _steps(A, B, C, D, t_final: float = 30.0, dt: float = 0.01):
     return t, Y
 
 
-def _plant_response(speed: float, w):
-    """G(jω) of the depth plant (eq. 9–11) at any array of frequencies."""
+def _plant_realisation(speed: float):
+    """(A, B, C, D) of the depth plant G(s) of eq. 9–11, the plant the designs are made on."""
+    import control as ct
+
     from ..base.model import depth_plant
 
-    G = depth_plant(speed=speed)
-    num, den = (np.asarray(x, float).ravel() for x in (G.num[0][0], G.den[0][0]))
-    s = 1j * np.asarray(w, float)
-    return np.polyval(num, s) / np.polyval(den, s)
+    G = ct.ss(depth_plant(speed=speed))
+    return G.A, G.B, G.C, G.D
+
+
+def _plant_response(speed: float, w):
+    """G(jω) of the depth plant (eq. 9–11) at any array of frequencies (its state-space form)."""
+
+    return frequency_response(*_plant_realisation(speed), np.asarray(w, float))[..., 0, 0]
 
 
 def _sensitivity_peaks(K, speed: float, grid_w):

@@ -24,11 +24,11 @@ from dataclasses import dataclass
 
 import control as ct
 import numpy as np
-import scipy.linalg as la
 
 from ..base.errors import ParameterError
 from ..base.model import check_speed
 from ..base.params import design_speed
+from ..control.frequency import frequency_response, hessenberg_realisation
 from .perturbed import plant_coefficients
 from .uncertainty import as_factor_array
 
@@ -64,10 +64,12 @@ class ControllerModel:
 
     The realisation is kept as given (no balancing: for the H∞ controller,
     whose entries reach ~1e6, diagonal balancing made the low-frequency
-    response *less* accurate).  An orthogonal Hessenberg form
-    ``H = Qᵀ A Q`` is kept for evaluating K(jω) on arrays of frequencies by
-    a vectorised LU with partial pivoting — the algorithm of
-    :func:`auvlib.control.norms.freqresp_matrix`, to which it agrees to rounding.
+    response *less* accurate).  Its orthogonal Hessenberg form
+    ``H = Qᵀ A Q`` (:func:`auvlib.control.frequency.hessenberg_realisation`)
+    is kept, so that the many evaluations of K(jω) of a Monte Carlo skip the
+    reduction; they use the ``"structured"`` solver of
+    :func:`auvlib.control.frequency.frequency_response`, the fastest for one system
+    at many frequencies.
 
     Parameters
     ----------
@@ -111,52 +113,11 @@ class ControllerModel:
         return self.A.shape[0]
 
     def freqresp(self, omega) -> np.ndarray:
-        """K(jω) on an array of frequencies.
-
-        Parameters
-        ----------
-        omega : array_like
-            Frequencies (rad/s), any shape.
-
-        Returns
-        -------
-        numpy.ndarray
-            Complex, same shape as ``omega``.
-        """
-        w = np.asarray(omega, float)
-        n = self.nstates
-        if n == 0:
-            return np.full(w.shape, self.D, complex)
-        s = (1j * w).reshape(-1)
-        # sI − H for every frequency: (n, n, P); partial pivoting on a Hessenberg
-        # matrix only ever compares rows k and k + 1
-        M = np.empty((n, n, s.size), complex)
-        M[:] = -self.H[:, :, None]
-        M[np.arange(n), np.arange(n)] += s
-        r = np.empty((n, s.size), complex)
-        r[:] = self.Bh[:, None]
-        for k in range(n - 1):
-            sw = np.abs(M[k + 1, k]) > np.abs(M[k, k])
-            top, bot = M[k, k:].copy(), M[k + 1, k:]
-            M[k, k:] = np.where(sw, bot, top)
-            M[k + 1, k:] = np.where(sw, top, bot)
-            rt = r[k].copy()
-            r[k] = np.where(sw, r[k + 1], rt)
-            r[k + 1] = np.where(sw, rt, r[k + 1])
-            f = M[k + 1, k] / M[k, k]
-            M[k + 1, k + 1 :] -= f * M[k, k + 1 :]
-            r[k + 1] -= f * r[k]
-        x = np.empty_like(r)
-        for i in range(n - 1, -1, -1):
-            acc = r[i].copy()
-            for j in range(i + 1, n):  # fixed order: results independent of P
-                acc -= M[i, j] * x[j]
-            x[i] = acc / M[i, i]
-        out = np.full(s.shape, self.D, complex)
-        for i in range(n):
-            out += self.Ch[i] * x[i]
-        out = out.reshape(w.shape)
-        return out
+        """K(jω) for an array of frequencies of any shape (complex array, same shape)."""
+        G = frequency_response(
+            self.H, self.Bh[:, None], self.Ch[None], [[self.D]], omega, method="structured", hessenberg=True
+        )
+        return G[..., 0, 0]
 
 
 def prepare_controller(K) -> ControllerModel:
@@ -195,8 +156,8 @@ def prepare_controller(K) -> ControllerModel:
     A, B, C, D = (np.atleast_2d(np.asarray(M, float)) for M in (Ks.A, Ks.B, Ks.C, Ks.D))
     n = Ks.nstates
     if n:
-        H, Q = la.hessenberg(A, calc_q=True)
-        Bh, Ch = (Q.T @ B)[:, 0], (C @ Q)[0]
+        H, Bh, Ch = hessenberg_realisation(A, B, C)
+        Bh, Ch = Bh[:, 0], Ch[0]
     else:
         A, B, C = np.zeros((0, 0)), np.zeros((0, 1)), np.zeros((1, 0))
         H, Bh, Ch = np.zeros((0, 0)), np.zeros(0), np.zeros(0)
@@ -242,19 +203,13 @@ class ControllerStack:
 
     def freqresp(self, omega) -> np.ndarray:
         """K_i(jω) of every controller i at the common frequencies ``omega`` (F,): (N, F) complex."""
-        n = self.A.shape[1]
-        s = 1j * np.asarray(omega, float)
-        M = s[None, :, None, None] * np.eye(n) - self.A[:, None]  # (N, F, n, n)
-        X = np.linalg.solve(M, np.broadcast_to(self.B[:, None], M.shape[:2] + (n, 1)))
-        return (self.C[:, None] @ X)[..., 0, 0] + self.D[:, None, 0, 0]
+        return frequency_response(self.A, self.B, self.C, self.D, omega)[..., 0, 0]
 
     def at(self, rows, omega) -> np.ndarray:
         """K_i(jω_i) for the controllers ``rows`` (M,), one frequency each (M,): (M,) complex."""
         rows = np.asarray(rows)
         A, B, C, D = self.A[rows], self.B[rows], self.C[rows], self.D[rows]
-        n = A.shape[1]
-        M = (1j * np.asarray(omega, float))[:, None, None] * np.eye(n) - A
-        return (C @ np.linalg.solve(M, B))[:, 0, 0] + D[:, 0, 0]
+        return frequency_response(A, B, C, D, omega, paired=True)[:, 0, 0]
 
 
 @dataclass(frozen=True)
