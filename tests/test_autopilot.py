@@ -9,7 +9,7 @@ from auvlib.base.errors import ParameterError
 from auvlib.control.frequency import frequency_response
 from auvlib.study import autopilot_study
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import cascade, controllers, specification
+from auvlib.vehicle import cascade, controllers, discrete, pid_design, specification
 
 
 @pytest.fixture(scope="module")
@@ -62,7 +62,7 @@ def test_box_vertices_are_the_paper_box():
 
 def test_pid_gains_place_the_inner_poles():
     g = ap.pid_gains(1.5)
-    ev = cascade.pid_inner_poles(1.5, g.kp, g.kd, g.ki)
+    ev = pid_design.pid_inner_poles(1.5, g.kp, g.kd, g.ki)
     wn, z = 1.5, 0.8
     target = complex(-z * wn, wn * math.sqrt(1 - z * z))
     assert np.min(np.abs(ev - target)) < 0.01
@@ -81,15 +81,15 @@ def test_tustin_and_zoh_against_the_continuous_controller():
     w = np.logspace(-3, 0, 40)
     d = ap.study_design(1.0)
     for K in (d.inner.K, d.outer.K):
-        assert controllers.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "tustin", w).max() < 1e-4
-        assert controllers.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "zoh", w).max() < 0.01
+        assert discrete.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "tustin", w).max() < 1e-4
+        assert discrete.discretisation_error(K.A, K.B, K.C, K.D, 0.005, "zoh", w).max() < 0.01
     Kp = ap.paper_controller()
     # the paper's controller: Tustin is exact to 1e-5 at low frequency, ZOH at 200 Hz is 50 % off,
     # because its -876 rad/s pole (|p| dt = 4.4) carries a large residue that cancels at low frequency
-    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "tustin", w).max() < 1e-5
-    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "zoh", w).max() > 0.3
-    assert controllers.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 2e-4, "zoh", w).max() < 0.05
-    assert controllers.required_sample_time(Kp.A) < 3e-4 < 0.005 < controllers.required_sample_time(d.inner.K.A)
+    assert discrete.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "tustin", w).max() < 1e-5
+    assert discrete.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 0.005, "zoh", w).max() > 0.3
+    assert discrete.discretisation_error(Kp.A, Kp.B, Kp.C, Kp.D, 2e-4, "zoh", w).max() < 0.05
+    assert discrete.required_sample_time(Kp.A) < 3e-4 < 0.005 < discrete.required_sample_time(d.inner.K.A)
 
 
 def test_sample_time_table():
@@ -110,7 +110,7 @@ def test_split_slow_modes_keeps_the_transfer_function():
     d = ap.study_design(1.0)
     K = d.outer.K
     A, B, C = (np.asarray(M, float) for M in (K.A, K.B, K.C))
-    A2, B2, C2, k = controllers.split_slow_modes(A, B, C, 0.05)
+    A2, B2, C2, k = discrete.split_slow_modes(A, B, C, 0.05)
     assert k == 1 and np.allclose(A2[:k, k:], 0) and np.allclose(A2[k:, :k], 0)
     w = np.logspace(-3, 1, 20)
     D = np.asarray(K.D, float)

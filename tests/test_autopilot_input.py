@@ -18,7 +18,7 @@ import auvlib.control.synthesis
 import auvlib.vehicle.autopilot as ap
 from auvlib.base.errors import ParameterError
 from auvlib.cli import checks
-from auvlib.vehicle import cascade, hinf_autopilot
+from auvlib.vehicle import hinf_autopilot, pid_design
 
 BAD_SPEEDS = [-1.0, 0.0, -0.0, 0.49, 4.01, 25.0, float("nan"), float("inf"), -float("inf"), 10**400, "fast", None]
 BAD_POSITIVE = [0.0, -0.005, float("nan"), float("inf"), "", None]
@@ -31,7 +31,7 @@ def no_design(monkeypatch):
     def reached(*args, **kwargs):
         raise AssertionError("a design ran before the arguments were checked")
 
-    monkeypatch.setattr(cascade, "_pid_inner_tuning", reached)
+    monkeypatch.setattr(pid_design, "_pid_inner_tuning", reached)
     monkeypatch.setattr(hinf_autopilot, "_study_design_cached", reached)
     monkeypatch.setattr(ap, "paper_controller", reached)
     monkeypatch.setattr(auvlib.control.synthesis, "hinf_design", reached)

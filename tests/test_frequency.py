@@ -10,7 +10,7 @@ from auvlib.control.norms import freqresp_matrix, hinf_norm, sigma_max
 from auvlib.control.synthesis import hinf_design
 from auvlib.uncertain.loop_batch import prepare_controller
 from auvlib.vehicle import autopilot as ap
-from auvlib.vehicle import controllers
+from auvlib.vehicle import discrete
 
 #: Relative agreement of two evaluations of a well-conditioned system (a few hundred eps).
 RTOL = 1e-12
@@ -202,7 +202,7 @@ def test_tustin_is_the_library_realisation_to_rounding(dt):
     """
     for label, K in _study_controllers():
         A, B, C, D = (np.atleast_2d(np.asarray(X, float)) for X in (K.A, K.B, K.C, K.D))
-        got = controllers.discretise(A, B, C, D, dt, "tustin")
+        got = discrete.discretise(A, B, C, D, dt, "tustin")
         Kd = ct.sample_system(ct.ss(A, B, C, D), dt, method="tustin")
         scipy_map = sig.cont2discrete((A, B, C, D), dt, method="bilinear")[:4]
         for name, x, pc, sp in zip("ABCD", got, (Kd.A, Kd.B, Kd.C, Kd.D), scipy_map, strict=True):
@@ -223,6 +223,6 @@ def test_zoh_is_the_library_map():
         A, B, C, D = (np.atleast_2d(np.asarray(X, float)) for X in (K.A, K.B, K.C, K.D))
         Kd = ct.sample_system(ct.ss(A, B, C, D), 0.005, method="zoh")
         for name, x, pc in zip(
-            "ABCD", controllers.discretise(A, B, C, D, 0.005, "zoh"), (Kd.A, Kd.B, Kd.C, Kd.D), strict=True
+            "ABCD", discrete.discretise(A, B, C, D, 0.005, "zoh"), (Kd.A, Kd.B, Kd.C, Kd.D), strict=True
         ):
             assert np.max(np.abs(x - pc)) <= 1e-13 * max(np.max(np.abs(pc)), 1.0), (label, name)

@@ -1,4 +1,6 @@
-"""budgets."""
+"""Estimated time and memory of the long computations (robustness report, box Monte Carlo), and
+the refusal above the machine unless forced.
+"""
 
 from __future__ import annotations
 

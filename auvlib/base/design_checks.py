@@ -1,4 +1,8 @@
-"""design_checks."""
+"""Checks of the design arguments.
+
+Weight polynomials (properness, degrees, coefficients) and the options of the mixed H2/H∞
+synthesis.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,7 @@
-"""box_texts."""
+"""Sentences of the chapter Robust performance on the vehicle.
+
+Where the steady error is missed, study against robust against PID, and what binds.
+"""
 
 from __future__ import annotations
 

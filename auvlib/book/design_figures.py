@@ -1,4 +1,8 @@
-"""design_figures."""
+"""Figures of the design chapters.
+
+The worst-case input, the weights against the loop functions, the weighted closed loop and the
+reduced controller.
+"""
 
 from __future__ import annotations
 

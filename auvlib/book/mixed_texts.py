@@ -1,4 +1,7 @@
-"""mixed_texts."""
+"""Sentences of the mixed H2/H∞ chapter.
+
+The objective of a design and an optimum, as the book writes them.
+"""
 
 from __future__ import annotations
 

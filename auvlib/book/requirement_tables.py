@@ -1,4 +1,6 @@
-"""requirement_tables."""
+"""The section-3 requirements of the vehicle autopilots (``data/autopilot.json``) and their
+verdicts on measured runs, as tables.
+"""
 
 from __future__ import annotations
 

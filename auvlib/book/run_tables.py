@@ -1,4 +1,7 @@
-"""run_tables."""
+"""Tables of nonlinear vehicle runs (chapter Beyond the paper).
+
+The robust runs, the noise and disturbance runs, and run summaries, with portable digits.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,8 @@
-"""theory_tables."""
+"""Tables of the H∞ theory chapter.
+
+Norms, imaginary-axis crossings, the Hamiltonian test, worst-case gains, H2 norms, channels and
+the γ levels.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,7 @@
-"""uncertain_figures."""
+"""Figures of the uncertain plant.
+
+Open- and closed-loop steps over the Section 6 box and the sensitivity magnitudes (Figs 6–9).
+"""
 
 from __future__ import annotations
 

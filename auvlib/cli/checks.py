@@ -1,4 +1,7 @@
-"""checks."""
+"""The command line's argument checks.
+
+Each bad input is one line naming the option, raised before any solver runs.
+"""
 
 from __future__ import annotations
 

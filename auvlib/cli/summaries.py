@@ -1,4 +1,4 @@
-"""summaries."""
+"""What the command line prints: one-line numbers of a design or a run, and JSON-safe values."""
 
 from __future__ import annotations
 

@@ -30,10 +30,7 @@ from ..vehicle.cascade import (
     cascade_check,
     fin_loop_margins,
 )
-from ..vehicle.controllers import (
-    discretisation_error,
-    required_sample_time,
-)
+from ..vehicle.discrete import discretisation_error, required_sample_time
 from ..vehicle.hinf_autopilot import (
     study_design,
 )

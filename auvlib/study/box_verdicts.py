@@ -1,4 +1,8 @@
-"""box_verdicts."""
+"""Verdicts over the REMUS box.
+
+Whether an autopilot meets each requirement in at least 99 % of the samples and at every
+corner, and the JSON of ``simulate --samples``.
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,6 @@
-"""box_weights."""
+"""The REMUS box's spread against the H∞ weights of the study design, loop by loop and frequency
+by frequency (the weight-coverage figure).
+"""
 
 from __future__ import annotations
 

@@ -1,4 +1,7 @@
-"""comparison."""
+"""The comparison of the paper's and the study's designs.
+
+Figures of merit and the side-by-side table of the comparison chapter.
+"""
 
 from __future__ import annotations
 

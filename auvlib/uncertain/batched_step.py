@@ -1,4 +1,8 @@
-"""batched_step."""
+"""Step responses of many closed loops at once.
+
+A batched matrix exponential and the step outputs on a common time grid (the Monte Carlo's
+step).
+"""
 
 from __future__ import annotations
 

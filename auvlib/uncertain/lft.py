@@ -1,4 +1,7 @@
-"""lft."""
+"""The Section 6 box as a linear fractional transformation.
+
+The plant P(s) with the normalised real parameters pulled out, and closing Δ on it.
+"""
 
 from __future__ import annotations
 

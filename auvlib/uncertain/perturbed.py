@@ -1,4 +1,7 @@
-"""perturbed."""
+"""The paper's plant (eq. 9–11) with the Section 6 coefficient factors applied.
+
+Its coefficients, the perturbed pitch transfer function, plant and state-space model.
+"""
 
 from __future__ import annotations
 

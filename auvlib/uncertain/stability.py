@@ -1,4 +1,7 @@
-"""stability."""
+"""Robust stability of a loop over the Section 6 box.
+
+The destabilising scale of the box (vertices and random directions) and the stability margin.
+"""
 
 from __future__ import annotations
 

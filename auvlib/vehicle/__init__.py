@@ -6,6 +6,9 @@ cascaded H∞ designs.
 
 Modules:
 
+- :mod:`auvlib.vehicle.fleet_blas`
+- :mod:`auvlib.vehicle.pid_design`
+- :mod:`auvlib.vehicle.discrete`
 - :mod:`auvlib.vehicle.autopilot`
 - :mod:`auvlib.vehicle.box_design`
 - :mod:`auvlib.vehicle.cascade`
@@ -53,19 +56,19 @@ _API = {
     "cascade_closed_loop": "cascade",
     "depth_error_loop_check": "cascade",
     "fin_loop_margins": "cascade",
-    "pid_gains": "cascade",
-    "pid_inner_poles": "cascade",
+    "pid_gains": "pid_design",
+    "pid_inner_poles": "pid_design",
     "vehicle_linear_model": "cascade",
     "Autopilot": "controllers",
     "CascadeAutopilot": "controllers",
     "DepthErrorAutopilot": "controllers",
-    "DiscreteController": "controllers",
+    "DiscreteController": "discrete",
     "PIDAutopilot": "controllers",
     "PIDGains": "controllers",
     "ReferenceTrajectory": "controllers",
-    "discretisation_error": "controllers",
-    "discretise": "controllers",
-    "required_sample_time": "controllers",
+    "discretisation_error": "discrete",
+    "discretise": "discrete",
+    "required_sample_time": "discrete",
     "DepthRun": "depth_run",
     "hard_over_bound": "depth_run",
     "simulate_depth_change": "depth_run",

@@ -91,9 +91,6 @@ import numpy as np
 
 from ..base.errors import ParameterError
 from . import depth_run, remus
-from .cascade import (
-    pid_gains,
-)
 from .controllers import (
     Autopilot,
     DepthErrorAutopilot,
@@ -103,6 +100,7 @@ from .hinf_autopilot import (
     _cascade_autopilot,
     study_design,
 )
+from .pid_design import pid_gains
 from .specification import (
     _default_fin_rate,
     default_method,

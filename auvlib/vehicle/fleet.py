@@ -65,14 +65,14 @@ from numba.core import config as numba_config
 
 from ..base.errors import ParameterError
 from ..base.validate import _show
-from .controllers import CascadeAutopilot, DiscreteController, PIDAutopilot, ReferenceTrajectory
+from .controllers import CascadeAutopilot, PIDAutopilot, ReferenceTrajectory
 from .depth_run import _check_run
+from .discrete import DiscreteController
+from .fleet_blas import _DDOT_SCALAR, _NBMAX, _dot_lanes, _gemv_lanes
 from .fleet_kernel import (
     _C_N,
     _C_NB,
-    _DDOT_SCALAR,
     _MAX_RECORD,
-    _NBMAX,
     _P_DT,
     _P_DU,
     _P_FLIM,
@@ -106,8 +106,6 @@ from .fleet_kernel import (
     _S_ZRATE_T,
     _STUDY,
     METRIC_KEYS,
-    _dot_lanes,
-    _gemv_lanes,
     _hard_over_fleet,
     _run_fleet,
 )

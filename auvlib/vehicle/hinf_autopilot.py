@@ -32,11 +32,8 @@ from .cascade import (
     pitch_plant,
     rate_damping_gain,
 )
-from .controllers import (
-    CascadeAutopilot,
-    DiscreteController,
-    ReferenceTrajectory,
-)
+from .controllers import CascadeAutopilot, ReferenceTrajectory
+from .discrete import DiscreteController
 from .specification import (
     autopilot_data,
     specified_speed_range,
