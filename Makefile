@@ -233,7 +233,7 @@ lock:
 
 # -------------------------------------------------------------------------- clean
 clean:
-	rm -rf $(BUILD_DIR) .pytest_cache .ruff_cache .hypothesis
+	rm -rf $(BUILD_DIR) .pytest_cache .ruff_cache .hypothesis book/api/generated
 	find . -path ./.venv -prune -o -path ./node_modules -prune -o \
 	  \( -name __pycache__ -o -name .ipynb_checkpoints \) -type d -print0 | xargs -0 -r rm -rf
 

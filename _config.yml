@@ -89,9 +89,17 @@ latex:
 bibtex_bibfiles:
   - book/references.bib
 
+# The appendix "API reference" (book/api/) is built from the docstrings of auvlib: autodoc
+# and autosummary, numpydoc for the docstrings' sections; _ext/api_reference.py fits the
+# generated pages (book/api/generated/, written at build time, git-ignored) to the toc.
 sphinx:
+  extra_extensions:
+    - sphinx.ext.autodoc
+    - sphinx.ext.autosummary
+    - numpydoc
   local_extensions:
     offline_assets: _ext
+    api_reference: _ext
   config:
     # Served from _build/html/_static/mathjax/ (relative paths are resolved against _static/).
     mathjax_path: mathjax/tex-chtml.js
@@ -104,3 +112,27 @@ sphinx:
     nb_render_markdown_format: myst
     numfig: true
     bibtex_reference_style: author_year
+    # --- API reference (book/api/)
+    templates_path: ["_ext/templates"]
+    autosummary_generate: true
+    autosummary_generate_overwrite: true
+    autodoc_default_options:
+      member-order: bysource
+    # A default is shown as written (DEFAULT_BACKOFF), not as its value.
+    autodoc_preserve_defaults: true
+    autodoc_typehints: signature
+    # hinf_design(G=None, ...), not auvlib.control.hinf_design(G=None, ...)
+    add_module_names: false
+    # autosummary, not numpydoc, lists the members (numpydoc's tables would need pages of
+    # their own for every method).
+    numpydoc_show_class_members: false
+    numpydoc_class_members_toctree: false
+    # The types in Parameters / Returns are text; the signature's annotations are links.
+    numpydoc_xref_param_type: false
+    # No intersphinx (it would download objects.inv): a reference to another package's
+    # object cannot resolve. Those packages (and the standard-library modules that the
+    # signatures and base classes name) are ignored by name; a reference to an auvlib
+    # name that does not resolve stays an error.
+    nitpick_ignore_regex:
+      - ["py:.*", "(numpy|np|scipy|pandas|pd|control|ct|matplotlib|mpl|plt|cvxpy|cp|numba|slycot|clarabel|distributed|dask|tqdm|threadpoolctl)(\\..*)?"]
+      - ["py:.*", "(enum|pathlib|collections|numbers)\\..*"]

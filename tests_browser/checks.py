@@ -21,7 +21,10 @@ text snippet). :func:`content_problems` runs them all on the same page load.
   ``span.caption-number`` "Fig. N" (what Sphinx renders with ``numfig: true``).
 * :func:`check_text` -- the article (code and outputs included, ``<details>`` opened) shows
   no "Traceback", "Warning:", ``...Warning`` (``UserWarning``, ``RuntimeWarning``, ...) or
-  ``noqa``.
+  ``noqa``. The first three are what a cell prints when it fails or warns; in the API
+  reference, the documentation of a Python object (``dl.py``, autodoc's markup, and the
+  ``table.autosummary`` listing such objects) may name a warning class (numpydoc's "Warns")
+  or show a doctest's traceback (an example of "Raises"), so there only ``noqa`` counts.
 * :func:`check_links` -- every same-origin ``<a href>`` resolves (HTTP 200, not a
   directory listing) and its ``#fragment``, if any, is an ``id`` (or ``<a name>``) of the
   target page. Links to other hosts are not followed.
@@ -240,10 +243,13 @@ JS_TEXT = (
     const b = p.closest(block) || root;
     blocks.set(b, (blocks.get(b) || '') + t.data);
   }
-  const regexps = patterns.map(([label, source, flags]) => [label, new RegExp(source, flags)]);
+  const regexps = patterns.map(([label, source, flags, inDocs]) => [label, new RegExp(source, flags), inDocs]);
+  const docs = 'dl.py, table.autosummary';
   const problems = [];
   for (const [b, text] of blocks) {
-    for (const [label, re] of regexps) {
+    const inDocs = !!b.closest(docs);
+    for (const [label, re, docsToo] of regexps) {
+      if (inDocs && !docsToo) continue;
       const m = re.exec(text);
       if (!m) continue;
       const ctx = cut(text, m.index - 40, m.index + m[0].length + 40).replace(/\s+/g, ' ').trim();
@@ -266,11 +272,12 @@ JS_LINKS = (
 
 # --------------------------------------------------------------------------- checks
 
+# (label, pattern, applies inside the documentation of a Python object too)
 TEXT_PATTERNS = [
-    ("Traceback", re.compile(r"Traceback")),
-    ("Warning:", re.compile(r"\bWarning:")),
-    ("a Python warning", re.compile(r"\b[A-Z][A-Za-z]*Warning\b")),  # UserWarning, RuntimeWarning, ...
-    ("noqa", re.compile(r"\bnoqa\b", re.IGNORECASE)),
+    ("Traceback", re.compile(r"Traceback"), False),
+    ("Warning:", re.compile(r"\bWarning:"), False),
+    ("a Python warning", re.compile(r"\b[A-Z][A-Za-z]*Warning\b"), False),  # UserWarning, RuntimeWarning, ...
+    ("noqa", re.compile(r"\bnoqa\b", re.IGNORECASE), True),
 ]
 
 
@@ -288,7 +295,7 @@ def check_figures(page) -> list[str]:
 
 
 def check_text(page) -> list[str]:
-    patterns = [[label, p.pattern, "i" if p.flags & re.IGNORECASE else ""] for label, p in TEXT_PATTERNS]
+    patterns = [[label, p.pattern, "i" if p.flags & re.IGNORECASE else "", docs] for label, p, docs in TEXT_PATTERNS]
     return _clean(page.evaluate(JS_TEXT, patterns))
 
 

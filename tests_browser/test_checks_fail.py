@@ -6,8 +6,9 @@ in ``test_html_offline.py``), runs one check and asserts that it reports the exp
 element; that the other checks pass on that page (a fixture breaks one thing only); and
 that the same check passes on the control page ``fixtures/good.html``, which holds the
 same constructs done right (short code lines, a narrow table, a small equation, a
-numbered captioned figure, a "Warning" admonition, working links and fragments, a
-collapsed cell, a logo in the navigation).
+numbered captioned figure, a "Warning" admonition, an API docstring naming a warning
+class and showing a doctest's traceback, working links and fragments, a collapsed cell, a
+logo in the navigation).
 """
 
 from __future__ import annotations
