@@ -190,7 +190,11 @@ def _write_book(out: Path, study, name: str, executed) -> None:
     cfg["execute"]["execute_notebooks"] = "off"
     cfg["html"]["announcement"] = _banner(study, name)
     toc = yaml.safe_load((ROOT / "_toc.yml").read_text())
-    chapters = toc["chapters"]
+    # the chapters are the first part; the appendix (the API reference) does not depend on the
+    # design and stays the main book's
+    if "parts" in toc:
+        toc["parts"] = toc["parts"][:1]
+    chapters = (toc["parts"][0] if "parts" in toc else toc)["chapters"]
     at = next((i for i, c in enumerate(chapters) if c.get("file") == "book/references"), len(chapters))
     chapters.insert(at, {"file": f"book/{COMPARISON}"})
     # this file is also the Sphinx extension that puts each page's own banner in place of the announcement
