@@ -29,10 +29,13 @@ extension fits that to the rest of the book:
 5. The summary of a name in the tables is the first sentence of its docstring, which
    autosummary cuts at the first ". ": the docstrings cite "eq. 18", so "eq." and a few
    other abbreviations do not end a sentence.
+6. An enumeration is shown without the signature of ``EnumType.__call__`` and with its
+   members, which have no docstrings of their own (their ``__doc__`` is the class's).
 """
 
 from __future__ import annotations
 
+import enum
 import functools
 import importlib
 import inspect
@@ -232,6 +235,31 @@ def _plain_value(value) -> bool:
     return isinstance(value, scalar) or (isinstance(value, tuple) and all(isinstance(v, scalar) for v in value))
 
 
+# --------------------------------------------------------------------- 6. enumerations
+
+
+def _enum_signature(app, what, name, obj, options, signature, return_annotation):
+    # an Enum is not called with EnumType.__call__'s (value, names, module, ...): no signature
+    if what == "class" and isinstance(obj, enum.EnumMeta):
+        return "", None
+    return None
+
+
+def _keep_enum_members(app, what, name, obj, skip, options):
+    # the members of an Enum are its API (and docstrings refer to them, :attr:`UNDECIDED`),
+    # though they have no docstring of their own
+    if what == "class" and isinstance(obj, enum.Enum):
+        return False
+    return None
+
+
+def _enum_member_doc(app, what, name, obj, options, lines):
+    # an Enum member's __doc__ is its class's docstring: not the member's documentation
+    if what == "attribute" and isinstance(obj, enum.Enum) and lines:
+        if "\n".join(lines).strip() == inspect.cleandoc(type(obj).__doc__ or ""):
+            lines.clear()
+
+
 #: Abbreviations after which a summary line goes on: "H∞ design (eq. 16–18)." is one sentence.
 ABBREVIATIONS = ("eq.", "eqs.", "Eq.", "Eqs.", "Fig.", "Sec.", "cf.", "vs.")
 
@@ -244,5 +272,8 @@ def setup(app):
     app.connect("builder-inited", _prune_generated, priority=400)
     app.connect("missing-reference", _resolve_module_path)
     app.add_transform(DropAutosummaryToctree)
+    app.connect("autodoc-process-signature", _enum_signature)
+    app.connect("autodoc-skip-member", _keep_enum_members)
+    app.connect("autodoc-process-docstring", _enum_member_doc, priority=400)  # before numpydoc's
     app.add_autodocumenter(ConstantDocumenter, override=True)
     return {"version": "0.1", "parallel_read_safe": True, "parallel_write_safe": True}
