@@ -123,7 +123,8 @@ def test_public_docstring_sections(fullname):
     missing = []
     if not any(line.lstrip().startswith(">>>") for line in doc["Examples"]):
         missing.append('"Examples" with a doctest (>>>)')
-    if _takes_parameters(obj) and not doc["Parameters"]:
+    # a dataclass documents its fields as "Attributes" (numpydoc), the parameters of its constructor
+    if _takes_parameters(obj) and not (doc["Parameters"] or (inspect.isclass(obj) and doc["Attributes"])):
         missing.append('"Parameters"')
     if not inspect.isclass(obj):
         outputs = _outputs(obj)
@@ -165,7 +166,8 @@ def test_api_page_lists_the_public_names(package):
     page = ROOT / "book" / "api" / f"{package}.rst"
     names, modules = _autosummary_entries(page.read_text(encoding="utf-8"))
     api = _api(package)
-    assert names == sorted(api), f"{page.name}: the names table differs from auvlib.{package}.__all__"
+    stale = f"{page.name}: the names table differs from auvlib.{package}.__all__ (run tools/api_pages.py)"
+    assert names == sorted(api), stale
     assert modules == sorted(set(api.values())), f"{page.name}: the modules table differs from the modules of _API"
     assert f"file: book/api/{package}\n" in (ROOT / "_toc.yml").read_text(encoding="utf-8")
 

@@ -67,7 +67,23 @@ def _finite(top, bottom):
 
 
 def finite_responses(y) -> np.ndarray:
-    """True for each response whose samples are all finite (leading shape of ``y``)."""
+    """True for each response whose samples are all finite.
+
+    Parameters
+    ----------
+    y : array_like (..., T)
+        Responses, time along the last axis.
+
+    Returns
+    -------
+    numpy.ndarray of bool
+        The leading shape of ``y``.
+
+    Examples
+    --------
+    >>> finite_responses([[0.0, 1.0], [0.0, float("inf")]]).tolist()
+    [True, False]
+    """
     y = np.asarray(y, float)
     with np.errstate(invalid="ignore"):
         return _finite(np.max(y, axis=-1), np.min(y, axis=-1))
@@ -182,6 +198,20 @@ def rise_time(t, y, low, high) -> np.ndarray:
     ``low`` and ``high`` are levels per response (e.g. 10 % and 90 % of the reference);
     NaN where either is never reached.
 
+    Parameters
+    ----------
+    t : array_like (T,)
+        Sample times (s).
+    y : array_like (..., T)
+        Responses.
+    low, high : float or array_like
+        The two levels, per response.
+
+    Returns
+    -------
+    numpy.ndarray
+        Rise times (s), the leading shape of ``y``.
+
     Examples
     --------
     >>> float(rise_time([0.0, 1.0, 2.0, 3.0], [0.0, 0.2, 0.95, 1.0], 0.1, 0.9))
@@ -199,13 +229,43 @@ def rise_time(t, y, low, high) -> np.ndarray:
 
 
 def peak_magnitude(x) -> np.ndarray:
-    """max_k |x_k| along the last axis (NaN if a sample is NaN), without forming |x|."""
+    """max_k |x_k| along the last axis (NaN if a sample is NaN), without forming |x|.
+
+    Parameters
+    ----------
+    x : array_like (..., T)
+        Signals, time along the last axis (e.g. fin angles).
+
+    Returns
+    -------
+    numpy.ndarray
+        The leading shape of ``x``.
+
+    Examples
+    --------
+    >>> float(peak_magnitude([0.1, -0.3, 0.2]))
+    0.3
+    """
     x = np.asarray(x, float)
     return np.maximum(np.max(x, axis=-1), -np.min(x, axis=-1))
 
 
 def steady_error(y, reference, tail: float = 0.1) -> np.ndarray:
     """Mean of ``reference − y`` over the last ``tail`` fraction of the samples (at least one).
+
+    Parameters
+    ----------
+    y : array_like (..., T)
+        Responses, time along the last axis.
+    reference : float or array_like
+        Final reference, per response.
+    tail : float
+        Fraction of the samples, counted from the end.
+
+    Returns
+    -------
+    numpy.ndarray
+        The leading shape of ``y``.
 
     Examples
     --------

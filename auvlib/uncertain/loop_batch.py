@@ -175,6 +175,14 @@ class ControllerStack:
     ----------
     A, B, C, D : numpy.ndarray
         (N, n, n), (N, n, 1), (N, 1, n), (N, 1, 1).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from auvlib.uncertain import ControllerStack
+    >>> K = ControllerStack(-np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.zeros((2, 1, 1)))
+    >>> np.round(np.abs(K.freqresp([0.0, 1.0])), 3).tolist()  # 1/(s + 1) twice
+    [[1.0, 0.707], [1.0, 0.707]]
     """
 
     A: np.ndarray
