@@ -123,8 +123,9 @@ sphinx:
     autodoc_typehints: signature
     # hinf_design(G=None, ...), not auvlib.control.hinf_design(G=None, ...)
     add_module_names: false
-    # autosummary, not numpydoc, lists the members (numpydoc's tables would need pages of
-    # their own for every method).
+    # A class's page documents its methods and properties itself (autodoc's :members: in
+    # _ext/templates/autosummary/class.rst); numpydoc's member tables would link to pages of
+    # their own for every method.
     numpydoc_show_class_members: false
     numpydoc_class_members_toctree: false
     # The types in Parameters / Returns are text; the signature's annotations are links.
