@@ -40,11 +40,11 @@ import scipy.linalg as la
 from auvlib.control.loops import loop_functions
 from auvlib.control.norms import hinf_norm
 from auvlib.control.synthesis import hinf_design
+from auvlib.uncertain.batched_step import DT, FINE_WINDOW, batched_expm, step_time_grid
 from auvlib.uncertain.loop_batch import closed_loop_batch
 from auvlib.uncertain.montecarlo import default_workers, monte_carlo
-from auvlib.uncertain.batched_step import DT, FINE_WINDOW, batched_expm, step_time_grid
-from auvlib.uncertain.uncertainty import sample_factors
 from auvlib.uncertain.perturbed import perturbed_plant
+from auvlib.uncertain.uncertainty import sample_factors
 
 GOAL_SECONDS = 2.0
 GOAL_RATIO = 20.0
