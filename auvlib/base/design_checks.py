@@ -216,7 +216,7 @@ def check_mixed_arguments(
     Parameters
     ----------
     hinf_channels, h2_channels : str or sequence of str, optional
-        Names from :data:`~auvlib.base.validate.CHANNELS` (z1 = W1 S r, z2 = W2 KS r, z3 = W3 T r of eq. 17).
+        Names from ``CHANNELS`` (z1 = W1 S r, z2 = W2 KS r, z3 = W3 T r of eq. 17).
     objective : {"weighted", "min_h2"}, optional
         What :func:`~auvlib.control.mixed.mixed_design` minimises.
     alpha, beta : float, optional

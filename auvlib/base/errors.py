@@ -63,7 +63,7 @@ class WeightError(AuvlibInputError):
     """A weighting function violates the mixed-sensitivity assumptions.
 
     Raised by :func:`~auvlib.control.weights.validate_weights` and the routines that
-    call it (see :func:`~auvlib.base.validate.check_weight_polynomials` for the list
+    call it (see :func:`~auvlib.base.design_checks.check_weight_polynomials` for the list
     of conditions: proper W1 and W2, biproper W2, stable weights, proper W3·G).
 
     Parameters

@@ -6,7 +6,9 @@ digits from :mod:`auvlib.base.digits`. A verdict is computed with its band
 (:func:`auvlib.base.verdicts.verdict`), never typed.
 
 The Monte Carlo tables and sentences (:func:`montecarlo_table`, :func:`worst_table`,
-:func:`steady_error_text`, :func:`comparison_text`, :func:`binding_text`) take the outcomes of
+:func:`~auvlib.book.box_texts.steady_error_text`,
+:func:`~auvlib.book.box_texts.comparison_text`, :func:`~auvlib.book.box_texts.binding_text`)
+take the outcomes of
 :func:`auvlib.study.box_study.requirement_outcomes` or their summary
 (:func:`auvlib.study.box_study.box_summary`): shares of nonlinear runs, whose digits are not
 portable, so the chapter marks their cells as not compared.

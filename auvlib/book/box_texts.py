@@ -151,7 +151,7 @@ def fraction_text(x: float) -> str:
 
     Examples
     --------
-    >>> from auvlib.book.box_tables import fraction_text
+    >>> from auvlib.book.box_texts import fraction_text
     >>> fraction_text(0.98712), fraction_text(float("nan"))
     ('98.7 %', '—')
     """
@@ -170,7 +170,7 @@ def binding_text(verdicts, summary, kind: str = "study") -> str:
     Parameters
     ----------
     verdicts : pandas.DataFrame
-        :func:`auvlib.study.box_study.specification_verdicts` for ``kind``: ``Case`` and one
+        :func:`~auvlib.study.box_verdicts.specification_verdicts` for ``kind``: ``Case`` and one
         column per requirement of :data:`auvlib.study.box_study.REQUIREMENTS` (✔, ✘,
         undecided, or — where it does not apply).
     summary : pandas.DataFrame

@@ -234,7 +234,7 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
 
 
 def box_weight_figure(coverage: dict, title: str = ""):
-    r"""The REMUS box spread against the study weights, per loop (:func:`auvlib.study.box_study.weight_coverage`).
+    r"""The REMUS box spread against the study weights, per loop (:func:`~auvlib.study.box_weights.weight_coverage`).
 
     Top row: the largest relative deviation :math:`|G/G_0 - 1|` of the box's plants from the
     nominal and the design's :math:`|W_3|/\gamma'` (the multiplicative uncertainty the loop

@@ -11,7 +11,7 @@ code 2 and one line on stderr naming the argument (the few checks that need a
 design module's own constants, such as the mixed design's pole bound, run
 after that import but still before any solver).  Expressions, numbers, the
 robustness sample count (estimated time and memory, see
-:func:`auvlib.base.validate.check_robust_budget`) and file paths are all bounded.
+:func:`~auvlib.base.budgets.check_robust_budget`) and file paths are all bounded.
 
 Exit codes
 ----------

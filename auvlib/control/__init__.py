@@ -47,6 +47,7 @@ from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
+    "StepMetrics": "analysis",
     "REDUCTION_METHODS": "analysis",
     "closed_loop_step": "analysis",
     "hankel_singular_values": "analysis",

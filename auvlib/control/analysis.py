@@ -140,6 +140,12 @@ class StepMetrics:
         Response at the end of the horizon (e.g. 30 s), in m per m.
     peak_control : float
         Largest ``abs(u)`` over the horizon (fin angle, rad per m of step).
+
+    Examples
+    --------
+    >>> from auvlib.control import StepMetrics
+    >>> StepMetrics(2.0, 4.5, 1.2, 1.0, 0.3).asdict()["settling_time"]
+    4.5
     """
 
     overshoot: float
@@ -157,7 +163,7 @@ def step_metrics(t, y, u=None, reference: float = 1.0, band: float = SETTLING_BA
     """Metrics of a step response ``y(t)`` (and control ``u(t)``) to ``reference``.
 
     The definitions of :func:`auvlib.control.step.step_response_metrics` (a step from rest at 0:
-    overshoot above r in percent of |r|, settling to ±``band``·|r|, 10–90 % rise time), with
+    overshoot above r in percent of ``|r|``, settling to ±``band``·``|r|``, 10–90 % rise time), with
     ``nonfinite="compare"``: a NaN sample is compared as it is (it never counts as outside the band).
 
     Parameters
@@ -169,7 +175,7 @@ def step_metrics(t, y, u=None, reference: float = 1.0, band: float = SETTLING_BA
     reference : float
         Final reference r (e.g. 1 m for a unit step).
     band : float
-        Settling band, a fraction of |r|.
+        Settling band, a fraction of ``|r|``.
 
     Returns
     -------

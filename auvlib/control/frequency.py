@@ -11,7 +11,7 @@ results were computed with it:
 * ``"hessenberg"`` (one system; the default): one orthogonal Hessenberg reduction
   ``H = Qᵀ A Q``, then LAPACK's LU (``numpy.linalg.solve``) of ``sI − H`` at every
   frequency.  :func:`auvlib.control.norms.freqresp_matrix`, so the H∞ norms and the
-  feasibility test of the γ bisection (:func:`auvlib.control.norms.hinf_norm_below`),
+  feasibility test of the γ bisection (``hinf_norm_below``),
   which decides on σ_max values equal to γ to rounding: the book's designs depend on this
   path's rounding (measured: computing those norms with ``"structured"`` instead moved
   the γ of the paper design from 0.8854629259 to 0.8854626332 and its controller's fastest

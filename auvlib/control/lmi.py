@@ -339,7 +339,7 @@ def lmi_synthesis(
         Rows of P's performance outputs forming the H∞ and H2 channels.
     objective : {"weighted", "min_h2"}, optional
         As in :func:`~auvlib.control.mixed.mixed_design` (validated by the caller,
-        :func:`~auvlib.base.validate.check_mixed_arguments`).
+        :func:`~auvlib.base.design_checks.check_mixed_arguments`).
     alpha, beta : float, optional
         As in :func:`~auvlib.control.mixed.mixed_design`.
     gamma_bound : float, optional

@@ -224,7 +224,7 @@ def mixed_design(
     Raises
     ------
     ParameterError
-        Bad arguments (see :func:`~auvlib.base.validate.check_mixed_arguments`), before
+        Bad arguments (see :func:`~auvlib.base.design_checks.check_mixed_arguments`), before
         any solver runs; also a channel naming z3 when W3 = 0.
     WeightError, PlantError
         From :func:`~auvlib.control.synthesis.prepare`, or an H2 output whose

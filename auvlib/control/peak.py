@@ -1,6 +1,6 @@
 """One-dimensional peak search on an interval: the refinement step of every frequency sweep.
 
-A sweep on a grid brackets a peak (of |S|, σ_max, the real μ bound) or a dip (of the
+A sweep on a grid brackets a peak (of ``|S|``, σ_max, the real μ bound) or a dip (of the
 zero-exclusion scale α(ω)) between two grid points; :func:`maximise` finds it between them.
 Two algorithms behind one interface:
 
@@ -120,7 +120,7 @@ def maximise(
         log x in log) with ``normalise``, else in x (log x) itself.
     normalise : bool
         ``"brent"``: search on τ ∈ [0, 1] (x = lo + τ (hi − lo)), so that Brent's relative
-        stopping floor √eps·|τ| scales with the interval and not with |x| (default).  ``False``
+        stopping floor √eps·``|τ|`` scales with the interval and not with ``|x|`` (default).  ``False``
         searches x itself; :func:`auvlib.control.norms.hinf_norm` polishes its peak so, because on
         a flat peak (σ_max equal to γ over decades for a near-optimal loop) the point found, a
         frequency the book prints and simulates at, moves with the stopping test.

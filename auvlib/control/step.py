@@ -8,7 +8,7 @@ sampled loops of :mod:`auvlib.uncertain.montecarlo` and :mod:`auvlib.study.sweep
 nonlinear REMUS run (:func:`auvlib.vehicle.depth_run.step_metrics`; the numba fleet kernel
 accumulates the same definitions sample by sample and is tested against that function).
 
-Definitions, for a step to the reference r of size s (s = |r| for a step from rest at 0):
+Definitions, for a step to the reference r of size s (s = ``|r|`` for a step from rest at 0):
 
 * overshoot: ``max(0, max_k d·(y_k − r) / s)``, the largest excursion beyond r in the
   direction d = ±1 of the step, as a fraction of s;
@@ -120,7 +120,7 @@ def overshoot(y, reference, scale=None, direction=1.0, nonfinite: str = "nan") -
     reference : float or array_like
         r, per response (scalar or ``y.shape[:-1]``) or per sample (``y.shape``).
     scale : float or array_like, optional
-        Step size s > 0 per response; default |r| (a step from rest at 0).
+        Step size s > 0 per response; default ``|r|`` (a step from rest at 0).
     direction : float or array_like
         +1 for a step up (excursions above r count), −1 for a step down, per response.
     nonfinite : {"nan", "compare"}
@@ -229,7 +229,7 @@ def rise_time(t, y, low, high) -> np.ndarray:
 
 
 def peak_magnitude(x) -> np.ndarray:
-    """max_k |x_k| along the last axis (NaN if a sample is NaN), without forming |x|.
+    """max_k ``|x_k|`` along the last axis (NaN if a sample is NaN), without forming ``|x|``.
 
     Parameters
     ----------
@@ -292,7 +292,7 @@ def step_response_metrics(
     reference : float or array_like
         Final reference r per response.
     band : float
-        Settling band, a fraction of |r|.
+        Settling band, a fraction of ``|r|``.
     nonfinite : {"nan", "compare"}
         See the module notes.
     final : bool
@@ -302,10 +302,10 @@ def step_response_metrics(
     Returns
     -------
     dict
-        Arrays of shape ``y.shape[:-1]``: ``overshoot`` (percent of |r| above r),
-        ``settling_time`` (s, ±band·|r| of r), ``rise_time`` (s, 10–90 % of r), ``final_value``
+        Arrays of shape ``y.shape[:-1]``: ``overshoot`` (percent of ``|r|`` above r),
+        ``settling_time`` (s, ±band·``|r|`` of r), ``rise_time`` (s, 10–90 % of r), ``final_value``
         (the last sample), ``peak`` (the largest sample); with ``final``, ``settling_time_final``
-        (s, ±band·|y_end| of y_end).
+        (s, ±band·``|y_end|`` of y_end).
 
     Examples
     --------

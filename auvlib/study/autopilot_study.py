@@ -265,7 +265,7 @@ def sample_time_table(dt: float = 0.005, speeds=(1.0, 2.5)):
     pandas.DataFrame
         One row per controller: its label and order, the fastest controller pole
         ``|p|max`` (rad/s), the sample time of
-        :func:`~auvlib.vehicle.controllers.required_sample_time`, ``|p|max·dt``, and for
+        :func:`~auvlib.vehicle.discrete.required_sample_time`, ``|p|max·dt``, and for
         both methods the largest relative frequency-response error (%) up to 1 rad/s and
         up to 10 rad/s (the loops cross over at 0.1–3 rad/s), and where the Tustin map sends
         the fastest pole (negative: a sign-alternating mode at 200 Hz).

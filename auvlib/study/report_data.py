@@ -344,7 +344,7 @@ def numbered_rows(m: dict) -> list[dict]:
 
 
 def reproduction_table(study: StudyParameters, include_mixed: bool = True, include_robust: bool = True):
-    """Build the table ``quantity | paper | measured | rel. difference | status | explanation``.
+    """Build the table of Section 6: quantity, paper, measured, relative difference, status, explanation.
 
     The numbered rows of Section 6: γ, the controller order, ‖CL‖∞ < 1 (eq. 16), the
     frequency of the sensitivity peak and the H2 norm, then (when asked for) the

@@ -39,6 +39,9 @@ from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
+    "UncertaintyBox": "uncertainty",
+    "UncertainParameter": "uncertainty",
+    "PlantLFT": "lft",
     "ClosedLoopBatch": "loop_batch",
     "ControllerModel": "loop_batch",
     "ControllerStack": "loop_batch",

@@ -241,7 +241,7 @@ def step_outputs(
     Returns
     -------
     (numpy.ndarray, numpy.ndarray)
-        Time grid (T,) in s and outputs (N, 3, T) in :data:`OUTPUTS` order: depth z (m)
+        Time grid (T,) in s and outputs (N, 3, T) in ``OUTPUTS`` order: depth z (m)
         and pitch θ (rad) per metre of reference step, fin command u (rad per m).
 
     Raises

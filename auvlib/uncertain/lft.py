@@ -62,6 +62,13 @@ class PlantLFT:
     ----------
     n_delta : int
         Size of Δ, the sum of ``block_sizes``.
+
+    Examples
+    --------
+    >>> from auvlib.uncertain import plant_lft
+    >>> lft = plant_lft(1.0)
+    >>> lft.block_sizes, lft.n_delta
+    ((1, 1, 1), 3)
     """
 
     P: ct.StateSpace
@@ -86,7 +93,7 @@ def plant_lft(speed=None) -> PlantLFT:
     -------
     PlantLFT
         ``P`` from ``[w1, w2, w3, δs]`` to ``[z1, z2, z3, z, θ]`` with Δ = diag(δ1, δ2, δ3),
-        see :class:`PlantLFT` for the derivation.
+        see ``PlantLFT`` for the derivation.
 
     Raises
     ------
@@ -99,7 +106,7 @@ def plant_lft(speed=None) -> PlantLFT:
 
     >>> import numpy as np
     >>> from auvlib.uncertain import perturbed_state_space, plant_lft, uncertainty_box
-    >>> from auvlib.uncertain.uncertainty import close_delta
+    >>> from auvlib.uncertain.lft import close_delta
     >>> lft = plant_lft()
     >>> lft.P.ninputs, lft.P.noutputs, lft.block_sizes
     (4, 5, (1, 1, 1))

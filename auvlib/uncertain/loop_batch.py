@@ -237,7 +237,7 @@ class ClosedLoopBatch:
     D : numpy.ndarray
         (3,) feedthrough of ``z``, ``θ``, ``u``.
     b, a1, a0 : numpy.ndarray
-        (N,) plant coefficients (see :func:`auvlib.uncertain.uncertainty.plant_coefficients`).
+        (N,) plant coefficients (see :func:`~auvlib.uncertain.perturbed.plant_coefficients`).
     speed : float
         Forward speed U (m/s).
 

@@ -4,8 +4,8 @@ Each δi enters the closed-loop characteristic polynomial affinely (after multip
 the inertia factor 1 + c δ2), so the smallest scaling α of the box at which a closed-loop
 pole reaches the imaginary axis is found exactly, frequency by frequency, by zero
 exclusion (:func:`zero_exclusion_margin`).  Bisection on the closed-loop eigenvalues along
-a direction gives an explicit destabilising plant (:func:`destabilising_scale`), and
-:func:`stability_margin` brackets the margin between the μ bound of
+a direction gives an explicit destabilising plant (:func:`~auvlib.uncertain.stability.destabilising_scale`), and
+:func:`~auvlib.uncertain.stability.stability_margin` brackets the margin between the μ bound of
 :func:`auvlib.uncertain.mu.mu_analysis` and that plant.
 
 Examples

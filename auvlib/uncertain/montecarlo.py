@@ -11,7 +11,7 @@ samples.
 * Stability: batched ``numpy.linalg.eigvals``.
 * Unit step in the depth reference on a fixed grid (default 0–30 s, dt = 0.01
   s): exact (zero-order-hold, exact for a step) discretisation by a batched
-  matrix exponential of ``[[A, B], [0, 0]]·dt`` (:func:`batched_expm`, the
+  matrix exponential of ``[[A, B], [0, 0]]·dt`` (:func:`~auvlib.uncertain.batched_step.batched_expm`, the
   Padé scaling-and-squaring algorithm of ``scipy.linalg.expm`` vectorised
   over the stack; ``scipy.linalg.expm`` accepts the stack too but loops
   over it in Python, 1.5–2× slower here).  The recursion ``x_{k+1} = Φ x_k + Γ`` is evaluated for all samples
@@ -116,7 +116,7 @@ METRIC_COLUMNS = (
 class MonteCarloResult:
     """Per-sample results of :func:`monte_carlo`.
 
-    The metric columns of ``frame`` are :data:`METRIC_COLUMNS`: ``stable``,
+    The metric columns of ``frame`` are ``METRIC_COLUMNS``: ``stable``,
     ``spectral_abscissa`` (1/s), ``S_peak``, ``T_peak`` (‖S‖∞, ‖T‖∞) and their frequencies
     ``S_freq``, ``T_freq`` (rad/s), and the unit-step figures ``peak_z`` (m),
     ``overshoot`` (%), ``settling_time``, ``settling_time_final``, ``rise_time`` (s),
@@ -127,7 +127,7 @@ class MonteCarloResult:
     factors : numpy.ndarray
         (N, 3) multiplicative factors, columns :data:`~auvlib.uncertain.uncertainty.PARAMETER_NAMES`.
     frame : pandas.DataFrame
-        One row per sample: factor columns then :data:`METRIC_COLUMNS`.
+        One row per sample: factor columns then ``METRIC_COLUMNS``.
     t : numpy.ndarray
         Step-response time grid (s).
     trajectories : dict or None

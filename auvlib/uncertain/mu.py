@@ -1,11 +1,11 @@
 """The structured singular value μ of the uncertain loop (Section 6, paper's box as Δ).
 
-The plant LFT of :func:`auvlib.uncertain.uncertainty.plant_lft` closed with the
+The plant LFT of :func:`~auvlib.uncertain.lft.plant_lft` closed with the
 controller gives M(s), the map w → z_Δ seen by Δ = diag(δ1, δ2, δ3)
 (:func:`closed_loop_lft`).  The loop is stable for every ``|δi| < k_m`` with
 k_m = 1/max_ω μ_Δ(M(jω)); an upper bound of the real μ from SLICOT ``AB13MD`` on a
 frequency grid (:func:`mu_bounds`), refined near its peaks, gives a guaranteed k_m
-(:func:`mu_analysis`).  :func:`auvlib.uncertain.margins.stability_margin` checks it
+(:func:`mu_analysis`).  :func:`~auvlib.uncertain.stability.stability_margin` checks it
 against the exact margin of zero exclusion.
 
 Examples
@@ -42,7 +42,7 @@ __all__ = [
 def closed_loop_lft(K, speed=None) -> ct.StateSpace:
     """M(s): the uncertainty channels w → z_Δ of the loop closed with K (r = 0).
 
-    The plant LFT is :func:`auvlib.uncertain.uncertainty.plant_lft`; with u = K(r − z),
+    The plant LFT is :func:`~auvlib.uncertain.lft.plant_lft`; with u = K(r − z),
     r = 0, the loop around Δ = diag(δ1, δ2, δ3) is w = Δ z_Δ and the
     perturbed closed loop is stable iff det(I − M(s)Δ) has no zeros in
     Re s ≥ 0 (M stable).
@@ -227,7 +227,7 @@ def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3
         Added to the grid, e.g. the frequency where the exact real μ peaks
         (:func:`~auvlib.uncertain.margins.zero_exclusion_margin`).
     n_zoom : int
-        Number of largest local maxima of the grid refined by :func:`_zoom_peak`
+        Number of largest local maxima of the grid refined by ``_zoom_peak``
         between their grid neighbours (real μ has cusp-like peaks that a grid
         only approaches).
 
@@ -246,7 +246,7 @@ def mu_analysis(K, speed=None, omega=None, extra_frequencies=(), n_zoom: int = 3
     Notes
     -----
     The bound holds at the evaluated frequencies; between them it rests on
-    the refinement.  :func:`~auvlib.uncertain.margins.stability_margin` checks k_m
+    the refinement.  :func:`~auvlib.uncertain.stability.stability_margin` checks k_m
     against the exact margin from zero exclusion, which bounds it from above.
     The default grid takes seconds (1302 frequencies); a grid around the
     crossover gives the same peak for the paper's loop.

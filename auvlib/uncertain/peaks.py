@@ -67,8 +67,8 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
         (N, n) closed-loop poles (computed if omitted); unstable samples get
         ‖S‖∞ = ‖T‖∞ = ∞ and NaN frequencies.
     grid : numpy.ndarray, optional
-        Sweep grid (rad/s); default :data:`SWEEP_POINTS_PER_DECADE` points per decade
-        over :data:`SWEEP_DECADES`.
+        Sweep grid (rad/s); default ``SWEEP_POINTS_PER_DECADE`` points per decade
+        over ``SWEEP_DECADES``.
     check : bool
         Cross-check ``|S|`` at the refined peak against a batched solve with the
         closed-loop state-space matrices.

@@ -79,7 +79,7 @@ def plant_coefficients(factors=None):
     Raises
     ------
     ParameterError
-        As :func:`as_factor_array`, or for a non-positive pitch inertia.
+        As ``as_factor_array``, or for a non-positive pitch inertia.
 
     Examples
     --------
@@ -119,7 +119,7 @@ def perturbed_pitch_tf(factors=None) -> ct.TransferFunction:
     Raises
     ------
     ParameterError
-        For more than one perturbation, or as :func:`as_factor_array`.
+        For more than one perturbation, or as ``as_factor_array``.
     """
     b, a1, a0 = _scalar_coefficients(factors)
     return ct.tf([b], [1.0, a1, a0])

@@ -10,7 +10,7 @@ further, with four complementary views of the same uncertainty box:
     ‖S‖∞, started from the worst vertices and samples.
 (c) **Guaranteed robust-stability margin** — the loop written as an LFT in
     the normalised real parameters Δ = diag(δ1, δ2, δ3)
-    (:func:`auvlib.uncertain.uncertainty.plant_lft`), closed with K into M(s), and an
+    (:func:`~auvlib.uncertain.lft.plant_lft`), closed with K into M(s), and an
     upper bound of the real structured singular value μ_Δ(M(jω)) from
     SLICOT ``AB13MD`` (via slycot) over a frequency grid that contains ω = 0,
     a dense band around the slow closed-loop pole (~1e-4 rad/s) and ω = ∞.
@@ -386,7 +386,7 @@ def robust_report(
 
     Runs :func:`~auvlib.uncertain.montecarlo.monte_carlo` on ``samples`` plants, the
     vertices and the nominal plant, then (optionally) :func:`optimise_worst_sensitivity`
-    and :func:`~auvlib.uncertain.margins.stability_margin` (seconds each).
+    and :func:`~auvlib.uncertain.stability.stability_margin` (seconds each).
 
     Parameters
     ----------

@@ -411,7 +411,7 @@ def sample_factors(n: int, seed=None) -> np.ndarray:
     -------
     numpy.ndarray
         Factors, shape (n, 3), columns in :data:`PARAMETER_NAMES` order (see
-        :meth:`UncertaintyBox.sample`).
+        ``UncertaintyBox.sample``).
 
     Raises
     ------
@@ -439,7 +439,7 @@ def vertex_factors() -> np.ndarray:
     -------
     numpy.ndarray
         Factors, shape (8, 3); row k has factor ``1 − r`` or ``1 + r`` for parameter i
-        according to bit i of k (see :meth:`UncertaintyBox.vertices`).
+        according to bit i of k (see ``UncertaintyBox.vertices``).
 
     Examples
     --------

@@ -6,7 +6,7 @@ cascaded H∞ designs.
 
 Modules:
 
-- :mod:`auvlib.vehicle.fleet_blas`
+- ``auvlib.vehicle.fleet_blas``
 - :mod:`auvlib.vehicle.pid_design`
 - :mod:`auvlib.vehicle.discrete`
 - :mod:`auvlib.vehicle.autopilot`
@@ -43,6 +43,7 @@ from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
+    "RemusBox": "coefficient_box",
     "KINDS": "autopilot",
     "load_controller_file": "autopilot",
     "make_autopilot": "autopilot",

@@ -29,7 +29,7 @@ Notes
     A classical cascade: a PID pitch loop (proportional and integral on the pitch error,
     derivative from the measured pitch rate) under a PI depth loop that commands the pitch,
     clipped at the pitch limit.  Tuned by successive loop closure (see
-    :func:`~auvlib.vehicle.cascade.pid_gains` and ``data/autopilot.json``), gains scheduled
+    :func:`~auvlib.vehicle.pid_design.pid_gains` and ``data/autopilot.json``), gains scheduled
     with 1/U² (fin lift) and 1/U (kinematics).  Anti-windup: back-calculation on the pitch
     integrator, conditional integration on the depth integrator (see
     :class:`~auvlib.vehicle.controllers.PIDAutopilot`).
@@ -56,7 +56,7 @@ or zero-order hold (``method``).  Tustin for both: the study's controllers have 
 fastest poles at 10–30 rad/s (``|p| dt ≤ 0.15`` at 200 Hz, both methods within 0.3 % below
 1 rad/s); the paper's has a pole at −876 rad/s, where ZOH at 200 Hz misses its
 low-frequency response by 50–75 % and Tustin keeps it to 1e-5 (with that pole mapped to
-z = −0.37).  :func:`~auvlib.vehicle.controllers.required_sample_time` gives the sample
+z = −0.37).  :func:`~auvlib.vehicle.discrete.required_sample_time` gives the sample
 time a controller needs and :func:`~auvlib.study.autopilot_study.sample_time_table`
 measures both methods against the continuous controller.
 
@@ -246,7 +246,7 @@ def make_autopilot(
 
     The run-time objects are those of :mod:`auvlib.vehicle.controllers`; the designs are
     cached (:func:`paper_controller`, :func:`~auvlib.vehicle.hinf_autopilot.study_design`,
-    :func:`~auvlib.vehicle.cascade.pid_gains`), so a second autopilot of a kind costs only its
+    :func:`~auvlib.vehicle.pid_design.pid_gains`), so a second autopilot of a kind costs only its
     discretisation.
 
     Parameters
@@ -357,7 +357,7 @@ def run_autopilot(
 
     The autopilot is built by :func:`make_autopilot` for the vehicle's speed, fin limit and fin
     rate (the study and PID autopilots respect the servo's rate limit); ``factors`` perturb
-    the vehicle (keys of :data:`auvlib.vehicle.remus.FACTOR_KEYS`), not the autopilot.
+    the vehicle (keys of ``FACTOR_KEYS``), not the autopilot.
 
     Parameters
     ----------

@@ -58,7 +58,7 @@ def box_vehicles(speed: float, which: str = "vertices") -> list:
     Returns
     -------
     list of Remus100
-        In the order of :meth:`~auvlib.vehicle.coefficient_box.RemusBox.vertices`.
+        In the order of ``RemusBox.vertices``.
 
     Raises
     ------

@@ -2,10 +2,11 @@
 
 The vehicle of :func:`auvlib.vehicle.remus_linear.linearise` with the servo lag in front
 (:func:`vehicle_linear_model`), the rate damper and the design plants of the study's two H∞
-loops (:func:`pitch_plant`, :func:`outer_plant`), the whole cascade closed
+loops (``pitch_plant``, ``outer_plant``), the whole cascade closed
 (:func:`cascade_closed_loop`, :func:`cascade_check`, :func:`fin_loop_margins`), the paper's
 depth-error loop on this vehicle (:func:`depth_error_loop_check`), and the PID tuning by
-successive loop closure (:func:`pid_gains`, :func:`pid_inner_poles`).
+successive loop closure (:func:`~auvlib.vehicle.pid_design.pid_gains`,
+:func:`~auvlib.vehicle.pid_design.pid_inner_poles`).
 
 Examples
 --------

@@ -4,7 +4,7 @@
 lift and moment (0.5–1.2 × Prestero's), the share of the Munk moment in M_uw (0–100 %),
 the metacentric height z_G (1–3 cm), heave and pitch damping and added mass (±30 %), the
 servo lag (0.05–0.2 s) and the forward speed (±10 % of the speed the autopilot is
-scheduled for).  A *sample* is a dict ``{name: value}`` of the nine; :meth:`RemusBox.vehicle`
+scheduled for).  A *sample* is a dict ``{name: value}`` of the nine; ``RemusBox.vehicle``
 turns it into the :class:`~auvlib.vehicle.remus.Remus100` it describes.  The box is far wider than the
 paper's Section 6 box (M_δs ±20 %, M_q̇ and M_θ ±25 %): published REMUS 100 models
 disagree by that much.

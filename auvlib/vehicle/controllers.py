@@ -1,7 +1,7 @@
 """Run-time controllers of the autopilots: discretisation, anti-windup, reference filter, loops.
 
 Everything an autopilot of :func:`auvlib.vehicle.autopilot.make_autopilot` runs, sample by
-sample, in plain numpy: :func:`discretise` (Tustin or ZOH) and :class:`DiscreteController`
+sample, in plain numpy: :func:`~auvlib.vehicle.discrete.discretise` (Tustin or ZOH) and :class:`DiscreteController`
 (with conditional-integration or observer anti-windup), the study's depth reference filter
 :class:`ReferenceTrajectory`, and the three autopilots behind the common interface
 :class:`Autopilot`: :class:`DepthErrorAutopilot` (the paper's loop, u = K (r − z)),
@@ -170,7 +170,7 @@ class DepthErrorAutopilot(Autopilot):
     K : control.StateSpace or (A, B, C, D)
         Continuous controller, the study's convention u = K e, e = r − z.
     dt, method : float, str
-        Sample time and discretisation (see :func:`discretise`).
+        Sample time and discretisation (see :func:`~auvlib.vehicle.discrete.discretise`).
     fin_limit : float
         Clip of the command (rad).
     anti_windup : None, "conditional" or "observer"
@@ -402,7 +402,7 @@ class CascadeAutopilot(Autopilot):
 
 @dataclass
 class PIDGains:
-    """Gains of the cascade PID autopilot at one speed (see :func:`~auvlib.vehicle.cascade.pid_gains`).
+    """Gains of the cascade PID autopilot at one speed (see :func:`~auvlib.vehicle.pid_design.pid_gains`).
 
     Inner: δ = kp (θ − θ_ref) + kd q + ki ∫(θ − θ_ref); outer: θ_ref = −sat(kz e + kzi ∫e).
 
@@ -454,7 +454,7 @@ class PIDAutopilot(Autopilot):
     Parameters
     ----------
     gains : PIDGains
-        From :func:`~auvlib.vehicle.cascade.pid_gains`.
+        From :func:`~auvlib.vehicle.pid_design.pid_gains`.
     dt : float
         Sample time (s).
     fin_limit : float

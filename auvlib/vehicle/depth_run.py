@@ -422,7 +422,7 @@ def step_metrics(res: DepthRun) -> dict:
     -----
     Overshoot, settling time and steady error are those of :mod:`auvlib.control.step`, relative
     to the depth change ``step`` (the reference is an absolute depth) and in its direction, with
-    ``nonfinite="compare"``; :mod:`auvlib.vehicle.fleet_kernel` accumulates the same definitions
+    ``nonfinite="compare"``; ``auvlib.vehicle.fleet_kernel`` accumulates the same definitions
     on the fly and is tested against this function.
 
     Examples

@@ -89,7 +89,7 @@ class StudyDesign:
         ``study.pitch_peak_deg / (1 + inner_overshoot)`` where the pitch loop overshoots more.
     inner_overshoot : float
         Overshoot of the closed pitch loop's linear step response θ_ref → θ (fraction), see
-        :func:`~auvlib.vehicle.cascade.inner_step_overshoot`.
+        ``inner_step_overshoot``.
     descent_gain : float
         ż/θ_ref of the closed inner loop at DC (m/s per rad, negative: nose down dives), from
         the unreduced linearisation; the pitch feedforward is θ_ff = v_f / descent_gain.

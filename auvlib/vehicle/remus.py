@@ -431,7 +431,7 @@ class Remus100:
     def derivatives(self, w, q, z, theta, delta, moment=0.0) -> tuple[float, float, float, float]:
         """(ẇ, q̇, ż, θ̇) of the vehicle: the depth-plane equations of motion of the module notes.
 
-        The one right-hand side of the model (:func:`auvlib.vehicle.fleet_kernel._rhs`),
+        The one right-hand side of the model (``_rhs``),
         the one the RK4 step of :func:`auvlib.vehicle.depth_run.simulate_depth_change`
         and of :func:`auvlib.vehicle.fleet.simulate_fleet` evaluates: the heave and pitch
         rows of the paper's eq. (4) in the depth plane, whose linear reduction without heave
