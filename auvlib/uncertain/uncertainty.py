@@ -246,7 +246,7 @@ class UncertaintyBox:
         Parameters
         ----------
         factors : dict, sequence of dicts or array_like
-            Perturbation(s), see :func:`as_factor_array`.
+            Perturbation(s), see ``as_factor_array``.
 
         Returns
         -------
@@ -256,7 +256,7 @@ class UncertaintyBox:
         Raises
         ------
         ParameterError
-            As :func:`as_factor_array`.
+            As ``as_factor_array``.
         """
         return (as_factor_array(factors) - 1.0) / self.ranges
 
@@ -311,7 +311,7 @@ class UncertaintyBox:
         Parameters
         ----------
         factors : dict, sequence of dicts or array_like
-            Perturbation(s), see :func:`as_factor_array`.
+            Perturbation(s), see ``as_factor_array``.
         tol : float
             Slack on ``|δi| ≤ 1``.
 
@@ -329,7 +329,7 @@ class UncertaintyBox:
         Parameters
         ----------
         factors : dict, sequence of dicts or array_like
-            Perturbation(s), see :func:`as_factor_array`.
+            Perturbation(s), see ``as_factor_array``.
 
         Returns
         -------

@@ -43,6 +43,7 @@ from .._lazy import exports
 
 #: Public name → the module of this package that defines it.
 _API = {
+    "BoxParameter": "coefficient_box",
     "RemusBox": "coefficient_box",
     "KINDS": "autopilot",
     "load_controller_file": "autopilot",

@@ -118,7 +118,7 @@ class RemusBox:
         return tuple(p.name for p in self.parameters)
 
     def parameter(self, name: str) -> BoxParameter:
-        """The parameter called ``name`` (:class:`BoxParameter`); ParameterError if there is none."""
+        """The parameter called ``name`` (``BoxParameter``); ParameterError if there is none."""
         for p in self.parameters:
             if p.name == name:
                 return p
