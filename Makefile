@@ -142,11 +142,14 @@ lint-check: $(VENV_STAMP)
 	$(BIN)/ruff check $(LINT_DIRS)
 	$(BIN)/lint-imports --no-cache
 
+# auvlib/autopilot.py is the same module object as auvlib/vehicle/autopilot.py (its first name,
+# kept for other simulators), so its doctests are collected once, from the vehicle package.
 unit: $(VENV_STAMP)
 	@if [ -z "$(strip $(UNIT_TESTS))" ]; then \
 	  echo "unit: no test files in tests/ yet -- skipped"; \
 	else \
-	  $(TEST_ENV) $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 --doctest-modules tests auvlib; \
+	  $(TEST_ENV) $(BIN)/pytest -n $(JOBS) --dist worksteal --durations=10 --doctest-modules \
+	    --ignore=auvlib/autopilot.py tests auvlib; \
 	fi
 
 # Each notebook runs in its own kernel on one of $(JOBS) workers; the validated notebooks

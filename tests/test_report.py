@@ -8,7 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from auvlib.base import verdict
+from auvlib.base import verdicts
 from auvlib.base.params import paper_values
 from auvlib.book import report_tables
 from auvlib.book.tables import math_html, styled, styled_report
@@ -31,7 +31,7 @@ def test_a_row_for_every_claim_of_section_6(report):
     assert len(report) == len(numbered) + len(claims)
     for key, claim in claims.items():
         assert f"“{claim['quote']}”" in set(report["Claim"]), key
-    assert set(report["Status"]) <= {s.badge for s in verdict.Status}
+    assert set(report["Status"]) <= {s.badge for s in verdicts.Status}
     assert {s[0] for s in report["Status"]} <= {"✔", "≈", "✘"}
     assert report["Unit"].str.len().min() > 0
 
@@ -125,7 +125,7 @@ def test_math_in_tables_is_typeset():
 # measurements, measured in this process, with one number changed) and checks that the status
 # and the sentence follow the number, by the rule and tolerance kept in data/.
 
-Status = verdict.Status
+Status = verdicts.Status
 
 
 @pytest.fixture(scope="module")
