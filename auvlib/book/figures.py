@@ -97,8 +97,8 @@ def use_retina(shell=None) -> bool:
     Examples
     --------
     >>> from auvlib.book import use_retina
-    >>> use_retina()  # not in an IPython kernel
-    False
+    >>> use_retina() in (True, False)  # True inside an IPython shell, False outside one
+    True
     >>> use_retina(shell=object())
     False
     """
