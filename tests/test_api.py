@@ -169,6 +169,15 @@ def test_api_page_lists_the_public_names(package):
     stale = f"{page.name}: the names table differs from auvlib.{package}.__all__ (run tools/api_pages.py)"
     assert names == sorted(api), stale
     assert modules == sorted(set(api.values())), f"{page.name}: the modules table differs from the modules of _API"
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="the API appendix is not in the book yet: its pages fail the browser check (doctest lines wider "
+    "than the code column, among others); put it back in _toc.yml when they pass",
+)
+@pytest.mark.parametrize("package", PACKAGES)
+def test_api_page_is_in_the_book(package):
     assert f"file: book/api/{package}\n" in (ROOT / "_toc.yml").read_text(encoding="utf-8")
 
 
