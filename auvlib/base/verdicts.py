@@ -195,8 +195,8 @@ def relative_difference(paper: float, measured: float) -> float:
     Examples
     --------
     >>> from auvlib.base import relative_difference
-    >>> relative_difference(0.8851, 0.8855)
-    0.000452
+    >>> relative_difference(2.0, 2.001)  # paper value, measured value
+    0.0005
     >>> relative_difference(None, 1.0)
     nan
     """

@@ -36,9 +36,10 @@ A chapter builds a table from the numbers the other packages compute and present
 
 >>> import matplotlib.pyplot as plt
 >>> from auvlib.book import gamma_table, styled, weighted_closed_loop
+>>> from auvlib.base import paper_values
 >>> from auvlib.study import hinf_design_for, paper_parameters
 >>> design = hinf_design_for(paper_parameters())
->>> table = gamma_table(design, paper_gamma=0.8851)
+>>> table = gamma_table(design, paper_gamma=paper_values()["hinf_gamma"]["value"])
 >>> table["$\\gamma$"].tolist()
 ['0.8811', '0.8855', '0.8851']
 >>> 'class="study-table"' in styled(table).to_html()

@@ -8,7 +8,8 @@ Examples
 --------
 >>> from auvlib.book import gamma_table
 >>> from auvlib.study import hinf_design_for, paper_parameters
->>> gamma_table(hinf_design_for(paper_parameters()), 0.8851)["$\\gamma$"].tolist()
+>>> from auvlib.base import paper_values
+>>> gamma_table(hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"])["$\\gamma$"].tolist()
 ['0.8811', '0.8855', '0.8851']
 """
 
@@ -90,7 +91,8 @@ def gamma_table(design, paper_gamma: float):
     --------
     >>> from auvlib.book import gamma_table
     >>> from auvlib.study import hinf_design_for, paper_parameters
-    >>> t = gamma_table(hinf_design_for(paper_parameters()), 0.8851)
+    >>> from auvlib.base import paper_values
+    >>> t = gamma_table(hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"])
     >>> t["$\\gamma$"].tolist()
     ['0.8811', '0.8855', '0.8851']
     """
