@@ -57,17 +57,10 @@ def _slow_mode(core, horizon_s):
     )
 
 
-def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
-    """One row per qualitative claim of Section 6, from measurements ``m`` (``core`` and ``claims``).
-
-    ``mixed_reproduced`` says whether the paper's mixed design is reproduced (the
-    mixed rows), which decides how the last row's sentence speaks of the design it reads.
-    """
-    core, q = m["core"], m["claims"]
-    c = claims()
-    over, final, counts = q["overshoot"], q["final_value"], q["reversal_counts"]
-    rows = {}
-
+def _set_point_tracking(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """Overshoot and final value of the H∞ step against the reading of the tracking claim."""
+    over = q["overshoot"]
+    final = q["final_value"]
     track = c["set_point_tracking"]
     mg = _margin("set_point_tracking")
     ok_over = below(over["hinf"], track["max_overshoot_pct"], mg)
@@ -81,7 +74,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         f"{track['horizon_s']:g}-s plot it is {shown(error_pct)} % {side} the set point ({words[ok_band]} the "
         f"{track['band_pct']:g} % band)." + (_slow_mode(core, track["horizon_s"]) if ok_band is False else "")
     )
-    rows["set_point_tracking"] = _claim_row(
+    return _claim_row(
         "set_point_tracking",
         final["hinf"],
         both(ok_over, ok_band),
@@ -89,6 +82,9 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
+
+def _disturbance_rejection(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """‖W1 S‖∞ below the bound of eq. 18 with all four loop transfer functions stable."""
     dist = c["disturbance_rejection"]
     stable = _stable(core["closed_loop_stable"], core["slowest_pole"])
     holds = both(below(q["w1s_norm"], dist["bound"], _margin("disturbance_rejection") * dist["bound"]), stable)
@@ -101,7 +97,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         None: f"‖W1 S‖∞ = {shown(q['w1s_norm'])} or the loop's stability lies within round-off of its threshold: "
         "undecided.",
     }[holds] + " It is the only disturbance requirement the paper states."
-    rows["disturbance_rejection"] = _claim_row(
+    return _claim_row(
         "disturbance_rejection",
         q["w1s_norm"],
         holds,
@@ -109,6 +105,9 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
+
+def _input_disturbance(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """Depth error left by a constant fin bias after the reading's horizon."""
     bias = c["input_disturbance"]
     holds = below(q["bias_error"], bias["tolerance_m"], _margin("input_disturbance"))
     expl = {
@@ -120,7 +119,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         None: f"The depth error left by the bias, {shown(q['bias_error'])} m, is within round-off of the "
         f"{bias['tolerance_m']:g} m of the reading: undecided.",
     }[holds]
-    rows["input_disturbance"] = _claim_row(
+    return _claim_row(
         "input_disturbance",
         q["bias_error"],
         holds,
@@ -128,6 +127,10 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
+
+def _h2_overshoot(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """The H2 (LQG) step overshoots more than the H∞ step."""
+    over = q["overshoot"]
     holds = below(over["hinf"], over["h2"], _margin("h2_overshoot"))
     expl = (
         f"The H2 (LQG) loop overshoots by {shown(over['h2'])} %, the H∞ loop by {shown(over['hinf'])} %: "
@@ -137,10 +140,12 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
             None: "alike within round-off, undecided.",
         }[holds]
     )
-    rows["h2_overshoot"] = _claim_row(
-        "h2_overshoot", over["h2"], holds, f"H2 {shown(over['h2'])} %, H∞ {shown(over['hinf'])} %", expl
-    )
+    return _claim_row("h2_overshoot", over["h2"], holds, f"H2 {shown(over['h2'])} %, H∞ {shown(over['hinf'])} %", expl)
 
+
+def _h2_oscillation(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """The H2 step reverses direction more often than the H∞ step."""
+    counts = q["reversal_counts"]
     n_h2, n_hinf = counts["h2"][1], counts["hinf"][1]
     holds = _agreeing(counts["h2"], counts["hinf"], lambda a, b: a > b)
     expl = (
@@ -151,8 +156,11 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
             None: "a swing within round-off of the reading's threshold changes the count: undecided.",
         }[holds]
     )
-    rows["h2_oscillation"] = _claim_row("h2_oscillation", float(n_h2), holds, f"H2 {n_h2} reversals, H∞ {n_hinf}", expl)
+    return _claim_row("h2_oscillation", float(n_h2), holds, f"H2 {n_h2} reversals, H∞ {n_hinf}", expl)
 
+
+def _fig8_hump(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """A local maximum of σ(S) inside the frequency band of the Fig. 8 hump."""
     hump = c["fig8_hump"]
     mg = _margin("fig8_hump")
     lo, hi = hump["low_rad_s"], hump["high_rad_s"]
@@ -181,7 +189,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         }[holds]
     )
     n_in = len(inside) + len(edge)
-    rows["fig8_hump"] = _claim_row(
+    return _claim_row(
         "fig8_hump",
         float(n_in),
         holds,
@@ -189,6 +197,9 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
+
+def _fig11_pitch(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """The pitch of Fig. 11 returns to level and stays within the small-angle range."""
     pitch = c["fig11_pitch"]
     mg = _margin("fig11_pitch")
     levels = below(q["final_pitch_deg"], pitch["final_deg"], mg)
@@ -207,7 +218,7 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         "range: undecided.",
     }[small]
     level_word = {True: "<", False: "≥", None: "≈"}[levels]
-    rows["fig11_pitch"] = _claim_row(
+    return _claim_row(
         "fig11_pitch",
         q["max_pitch_deg"],
         both(levels, small),
@@ -215,8 +226,11 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         expl,
     )
 
-    if "mixed" not in counts:  # measured without the mixed search (claim_measurements(with_mixed=False))
-        return rows
+
+def _mixed_no_oscillation(core: dict, q: dict, c: dict, mixed_reproduced: bool | None) -> dict:
+    """The closest searched mixed design never reverses direction."""
+    over = q["overshoot"]
+    counts = q["reversal_counts"]
     n_mixed = counts["mixed"][1]
     holds = _agreeing(counts["mixed"], counts["mixed"], lambda a, _: a == 0)
     closest = "The closest searched mixed design"
@@ -235,11 +249,41 @@ def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
         mixed_reproduced,
         " The paper's mixed design is not reproduced (rows above), so this reading is of the closest design found.",
     )
-    rows["mixed_no_oscillation"] = _claim_row(
+    return _claim_row(
         "mixed_no_oscillation",
         float(n_mixed),
         holds,
         f"{n_mixed} reversal(s), overshoot {shown(over['mixed'])} %",
         expl,
     )
-    return rows
+
+
+#: The rule of each claim of ``data/claims.json``, in the report's order: ``(key, rule)``,
+#: ``rule(core, claims_measured, claims_data, mixed_reproduced) -> row``.
+CLAIM_RULES = (
+    ("set_point_tracking", _set_point_tracking),
+    ("disturbance_rejection", _disturbance_rejection),
+    ("input_disturbance", _input_disturbance),
+    ("h2_overshoot", _h2_overshoot),
+    ("h2_oscillation", _h2_oscillation),
+    ("fig8_hump", _fig8_hump),
+    ("fig11_pitch", _fig11_pitch),
+    ("mixed_no_oscillation", _mixed_no_oscillation),
+)
+
+
+def claim_rows(m: dict, mixed_reproduced: bool | None = None) -> dict:
+    """One row per qualitative claim of Section 6, from measurements ``m`` (``core`` and ``claims``).
+
+    ``mixed_reproduced`` says whether the paper's mixed design is reproduced (the
+    mixed rows), which decides how the last row's sentence speaks of the design it reads.
+    Each claim is judged by its rule in ``CLAIM_RULES``; the mixed design's claim only
+    when ``m`` was measured with the mixed search (``claim_measurements(with_mixed=True)``).
+    """
+    core, q, c = m["core"], m["claims"], claims()
+    measured_mixed = "mixed" in q["reversal_counts"]
+    return {
+        key: rule(core, q, c, mixed_reproduced)
+        for key, rule in CLAIM_RULES
+        if measured_mixed or key != "mixed_no_oscillation"
+    }
