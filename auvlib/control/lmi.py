@@ -307,6 +307,52 @@ def _bound_infeasible(P, hinf_rows, gamma_bound, formulation, pole_bound) -> boo
     return r.gamma > gamma_bound
 
 
+def _formulation(P, d, formulation, pole_bound):
+    """The formulation, the pole bound and the pole disk ρ of a call (``"auto"`` resolved).
+
+    The D_F form needs D_yw invertible and A − B_w D_yw⁻¹ C_y Hurwitz (:func:`has_df_structure`);
+    its pole disk must contain those poles, which stay closed-loop poles.
+    """
+    df = has_df_structure(P)
+    if formulation == "auto":
+        formulation = "df" if df else "full"
+    if formulation == "df" and not df:
+        raise SynthesisError("formulation: 'df' needs D_yw invertible and A − B_w D_yw⁻¹ C_y Hurwitz")
+    if pole_bound == "auto":
+        pole_bound = DEFAULT_POLE_BOUND if formulation == "df" else None
+    rho = None if formulation == "plain" else pole_bound
+    if formulation == "df" and rho is not None:
+        Af = d["A"] - d["Bw"] @ np.linalg.solve(d["Dyw"], d["Cy"])
+        fastest = float(np.max(np.abs(np.linalg.eigvals(Af)))) if Af.size else 0.0
+        if fastest >= rho:
+            raise ParameterError(
+                f"pole_bound: {rho:g} rad/s must exceed {fastest:.4g} rad/s, the "
+                "fastest plant/W1 pole (these stay closed-loop poles)"
+            )
+    return formulation, pole_bound, rho
+
+
+def _checked_candidate(P, e, sol, su, T, formulation, hinf_rows, h2_rows):
+    """The controller of one LMI solve, kept only if its closed loop meets the solve's bounds.
+
+    The loop is closed on ``P`` itself (not on the scaled plant the solve saw), so a
+    controller whose back-substitution lost accuracy is refused here. ``None`` when the
+    loop is unstable, a norm exceeds its bound, or the controller cannot be formed.
+    """
+    try:
+        K = (_df_controller if formulation == "df" else _full_controller)(e, sol, su, T)
+        gam = None if sol["g"] is None else math.sqrt(max(sol["g"], 0.0))
+        nu = None if sol["q"] is None else math.sqrt(max(sol["q"], 0.0))
+        ninf, n2, stable = closed_loop_norms(P, K, hinf_rows, h2_rows)
+        ok = stable and _within(ninf, gam) and _within(n2, nu)
+    except (np.linalg.LinAlgError, ValueError):
+        return None
+    if not ok:
+        return None
+    cond = np.linalg.cond(sol["Y"]) if formulation == "df" else max(np.linalg.cond(sol["X"]), np.linalg.cond(sol["Y"]))
+    return {"obj": sol["obj"], "K": K, "gamma": gam, "nu": nu, "hinf": ninf, "h2": n2, "cond": float(cond)}
+
+
 def lmi_synthesis(
     P,
     hinf_rows,
@@ -393,23 +439,8 @@ def lmi_synthesis(
     hinf, h2 = bool(hinf_rows), bool(h2_rows)
     names = list(h2_names) if h2_names is not None else [f"row {r}" for r in h2_rows]
     ft = _h2_feedthrough(d, names) if h2 else ("free", None, None)
-    df = has_df_structure(P)
-    if formulation == "auto":
-        formulation = "df" if df else "full"
-    if formulation == "df" and not df:
-        raise SynthesisError("formulation: 'df' needs D_yw invertible and A − B_w D_yw⁻¹ C_y Hurwitz")
+    formulation, pole_bound, rho = _formulation(P, d, formulation, pole_bound)
     plain = formulation == "plain"
-    if pole_bound == "auto":
-        pole_bound = DEFAULT_POLE_BOUND if formulation == "df" else None
-    rho = None if plain else pole_bound
-    if formulation == "df" and rho is not None:
-        Af = d["A"] - d["Bw"] @ np.linalg.solve(d["Dyw"], d["Cy"])
-        fastest = float(np.max(np.abs(np.linalg.eigvals(Af)))) if Af.size else 0.0
-        if fastest >= rho:
-            raise ParameterError(
-                f"pole_bound: {rho:g} rad/s must exceed {fastest:.4g} rad/s, the "
-                "fastest plant/W1 pole (these stay closed-loop poles)"
-            )
     su = 1.0 if plain else _u_scale(d)
     n = d["A"].shape[0]
     T = np.eye(n)
@@ -435,32 +466,11 @@ def lmi_synthesis(
                     else "LMIs infeasible: no stabilising controller"
                 )
             break
-        try:
-            K = (_df_controller if formulation == "df" else _full_controller)(e, sol, su, T)
-            gam = None if sol["g"] is None else math.sqrt(max(sol["g"], 0.0))
-            nu = None if sol["q"] is None else math.sqrt(max(sol["q"], 0.0))
-            ninf, n2, stable = closed_loop_norms(P, K, hinf_rows, h2_rows)
-            ok = stable and _within(ninf, gam) and _within(n2, nu)
-        except (np.linalg.LinAlgError, ValueError):
-            ok = False
-        rec["accepted"] = bool(ok)
+        candidate = _checked_candidate(P, e, sol, su, T, formulation, hinf_rows, h2_rows)
+        rec["accepted"] = candidate is not None
         rec["time"] = time.perf_counter() - t0
-        if ok and (best is None or sol["obj"] < best["obj"]):
-            cond = (
-                np.linalg.cond(sol["Y"])
-                if formulation == "df"
-                else max(np.linalg.cond(sol["X"]), np.linalg.cond(sol["Y"]))
-            )
-            best = {
-                "obj": sol["obj"],
-                "K": K,
-                "gamma": gam,
-                "nu": nu,
-                "hinf": ninf,
-                "h2": n2,
-                "status": status,
-                "cond": float(cond),
-            }
+        if candidate is not None and (best is None or sol["obj"] < best["obj"]):
+            best = {**candidate, "status": status}
         if prev is not None and not sol["obj"] < prev * (1.0 - PASS_RTOL):
             break
         prev = sol["obj"] if prev is None else min(prev, sol["obj"])
