@@ -379,6 +379,57 @@ def optimise_worst_sensitivity(
 # (e) report
 
 
+#: Report key → key of :func:`~auvlib.uncertain.stability.stability_margin`'s result.
+_MARGIN_KEYS = {
+    "robust_stability_margin": "mu_margin",
+    "mu_peak": "mu_peak",
+    "mu_peak_frequency": "mu_peak_frequency",
+    "mu_at_zero_frequency": "mu_at_zero",
+    "mu_at_infinite_frequency": "mu_infinity",
+    "exact_stability_margin": "exact_margin",
+    "exact_margin_frequency": "exact_frequency",
+    "slow_pole_margin": "slow_pole_margin",
+    "slow_pole_margin_frequency": "slow_pole_frequency",
+    "fin_reversal_scale": "fin_reversal_scale",
+    "inertia_limit_scale": "inertia_limit_scale",
+    "destabilising_scale": "destabilising_scale",
+    "destabilising_parameters": "destabilising_parameters",
+    "margin_bracket_ok": "bracket_ok",
+}
+
+
+def _vertex_rows(vx, vs, nom) -> dict:
+    """The report's nominal and vertex entries: the nominal |S| peak, the worst vertex, each vertex."""
+    f = vx.frame
+    return {
+        "nominal_sensitivity_peak": float(nom.frame["S_peak"].iloc[0]),
+        "nominal_sensitivity_frequency": float(nom.frame["S_freq"].iloc[0]),
+        "vertices_stable": bool(vs["stable_fraction"] == 1.0),
+        "vertex_worst_sensitivity_peak": vs["worst_sensitivity_peak"],
+        "vertex_worst_sensitivity_frequency": vs["worst_sensitivity_frequency"],
+        "vertex_worst_parameters": vs["worst_parameters"],
+        "vertices": [
+            {
+                **_fdict(vx.factors[i]),
+                "stable": bool(f["stable"].iloc[i]),
+                **{key: float(f[key].iloc[i]) for key in ("S_peak", "S_freq", "T_peak", "overshoot", "final_value")},
+            }
+            for i in range(len(f))
+        ],
+    }
+
+
+def _optimised_rows(ow, sampled_worst) -> dict:
+    """The report's entries of the optimised worst case, and its gain over the sampled worst."""
+    return {
+        "optimised_worst_sensitivity_peak": ow["peak"],
+        "optimised_worst_sensitivity_frequency": ow["frequency"],
+        "optimised_worst_parameters": ow["factors"],
+        "optimised_worst_parameter_values": ow["values"],
+        "optimised_minus_sampled": ow["peak"] - sampled_worst if math.isfinite(ow["peak"]) else math.nan,
+    }
+
+
 def robust_report(
     design_or_K, samples: int = 2000, seed=None, progress=None, speed=None, optimise: bool = True, margin: bool = True
 ) -> dict:
@@ -473,24 +524,7 @@ def robust_report(
     nom = monte_carlo(Km, np.ones((1, 3)), speed=U, workers=1)
     tick(stage)
     tm["vertices"] = time.perf_counter() - t1
-    rep["nominal_sensitivity_peak"] = float(nom.frame["S_peak"].iloc[0])
-    rep["nominal_sensitivity_frequency"] = float(nom.frame["S_freq"].iloc[0])
-    rep["vertices_stable"] = bool(vs["stable_fraction"] == 1.0)
-    rep["vertex_worst_sensitivity_peak"] = vs["worst_sensitivity_peak"]
-    rep["vertex_worst_sensitivity_frequency"] = vs["worst_sensitivity_frequency"]
-    rep["vertex_worst_parameters"] = vs["worst_parameters"]
-    rep["vertices"] = [
-        {
-            **_fdict(vx.factors[i]),
-            "stable": bool(vx.frame["stable"].iloc[i]),
-            "S_peak": float(vx.frame["S_peak"].iloc[i]),
-            "S_freq": float(vx.frame["S_freq"].iloc[i]),
-            "T_peak": float(vx.frame["T_peak"].iloc[i]),
-            "overshoot": float(vx.frame["overshoot"].iloc[i]),
-            "final_value": float(vx.frame["final_value"].iloc[i]),
-        }
-        for i in range(len(vx.frame))
-    ]
+    rep.update(_vertex_rows(vx, vs, nom))
     if optimise:
         t2 = time.perf_counter()
         cand = pd.concat([vx.frame.assign(src="v"), mc.frame.assign(src="s")], ignore_index=True)
@@ -499,32 +533,13 @@ def robust_report(
         ow = optimise_worst_sensitivity(Km, starts=starts, speed=U)
         tick(stage)
         tm["optimisation"] = time.perf_counter() - t2
-        rep["optimised_worst_sensitivity_peak"] = ow["peak"]
-        rep["optimised_worst_sensitivity_frequency"] = ow["frequency"]
-        rep["optimised_worst_parameters"] = ow["factors"]
-        rep["optimised_worst_parameter_values"] = ow["values"]
-        rep["optimised_minus_sampled"] = (
-            ow["peak"] - rep["worst_sensitivity_peak"] if math.isfinite(ow["peak"]) else math.nan
-        )
+        rep.update(_optimised_rows(ow, rep["worst_sensitivity_peak"]))
     if margin:
         t3 = time.perf_counter()
         sm = stability_margin(Km, U)
         tick(stage)
         tm["margin"] = time.perf_counter() - t3
-        rep["robust_stability_margin"] = sm["mu_margin"]
-        rep["mu_peak"] = sm["mu_peak"]
-        rep["mu_peak_frequency"] = sm["mu_peak_frequency"]
-        rep["mu_at_zero_frequency"] = sm["mu_at_zero"]
-        rep["mu_at_infinite_frequency"] = sm["mu_infinity"]
-        rep["exact_stability_margin"] = sm["exact_margin"]
-        rep["exact_margin_frequency"] = sm["exact_frequency"]
-        rep["slow_pole_margin"] = sm["slow_pole_margin"]
-        rep["slow_pole_margin_frequency"] = sm["slow_pole_frequency"]
-        rep["fin_reversal_scale"] = sm["fin_reversal_scale"]
-        rep["inertia_limit_scale"] = sm["inertia_limit_scale"]
-        rep["destabilising_scale"] = sm["destabilising_scale"]
-        rep["destabilising_parameters"] = sm["destabilising_parameters"]
-        rep["margin_bracket_ok"] = sm["bracket_ok"]
+        rep.update({key: sm[name] for key, name in _MARGIN_KEYS.items()})
     pv = paper_values().get("sensitivity_peak_frequency")
     if pv is not None:
         rep["paper_sensitivity_peak_frequency"] = float(pv["value"])
