@@ -112,10 +112,8 @@ class _Parser(argparse.ArgumentParser):
         raise ParameterError(message)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    p = _Parser(prog="python -m auvlib", description="AUV depth-control study (Nag, Patel, Kishore, Akbar).")
-    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
-
+def _add_design(sub) -> None:
+    """``design``: one H∞, H2 or mixed H2/H∞ design (eq. 17–18) and its verification."""
     d = sub.add_parser("design", help="synthesise and verify a depth controller")
     d.add_argument("--method", choices=("hinf", "h2", "mixed"), default="hinf")
     d.add_argument("--speed", default=None, help="forward speed U in m/s, 0 < U <= 20 (default 1, eq. 11)")
@@ -135,9 +133,15 @@ def build_parser() -> argparse.ArgumentParser:
     d.add_argument("--json", action="store_true", help="print one JSON object")
     d.add_argument("--export", default=None, metavar="FILE", help="write the controller as JSON {A, B, C, D}")
 
+
+def _add_reproduce(sub) -> None:
+    """``reproduce``: the reproduction table."""
     r = sub.add_parser("reproduce", help="the reproduction table: paper value vs reproduced")
     r.add_argument("--json", action="store_true")
 
+
+def _add_robust(sub) -> None:
+    """``robust``: the Monte Carlo and margins over the Section 6 box."""
     b = sub.add_parser("robust", help="robustness under the parametric uncertainty of Section 6")
     b.add_argument("--method", choices=("hinf", "h2", "mixed"), default="hinf")
     b.add_argument("--samples", default="2000", help="number of Monte Carlo samples")
@@ -149,6 +153,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     b.add_argument("--json", action="store_true")
 
+
+def _add_sweep(sub) -> None:
+    """``sweep``: verified H∞ designs over a grid of weights and speeds."""
     w = sub.add_parser("sweep", help="many verified H-inf designs over a grid of weights (the design space)")
     w.add_argument("--W1-scale", dest="W1_scale", default="1", metavar="LO:HI:N[:log]", help="factor on W1")
     w.add_argument("--W2", default=None, metavar="LO:HI:N[:log]", help="the constant W2 (default: eq. 18's)")
@@ -160,6 +167,9 @@ def build_parser() -> argparse.ArgumentParser:
     w.add_argument("--out", default=None, metavar="FILE.csv", help="write the table as CSV")
     w.add_argument("--json", action="store_true", help="print the rows as a JSON list of objects")
 
+
+def _add_simulate(sub) -> None:
+    """``simulate``: a depth change of the nonlinear REMUS 100, or the Monte Carlo over its box."""
     m = sub.add_parser("simulate", help="a depth change of the nonlinear REMUS 100 under an autopilot")
     m.add_argument(
         "--autopilot",
@@ -202,6 +212,17 @@ def build_parser() -> argparse.ArgumentParser:
         "--scheduler", default=None, metavar="ADDRESS", help="with --samples: a Dask cluster (tcp://host:port)"
     )
     m.add_argument("--force", action="store_true", help="with --samples: run even if the estimate exceeds 10 min")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The parser of ``python -m auvlib``: design, reproduce, robust, sweep and simulate."""
+    p = _Parser(prog="python -m auvlib", description="AUV depth-control study (Nag, Patel, Kishore, Akbar).")
+    sub = p.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    _add_design(sub)
+    _add_reproduce(sub)
+    _add_robust(sub)
+    _add_sweep(sub)
+    _add_simulate(sub)
     return p
 
 
