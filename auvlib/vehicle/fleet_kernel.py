@@ -192,6 +192,13 @@ def _run_chunk(c0, kind, p, outer, inner, veh, rs, ri, rec, out_f, out_i):
     operations of its one-by-one run.  A lane whose run
     ends early (diverged) keeps its metrics and goes on from trim, unrecorded; lanes past
     the last vehicle repeat the chunk's first vehicle and are not stored.
+
+    It is the one function of auvlib longer than 80 lines of code (about 200), on
+    purpose: the stages of a time step (reference, outer and inner controller, fin
+    servo, RK4 of :func:`_rhs`, metrics) share some forty per-lane arrays, and every lane
+    must perform the operations of its one-by-one run in the same order
+    (``tests/test_fleet.py`` compares the two). Kept in one loop nest, that order can be
+    read against :func:`auvlib.vehicle.depth_run.simulate_depth_change` in one place.
     """
     Mo, Go, ko, io, cdo, Lo = outer
     Mi, Gi, ki, ii, cdi, Li = inner
