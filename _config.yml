@@ -20,8 +20,6 @@ logo: ""
 
 only_build_toc_files: true
 exclude_patterns:
-  # the API appendix (book/api/) is not in the book yet: see tests/test_api.py::test_api_page_is_in_the_book
-  - book/api
   - _build
   - .venv
   - node_modules

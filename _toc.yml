@@ -19,3 +19,19 @@ parts:
       - file: book/robust_vehicle
       - file: book/reproduction
       - file: book/references
+  # The appendix comes last and is not numbered (nor are its pages), so that the chapter
+  # numbers, and the figure numbers "Fig. N.M" derived from them, stay as they are.
+  - caption: Appendix
+    numbered: false
+    chapters:
+      - file: book/api/index
+        subtrees:
+          - numbered: false
+            sections:
+              - file: book/api/base
+              - file: book/api/control
+              - file: book/api/uncertain
+              - file: book/api/vehicle
+              - file: book/api/study
+              - file: book/api/book
+              - file: book/api/cli

@@ -121,7 +121,8 @@ def check_robust_budget(samples: int, force: bool = False, memory: float | None 
     >>> check_robust_budget(10**7, memory=16e9)
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.ParameterError: samples: 10000000 samples would take about 28.4 min and 6.3 GB of memory,
+    auvlib.base.errors.ParameterError: samples: 10000000 samples would take about 28.4 min
+    and 6.3 GB of memory,
     more than 10 min; use fewer samples or pass --force
     """
     seconds, need = estimate_robust_cost(samples)
@@ -210,7 +211,8 @@ def check_box_budget(samples: int, runs_seconds: float, workers: int = 1, force:
     >>> check_box_budget(1000, runs_seconds=1e9)
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.ParameterError: samples: 1000 samples would take about 11.1 h on 1 worker(s), more than 10 min;
+    auvlib.base.errors.ParameterError: samples: 1000 samples would take about 11.1 h on 1
+    worker(s), more than 10 min;
     use fewer samples, more --workers, or pass --force
     """
     seconds = estimate_box_cost(runs_seconds, workers)

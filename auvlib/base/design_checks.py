@@ -76,13 +76,18 @@ def check_weight_polynomials(polys: dict, plant_relative_degree: int | None = No
     Examples
     --------
     >>> from auvlib.base import check_weight_polynomials
-    >>> eq18 = {"W1": ([40.0], [1.0, 4.0, 3.0]), "W2": ([0.001], [1.0]), "W3": ([1.0, 5.0, 8.0], [200.0])}
+    >>> eq18 = {
+    ...     "W1": ([40.0], [1.0, 4.0, 3.0]),
+    ...     "W2": ([0.001], [1.0]),
+    ...     "W3": ([1.0, 5.0, 8.0], [200.0]),
+    ... }
     >>> check_weight_polynomials(eq18, plant_relative_degree=3) is None
     True
     >>> check_weight_polynomials({**eq18, "W1": ([1.0], [1.0, 0.0])})
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.WeightError: W1: has a pole on the jω-axis at s = 0+0j; weights must be stable (...)
+    auvlib.base.errors.WeightError: W1: has a pole on the jω-axis at s = 0+0j; weights must
+    be stable (...)
     """
     for name, (num, den) in polys.items():
         if not (np.all(np.isfinite(num)) and np.all(np.isfinite(den))):

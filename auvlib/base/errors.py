@@ -30,7 +30,10 @@ class AuvlibInputError(ValueError):
     Examples
     --------
     >>> from auvlib.base import AuvlibInputError, ParameterError
-    >>> issubclass(ParameterError, AuvlibInputError), issubclass(AuvlibInputError, ValueError)
+    >>> (
+    ...     issubclass(ParameterError, AuvlibInputError),
+    ...     issubclass(AuvlibInputError, ValueError),
+    ... )
     (True, True)
     """
 
@@ -79,7 +82,8 @@ class WeightError(AuvlibInputError):
     ...     make_weights(W2="1/(s+1)")
     ... except WeightError as e:
     ...     print(e)
-    W2: must have a nonzero high-frequency gain (a strictly proper W2 leaves D12 rank deficient, assumption A2)
+    W2: must have a nonzero high-frequency gain (a strictly proper W2 leaves D12 rank
+    deficient, assumption A2)
     """
 
 

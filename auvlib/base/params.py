@@ -234,7 +234,10 @@ def table1_params(corrected: bool = True) -> HydroParams:
     >>> from auvlib.base import table1_params
     >>> table1_params()
     HydroParams(Iyy=3.45, Mqdot=-4.88, Mq=-6.87, Mtheta=-5.77, Mdelta=-34.6)
-    >>> [round(p.Mdelta / p.inertia, 3) for p in (table1_params(), table1_params(corrected=False))]
+    >>> [
+    ...     round(p.Mdelta / p.inertia, 3)
+    ...     for p in (table1_params(), table1_params(corrected=False))
+    ... ]
     [-4.154, -0.415]
     """
     vals = {r["symbol"]: float(r["value"]) for r in table1_rows()}

@@ -65,7 +65,8 @@ def check_speed(speed) -> float:
     >>> check_speed(25)
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.ParameterError: speed: must be at most 20 m/s (the model is for a small AUV; ...), got 25
+    auvlib.base.errors.ParameterError: speed: must be at most 20 m/s (the model is for a
+    small AUV; ...), got 25
     """
     u = _finite_float(speed, "speed", "a forward speed in m/s")
     if u <= 0:

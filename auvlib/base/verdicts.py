@@ -163,7 +163,11 @@ def status_of(holds: bool | None, explained: bool | None = False) -> Status:
     Examples
     --------
     >>> from auvlib.base import status_of
-    >>> status_of(True).badge, status_of(False, explained=True).badge, status_of(False).badge
+    >>> (
+    ...     status_of(True).badge,
+    ...     status_of(False, explained=True).badge,
+    ...     status_of(False).badge,
+    ... )
     ('✔ reproduced', '≈ explained', '✘ not reproduced')
     """
     if holds is True:

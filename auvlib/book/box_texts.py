@@ -57,7 +57,8 @@ def steady_error_text(outcomes, kind: str, near: float = 0.8) -> str:
     ...     }
     ... )
     >>> print(steady_error_text(outcomes, "robust"))
-    The robust autopilot misses the 1 cm under the moment, among the controllable samples with a
+    The robust autopilot misses the 1 cm under the moment, among the controllable samples
+    with a
     trim: at 1 m/s 2 of 3, 1 of them trimming beyond 12°.
     """
     from ..study.box_study import montecarlo_config
@@ -116,7 +117,8 @@ def comparison_text(summary, kind: str = "robust", other: str = "study") -> str:
     ...     }
     ... )
     >>> print(comparison_text(summary))
-    The robust autopilot meets every requirement in a larger share of the samples than the study
+    The robust autopilot meets every requirement in a larger share of the samples than the
+    study
     one in 1 of 1 cases that differ (10 m at 1 m/s).
     """
     s = summary.set_index(["autopilot", "speed U (m/s)", "step (m)"])
@@ -189,11 +191,17 @@ def binding_text(verdicts, summary, kind: str = "study") -> str:
     >>> import pandas as pd
     >>> from auvlib.book import binding_text
     >>> from auvlib.study import REQUIREMENTS
-    >>> verdicts = pd.DataFrame([{"Case": "10 m at 1 m/s", **{r: "✔" for r in REQUIREMENTS}, "settling": "✘"}])
+    >>> verdicts = pd.DataFrame(
+    ...     [{"Case": "10 m at 1 m/s", **{r: "✔" for r in REQUIREMENTS}, "settling": "✘"}]
+    ... )
     >>> shares = {f"{r} met": [1.0] for r in REQUIREMENTS}
-    >>> summary = pd.DataFrame({"autopilot": ["study"], "step (m)": [10.0], "speed U (m/s)": [1.0], **shares})
+    >>> summary = pd.DataFrame(
+    ...     {"autopilot": ["study"], "step (m)": [10.0], "speed U (m/s)": [1.0], **shares}
+    ... )
     >>> text = binding_text(verdicts, summary)
-    >>> text.startswith("The study autopilot meets the specification over the box in 0 of 1 cases")
+    >>> text.startswith(
+    ...     "The study autopilot meets the specification over the box in 0 of 1 cases"
+    ... )
     True
     >>> text.endswith("case by case: 10 m at 1 m/s: settling.")
     True

@@ -171,8 +171,12 @@ def state_space_comparison(table1_ss, eq7_ss) -> pd.DataFrame:
     --------
     >>> from auvlib.base import depth_plane_ss, eq7_printed_ss, table1_params
     >>> from auvlib.book import state_space_comparison
-    >>> t = state_space_comparison(depth_plane_ss(table1_params(), speed=1.0), eq7_printed_ss())
-    >>> t.loc[t["Entry"] == "$A_{23}$"].to_numpy().tolist()  # U = 1 m/s, and the 1.54 m/s of eq. 7
+    >>> t = state_space_comparison(
+    ...     depth_plane_ss(table1_params(), speed=1.0), eq7_printed_ss()
+    ... )
+    >>> t.loc[
+    ...     t["Entry"] == "$A_{23}$"
+    ... ].to_numpy().tolist()  # U = 1 m/s, and the 1.54 m/s of eq. 7
     [['$A_{23}$', '−1.000', '−1.54']]
     """
     A1, A7 = np.asarray(table1_ss.A, float), np.asarray(eq7_ss.A, float)
@@ -206,7 +210,8 @@ def uncertainty_table() -> pd.DataFrame:
     --------
     >>> from auvlib.book import uncertainty_table
     >>> uncertainty_table()[["Range", "Lowest value", "Highest value"]].to_numpy().tolist()
-    [['±20 %', '−41.52', '−27.68'], ['±25 %', '−6.100', '−3.660'], ['±25 %', '−7.212', '−4.327']]
+    [['±20 %', '−41.52', '−27.68'], ['±25 %', '−6.100', '−3.660'], ['±25 %', '−7.212',
+    '−4.327']]
     """
     from ..base.params import table1_rows
     from ..uncertain.uncertainty import uncertain_parameters

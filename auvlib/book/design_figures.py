@@ -44,7 +44,9 @@ def worst_case_input_figure(response: dict, curves: dict, title: str = ""):
     >>> G0 = second_order(wn=1.0, zeta=0.1)
     >>> w0 = hinf_norm(G0)[1]
     >>> response = sinusoid_response(G0, w0, np.array([1.0]), t_final=20.0, n=501)
-    >>> fig = worst_case_input_figure(response, {"G0": (np.array([10.0, 100.0]), np.array([0.5, 0.9]))})
+    >>> fig = worst_case_input_figure(
+    ...     response, {"G0": (np.array([10.0, 100.0]), np.array([0.5, 0.9]))}
+    ... )
     >>> len(fig.axes)
     2
     >>> plt.close(fig)
@@ -100,7 +102,9 @@ def weights_versus_loops(loops, weights, gamma=None, omega=None, title: str = ""
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> study = paper_parameters()
     >>> design = hinf_design_for(study)
-    >>> fig = weights_versus_loops(loop_functions(design.plant, design.K), study.weights(), gamma=design.gamma)
+    >>> fig = weights_versus_loops(
+    ...     loop_functions(design.plant, design.K), study.weights(), gamma=design.gamma
+    ... )
     >>> [ax.get_title() for ax in fig.axes]
     ['$|S|$ vs $1/|W_1|$', '$|KS|$ (rad/m) vs $1/|W_2|$', '$|T|$ vs $1/|W_3|$']
     >>> plt.close(fig)
@@ -157,7 +161,9 @@ def weighted_closed_loop(cl, gamma: float, levels: dict | None = None, omega=Non
     >>> from auvlib.book import weighted_closed_loop
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> design = hinf_design_for(paper_parameters())
-    >>> fig = weighted_closed_loop(design.P_exact.lft(design.K, 1, 1), design.gamma, {"γ_opt": design.gamma_opt})
+    >>> fig = weighted_closed_loop(
+    ...     design.P_exact.lft(design.K, 1, 1), design.gamma, {"γ_opt": design.gamma_opt}
+    ... )
     >>> len(fig.axes[0].lines)  # three channels, the stack, γ and γ_opt
     6
     >>> plt.close(fig)
@@ -216,7 +222,9 @@ def reduced_controller_figure(K, reduced: dict, closed_loops: dict, gamma: float
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> design = hinf_design_for(paper_parameters())
     >>> _, reduced, closed = reduction_study(design, 4, REDUCTION_METHODS)
-    >>> fig = reduced_controller_figure(design.K, reduced, closed, design.gamma, omega=np.logspace(-2, 3, 200))
+    >>> fig = reduced_controller_figure(
+    ...     design.K, reduced, closed, design.gamma, omega=np.logspace(-2, 3, 200)
+    ... )
     >>> len(fig.axes)
     2
     >>> plt.close(fig)

@@ -9,7 +9,9 @@ Examples
 >>> from auvlib.book import gamma_table
 >>> from auvlib.study import hinf_design_for, paper_parameters
 >>> from auvlib.base import paper_values
->>> gamma_table(hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"])["$\\gamma$"].tolist()
+>>> gamma_table(
+...     hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"]
+... )["$\\gamma$"].tolist()
 ['0.8811', '0.8855', '0.8851']
 """
 
@@ -50,7 +52,8 @@ def weights_table(weights, G, speed: float):
     >>> study = paper_parameters()
     >>> t = weights_table(study.weights(), study.plant(), study.speed)
     >>> t[["Block", "Poles"]].to_numpy().tolist()
-    [['$W_1$', '-1, -3'], ['$W_2$', '—'], ['$W_3$', '—'], ['$G$ at U = 1 m/s', '0, -0.41 ± 0.7224j']]
+    [['$W_1$', '-1, -3'], ['$W_2$', '—'], ['$W_3$', '—'], ['$G$ at U = 1 m/s', '0, -0.41 ±
+    0.7224j']]
     """
     rows = [
         {
@@ -92,7 +95,9 @@ def gamma_table(design, paper_gamma: float):
     >>> from auvlib.book import gamma_table
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.base import paper_values
-    >>> t = gamma_table(hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"])
+    >>> t = gamma_table(
+    ...     hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"]
+    ... )
     >>> t["$\\gamma$"].tolist()
     ['0.8811', '0.8855', '0.8851']
     """
@@ -174,7 +179,9 @@ def condition_table(design):
     >>> from auvlib.book import condition_table
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> t = condition_table(hinf_design_for(paper_parameters()))
-    >>> t["Reciprocal condition"].tolist()[:2]  # the two transformations are perfectly conditioned
+    >>> t["Reciprocal condition"].tolist()[
+    ...     :2
+    ... ]  # the two transformations are perfectly conditioned
     ['1.000', '1.000']
     """
     names = ("control transformation", "measurement transformation", "X-Riccati", "Y-Riccati")
@@ -213,7 +220,9 @@ def verification_table(design, verification, loops):
     >>> from auvlib.control import loop_functions, verify_design
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> design = hinf_design_for(paper_parameters())
-    >>> t = verification_table(design, verify_design(design), loop_functions(design.plant, design.K))
+    >>> t = verification_table(
+    ...     design, verify_design(design), loop_functions(design.plant, design.K)
+    ... )
     >>> t["Result"].tolist()[:5]
     ['yes', '−9.3e-05', '0.8855', 'yes', 'yes']
     """
@@ -269,9 +278,12 @@ def reduction_study(design, order: int, methods):
     >>> from auvlib.book import reduction_study
     >>> from auvlib.control import REDUCTION_METHODS
     >>> from auvlib.study import hinf_design_for, paper_parameters
-    >>> table, reduced, closed = reduction_study(hinf_design_for(paper_parameters()), 4, REDUCTION_METHODS)
+    >>> table, reduced, closed = reduction_study(
+    ...     hinf_design_for(paper_parameters()), 4, REDUCTION_METHODS
+    ... )
     >>> table[["Method", "Order", "$< 1$"]].to_numpy().tolist()
-    [['balanced-truncation', 4, 'no'], ['balanced-residualisation', 4, 'no'], ['modal-residualisation', 4, 'yes']]
+    [['balanced-truncation', 4, 'no'], ['balanced-residualisation', 4, 'no'],
+    ['modal-residualisation', 4, 'yes']]
     >>> sorted(closed)
     ['balanced-residualisation', 'balanced-truncation', 'full', 'modal-residualisation']
     """

@@ -77,7 +77,10 @@ def mixed_step_figure(
     >>> study = paper_parameters()
     >>> step = closed_loop_step(h2_design_for(study).K, study.plant_ss())
     >>> fig = mixed_step_figure({"H2 / LQG": step}, claimed=1.5, title="Fig. 10")
-    >>> len(fig.axes), bool(fig.axes[0].get_ylim()[1] > 1.5)  # the depth axis shows the claimed value
+    >>> (
+    ...     len(fig.axes),
+    ...     bool(fig.axes[0].get_ylim()[1] > 1.5),
+    ... )  # the depth axis shows the claimed value
     (4, True)
     >>> plt.close(fig)
     """
@@ -143,7 +146,9 @@ def long_time_step_figure(curves: dict, claimed: float | None = None, title: str
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> design = hinf_design_for(paper_parameters())
     >>> t = np.geomspace(0.01, 1e7, 20)
-    >>> fig = long_time_step_figure({"H∞": (t, [step_value(design, x) for x in t])}, claimed=1.5)
+    >>> fig = long_time_step_figure(
+    ...     {"H∞": (t, [step_value(design, x) for x in t])}, claimed=1.5
+    ... )
     >>> fig.axes[0].get_xlim() == (0.01, 1e7)
     True
     >>> plt.close(fig)
@@ -202,7 +207,9 @@ def pareto_figure(fronts: dict, paper_point=None, title: str = "", xlim=None, yl
     ...         "h2_norm": [2.9, 1.9, float("nan")],
     ...     }
     ... )
-    >>> fig = pareto_figure({"all | all": {"front": front, "h2_floor": 1.5}}, paper_point=(0.94, 1.54))
+    >>> fig = pareto_figure(
+    ...     {"all | all": {"front": front, "h2_floor": 1.5}}, paper_point=(0.94, 1.54)
+    ... )
     >>> fig.axes[0].get_xscale(), len(fig.axes[0].get_legend_handles_labels()[1])
     ('log', 4)
     >>> plt.close(fig)

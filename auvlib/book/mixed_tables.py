@@ -20,7 +20,10 @@ columns they read.
 Examples
 --------
 >>> from auvlib.book import objective_text, optimum_text
->>> optimum_text(2.7316), objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1})
+>>> (
+...     optimum_text(2.7316),
+...     objective_text({"objective": "weighted", "alpha": 1.0, "beta": 0.1}),
+... )
 ('2.732', 'min 1·γ² + 0.1·ν²')
 """
 
@@ -241,7 +244,9 @@ def mixed_rows(search: pd.DataFrame) -> pd.DataFrame:
     --------
     >>> import pandas as pd
     >>> from auvlib.book.mixed_tables import mixed_rows
-    >>> mixed_rows(pd.DataFrame({"kind": ["pure_h2", "weighted", "min_h2"]}))["kind"].tolist()
+    >>> mixed_rows(pd.DataFrame({"kind": ["pure_h2", "weighted", "min_h2"]}))[
+    ...     "kind"
+    ... ].tolist()
     ['weighted', 'min_h2']
     """
     return search[~search["kind"].isin(["pure_hinf", "pure_h2"])]
@@ -339,7 +344,10 @@ def step_metrics_table(designs: dict, steps: dict) -> pd.DataFrame:
     >>> designs = {"H∞": hinf_design_for(study)}
     >>> steps = {"H∞": closed_loop_step(designs["H∞"].K, study.plant_ss())}
     >>> t = step_metrics_table(designs, steps)
-    >>> t.loc[0, ["Controller", "Fastest closed-loop pole, decade (rad/s)"]].tolist(), int(t.loc[0, "Order"])
+    >>> (
+    ...     t.loc[0, ["Controller", "Fastest closed-loop pole, decade (rad/s)"]].tolist(),
+    ...     int(t.loc[0, "Order"]),
+    ... )
     (['H∞', '~1e+03'], 5)
     """
     from ..control.analysis import step_table
@@ -540,7 +548,8 @@ def search_counts(search: pd.DataFrame, unreachable, nu_p: float) -> dict:
     ...     }
     ... )
     >>> search_counts(search, ["z1+z2"], nu_p=1.54)
-    {'designs': 4, 'mixed': 3, 'pairs': 3, 'unreachable': 1, 'dominated': 1, 'inconclusive': 1}
+    {'designs': 4, 'mixed': 3, 'pairs': 3, 'unreachable': 1, 'dominated': 1, 'inconclusive':
+    1}
     """
     at_paper = search[search["kind"] == "min_h2@paper"]
     out = at_paper["h2_channels"].isin(list(unreachable))

@@ -192,7 +192,9 @@ def display_row(r: dict) -> dict:
     >>> from auvlib.book.report_tables import display_row
     >>> from auvlib.study import paper_parameters, rows_for
     >>> row = rows_for(paper_parameters(), ["hinf_gamma"])["hinf_gamma"]
-    >>> shown = display_row({**row, "reading": "", "section": ("mixed_sensitivity", "sec-gamma")})
+    >>> shown = display_row(
+    ...     {**row, "reading": "", "section": ("mixed_sensitivity", "sec-gamma")}
+    ... )
     >>> shown["This study"], shown["Status"]
     ('0.8855', '✔ reproduced')
     """
@@ -268,7 +270,11 @@ def explanations_from_rows(rows: list[dict]) -> str:
     Examples
     --------
     >>> from auvlib.book.report_tables import explanations_from_rows
-    >>> row = {"section": ("results", "sec-fig8"), "reading": "a hump", "quantity": "Fig. 8 hump"}
+    >>> row = {
+    ...     "section": ("results", "sec-fig8"),
+    ...     "reading": "a hump",
+    ...     "quantity": "Fig. 8 hump",
+    ... }
     >>> row.update(status="reproduced", where="Fig. 8", explanation="There is one.")
     >>> print(explanations_from_rows([row]))
     **✔ Fig. 8 hump** (Fig. 8; computed in {ref}`results <sec-fig8>`). There is one.

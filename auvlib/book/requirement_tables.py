@@ -82,7 +82,11 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
     ...     }
     ... )
     >>> v = requirement_verdicts(df)
-    >>> for row in v[["requirement", "limit", "study verdict", "baseline verdict"]].to_numpy().tolist():
+    >>> for row in (
+    ...     v[["requirement", "limit", "study verdict", "baseline verdict"]]
+    ...     .to_numpy()
+    ...     .tolist()
+    ... ):
     ...     print(row)
     ['overshoot', 5.0, '✔', '✘']
     ['max |θ|', 30.0, '✔', 'undecided']
@@ -269,10 +273,13 @@ def requirements_summary(verdicts, kind: str = "study") -> str:
     --------
     >>> import pandas as pd
     >>> from auvlib.book import requirements_summary
-    >>> verdicts = pd.DataFrame({"requirement": ["overshoot", "max |θ|"], "run": ["10 m at 1 m/s"] * 2})
+    >>> verdicts = pd.DataFrame(
+    ...     {"requirement": ["overshoot", "max |θ|"], "run": ["10 m at 1 m/s"] * 2}
+    ... )
     >>> verdicts["study verdict"] = ["✔", "undecided"]
     >>> requirements_summary(verdicts)
-    'The study design does not meet its specification: max |θ| on 10 m at 1 m/s (undecided).'
+    'The study design does not meet its specification: max |θ| on 10 m at 1 m/s
+    (undecided).'
     """
     bad = verdicts[verdicts["study verdict"] != "✔"]
     if bad.empty:

@@ -9,7 +9,11 @@ report takes seconds per controller, so the examples give the functions the keys
 Examples
 --------
 >>> from auvlib.book import stability_table
->>> report = {"samples": 2000, "stable_fraction": 1.0, "vertices": [{"stable": True}] * 8}
+>>> report = {
+...     "samples": 2000,
+...     "stable_fraction": 1.0,
+...     "vertices": [{"stable": True}] * 8,
+... }
 >>> report.update(nominal_sensitivity_peak=1.6612, vertex_worst_sensitivity_peak=1.9702)
 >>> stability_table({"H∞": report}).iloc[0].tolist()
 ['H∞', '2000 of 2000', '8 of 8', '1.661', '1.970']
@@ -65,7 +69,11 @@ def stability_table(reports: dict) -> pd.DataFrame:
     Examples
     --------
     >>> from auvlib.book import stability_table
-    >>> report = {"samples": 20, "stable_fraction": 0.95, "vertices": [{"stable": True}] * 7 + [{"stable": False}]}
+    >>> report = {
+    ...     "samples": 20,
+    ...     "stable_fraction": 0.95,
+    ...     "vertices": [{"stable": True}] * 7 + [{"stable": False}],
+    ... }
     >>> report.update(nominal_sensitivity_peak=1.6612, vertex_worst_sensitivity_peak=1.9702)
     >>> stability_table({"H∞": report}).iloc[0, :3].tolist()
     ['H∞', '19 of 20', '7 of 8']
@@ -116,9 +124,16 @@ def worst_sensitivity_table(reports: dict) -> pd.DataFrame:
     Examples
     --------
     >>> from auvlib.book import worst_sensitivity_table
-    >>> report = {"worst_sensitivity_peak": 1.9501, "optimised_worst_sensitivity_peak": 1.9702}
+    >>> report = {
+    ...     "worst_sensitivity_peak": 1.9501,
+    ...     "optimised_worst_sensitivity_peak": 1.9702,
+    ... }
     >>> report.update(optimised_worst_sensitivity_frequency=13.5)
-    >>> report["optimised_worst_parameters"] = {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25}
+    >>> report["optimised_worst_parameters"] = {
+    ...     "Mdelta": 1.2,
+    ...     "Mqdot": 0.75,
+    ...     "Mtheta": 1.25,
+    ... }
     >>> worst_sensitivity_table({"H∞": report}).iloc[0].tolist()
     ['H∞', '1.950', '1.970', '13.5', '1.20', '0.750', '1.25']
     """
@@ -171,7 +186,11 @@ def worst_case_search_table(sampled: dict, worst: dict):
     >>> from auvlib.uncertain import sample_analysis, summarise
     >>> K = hinf_design_for(paper_parameters()).K
     >>> sampled = summarise(sample_analysis(K, samples=10, seed=1, speed=1.0))
-    >>> worst = {"peak": 1.9702, "frequency": 13.5, "factors": {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25}}
+    >>> worst = {
+    ...     "peak": 1.9702,
+    ...     "frequency": 13.5,
+    ...     "factors": {"Mdelta": 1.2, "Mqdot": 0.75, "Mtheta": 1.25},
+    ... }
     >>> worst_case_search_table(sampled, worst)["Search"].tolist()
     ['largest of 10 samples', 'optimised over the box']
     """
@@ -216,8 +235,16 @@ def margin_table(reports: dict) -> pd.DataFrame:
     Examples
     --------
     >>> from auvlib.book import margin_table
-    >>> report = {"robust_stability_margin": 4.3387, "exact_stability_margin": 4.3391, "destabilising_scale": 4.3391}
-    >>> report["destabilising_parameters"] = {"Mdelta": 1.868, "Mqdot": -0.085, "Mtheta": 2.085}
+    >>> report = {
+    ...     "robust_stability_margin": 4.3387,
+    ...     "exact_stability_margin": 4.3391,
+    ...     "destabilising_scale": 4.3391,
+    ... }
+    >>> report["destabilising_parameters"] = {
+    ...     "Mdelta": 1.868,
+    ...     "Mqdot": -0.085,
+    ...     "Mtheta": 2.085,
+    ... }
     >>> margin_table({"H∞": report}).iloc[0].tolist()
     ['H∞', '4.339', '4.339', '4.339', '1.87', '−0.0850', '2.08']
     """
@@ -260,9 +287,15 @@ def robustness_checks(reports: dict) -> dict:
     >>> from auvlib.book import robustness_checks
     >>> report = {"optimised_worst_sensitivity_peak": 1.97, "worst_sensitivity_peak": 1.95}
     >>> report.update(robust_stability_margin=4.3387, destabilising_scale=4.3391)
-    >>> report.update(stable_fraction=1.0, vertices_stable=True, samples=2000, vertices=[{"stable": True}] * 8)
+    >>> report.update(
+    ...     stable_fraction=1.0,
+    ...     vertices_stable=True,
+    ...     samples=2000,
+    ...     vertices=[{"stable": True}] * 8,
+    ... )
     >>> robustness_checks({"H∞": report})
-    {'optimised_not_below_sampled': True, 'margin_bracketed': True, 'all_stable': True, 'samples': 2000, 'vertices': 8}
+    {'optimised_not_below_sampled': True, 'margin_bracketed': True, 'all_stable': True,
+    'samples': 2000, 'vertices': 8}
     """
     opt = all(
         r["optimised_worst_sensitivity_peak"] >= r["worst_sensitivity_peak"] * (1 - 1e-9) for r in reports.values()
@@ -299,7 +332,11 @@ def mu_feature_table(features: dict):
     Examples
     --------
     >>> from auvlib.book import mu_feature_table
-    >>> features = {"mu_peak": 0.23048, "mu_peak_frequency": 22.31, "notches": [0.1987, 20.12]}
+    >>> features = {
+    ...     "mu_peak": 0.23048,
+    ...     "mu_peak_frequency": 22.31,
+    ...     "notches": [0.1987, 20.12],
+    ... }
     >>> features.update(cusps=[{"frequency": 21.13}], bound_switches=[])
     >>> mu_feature_table({"H∞": features}).iloc[0].tolist()
     ['H∞', '0.230', '22.3', '0.199, 20.1', '21.1', '—']

@@ -144,7 +144,9 @@ def disturbance_display(df):
     ...         "final fin (deg)": [4.93, 15.0],
     ...     }
     ... )
-    >>> disturbance_display(df)[["Steady-state error (cm)", "Settling 2 % (s)"]].to_numpy().tolist()
+    >>> disturbance_display(df)[
+    ...     ["Steady-state error (cm)", "Settling 2 % (s)"]
+    ... ].to_numpy().tolist()
     [['< 0.01', '61'], ['> 100', 'never']]
     """
     return pd.DataFrame(

@@ -90,7 +90,9 @@ def styled(table, formats: dict | None = None, wrap: tuple | None = None):
     >>> html = styled(table, formats={"$\\gamma$": "{:.2f}"}).to_html()
     >>> "<th" in html and "row0" in html and "0.89" in html
     True
-    >>> styled(table).uuid == styled(table.assign(**{"$\\gamma$": [0.9]})).uuid  # the id ignores the values
+    >>> styled(table).uuid == styled(
+    ...     table.assign(**{"$\\gamma$": [0.9]})
+    ... ).uuid  # the id ignores the values
     True
     """
     # The id comes from the headers and shape, not the values, so that re-executing a notebook
@@ -141,7 +143,11 @@ def styled_report(table):
     >>> import pandas as pd
     >>> from auvlib.book import styled_report
     >>> table = pd.DataFrame(
-    ...     {"Claim": ["γ"], "Status": ["✔ reproduced"], "Computed in": [("mixed_sensitivity", "sec-gamma")]}
+    ...     {
+    ...         "Claim": ["γ"],
+    ...         "Status": ["✔ reproduced"],
+    ...         "Computed in": [("mixed_sensitivity", "sec-gamma")],
+    ...     }
     ... )
     >>> html = styled_report(table).to_html()
     >>> 'href="mixed_sensitivity.html#sec-gamma"' in html and "#d4edda" in html

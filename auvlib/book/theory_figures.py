@@ -11,7 +11,9 @@ Examples
 >>> from auvlib.study import hinf_design_for, paper_parameters
 >>> design = hinf_design_for(paper_parameters())
 >>> loops = loop_functions(design.plant, design.K)
->>> fig = singular_value_plot({"σ(S)": loops.S, "σ(T)": loops.T}, omega=np.logspace(-2, 3, 200))
+>>> fig = singular_value_plot(
+...     {"σ(S)": loops.S, "σ(T)": loops.T}, omega=np.logspace(-2, 3, 200)
+... )
 >>> fig.axes[0].get_ylabel()
 'σ(S(jω)), σ(T(jω)) (gain)'
 >>> plt.close(fig)
@@ -58,7 +60,9 @@ def singular_value_plot(loops: dict, omega=None, title: str = "Fig. 8 — singul
     >>> import numpy as np
     >>> from auvlib.book import singular_value_plot
     >>> from auvlib.control import second_order
-    >>> fig = singular_value_plot({"σ(G0)": second_order(wn=1.0, zeta=0.1)}, omega=np.logspace(-1, 1, 100))
+    >>> fig = singular_value_plot(
+    ...     {"σ(G0)": second_order(wn=1.0, zeta=0.1)}, omega=np.logspace(-1, 1, 100)
+    ... )
     >>> [t.get_text() for t in fig.legends[0].get_texts()]  # the legend is below the axes
     ['σ(G0(jω))', 'σ = 1']
     >>> plt.close(fig)
@@ -119,7 +123,9 @@ def sigma_level_sets(panels: dict, title: str = ""):
     >>> G0 = second_order(wn=1.0, zeta=0.1)
     >>> n0 = hinf_norm(G0)[0]
     >>> levels = {"0.9 ‖G0‖∞": 0.9 * n0, "1.05 ‖G0‖∞": 1.05 * n0}
-    >>> fig = sigma_level_sets({"G0": {"sys": G0, "levels": levels, "omega": np.logspace(-1, 1, 200)}})
+    >>> fig = sigma_level_sets(
+    ...     {"G0": {"sys": G0, "levels": levels, "omega": np.logspace(-1, 1, 200)}}
+    ... )
     >>> [t.get_text() for t in fig.subfigs[0].legends[0].get_texts()][1:]
     ['0.9 ‖G0‖∞: 2 crossing(s)', '1.05 ‖G0‖∞: 0 crossing(s)']
     >>> plt.close(fig)

@@ -97,7 +97,9 @@ def crossings_table(sys, levels: dict) -> pd.DataFrame:
     >>> from auvlib.control import hinf_norm, second_order
     >>> G0 = second_order(wn=1.0, zeta=0.1)
     >>> n0 = hinf_norm(G0)[0]
-    >>> crossings_table(G0, {"below": 0.9 * n0, "above": 1.05 * n0}).iloc[:, 2:].to_numpy().tolist()
+    >>> crossings_table(G0, {"below": 0.9 * n0, "above": 1.05 * n0}).iloc[
+    ...     :, 2:
+    ... ].to_numpy().tolist()
     [['0.9400, 1.037', '1.000, 1.000'], ['none', '—']]
     """
     from ..control.theory import imaginary_axis_crossings, sigma_max
@@ -183,7 +185,9 @@ def worst_case_gain_table(periods, columns: dict) -> pd.DataFrame:
     Examples
     --------
     >>> from auvlib.book import worst_case_gain_table
-    >>> worst_case_gain_table([3, 30], {"G0": ([0.61234, 0.99312], "robust")}).to_numpy().tolist()
+    >>> worst_case_gain_table(
+    ...     [3, 30], {"G0": ([0.61234, 0.99312], "robust")}
+    ... ).to_numpy().tolist()
     [[3, '0.6123'], [30, '0.9931']]
     """
     table = {"Horizon (periods)": [int(p) for p in periods]}
@@ -217,7 +221,9 @@ def h2_norm_table(systems: dict, closed_forms: dict | None = None) -> pd.DataFra
     >>> from auvlib.book import h2_norm_table
     >>> from auvlib.control import second_order, second_order_h2
     >>> G0 = second_order(wn=1.0, zeta=0.1)
-    >>> h2_norm_table({"G0": G0}, {"G0": second_order_h2(1.0, 0.1)}).to_numpy().tolist()  # √(ωn/(4ζ))
+    >>> h2_norm_table(
+    ...     {"G0": G0}, {"G0": second_order_h2(1.0, 0.1)}
+    ... ).to_numpy().tolist()  # √(ωn/(4ζ))
     [['G0', '1.581', '1.581', '1.581']]
     """
     from ..control.norms import h2_norm, h2_norm_impulse
@@ -261,7 +267,8 @@ def channel_table(CL, share) -> pd.DataFrame:
     >>> design = hinf_design_for(paper_parameters())
     >>> CL = design.P_exact.lft(design.K, 1, 1)
     >>> channel_table(CL, [0.5, 0.3, 0.2]).to_numpy().tolist()
-    [['$W_1 S$', '0.50', '1.605'], ['$W_2 KS$', '0.30', '18.3'], ['$W_3 T$', '0.20', '2.382']]
+    [['$W_1 S$', '0.50', '1.605'], ['$W_2 KS$', '0.30', '18.3'], ['$W_3 T$', '0.20',
+    '2.382']]
     """
     from ..control.norms import h2_norm
 

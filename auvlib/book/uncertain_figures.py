@@ -45,7 +45,9 @@ def uncertain_open_loop_steps(factors, vertices, t_final: float = 30.0, fin_deg:
     >>> import matplotlib.pyplot as plt
     >>> from auvlib.book import uncertain_open_loop_steps
     >>> from auvlib.uncertain import sample_factors, vertex_factors
-    >>> fig = uncertain_open_loop_steps(sample_factors(3, seed=1), vertex_factors()[:2], t_final=10.0)
+    >>> fig = uncertain_open_loop_steps(
+    ...     sample_factors(3, seed=1), vertex_factors()[:2], t_final=10.0
+    ... )
     >>> len(fig.axes[0].lines)  # three samples, two vertices, the nominal
     6
     >>> plt.close(fig)
@@ -110,7 +112,9 @@ def uncertain_closed_loop_steps(K, factors, vertices, t_final: float = 30.0, spe
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.uncertain import sample_factors, vertex_factors
     >>> K = hinf_design_for(paper_parameters()).K
-    >>> fig = uncertain_closed_loop_steps(K, sample_factors(2, seed=1), vertex_factors()[:2], t_final=10.0, speed=1.0)
+    >>> fig = uncertain_closed_loop_steps(
+    ...     K, sample_factors(2, seed=1), vertex_factors()[:2], t_final=10.0, speed=1.0
+    ... )
     >>> len(fig.axes)
     2
     >>> plt.close(fig)
@@ -201,7 +205,9 @@ def sensitivity_magnitudes(
     >>> from auvlib.uncertain import sample_factors, vertex_factors
     >>> K = hinf_design_for(paper_parameters()).K
     >>> omega = np.logspace(-2, 3, 200)
-    >>> fig = sensitivity_magnitudes(K, sample_factors(2, seed=1), vertex_factors()[:2], omega=omega, mark=100.0)
+    >>> fig = sensitivity_magnitudes(
+    ...     K, sample_factors(2, seed=1), vertex_factors()[:2], omega=omega, mark=100.0
+    ... )
     >>> fig.axes[0].get_xscale(), fig.axes[0].get_yscale()
     ('log', 'log')
     >>> plt.close(fig)

@@ -52,7 +52,9 @@ def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
     >>> import numpy as np
     >>> from auvlib.book import disturbance_figure
     >>> t = np.linspace(0.0, 100.0, 201)
-    >>> fig = disturbance_figure({"integral action": {"t": t, "z": 0.05 * t * np.exp(-t / 10)}}, fin_bias_deg=1.0)
+    >>> fig = disturbance_figure(
+    ...     {"integral action": {"t": t, "z": 0.05 * t * np.exp(-t / 10)}}, fin_bias_deg=1.0
+    ... )
     >>> fig.axes[0].get_title()
     'Rejection of a 1° fin bias (input disturbance)'
     >>> plt.close(fig)

@@ -12,7 +12,8 @@ Examples
 --------
 >>> from auvlib.book import actuator_table
 >>> actuator_table()[["Actuator", "Value", "Unit"]].to_numpy().tolist()
-[['angle limit', '15', '°'], ['rate limit', '20', '°/s'], ['servo time constant', '0.1', 's']]
+[['angle limit', '15', '°'], ['rate limit', '20', '°/s'], ['servo time constant', '0.1',
+'s']]
 """
 
 from __future__ import annotations
@@ -350,7 +351,8 @@ def sample_time_display(df):
     >>> from auvlib.study import sample_time_table
     >>> table = sample_time_display(sample_time_table(dt=0.005, speeds=(1.0,)))
     >>> table["Controller"].tolist()
-    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1 m/s']
+    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1
+    m/s']
     """
     return pd.DataFrame(
         {

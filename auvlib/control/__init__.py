@@ -31,7 +31,12 @@ Examples
 The paper's H∞ design (eq. 16–18, Section 5) with the eq. 18 weights, verified on the
 exact plant, and its sensitivity peak (Figs 6–7):
 
->>> from auvlib.control import hinf_design, make_weights, sensitivity_peak, verify_design
+>>> from auvlib.control import (
+...     hinf_design,
+...     make_weights,
+...     sensitivity_peak,
+...     verify_design,
+... )
 >>> d = hinf_design(weights=make_weights())
 >>> d.gamma_opt, d.controller_order
 (0.881, 5)

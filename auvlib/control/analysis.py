@@ -288,7 +288,12 @@ def reduce_controller(K: ct.StateSpace, order: int, method: str = "balanced-trun
 
     Examples
     --------
-    >>> from auvlib.control import hinf_design, loop_functions, reduce_controller, stability_decision
+    >>> from auvlib.control import (
+    ...     hinf_design,
+    ...     loop_functions,
+    ...     reduce_controller,
+    ...     stability_decision,
+    ... )
     >>> d = hinf_design()
     >>> K4 = reduce_controller(d.K, 4, "modal-residualisation")
     >>> K4.nstates, stability_decision(loop_functions(d.plant, K4).A)

@@ -227,7 +227,8 @@ def parse_rational(text, name: str = "expression"):
     >>> parse_rational("s^0.5", "W3")
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.ExpressionError: W3: cannot parse 's^0.5': exponents must be non-negative integers
+    auvlib.base.errors.ExpressionError: W3: cannot parse 's^0.5': exponents must be
+    non-negative integers
     """
     if isinstance(text, (int, float, np.floating, np.integer)) and not isinstance(text, bool):
         try:

@@ -71,7 +71,9 @@ def hessenberg_realisation(A, B, C):
     Examples
     --------
     >>> import numpy as np
-    >>> H, Bh, Ch = hessenberg_realisation(np.diag([-1.0, -2.0, -3.0]) + 1.0, np.ones((3, 1)), np.ones((1, 3)))
+    >>> H, Bh, Ch = hessenberg_realisation(
+    ...     np.diag([-1.0, -2.0, -3.0]) + 1.0, np.ones((3, 1)), np.ones((1, 3))
+    ... )
     >>> bool(np.all(np.tril(H, -2) == 0))
     True
     """
@@ -214,7 +216,9 @@ def frequency_response(A, B, C, D, omega, *, dt=None, paired=False, method=None,
     (2, 1, 1)
     >>> [round(float(abs(g)), 4) for g in G[:, 0, 0]]
     [1.0, 0.7071]
-    >>> bool(np.isinf(frequency_response([[0.0]], [[1.0]], [[1.0]], [[0.0]], [0.0])[0, 0, 0]))  # 1/s at s = 0
+    >>> bool(
+    ...     np.isinf(frequency_response([[0.0]], [[1.0]], [[1.0]], [[0.0]], [0.0])[0, 0, 0])
+    ... )  # 1/s at s = 0
     True
     """
     if method is not None and method not in METHODS:

@@ -431,7 +431,8 @@ def lmi_synthesis(
     >>> lmi_synthesis(P, [0, 1, 2], [1, 2], "min_h2", gamma_bound=0.8)
     Traceback (most recent call last):
     ...
-    auvlib.control.synthesis.InfeasibleError: gamma_bound: no controller achieves ‖T∞‖∞ ≤ 0.8 (LMIs infeasible)
+    auvlib.control.synthesis.InfeasibleError: gamma_bound: no controller achieves ‖T∞‖∞ ≤
+    0.8 (LMIs infeasible)
     """
     spec = (objective, alpha, beta, gamma_bound)
     hinf_rows, h2_rows = list(hinf_rows), list(h2_rows)

@@ -144,7 +144,12 @@ def maximise(
     >>> x, f = maximise(lambda w: w / (1 + w * w), 0.1, 10.0)
     >>> round(x, 9), round(f, 12)
     (1.0, 0.5)
-    >>> x, f = maximise(lambda w: w / (1 + w * w), np.array([0.1, 1.0]), np.array([10.0, 20.0]), method="golden")
+    >>> x, f = maximise(
+    ...     lambda w: w / (1 + w * w),
+    ...     np.array([0.1, 1.0]),
+    ...     np.array([10.0, 20.0]),
+    ...     method="golden",
+    ... )
     >>> x.round(6).tolist()
     [1.0, 1.0]
     """

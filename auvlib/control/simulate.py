@@ -66,7 +66,11 @@ def simulate_loop(
     >>> from auvlib.control import hinf_design, simulate_loop
     >>> limit = np.radians(25.0)
     >>> s = simulate_loop(hinf_design().K, t_final=2.0, fin_limit=limit)
-    >>> s["t"].shape, bool(np.max(np.abs(s["u"])) <= limit), bool(np.max(np.abs(s["u_command"])) > limit)
+    >>> (
+    ...     s["t"].shape,
+    ...     bool(np.max(np.abs(s["u"])) <= limit),
+    ...     bool(np.max(np.abs(s["u_command"])) > limit),
+    ... )
     ((10001,), True, True)
     """
     Gp = depth_plane_ss() if plant_ss is None else plant_ss

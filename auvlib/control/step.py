@@ -310,7 +310,9 @@ def step_response_metrics(
     Examples
     --------
     >>> t = np.linspace(0.0, 10.0, 1001)
-    >>> m = step_response_metrics(t, np.stack([1 - np.exp(-t), 2 * (1 - np.exp(-t))]), [1.0, 2.0])
+    >>> m = step_response_metrics(
+    ...     t, np.stack([1 - np.exp(-t), 2 * (1 - np.exp(-t))]), [1.0, 2.0]
+    ... )
     >>> m["settling_time"].tolist(), m["rise_time"].round(2).tolist()
     ([3.92, 3.92], [2.2, 2.2])
     """

@@ -50,7 +50,10 @@ class SynthesisError(RuntimeError):
     Examples
     --------
     >>> from auvlib.control import InfeasibleError, SynthesisError
-    >>> issubclass(InfeasibleError, SynthesisError), issubclass(SynthesisError, RuntimeError)
+    >>> (
+    ...     issubclass(InfeasibleError, SynthesisError),
+    ...     issubclass(SynthesisError, RuntimeError),
+    ... )
     (True, True)
     """
 

@@ -306,7 +306,9 @@ def sinusoid_energy_gain(sys, omega: float, v, t_final, steps_per_period: int = 
     >>> import numpy as np
     >>> from auvlib.control import second_order, second_order_peak, sinusoid_energy_gain
     >>> norm, w = second_order_peak(wn=1.0, zeta=0.1)
-    >>> gains = sinusoid_energy_gain(second_order(wn=1.0, zeta=0.1), w, [1.0], 2 * np.pi / w * np.array([5, 50]))
+    >>> gains = sinusoid_energy_gain(
+    ...     second_order(wn=1.0, zeta=0.1), w, [1.0], 2 * np.pi / w * np.array([5, 50])
+    ... )
     >>> [round(float(g), 2) for g in gains], bool(np.all(gains < norm))
     ([3.73, 4.9], True)
     """
@@ -398,7 +400,9 @@ def sinusoid_response(sys, omega: float, v, t_final: float, n: int = 2001):
     Examples
     --------
     >>> from auvlib.control import second_order, sinusoid_response
-    >>> r = sinusoid_response(second_order(wn=1.0, zeta=0.1), 1.0, [1.0], t_final=20.0, n=201)
+    >>> r = sinusoid_response(
+    ...     second_order(wn=1.0, zeta=0.1), 1.0, [1.0], t_final=20.0, n=201
+    ... )
     >>> r["w"].shape, r["z"].shape, float(r["w"][0, 0]), float(r["z"][0, 0])
     ((201, 1), (201, 1), 1.0, 0.0)
     """

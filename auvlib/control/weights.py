@@ -119,7 +119,9 @@ def check_weights(W1, W2, W3, plant_relative_degree: int | None = None) -> dict:
     Examples
     --------
     >>> from auvlib.control import check_weights
-    >>> p = check_weights("40/(s^2+4*s+3)", 0.001, "(s^2+5*s+8)/200", plant_relative_degree=3)
+    >>> p = check_weights(
+    ...     "40/(s^2+4*s+3)", 0.001, "(s^2+5*s+8)/200", plant_relative_degree=3
+    ... )
     >>> p["W3"]
     (array([0.005, 0.025, 0.04 ]), array([1.]))
     """

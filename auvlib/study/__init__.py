@@ -7,7 +7,12 @@ the REMUS box.
 A chapter starts from a parameter set (the paper's, or a reader's variant), gets its
 designs, cached per set, and judges them against the paper's numbers:
 
->>> from auvlib.study import StudyParameters, hinf_design_for, paper_parameters, reproduction_table
+>>> from auvlib.study import (
+...     StudyParameters,
+...     hinf_design_for,
+...     paper_parameters,
+...     reproduction_table,
+... )
 >>> p = paper_parameters()
 >>> round(hinf_design_for(p).gamma_opt, 3)
 0.881
@@ -17,7 +22,11 @@ designs, cached per set, and judges them against the paper's numbers:
 >>> variant = StudyParameters.from_values(W2=0.01)
 >>> variant.describe_differences()
 'W2 = 0.01 (paper: 0.001)'
->>> str(reproduction_table(variant, include_mixed=False, include_robust=False).loc[0, "status"])
+>>> str(
+...     reproduction_table(variant, include_mixed=False, include_robust=False).loc[
+...         0, "status"
+...     ]
+... )
 'not reproduced'
 
 Modules:

@@ -96,11 +96,17 @@ def compare_autopilots(kinds=("paper", "study", "pid"), speeds=(1.0, 2.5), steps
     Examples
     --------
     >>> from auvlib.study import compare_autopilots
-    >>> t = compare_autopilots(kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), duration=40.0)
+    >>> t = compare_autopilots(
+    ...     kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), duration=40.0
+    ... )
     >>> t[["autopilot", "speed U (m/s)", "step (m)"]].values.tolist()
     [['study', 1.0, 1.0], ['pid', 1.0, 1.0]]
     >>> study = t.iloc[0]
-    >>> bool(study["overshoot (%)"] < 5), bool(study["max |δs| (deg)"] < 15), bool(study["diverged"])
+    >>> (
+    ...     bool(study["overshoot (%)"] < 5),
+    ...     bool(study["max |δs| (deg)"] < 15),
+    ...     bool(study["diverged"]),
+    ... )
     (True, True, False)
     >>> bool(study["settling 2 % (s)"] > study["hard-over bound (s)"])
     True
@@ -275,7 +281,8 @@ def sample_time_table(dt: float = 0.005, speeds=(1.0, 2.5)):
     >>> from auvlib.study import sample_time_table
     >>> t = sample_time_table(speeds=(1.0,))
     >>> t["controller"].tolist()
-    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1 m/s']
+    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1
+    m/s']
 
     The paper's K needs a far shorter sample time than 5 ms, and at 5 ms Tustin's map
     sends its fastest pole to the negative real axis:

@@ -75,7 +75,10 @@ def better_design(speed=None) -> Design:
     (True, 4)
     >>> s = closed_loop_step(d.K, depth_plane_ss())
     >>> m = step_metrics(s["t"], s["z"], s["u"])
-    >>> bool(m.overshoot < 1), math.degrees(m.peak_control) < paper_parameters().fin_limit_deg
+    >>> (
+    ...     bool(m.overshoot < 1),
+    ...     math.degrees(m.peak_control) < paper_parameters().fin_limit_deg,
+    ... )
     (True, True)
     """
     from ..base.model import depth_plant
@@ -122,8 +125,14 @@ def disturbance_design(speed=None) -> Design:
     A 1° fin bias after 30 s, with and without the disturbance channel (m of depth error):
 
     >>> def bias_error(K):
-    ...     r = simulate_loop(K, reference=0.0, input_disturbance=np.radians(1.0), t_final=30.0, dt=1e-3,
-    ...                       plant_ss=depth_plane_ss())
+    ...     r = simulate_loop(
+    ...         K,
+    ...         reference=0.0,
+    ...         input_disturbance=np.radians(1.0),
+    ...         t_final=30.0,
+    ...         dt=1e-3,
+    ...         plant_ss=depth_plane_ss(),
+    ...     )
     ...     return abs(r["z"][-1])
     >>> bool(bias_error(d.K) < 1e-3), bool(bias_error(better_design().K) > 0.1)
     (True, True)

@@ -261,7 +261,9 @@ def run_box_montecarlo(
     Examples
     --------
     >>> from auvlib.study import run_box_montecarlo
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> runs = run_box_montecarlo(
+    ...     samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False
+    ... )
     >>> runs[["kind", "step", "disturbance"]].drop_duplicates().values.tolist()
     [['study', 1.0, 0.0], ['study', 10.0, 1.0], ['pid', 1.0, 0.0], ['pid', 10.0, 1.0]]
     >>> len(runs), bool(runs["diverged"].any())
@@ -366,7 +368,9 @@ def requirement_outcomes(runs):
     Examples
     --------
     >>> from auvlib.study import REQUIREMENTS, requirement_outcomes, run_box_montecarlo
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> runs = run_box_montecarlo(
+    ...     samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False
+    ... )
     >>> out = requirement_outcomes(runs)
     >>> out["kind"].tolist(), out["all met"].tolist()
     (['study', 'study', 'pid', 'pid'], [True, True, False, False])
@@ -467,7 +471,9 @@ def box_summary(outcomes):
     Examples
     --------
     >>> from auvlib.study import box_summary, requirement_outcomes, run_box_montecarlo
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> runs = run_box_montecarlo(
+    ...     samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False
+    ... )
     >>> s = box_summary(requirement_outcomes(runs))
     >>> s[["autopilot", "samples", "overshoot met", "all met"]].values.tolist()
     [['study', 2, 1.0, 1.0], ['pid', 2, 0.0, 0.0]]

@@ -42,7 +42,9 @@ def box_json(outcomes, args: dict | None = None) -> dict:
     Examples
     --------
     >>> from auvlib.study import box_json, requirement_outcomes, run_box_montecarlo
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> runs = run_box_montecarlo(
+    ...     samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False
+    ... )
     >>> j = box_json(requirement_outcomes(runs), {"samples": 2, "workers": 1})
     >>> sorted(j), [c["autopilot"] for c in j["cases"]]
     (['cases', 'samples', 'study_meets_specification'], ['study', 'pid'])
@@ -106,8 +108,14 @@ def specification_verdicts(outcomes, kind: str = "study", fraction: float = 0.99
 
     Examples
     --------
-    >>> from auvlib.study import requirement_outcomes, run_box_montecarlo, specification_verdicts
-    >>> runs = run_box_montecarlo(samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False)
+    >>> from auvlib.study import (
+    ...     requirement_outcomes,
+    ...     run_box_montecarlo,
+    ...     specification_verdicts,
+    ... )
+    >>> runs = run_box_montecarlo(
+    ...     samples=2, kinds=("study", "pid"), speeds=(1.0,), steps=(1.0,), vertices=False
+    ... )
     >>> v = specification_verdicts(requirement_outcomes(runs))
     >>> v.iloc[0].tolist()
     ['1 m at 1 m/s', '✔', '✔', '✔', '—', '✔', '✔']

@@ -48,7 +48,9 @@ def design_figures_of_merit(p: StudyParameters) -> dict:
     (5, 1.0)
     >>> m["gamma_opt"] < m["gamma"] < 1
     True
-    >>> m["sensitivity_peak"] < min(m["sampled_worst_sensitivity_peak"], m["optimised_worst_sensitivity_peak"])
+    >>> m["sensitivity_peak"] < min(
+    ...     m["sampled_worst_sensitivity_peak"], m["optimised_worst_sensitivity_peak"]
+    ... )
     True
     """
     import numpy as np

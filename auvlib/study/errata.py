@@ -33,7 +33,11 @@ def erratum_fin_moment() -> dict:
     >>> e = erratum_fin_moment()
     >>> e["Mdelta_printed"], e["B_eq7"]
     (-3.46, -4.16)
-    >>> round(e["B_from_table1"], 3), round(e["Mdelta_implied_by_eq7"], 1), round(e["ratio"], 1)
+    >>> (
+    ...     round(e["B_from_table1"], 3),
+    ...     round(e["Mdelta_implied_by_eq7"], 1),
+    ...     round(e["ratio"], 1),
+    ... )
     (-0.415, -34.7, 10.0)
     """
     printed = table1_params(corrected=False)

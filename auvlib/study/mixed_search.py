@@ -336,7 +336,8 @@ def pareto_front(hinf_channels=CHANNELS, h2_channels=CHANNELS, gammas=None, G=No
     >>> pareto_front(("z4",), ("z2",))
     Traceback (most recent call last):
     ...
-    auvlib.base.errors.ParameterError: hinf_channels: unknown output name(s) ['z4']; allowed ('z1', 'z2', 'z3')
+    auvlib.base.errors.ParameterError: hinf_channels: unknown output name(s) ['z4']; allowed
+    ('z1', 'z2', 'z3')
     """
     import pandas as pd
 

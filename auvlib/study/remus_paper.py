@@ -82,7 +82,10 @@ def compare_with_paper_plant(speeds=(1.0, 1.5, 2.0, 2.5), fin_limit_deg: float =
     >>> t["U (m/s)"].tolist(), t.shape[1]
     ([1.0, 2.0], 14)
     >>> row = t.iloc[0]
-    >>> float(row["paper B = q̇/δs (1/s² per rad)"]), round(float(row["REMUS q̇/δs (1/s² per rad)"]), 2)
+    >>> (
+    ...     float(row["paper B = q̇/δs (1/s² per rad)"]),
+    ...     round(float(row["REMUS q̇/δs (1/s² per rad)"]), 2),
+    ... )
     (-4.16, -0.71)
     >>> row["paper poles of z/δs (1/s)"], row["paper zeros of z/δs (1/s)"]
     ('-0.41 ± 0.722j, 0', 'none')

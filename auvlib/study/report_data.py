@@ -373,9 +373,12 @@ def reproduction_table(study: StudyParameters, include_mixed: bool = True, inclu
     Examples
     --------
     >>> from auvlib.study import paper_parameters, reproduction_table
-    >>> t = reproduction_table(paper_parameters(), include_mixed=False, include_robust=False)
+    >>> t = reproduction_table(
+    ...     paper_parameters(), include_mixed=False, include_robust=False
+    ... )
     >>> t["key"].tolist()
-    ['hinf_gamma', 'hinf_controller_order', 'hinf_norm_below_one', 'sensitivity_peak_frequency', 'h2_norm']
+    ['hinf_gamma', 'hinf_controller_order', 'hinf_norm_below_one',
+    'sensitivity_peak_frequency', 'h2_norm']
     >>> t["status"].map(str).tolist()
     ['reproduced', 'explained', 'reproduced', 'not reproduced', 'reproduced']
     """

@@ -52,7 +52,10 @@ def tolerance(key: str) -> dict:
     Examples
     --------
     >>> from auvlib.study import tolerance
-    >>> tolerance("hinf_gamma")["rtol"], tolerance("sensitivity_peak_frequency")["near_factor"]
+    >>> (
+    ...     tolerance("hinf_gamma")["rtol"],
+    ...     tolerance("sensitivity_peak_frequency")["near_factor"],
+    ... )
     (0.005, 3.1623)
     """
     return paper_values()[key]["tolerance"]

@@ -167,11 +167,13 @@ class StudyParameters:
         >>> StudyParameters.from_values(speed=-1)
         Traceback (most recent call last):
         ...
-        auvlib.base.errors.ParameterError: speed: must be a positive forward speed in m/s, got -1
+        auvlib.base.errors.ParameterError: speed: must be a positive forward speed in m/s,
+        got -1
         >>> StudyParameters.from_values(W1="s")
         Traceback (most recent call last):
         ...
-        auvlib.base.errors.WeightError: W1: must be proper (numerator degree 1 > denominator degree 0)
+        auvlib.base.errors.WeightError: W1: must be proper (numerator degree 1 > denominator
+        degree 0)
         """
         from ..base.validate import check_backoff, check_speed
         from ..control.weights import check_weights
@@ -246,7 +248,10 @@ class StudyParameters:
         Examples
         --------
         >>> from auvlib.study import StudyParameters
-        >>> StudyParameters.from_values().is_paper, StudyParameters.from_values(backoff=1.1).is_paper
+        >>> (
+        ...     StudyParameters.from_values().is_paper,
+        ...     StudyParameters.from_values(backoff=1.1).is_paper,
+        ... )
         (True, False)
         """
         return not self.differences()
@@ -282,8 +287,11 @@ class StudyParameters:
         --------
         >>> from auvlib.study import StudyParameters
         >>> print(StudyParameters.from_values().variant_note())
-        These are the paper's parameters (`data/weights.json`): the eq. 18 weights at U = 1 m/s.
-        >>> StudyParameters.from_values(speed=2).variant_note().startswith("**This is not the paper's design.**")
+        These are the paper's parameters (`data/weights.json`): the eq. 18 weights at U = 1
+        m/s.
+        >>> StudyParameters.from_values(speed=2).variant_note().startswith(
+        ...     "**This is not the paper's design.**"
+        ... )
         True
         """
         if self.is_paper:

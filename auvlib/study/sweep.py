@@ -163,7 +163,9 @@ class SweepPoint:
         Examples
         --------
         >>> from auvlib.study import SweepPoint
-        >>> SweepPoint(1.5, 0.001, 1.0, 1.0).expressions({"W1": "40/(s^2+4*s+3)", "W3": "(s^2+5*s+8)/200"})
+        >>> SweepPoint(1.5, 0.001, 1.0, 1.0).expressions(
+        ...     {"W1": "40/(s^2+4*s+3)", "W3": "(s^2+5*s+8)/200"}
+        ... )
         {'W1': '1.5*(40/(s^2+4*s+3))', 'W2': '0.001', 'W3': '1.0*((s^2+5*s+8)/200)'}
         """
         return {

@@ -209,7 +209,8 @@ def step_time_grid(t_final: float = T_FINAL, dt: float = DT) -> np.ndarray:
     >>> step_time_grid(1.0, 0.3)
     Traceback (most recent call last):
         ...
-    auvlib.base.errors.ParameterError: t_final: must be a whole number of steps dt=0.3, got 1.0
+    auvlib.base.errors.ParameterError: t_final: must be a whole number of steps dt=0.3, got
+    1.0
     """
     t_final, dt = float(t_final), float(dt)
     if not (math.isfinite(t_final) and math.isfinite(dt) and t_final > 0 and dt > 0):
@@ -256,13 +257,20 @@ def step_outputs(
     >>> import numpy as np
     >>> import control as ct
     >>> from auvlib.study import hinf_design_for, paper_parameters
-    >>> from auvlib.uncertain import closed_loop_batch, perturbed_plant, step_outputs, vertex_factors
+    >>> from auvlib.uncertain import (
+    ...     closed_loop_batch,
+    ...     perturbed_plant,
+    ...     step_outputs,
+    ...     vertex_factors,
+    ... )
     >>> design = hinf_design_for(paper_parameters())
     >>> f = vertex_factors()
     >>> t, Y = step_outputs(closed_loop_batch(design, f), t_final=5.0)
     >>> t.shape, Y.shape
     ((501,), (8, 3, 501))
-    >>> ref = ct.step_response(ct.feedback(perturbed_plant(f[0]) * design.K, 1), T=t).outputs
+    >>> ref = ct.step_response(
+    ...     ct.feedback(perturbed_plant(f[0]) * design.K, 1), T=t
+    ... ).outputs
     >>> bool(np.max(np.abs(Y[0, 0] - ref)) < 1e-8)
     True
     """

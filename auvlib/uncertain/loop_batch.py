@@ -180,7 +180,9 @@ class ControllerStack:
     --------
     >>> import numpy as np
     >>> from auvlib.uncertain import ControllerStack
-    >>> K = ControllerStack(-np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.zeros((2, 1, 1)))
+    >>> K = ControllerStack(
+    ...     -np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.ones((2, 1, 1)), np.zeros((2, 1, 1))
+    ... )
     >>> np.round(np.abs(K.freqresp([0.0, 1.0])), 3).tolist()  # 1/(s + 1) twice
     [[1.0, 0.707], [1.0, 0.707]]
     """

@@ -425,7 +425,9 @@ def unstable_certificate(K, factors, speed=None) -> np.ndarray:
 
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.uncertain import unstable_certificate
-    >>> unstable_certificate(hinf_design_for(paper_parameters()), [[1.0, 1.0, 1.0], [-0.1, 1.0, 1.0]]).tolist()
+    >>> unstable_certificate(
+    ...     hinf_design_for(paper_parameters()), [[1.0, 1.0, 1.0], [-0.1, 1.0, 1.0]]
+    ... ).tolist()
     [False, True]
     """
     b = closed_loop_batch(_controller(K), np.atleast_2d(factors), _speed(speed))

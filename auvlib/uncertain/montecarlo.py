@@ -145,7 +145,9 @@ class MonteCarloResult:
     --------
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.uncertain import monte_carlo, sample_factors
-    >>> res = monte_carlo(hinf_design_for(paper_parameters()), sample_factors(20), store=True)
+    >>> res = monte_carlo(
+    ...     hinf_design_for(paper_parameters()), sample_factors(20), store=True
+    ... )
     >>> res.trajectories["z"].shape, float(res.t[-1])
     ((20, 3001), 30.0)
     >>> bool(res.info["S_statespace_mismatch"] < 1e-8)

@@ -36,7 +36,9 @@ Examples
 --------
 >>> from auvlib.study import hinf_design_for, paper_parameters
 >>> from auvlib.uncertain import robust_report
->>> rep = robust_report(hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False)
+>>> rep = robust_report(
+...     hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False
+... )
 >>> rep["stable_fraction"], rep["vertices_stable"]
 (1.0, True)
 >>> rep["vertex_worst_sensitivity_peak"]  # the worst ‖S‖∞ over the vertices
@@ -481,7 +483,9 @@ def robust_report(
     --------
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.uncertain import robust_report
-    >>> rep = robust_report(hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False)
+    >>> rep = robust_report(
+    ...     hinf_design_for(paper_parameters()), samples=20, optimise=False, margin=False
+    ... )
     >>> rep["samples"], rep["stable_fraction"], len(rep["vertices"])
     (20, 1.0, 8)
     >>> rep["nominal_sensitivity_peak"]

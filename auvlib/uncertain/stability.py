@@ -193,7 +193,9 @@ def stability_margin(K, speed=None, omega=None) -> dict:
     >>> import numpy as np
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> from auvlib.uncertain import stability_margin
-    >>> res = stability_margin(hinf_design_for(paper_parameters()), omega=np.logspace(0, 2, 21))
+    >>> res = stability_margin(
+    ...     hinf_design_for(paper_parameters()), omega=np.logspace(0, 2, 21)
+    ... )
     >>> res["mu_margin"], res["exact_margin"], res["destabilising_scale"]
     (4.34, 4.34, 4.34)
     >>> res["bracket_ok"]

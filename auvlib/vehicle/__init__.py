@@ -29,9 +29,16 @@ Examples
 The study's H∞ autopilot flies a 10 m dive on Prestero's REMUS 100 at 1 m/s; no autopilot
 with the same 15° fin can settle sooner than the hard-over bound.
 
->>> from auvlib.vehicle import Remus100, make_autopilot, simulate_depth_change, step_metrics
+>>> from auvlib.vehicle import (
+...     Remus100,
+...     make_autopilot,
+...     simulate_depth_change,
+...     step_metrics,
+... )
 >>> ap = make_autopilot("study", speed=1.0)
->>> run = simulate_depth_change(ap, vehicle=Remus100(speed=1.0), step=10.0, duration=40.0)
+>>> run = simulate_depth_change(
+...     ap, vehicle=Remus100(speed=1.0), step=10.0, duration=40.0
+... )
 >>> m = step_metrics(run)
 >>> m["diverged"], bool(m["max_pitch_deg"] < 30.0)
 (False, True)

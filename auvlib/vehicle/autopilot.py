@@ -201,7 +201,8 @@ def load_controller_file(path):
     ...     load_controller_file(path)
     Traceback (most recent call last):
         ...
-    auvlib.base.errors.ParameterError: autopilot: ... is not a controller file (keys A, B, C, D)
+    auvlib.base.errors.ParameterError: autopilot: ... is not a controller file (keys A, B,
+    C, D)
     """
     from ..base.validate import _show
 

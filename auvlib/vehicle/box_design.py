@@ -131,7 +131,10 @@ def box_stability(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=None) -> 
     >>> from auvlib.vehicle import Remus100, box_stability, cascade_check, study_design
     >>> d = study_design(1.0)
     >>> ab = box_stability(1.0, d.inner.K, d.outer.K, d.kq, vehicles=[Remus100(1.0)])
-    >>> bool(abs(ab[0] - cascade_check(1.0, d.inner.K, d.outer.K, d.kq)["spectral_abscissa"]) < 1e-9)
+    >>> bool(
+    ...     abs(ab[0] - cascade_check(1.0, d.inner.K, d.outer.K, d.kq)["spectral_abscissa"])
+    ...     < 1e-9
+    ... )
     True
     """
     models = (
@@ -178,7 +181,11 @@ def box_input_sensitivity(speed, inner_K, outer_K, kq, servo_tau=0.1, vehicles=N
     --------
     >>> from auvlib.vehicle import Remus100, box_input_sensitivity, study_design
     >>> d = study_design(1.0)
-    >>> float(box_input_sensitivity(1.0, d.inner.K, d.outer.K, d.kq, vehicles=[Remus100(1.0)])[0])
+    >>> float(
+    ...     box_input_sensitivity(
+    ...         1.0, d.inner.K, d.outer.K, d.kq, vehicles=[Remus100(1.0)]
+    ...     )[0]
+    ... )
     1.28
     """
     omega = np.logspace(-3, 2.5, 400) if omega is None else np.asarray(omega, float)

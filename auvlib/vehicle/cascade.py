@@ -496,7 +496,9 @@ def depth_error_loop_check(K, speed: float, servo_tau: float = 0.1) -> dict:
     >>> res = depth_error_loop_check(paper_controller(), 1.0)
     >>> res["stable"], bool(res["peak_fin_per_m_rad"] > 100.0)
     (True, True)
-    >>> depth_error_loop_check(paper_controller(), 2.5)["stable"]  # fin lift and Munk moment ∝ U²
+    >>> depth_error_loop_check(paper_controller(), 2.5)[
+    ...     "stable"
+    ... ]  # fin lift and Munk moment ∝ U²
     False
     """
     import control as ct

@@ -190,7 +190,8 @@ class RemusBox:
         >>> box.check_sample({**box.nominal(), "fin": 2.0})
         Traceback (most recent call last):
             ...
-        auvlib.base.errors.ParameterError: sample['fin']: must be in [0.5, 1.2] (...), got 2.0
+        auvlib.base.errors.ParameterError: sample['fin']: must be in [0.5, 1.2] (...), got
+        2.0
         """
         if not isinstance(sample, dict):
             raise ParameterError(f"sample: expected a dict of the box parameters, got {_show(sample)}")

@@ -467,7 +467,9 @@ class PIDAutopilot(Autopilot):
     >>> from auvlib.vehicle import PIDAutopilot, pid_gains
     >>> ap = PIDAutopilot(pid_gains(1.0))
     >>> ap.reset(20.0)
-    >>> ap.step(30.0, 20.0, 0.0, 0.0) == ap.fin_limit  # 10 m to go, no rate limit: hard over
+    >>> ap.step(
+    ...     30.0, 20.0, 0.0, 0.0
+    ... ) == ap.fin_limit  # 10 m to go, no rate limit: hard over
     True
     """
 

@@ -208,7 +208,8 @@ def simulate_depth_change(
     >>> simulate_depth_change(object())
     Traceback (most recent call last):
         ...
-    auvlib.base.errors.ParameterError: autopilot: needs methods reset(depth, pitch) and step(...), object has no reset()
+    auvlib.base.errors.ParameterError: autopilot: needs methods reset(depth, pitch) and
+    step(...), object has no reset()
     """
     veh = Remus100() if vehicle is None else vehicle
     if not isinstance(veh, Remus100):
@@ -430,8 +431,13 @@ def step_metrics(res: DepthRun) -> dict:
     A 10 m dive at 1 m/s: the study autopilot settles within 10 s of the hard-over bound.
 
     >>> from auvlib.vehicle import make_autopilot, simulate_depth_change, step_metrics
-    >>> m = step_metrics(simulate_depth_change(make_autopilot("study"), step=10.0, duration=40.0))
-    >>> round(m["settling_lower_bound"]), bool(m["settling_time"] < m["settling_lower_bound"] + 10.0)
+    >>> m = step_metrics(
+    ...     simulate_depth_change(make_autopilot("study"), step=10.0, duration=40.0)
+    ... )
+    >>> (
+    ...     round(m["settling_lower_bound"]),
+    ...     bool(m["settling_time"] < m["settling_lower_bound"] + 10.0),
+    ... )
     (23, True)
     >>> bool(m["max_fin_deg"] <= 15.0)
     True

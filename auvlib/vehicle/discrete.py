@@ -185,7 +185,9 @@ class DiscreteController:
     integration: its state is held while the output is limited.
 
     >>> from auvlib.vehicle import DiscreteController
-    >>> ctrl = DiscreteController([[0.0]], [[1.0]], [[1.0]], [[2.0]], 0.1, "tustin", anti_windup="conditional")
+    >>> ctrl = DiscreteController(
+    ...     [[0.0]], [[1.0]], [[1.0]], [[2.0]], 0.1, "tustin", anti_windup="conditional"
+    ... )
     >>> ctrl.n_slow
     1
     >>> u = ctrl.output(1.0)

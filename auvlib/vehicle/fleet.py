@@ -341,7 +341,9 @@ class FleetRun:
     --------
     >>> from auvlib.vehicle import Remus100, make_autopilot, simulate_fleet
     >>> vehicles = [Remus100(1.0), Remus100(1.0, factors={"Mdelta": 0.8})]
-    >>> run = simulate_fleet(make_autopilot("study"), vehicles, step=1.0, duration=30.0, record_every=200)
+    >>> run = simulate_fleet(
+    ...     make_autopilot("study"), vehicles, step=1.0, duration=30.0, record_every=200
+    ... )
     >>> run.t.shape, run.depth.shape  # every 200 samples: once a second
     ((31,), (2, 31))
     >>> bool(run.overshoot.max() < 0.05)
@@ -449,12 +451,22 @@ def simulate_fleet(
     --------
     The fleet's runs are the one-by-one runs:
 
-    >>> from auvlib.vehicle import Remus100, make_autopilot, simulate_depth_change, simulate_fleet, step_metrics
+    >>> from auvlib.vehicle import (
+    ...     Remus100,
+    ...     make_autopilot,
+    ...     simulate_depth_change,
+    ...     simulate_fleet,
+    ...     step_metrics,
+    ... )
     >>> ap = make_autopilot("pid", speed=1.0, dt=0.005)
-    >>> run = simulate_fleet(ap, [Remus100(1.0), Remus100(1.0, servo_tau=0.2)], step=1.0, duration=60.0)
+    >>> run = simulate_fleet(
+    ...     ap, [Remus100(1.0), Remus100(1.0, servo_tau=0.2)], step=1.0, duration=60.0
+    ... )
     >>> run.diverged.tolist()
     [False, False]
-    >>> one = step_metrics(simulate_depth_change(ap, Remus100(1.0), step=1.0, duration=60.0))
+    >>> one = step_metrics(
+    ...     simulate_depth_change(ap, Remus100(1.0), step=1.0, duration=60.0)
+    ... )
     >>> bool(abs(run.max_pitch_deg[0] - one["max_pitch_deg"]) < 1e-3)
     True
     """

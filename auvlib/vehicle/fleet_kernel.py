@@ -98,7 +98,9 @@ def _rhs(c, w, q, th, d, md):
     >>> import numpy as np
     >>> from auvlib.vehicle.remus import Remus100
     >>> veh = Remus100(1.0)
-    >>> _rhs(np.array(veh._c), 0.1, 0.0, 0.0, 0.0, 0.0) == veh.derivatives(0.1, 0.0, 20.0, 0.0, 0.0)
+    >>> _rhs(np.array(veh._c), 0.1, 0.0, 0.0, 0.0, 0.0) == veh.derivatives(
+    ...     0.1, 0.0, 20.0, 0.0, 0.0
+    ... )
     True
     """
     s, co = math.sin(th), math.cos(th)

@@ -48,7 +48,9 @@ Examples
 >>> import math
 >>> from auvlib.vehicle import Remus100
 >>> veh = Remus100(speed=1.0)
->>> w_dot, q_dot, z_dot, theta_dot = veh.derivatives(0.0, 0.0, 0.0, 0.0, math.radians(5.0))
+>>> w_dot, q_dot, z_dot, theta_dot = veh.derivatives(
+...     0.0, 0.0, 0.0, 0.0, math.radians(5.0)
+... )
 >>> bool(q_dot < 0)  # a positive stern plane pitches the nose down
 True
 """
@@ -329,7 +331,8 @@ class Remus100:
     >>> Remus100(speed=0.0)
     Traceback (most recent call last):
         ...
-    auvlib.base.errors.ParameterError: speed: must be a positive forward speed in m/s, got 0.0
+    auvlib.base.errors.ParameterError: speed: must be a positive forward speed in m/s, got
+    0.0
     """
 
     speed: float = 1.0

@@ -397,7 +397,9 @@ def small_signal_check(fin_deg: float = 0.01, speed: float = 1.0, duration: floa
     >>> small = small_signal_check(0.01)
     >>> bool(small["depth_mismatch"] < 0.02)
     True
-    >>> round(small_signal_check(0.1)["depth_mismatch"] / small["depth_mismatch"])  # ∝ the step
+    >>> round(
+    ...     small_signal_check(0.1)["depth_mismatch"] / small["depth_mismatch"]
+    ... )  # ∝ the step
     9
     """
     import control as ct

@@ -81,7 +81,8 @@ def settling_cap(step: float, speed: float) -> float:
     >>> settling_cap(3.0, 1.0)
     Traceback (most recent call last):
         ...
-    auvlib.base.errors.ParameterError: step: no settling cap for a 3 m change in data/autopilot.json
+    auvlib.base.errors.ParameterError: step: no settling cap for a 3 m change in
+    data/autopilot.json
     """
     rows = [r for r in autopilot_data()["requirements"]["settling_limits_s"] if float(r["step_m"]) == float(step)]
     if not rows:
