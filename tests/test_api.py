@@ -171,14 +171,62 @@ def test_api_page_lists_the_public_names(package):
     assert modules == sorted(set(api.values())), f"{page.name}: the modules table differs from the modules of _API"
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="the API appendix is not in the book yet: its pages fail the browser check (doctest lines wider "
-    "than the code column, among others); put it back in _toc.yml when they pass",
-)
 @pytest.mark.parametrize("package", PACKAGES)
 def test_api_page_is_in_the_book(package):
     assert f"file: book/api/{package}\n" in (ROOT / "_toc.yml").read_text(encoding="utf-8")
+    excluded = re.findall(r"^\s*-\s*(\S+)\s*$", (ROOT / "_config.yml").read_text(encoding="utf-8"), re.M)
+    assert not any(x.startswith("book/api") or x == "book" for x in excluded), excluded
+
+
+# The code column of an API page holds 89 characters of a function's or a class's
+# docstring and 85 of a method's (nested one level deeper); the browser check measures
+# it, this test finds a too-wide example line without building the book.
+EXAMPLE_WIDTH = {"top": 88, "method": 84}
+
+
+def _docstring_nodes(tree: ast.Module):
+    yield tree, "top"
+    for node in ast.walk(tree):
+        if isinstance(node, ast.ClassDef):
+            yield node, "top"
+            for member in node.body:
+                if isinstance(member, ast.FunctionDef | ast.AsyncFunctionDef):
+                    yield member, "method"
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+            yield node, "top"
+
+
+def _example_lines(doc: str):
+    """The lines of the doctest blocks of a docstring: ``>>>`` lines and what follows them."""
+    inside = False
+    for line in doc.splitlines():
+        if line.lstrip().startswith(">>>"):
+            inside = True
+        elif not line.strip():
+            inside = False
+        if inside:
+            yield line
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "auvlib").rglob("*.py")), ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_examples_fit_the_code_column(path):
+    tree = ast.parse(path.read_text(encoding="utf-8"))
+    wide = []
+    for node, where in _docstring_nodes(tree):
+        doc = ast.get_docstring(node, clean=True) or ""
+        wide += [
+            f"{getattr(node, 'name', '<module>')}: {len(line)} > {EXAMPLE_WIDTH[where]}: {line[:60]}…"
+            for line in _example_lines(doc)
+            if len(line) > EXAMPLE_WIDTH[where]
+        ]
+    assert not wide, "\n".join(wide)
+
+
+def test_example_width_check_finds_a_wide_line():
+    src = 'def f():\n    """Doc.\n\n    >>> f()  # ' + "x" * 90 + '\n    """\n'
+    node = ast.parse(src).body[0]
+    assert max(len(line) for line in _example_lines(ast.get_docstring(node))) > EXAMPLE_WIDTH["top"]
 
 
 # --------------------------------------------------------------------------- layers

@@ -295,3 +295,11 @@ def test_gamma_opt_is_reproducible_to_its_stated_accuracy(hinf):
     K, _ = central_controller(P, max(found) * (1 + 10 * GAMMA_OPT_ACCURACY))
     v = verify_design(dataclasses.replace(hinf, K=K, gamma=max(found) * (1 + 10 * GAMMA_OPT_ACCURACY)))
     assert v.ok
+
+
+def test_hinf_norm_takes_a_transfer_function_as_its_docstring_says():
+    G = ct.tf([1, 0.5], [1, 0.3, 2])
+    assert hinf_norm(G) == hinf_norm(ct.ss(G))
+    from auvlib.control.norms import is_stable
+
+    assert is_stable(G) and not is_stable(ct.tf([1], [1, -1]))

@@ -20,11 +20,17 @@ import scipy.linalg as la
 from .frequency import frequency_response
 
 
-def _abcd(sys):
-    if not hasattr(sys, "A"):  # a TransferFunction
-        import control as ct
+def _as_ss(sys):
+    """``sys`` itself, or a transfer function realised (python-control's ``ss``)."""
+    if hasattr(sys, "A"):
+        return sys
+    import control as ct
 
-        sys = ct.ss(sys)
+    return ct.ss(sys)
+
+
+def _abcd(sys):
+    sys = _as_ss(sys)
     return (np.asarray(sys.A, float), np.asarray(sys.B, float), np.asarray(sys.C, float), np.asarray(sys.D, float))
 
 
@@ -33,8 +39,8 @@ def is_stable(sys, margin: float = 0.0) -> bool:
 
     Parameters
     ----------
-    sys : control.StateSpace
-        Continuous-time system (anything with an ``A``).
+    sys : control.StateSpace or control.TransferFunction
+        Continuous-time system (a transfer function is realised first).
     margin : float, optional
         Required distance (rad/s) of the poles from the jω-axis.
 
@@ -43,7 +49,7 @@ def is_stable(sys, margin: float = 0.0) -> bool:
     bool
         True also for a system without states.
     """
-    A = np.asarray(sys.A, float)
+    A = np.asarray(_as_ss(sys).A, float)
     return A.size == 0 or bool(np.max(np.linalg.eigvals(A).real) < -margin)
 
 
@@ -218,6 +224,7 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
     >>> second_order_peak(wn=1.0, zeta=0.1)
     (5.0252, 0.98995)
     """
+    sys = _as_ss(sys)
     A, B, C, D = _abcd(sys)
     n = A.shape[0]
     if n and not is_stable(sys):
