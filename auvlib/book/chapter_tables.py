@@ -25,6 +25,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.digits import shown
+from ..base.errors import ParameterError
 
 #: Table 1 symbol (``data/table1.csv``) -> the symbol as the paper means it.
 SYMBOLS = {
@@ -253,6 +254,11 @@ def factor_table(factors, label: str = "Vertex") -> pd.DataFrame:
         Columns ``label`` (1…n) and one per parameter with its units, e.g.
         ``$M_{\delta_s}$ (kg m²/s²)``: the nominal value times the factor.
 
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        ``factors`` not n ≥ 1 rows of three.
+
     Examples
     --------
     >>> from auvlib.book import factor_table
@@ -268,6 +274,8 @@ def factor_table(factors, label: str = "Vertex") -> pd.DataFrame:
 
     unit = {r["symbol"]: units(r["units"]) for r in table1_rows()}
     f = np.atleast_2d(np.asarray(factors, float))
+    if f.ndim != 2 or f.shape[1] != 3 or f.shape[0] == 0:
+        raise ParameterError(f"factors: must be n rows of 3 factors (Mδs, Mq̇, Mθ), got shape {np.shape(factors)}")
     table = {label: list(range(1, f.shape[0] + 1))}
     for k, p in enumerate(uncertain_parameters()):
         table[f"{SYMBOLS[p.name]} ({unit[p.name]})"] = [_minus(shown(p.nominal * x)) for x in f[:, k]]

@@ -10,6 +10,8 @@ import numpy as np
 import pandas as pd
 
 from ..base.digits import bound, shown
+from ..base.errors import ParameterError
+from ..base.validate import check_range
 from .chapter_tables import (
     CHANNELS,
     _minus,
@@ -304,6 +306,11 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
         ``Fastest pole of $K$ (rad/s)``, ``Loop stable``, ``$\|CL\|_\infty/\gamma$`` (∞ for an
         unstable loop).
 
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        No level, or a level that is not a positive number (before any synthesis).
+
     Examples
     --------
     Below the optimum SLICOT still returns a controller, but it does not stabilise the loop:
@@ -319,8 +326,11 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
     from ..control.synthesis import InfeasibleError, central_controller, hinf_controller
     from ..control.verify import verify_design
 
+    levels = [check_range(r, "ratios", "a level γ/γ_opt", 0.0, 1e6, lo_open=True) for r in ratios]
+    if not levels:
+        raise ParameterError("ratios: must hold at least one level γ/γ_opt, got an empty sequence")
     rows = []
-    for r in ratios:
+    for r in levels:
         g = r * design.gamma_opt
         K, _ = central_controller(design.P, g)
         v = verify_design(dataclasses.replace(design, K=K, gamma=g))

@@ -21,6 +21,8 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..base.errors import ParameterError
+from ..base.validate import check_autopilot_speed, check_sample_time
 from ..vehicle import depth_run
 from ..vehicle.autopilot import (
     paper_controller,
@@ -276,13 +278,20 @@ def sample_time_table(dt: float = 0.005, speeds=(1.0, 2.5)):
         up to 10 rad/s (the loops cross over at 0.1–3 rad/s), and where the Tustin map sends
         the fastest pole (negative: a sign-alternating mode at 200 Hz).
 
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        A sample time or a speed out of range, or no speed.
+
     Examples
     --------
     >>> from auvlib.study import sample_time_table
     >>> t = sample_time_table(speeds=(1.0,))
-    >>> t["controller"].tolist()
-    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1
-    m/s']
+    >>> for label in t["controller"]:
+    ...     print(label)
+    paper K (depth error → fin)
+    study inner Ki, U = 1 m/s
+    study outer Ko, U = 1 m/s
 
     The paper's K needs a far shorter sample time than 5 ms, and at 5 ms Tustin's map
     sends its fastest pole to the negative real axis:
@@ -292,7 +301,10 @@ def sample_time_table(dt: float = 0.005, speeds=(1.0, 2.5)):
     >>> bool(t.loc[0, "Tustin image of fastest pole"] < 0)
     True
     """
-
+    dt = check_sample_time(dt)
+    speeds = tuple(check_autopilot_speed(U) for U in speeds)
+    if not speeds:
+        raise ParameterError("speeds: must name at least one speed, got an empty sequence")
     rows = []
     lo, hi = np.logspace(-3, 0, 60), np.logspace(-3, 1, 80)
     items = _controllers("paper", 1.0, dt) + [c for U in speeds for c in _controllers("study", U, dt)]

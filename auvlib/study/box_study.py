@@ -39,7 +39,7 @@ import pandas as pd
 
 from ..base.errors import ParameterError
 from ..base.params import DATA_DIR
-from ..base.validate import check_count
+from ..base.validate import check_autopilot_speed, check_count, check_range
 from ..vehicle.specification import settling_cap
 
 __all__ = [
@@ -116,7 +116,8 @@ def tasks(
     Raises
     ------
     auvlib.base.errors.ParameterError
-        Unknown ``cases``, a sample count below 1 or a bad seed.
+        Unknown ``cases``, a sample count below 1, a bad seed, an empty or unknown
+        ``kinds``, an empty ``speeds`` or ``steps``, a speed or step out of range.
     """
     if cases not in ("all", "steps", "disturbance"):
         raise ParameterError(f"cases: expected 'all', 'steps' or 'disturbance', got {cases!r}")
@@ -128,6 +129,20 @@ def tasks(
     box.samples(1, seed)  # checks the seed before anything else
     speeds = tuple(cfg["speeds_m_s"]) if speeds is None else tuple(speeds)
     steps = tuple(cfg["steps_m"]) if steps is None else tuple(steps)
+    kinds = tuple(kinds)
+    from ..vehicle.autopilot import KINDS
+    from ..vehicle.remus import _MAX_STEP_M
+
+    for name, values in (("kinds", kinds), ("speeds", speeds), ("steps", steps)):
+        if not values:
+            raise ParameterError(f"{name}: must name at least one, got an empty sequence")
+    unknown = [k for k in kinds if k not in KINDS]
+    if unknown:
+        raise ParameterError(f"kinds: expected autopilots among {', '.join(KINDS)}, got {unknown[0]!r}")
+    speeds = tuple(check_autopilot_speed(U) for U in speeds)
+    steps = tuple(check_range(s, "steps", "a depth change in m", -_MAX_STEP_M, _MAX_STEP_M) for s in steps)
+    if 0.0 in steps:
+        raise ParameterError("steps: a depth change of 0 m has no step response")
     members = [("sample", i) for i in range(n)]
     if vertices:
         members += [("vertex", i) for i in range(len(box.vertices()))]

@@ -420,6 +420,11 @@ def run_sweep(points, base: dict | None = None, workers: int | None = None, sche
         scaling of the box that destabilises the loop; > 1: stable over the whole box) and ``error``
         (``None``, or why the design failed).
 
+    Raises
+    ------
+    auvlib.base.errors.ParameterError
+        ``base`` without the expressions W1 and W3 (before any design runs).
+
     Examples
     --------
     >>> from auvlib.study import grid, parse_axis, run_sweep
@@ -438,6 +443,9 @@ def run_sweep(points, base: dict | None = None, workers: int | None = None, sche
     from ..base.params import default_weight_expressions
 
     base = dict(default_weight_expressions()) if base is None else dict(base)
+    missing = [w for w in ("W1", "W3") if not isinstance(base.get(w), str)]
+    if missing:
+        raise ParameterError(f"base: needs the weight expressions W1 and W3 as strings, {missing[0]} is not")
     workers = workers or os.cpu_count() or 1
     size = max(8, min(64, math.ceil(len(points) / (4 * workers))))
     chunks = [points[i : i + size] for i in range(0, len(points), size)]
