@@ -51,9 +51,12 @@ def weights_table(weights, G, speed: float):
     >>> from auvlib.study import paper_parameters
     >>> study = paper_parameters()
     >>> t = weights_table(study.weights(), study.plant(), study.speed)
-    >>> t[["Block", "Poles"]].to_numpy().tolist()
-    [['$W_1$', '-1, -3'], ['$W_2$', '—'], ['$W_3$', '—'], ['$G$ at U = 1 m/s', '0, -0.41 ±
-    0.7224j']]
+    >>> for block, poles in t[["Block", "Poles"]].to_numpy():
+    ...     print(f"{block:18} {poles}")
+    $W_1$              -1, -3
+    $W_2$              —
+    $W_3$              —
+    $G$ at U = 1 m/s   0, -0.41 ± 0.7224j
     """
     rows = [
         {

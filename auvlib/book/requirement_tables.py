@@ -277,9 +277,9 @@ def requirements_summary(verdicts, kind: str = "study") -> str:
     ...     {"requirement": ["overshoot", "max |θ|"], "run": ["10 m at 1 m/s"] * 2}
     ... )
     >>> verdicts["study verdict"] = ["✔", "undecided"]
-    >>> requirements_summary(verdicts)
-    'The study design does not meet its specification: max |θ| on 10 m at 1 m/s
-    (undecided).'
+    >>> print(requirements_summary(verdicts))
+    The study design does not meet its specification: max |θ| on 10 m at 1 m/s
+    (undecided).
     """
     bad = verdicts[verdicts["study verdict"] != "✔"]
     if bad.empty:

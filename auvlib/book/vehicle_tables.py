@@ -350,9 +350,11 @@ def sample_time_display(df):
     >>> from auvlib.book import sample_time_display
     >>> from auvlib.study import sample_time_table
     >>> table = sample_time_display(sample_time_table(dt=0.005, speeds=(1.0,)))
-    >>> table["Controller"].tolist()
-    ['paper K (depth error → fin)', 'study inner Ki, U = 1 m/s', 'study outer Ko, U = 1
-    m/s']
+    >>> for label in table["Controller"]:
+    ...     print(label)
+    paper K (depth error → fin)
+    study inner Ki, U = 1 m/s
+    study outer Ko, U = 1 m/s
     """
     return pd.DataFrame(
         {
