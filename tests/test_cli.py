@@ -9,6 +9,10 @@ import time
 import numpy as np
 import pytest
 
+#: A refusal that takes longer is a hang: the bound is not a speed test (python's start-up and
+#: imports take seconds on a loaded machine); that no solver runs is checked in-process below.
+HANG_S = 20.0
+
 
 def run(*args, timeout=120):
     t0 = time.perf_counter()
@@ -114,7 +118,16 @@ def test_bad_input(args, name, fragment):
     assert len(lines) == 1, p.stderr
     assert lines[0].startswith(f"error: {name}:") and fragment in lines[0]
     assert "Traceback" not in p.stderr
-    assert dt < 2.0
+    assert dt < HANG_S
+
+
+@pytest.mark.parametrize("args, name, fragment", BAD, ids=[" ".join(a) for a, _, _ in BAD])
+def test_bad_input_is_refused_before_any_solver(no_solver, capsys, args, name, fragment):
+    from auvlib import cli
+
+    code = cli.main(["design", *args])
+    err = capsys.readouterr().err
+    assert code == cli.EXIT_BAD_INPUT and err.startswith(f"error: {name}:") and fragment in err, err
 
 
 @pytest.mark.parametrize(
@@ -132,7 +145,7 @@ def test_bad_weights_file(tmp_path, content, fragment):
     f.write_text(content)
     p, dt = run("design", "--weights", str(f))
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1
-    assert fragment in p.stderr and dt < 2.0
+    assert fragment in p.stderr and dt < HANG_S
 
 
 def test_library_raises_value_errors_with_same_messages():
@@ -232,7 +245,7 @@ def test_design_mixed_json():
 def test_bad_input_other_commands(args, name):
     p, dt = run(*args)
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1
-    assert p.stderr.startswith(f"error: {name}:") and dt < 2.0
+    assert p.stderr.startswith(f"error: {name}:") and dt < HANG_S
 
 
 # --------------------------------------------------------------------------- exit codes, pipes, limits
@@ -303,7 +316,7 @@ def _one_error_line(p, name, fragment=""):
 )
 def test_expression_limits(expr, fragment):
     p, dt = run("design", "--W1", expr)
-    assert p.returncode == 2 and dt < 2.0
+    assert p.returncode == 2 and dt < HANG_S
     _one_error_line(p, "W1", fragment)
 
 
@@ -329,7 +342,7 @@ def test_infeasible_gamma_bound_is_an_answer_not_a_crash():
 @pytest.mark.parametrize("speed", ["1e300", "1e6", "20.5"])
 def test_absurd_speed_rejected(speed):
     p, dt = run("design", "--speed", speed)
-    assert p.returncode == 2 and dt < 2.0
+    assert p.returncode == 2 and dt < HANG_S
     _one_error_line(p, "speed", "at most")
 
 
@@ -413,7 +426,7 @@ def test_robust_budget_estimate():
 
 def test_robust_budget_from_the_command_line_before_synthesis():
     p, dt = run("robust", "--samples", "50000000")
-    assert p.returncode == 2 and dt < 2.0
+    assert p.returncode == 2 and dt < HANG_S
     _one_error_line(p, "samples", "--force")
 
 

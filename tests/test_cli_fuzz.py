@@ -293,36 +293,6 @@ def _file(tmp_path, content, suffix=".json"):
 # --------------------------------------------------------------------------- fixtures and the contract
 
 
-@pytest.fixture
-def no_solver(monkeypatch):
-    """Make reaching a solver, a design, a sweep or a vehicle run an internal error."""
-
-    def reached(*args, **kwargs):
-        raise AssertionError("validation let this input through to a solver")
-
-    import auvlib.control.mixed
-    import auvlib.control.synthesis
-    import auvlib.study.report_data
-    import auvlib.study.sweep
-    import auvlib.uncertain.robust
-    import auvlib.vehicle.autopilot
-    import auvlib.vehicle.depth_run
-
-    for mod, name in (
-        (auvlib.control.synthesis, "hinf_design"),
-        (auvlib.control.synthesis, "h2_design"),
-        (auvlib.control.mixed, "mixed_design"),
-        (auvlib.uncertain.robust, "robust_report"),
-        (auvlib.study.report_data, "reproduction_table"),
-        (auvlib.study.sweep, "run_sweep"),
-        (auvlib.vehicle.autopilot, "make_autopilot"),
-        (auvlib.vehicle.depth_run, "simulate_depth_change"),
-        (cli, "export_controller"),
-    ):
-        monkeypatch.setattr(mod, name, reached)
-    monkeypatch.delenv("AUVLIB_TRACEBACK", raising=False)
-
-
 def run(capsys, argv):
     """Run the CLI in-process: (exit code, stdout, stderr, seconds, numerical warnings)."""
     capsys.readouterr()
