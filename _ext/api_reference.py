@@ -1,10 +1,14 @@
 """Sphinx extension behind the book's "API reference" appendix (``book/api/``).
 
 Each package page (``book/api/<package>.rst``) shows the package docstring and two
-autosummary tables, of its modules and of its public names (the package's ``__all__``),
-each name linking to a page that autosummary generates at build time from the templates
-in ``_ext/templates/autosummary/`` into ``book/api/generated/`` (git-ignored). This
-extension fits that to the rest of the book:
+autosummary tables, of its public names (the package's ``__all__``) and of the modules
+that define them. Each module has a page that autosummary generates at build time from
+``_ext/templates/autosummary/module.rst`` into ``book/api/generated/`` (git-ignored): the
+module's docstring, then the documentation of every public name the module defines,
+under the name the package exports (``auvlib.control.hinf_design``). The names table
+links there. One page per module, not per name, keeps the appendix to some seventy
+pages that a reader scrolls through as a module and the browser check loads in a minute.
+This extension fits that to the rest of the book:
 
 1. Jupyter Book builds only the files named in ``_toc.yml`` (``only_build_toc_files``)
    and sphinx-external-toc rejects any other toctree. The generated pages are therefore
@@ -13,8 +17,9 @@ extension fits that to the rest of the book:
    autosummary's ``:toctree:`` option adds (invisible in HTML) is dropped before
    sphinx-external-toc looks for toctrees, and the generated files are taken out of the
    exclusions that ``only_build_toc_files`` made of them.
-2. Generated pages of names that left ``__all__`` are deleted before autosummary writes
-   the current ones, so that a stale page never fails the build (``-W``).
+2. Generated pages of modules that no longer define a public name (and pages of single
+   names, from an older layout) are deleted before autosummary writes the current ones,
+   so that a stale page never fails the build (``-W``).
 3. A public name lives in a module and is exported by its package: ``hinf_design`` is
    documented once, as ``auvlib.control.hinf_design``. A docstring that refers to it
    through a module (``:func:`auvlib.control.synthesis.hinf_design```, or ``hinf_design``
@@ -63,12 +68,17 @@ def public_api() -> dict[str, dict[str, str]]:
 
 
 def expected_pages(api: dict[str, dict[str, str]]) -> set[str]:
-    """The docnames (without directory) of the pages the package pages generate."""
-    pages = set()
-    for package, names in api.items():
-        pages |= {f"{package}.{name}" for name in names}
-        pages |= {f"{package}.{module}" for module in names.values()}
-    return pages
+    """The docnames (without directory) of the pages the package pages generate: one per module."""
+    return {f"{package}.{module}" for package, names in api.items() for module in names.values()}
+
+
+def directive_kind(obj) -> str:
+    """The autodoc directive that documents ``obj``: ``exception``, ``class``, ``function`` or ``data``."""
+    if inspect.isclass(obj):
+        return "exception" if issubclass(obj, BaseException) else "class"
+    if callable(obj):
+        return "function"
+    return "data"
 
 
 # --------------------------------------------------------------------- 1. toc and exclusions
@@ -80,11 +90,13 @@ def _include_generated(app, config) -> None:
     config.exclude_patterns = [p for p in config.exclude_patterns if not str(p).startswith(prefix)]
     api = public_api()
     modules: dict[str, list[str]] = {}
+    kinds: dict[str, str] = {}
     for package, names in api.items():
         for name, module in sorted(names.items()):
             modules.setdefault(f"{package}.{module}", []).append(f"{package}.{name}")
-    # the module template lists the public names each module defines
-    config.autosummary_context = {**config.autosummary_context, "api_names": modules}
+            kinds[f"{package}.{name}"] = directive_kind(getattr(importlib.import_module(f"{package}.{module}"), name))
+    # the module template documents the public names each module defines
+    config.autosummary_context = {**config.autosummary_context, "api_names": modules, "api_kinds": kinds}
 
 
 class DropAutosummaryToctree(SphinxTransform):
@@ -108,7 +120,7 @@ def _prune_generated(app) -> None:
     keep = expected_pages(public_api())
     for path in directory.glob("*.rst"):
         if path.stem not in keep:
-            logger.info("api_reference: removing %s (no longer a public name)", path.name)
+            logger.info("api_reference: removing %s (not the page of a module that defines a public name)", path.name)
             path.unlink()
 
 
@@ -146,13 +158,11 @@ def _public_path(target: str) -> str | None:
 
 
 def _documented_module(docname: str) -> str | None:
-    """The module defining the object whose generated page ``docname`` is (None for other pages)."""
+    """The module whose generated page ``docname`` is (None for other pages)."""
     head, _, stem = docname.rpartition("/")
     if head != GENERATED:
         return None
-    package, _, name = stem.rpartition(".")
-    module = public_api().get(package, {}).get(name)
-    return f"{package}.{module}" if module else None
+    return stem if stem in expected_pages(public_api()) else None
 
 
 def _resolve_module_path(app, env, node, contnode):

@@ -6,10 +6,12 @@ problems, each a string naming the element (tag, id/classes, cell number, sectio
 text snippet). :func:`content_problems` runs them all on the same page load.
 
 * :func:`check_horizontal_scroll` -- a code cell (``div.cell_input``, ``.highlight``, their
-  ``pre``), a cell output (``div.cell_output`` and every element in it) or a display
-  equation (``div.math``, ``mjx-container[display="true"]``) scrolls, overflows or is
-  clipped horizontally: ``scrollWidth > clientWidth + 1`` on the element or on one of its
-  wrappers (up to the ``div.cell``; outside cells, the wrappers holding nothing else).
+  ``pre``), a cell output (``div.cell_output`` and every element in it), a display
+  equation (``div.math``, ``mjx-container[display="true"]``) or a table outside cells
+  (``table``, the theme's ``div.pst-scrollable-table-container``, e.g. an autosummary
+  listing of the API reference) scrolls, overflows or is clipped horizontally:
+  ``scrollWidth > clientWidth + 1`` on the element or on one of its wrappers (up to the
+  ``div.cell``; outside cells, the wrappers holding nothing else).
   Only the innermost overflowing element is reported. In this theme that is the ``pre`` of
   a code cell or stream output (``overflow: auto``); the ``div`` around a wide table of an
   output (``overflow: visible``, it spills over the article); the ``mjx-container`` of a
@@ -151,7 +153,8 @@ JS_OVERFLOW = (
     + r"""
   const root = articleRoot();
   const selector = 'div.cell_input, div.cell_input pre, .highlight, .highlight pre, '
-    + 'div.cell_output, div.cell_output *, div.math, mjx-container[display="true"]';
+    + 'div.cell_output, div.cell_output *, div.math, mjx-container[display="true"], '
+    + 'table, div.pst-scrollable-table-container';
   const boxes = new Set();
   for (const el of root.querySelectorAll(selector)) {
     // MathJax internals (e.g. the clipped assistive MathML) are not boxes of the page
@@ -169,6 +172,7 @@ JS_OVERFLOW = (
   }
   const kind = (e) => e.closest('div.cell_output') ? 'cell output'
     : e.closest('div.math, mjx-container') || e.querySelector('div.math, mjx-container') ? 'display math'
+    : e.matches('table, div.pst-scrollable-table-container') || e.closest('table') ? 'table'
     : 'code cell';
   // an element with overflow-x: visible only matters when its content spills out of the
   // output area (a wide table); the italic overhang of an inline formula in a table cell does not

@@ -107,6 +107,18 @@ def test_cell_output_scrolls(load):
     )
 
 
+def test_table_scrolls(load):
+    assert_fails(
+        load,
+        "scroll_table.html",
+        "horizontal scroll",
+        [
+            r"^table scrolls horizontally: div\.pst-scrollable-table-container \(section #public-names\) "
+            r"scrollWidth \d+ > clientWidth \d+ \(overflow-x: auto\)"
+        ],
+    )
+
+
 def test_display_math_scrolls(load):
     assert_fails(
         load,
