@@ -265,3 +265,21 @@ def test_layers_contract_breaks_on_a_wrong_way_import(tree_copy):
     assert result.returncode != 0, result.stdout
     assert "auvlib layers BROKEN" in result.stdout
     assert "auvlib.control.weights -> auvlib.study.sweep" in result.stdout
+
+
+def test_appendix_has_one_page_per_module_and_a_directive_per_name():
+    sys.path.insert(0, str(ROOT / "_ext"))
+    try:
+        api_reference = importlib.import_module("api_reference")
+    finally:
+        sys.path.remove(str(ROOT / "_ext"))
+    api = api_reference.public_api()
+    modules = {f"{package}.{module}" for package, names in api.items() for module in names.values()}
+    assert api_reference.expected_pages(api) == modules
+    kinds = {name: api_reference.directive_kind(_public_object(name)) for name in PUBLIC}
+    assert set(kinds.values()) == {"function", "class", "exception", "data"}
+    assert kinds["auvlib.control.hinf_design"] == "function"
+    assert kinds["auvlib.control.Design"] == "class"
+    assert kinds["auvlib.control.InfeasibleError"] == "exception"
+    assert kinds["auvlib.control.DEFAULT_BACKOFF"] == "data"
+    assert kinds["auvlib.base.Status"] == "class"  # an enumeration
