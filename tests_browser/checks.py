@@ -171,8 +171,8 @@ JS_OVERFLOW = (
     }
   }
   const kind = (e) => e.closest('div.cell_output') ? 'cell output'
-    : e.closest('div.math, mjx-container') || e.querySelector('div.math, mjx-container') ? 'display math'
     : e.matches('table, div.pst-scrollable-table-container') || e.closest('table') ? 'table'
+    : e.closest('div.math, mjx-container') || e.querySelector('div.math, mjx-container') ? 'display math'
     : 'code cell';
   // an element with overflow-x: visible only matters when its content spills out of the
   // output area (a wide table); the italic overhang of an inline formula in a table cell does not
