@@ -165,7 +165,7 @@ nbval: $(VENV_STAMP)
 	fi
 
 # The verdicts and the stored outputs must hold whatever OpenBLAS kernel a reader's CPU
-# selects. test-portable runs the unit tests and nbval under the native kernel and under
+# selects. test-portable runs the unit tests with the doctests, and nbval, under the native kernel and under
 # Haswell, Prescott and Sandybridge (a developer's command: tests and CI never set the
 # OpenBLAS variables). A kernel this CPU cannot execute (SkylakeX needs AVX-512) is skipped
 # with one line; every other kernel must pass. nbval-portable is the notebooks alone.
@@ -184,7 +184,8 @@ test-portable: $(VENV_STAMP)
 	  seen="$$seen $$used"; \
 	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$used"; \
 	  if [ "$(PORTABLE_UNIT)" = yes ]; then \
-	    "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal tests \
+	    "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal \
+	      --doctest-modules --ignore=auvlib/autopilot.py tests auvlib \
 	      || { echo "test-portable: unit tests fail under kernel $$k"; exit 1; }; \
 	  fi; \
 	  "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist loadfile $(NBVAL_FLAGS) $(NBVAL_ORDER) \
