@@ -165,10 +165,11 @@ nbval: $(VENV_STAMP)
 	fi
 
 # The verdicts and the stored outputs must hold whatever OpenBLAS kernel a reader's CPU
-# selects. test-portable runs the unit tests with the doctests, and nbval, under the native kernel and under
-# Haswell, Prescott and Sandybridge (a developer's command: tests and CI never set the
-# OpenBLAS variables). A kernel this CPU cannot execute (SkylakeX needs AVX-512) is skipped
-# with one line; every other kernel must pass. nbval-portable is the notebooks alone.
+# selects. test-portable runs the unit tests with the doctests, and nbval, under the
+# native kernel and under Haswell, Prescott and Sandybridge (a developer's command: tests
+# and CI never set the OpenBLAS variables). A kernel this CPU cannot execute (SkylakeX
+# needs AVX-512) is skipped with one line; every other kernel must pass. nbval-portable
+# is the notebooks alone.
 PORTABLE_KERNELS ?= native Haswell Prescott Sandybridge
 # PORTABLE_UNIT=no leaves out the unit tests (that is nbval-portable).
 PORTABLE_UNIT ?= yes
