@@ -21,20 +21,6 @@ from .fleet_blas import _dot_lanes, _fma, _gemv_lanes, _pairwise_sum
 #: Largest number of recorded samples per trajectory array (N × samples), about 0.4 GB each.
 _MAX_RECORD = 5.0e7
 
-#: The metrics of :func:`auvlib.vehicle.depth_run.step_metrics`, in its order; FleetRun has one array per key.
-METRIC_KEYS = (
-    "max_fin_deg",
-    "time_at_fin_limit_s",
-    "max_fin_rate_deg_s",
-    "max_pitch_deg",
-    "depth_error_at_end",
-    "steady_state_error",
-    "diverged",
-    "overshoot",
-    "settling_time",
-    "settling_lower_bound",
-)
-
 # autopilot kinds of the kernel
 _STUDY, _PID = 0, 1
 
