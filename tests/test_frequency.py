@@ -199,15 +199,22 @@ def test_tustin_is_the_library_realisation_to_rounding(dt):
 
     Not bit for bit (they solve where discretise inverts once), which is why discretise keeps
     its own: the stored nonlinear runs depend on the last bits through the anti-windup.
+    "To rounding" is the error bound of the linear solve with I − A·dt/2, n·eps·cond, times
+    10: the paper's K is badly scaled (cond 3e6 at 5 ms, 2e7 at 50 ms), and how many of the
+    last bits two solves share depends on the BLAS kernel (2e-13 under one, 9e-14 under
+    another, for a bound of 3e-7); the study's controllers (cond < 4) must agree to ~1e-14.
     """
+    eps = np.finfo(float).eps
     for label, K in _study_controllers():
         A, B, C, D = (np.atleast_2d(np.asarray(X, float)) for X in (K.A, K.B, K.C, K.D))
         got = discrete.discretise(A, B, C, D, dt, "tustin")
         Kd = ct.sample_system(ct.ss(A, B, C, D), dt, method="tustin")
         scipy_map = sig.cont2discrete((A, B, C, D), dt, method="bilinear")[:4]
+        n = A.shape[0]
+        rounding = 10 * n * eps * np.linalg.cond(np.eye(n) - A * dt / 2)
         for name, x, pc, sp in zip("ABCD", got, (Kd.A, Kd.B, Kd.C, Kd.D), scipy_map, strict=True):
-            assert _rel(x, pc) < 1e-13, (label, name)
-            assert _rel(x, sp) < 1e-13, (label, name)
+            assert _rel(x, pc) < rounding, (label, name, _rel(x, pc), rounding)
+            assert _rel(x, sp) < rounding, (label, name, _rel(x, sp), rounding)
         # the transfer functions: the library's, and the bilinear image of the continuous one.  Norm-wise
         # (relative to the largest |K| on the grid): the paper controller's low-frequency gain is a
         # cancellation of entries ~1e6, where any two evaluations differ at ~1e-6 of that small gain
