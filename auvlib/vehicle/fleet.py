@@ -111,17 +111,9 @@ from .fleet_kernel import (
 from .remus import _MAX_SAMPLES, _MAX_STEP_M, MAX_PITCH, SETTLING_BAND, Remus100, _finite_float, _positive
 
 #: The metrics of :func:`auvlib.vehicle.depth_run.step_metrics`, in its order; FleetRun has one array per key.
-METRIC_KEYS = (
-    "max_fin_deg",
-    "time_at_fin_limit_s",
-    "max_fin_rate_deg_s",
-    "max_pitch_deg",
-    "depth_error_at_end",
-    "steady_state_error",
-    "diverged",
-    "overshoot",
-    "settling_time",
-    "settling_lower_bound",
+METRIC_KEYS = tuple(
+    "max_fin_deg time_at_fin_limit_s max_fin_rate_deg_s max_pitch_deg depth_error_at_end steady_state_error "
+    "diverged overshoot settling_time settling_lower_bound".split()
 )
 
 __all__ = ["METRIC_KEYS", "FleetRun", "hard_over_bounds", "matches_numpy_products", "simulate_fleet"]
