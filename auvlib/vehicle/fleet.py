@@ -391,7 +391,7 @@ class FleetRun:
         Returns
         -------
         list of dict
-            Keys :data:`~auvlib.vehicle.fleet_kernel.METRIC_KEYS`.
+            Keys :data:`~auvlib.vehicle.fleet.METRIC_KEYS`.
         """
         rows = []
         for j in range(len(self)):
