@@ -30,7 +30,7 @@ def test_brent_is_scipys_bounded_search(hinf):
         lambda t: -mu._mu_at(M, math.exp(a + t * (b - a))), bounds=(0, 1), method="bounded", options={"xatol": 1e-12}
     )
     assert mu._zoom_peak(M, lo, hi) == (math.exp(a + float(r.x) * (b - a)), -float(r.fun))
-    # the H∞-norm polish searches log ω itself (normalise=False)
+    # the H∞-norm polish searches log ω itself (normalise=False), on σ_max bit for bit
     S = loop_functions(hinf.plant, hinf.K).S
     x0 = math.log(2.0)
     r = opt.minimize_scalar(
@@ -39,7 +39,7 @@ def test_brent_is_scipys_bounded_search(hinf):
         method="bounded",
         options={"xatol": 1e-10},
     )
-    assert norms._refine(S, 0.0, 2.0) == (-float(r.fun), float(np.exp(r.x)))
+    assert norms._refine(norms._Sigma(*norms._abcd(S)), 0.0, 2.0) == (-float(r.fun), float(np.exp(r.x)))
 
 
 def test_golden_batch_is_each_interval_alone_and_agrees_with_brent(hinf, Km):

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as la
 
-from .frequency import frequency_response
+from .frequency import frequency_response, hessenberg_realisation
 
 
 def _as_ss(sys):
@@ -98,9 +98,9 @@ def _on_axis_strict(lam):
     return np.abs(lam.real) <= 1e-10 * scale + 1e-6 * np.abs(lam)
 
 
-def _probe_grid(A):
-    """Log grid spanning the system's pole magnitudes (two decades either side)."""
-    mags = np.abs(np.linalg.eigvals(A))
+def _probe_grid(A, ev=None):
+    """Log grid spanning the system's pole magnitudes (two decades either side); ``ev``: eig(A) if known."""
+    mags = np.abs(np.linalg.eigvals(A) if ev is None else ev)
     mags = mags[mags > 0]
     lo = np.log10(mags.min()) - 2 if mags.size else -4
     hi = np.log10(mags.max()) + 2 if mags.size else 4
@@ -129,12 +129,33 @@ def sigma_max(sys, omega) -> np.ndarray:
     >>> sigma_max(ct.tf([1.0], [1.0, 0.0]), [0.0, 2.0])  # an integrator: unbounded at ω = 0
     array([inf, 0.5])
     """
-    G = freqresp_matrix(sys, omega)
+    return _largest_singular_value(freqresp_matrix(sys, omega))
+
+
+def _largest_singular_value(G):
     finite = np.all(np.isfinite(G), axis=(1, 2))
     out = np.full(G.shape[0], np.inf)
     if np.any(finite):
         out[finite] = np.linalg.svd(G[finite], compute_uv=False)[:, 0]
     return out
+
+
+class _Sigma:
+    """σ_max of one system at any frequencies, its Hessenberg form computed once.
+
+    The values are those of :func:`sigma_max` bit for bit (which reduces the same
+    realisation to the same Hessenberg form on every call); the norms and the γ test
+    evaluate one system at several sets of frequencies, and the reduction was a third of
+    each evaluation's time.
+    """
+
+    def __init__(self, A, B, C, D):
+        self.H, self.Bh, self.Ch = hessenberg_realisation(A, B, C)
+        self.D = np.atleast_2d(np.asarray(D, float))
+
+    def __call__(self, omega):
+        w = np.atleast_1d(np.asarray(omega, float))
+        return _largest_singular_value(frequency_response(self.H, self.Bh, self.Ch, self.D, w, hessenberg=True))
 
 
 _sigma_max = sigma_max
@@ -233,8 +254,9 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
     if n == 0:
         return float(dmax), float("inf")
     ev = np.linalg.eigvals(A)
-    cand = np.unique(np.concatenate([_probe_grid(A), np.abs(ev.imag), np.abs(ev)]))
-    s = _sigma_max(sys, cand)
+    sigma = _Sigma(A, B, C, D)
+    cand = np.unique(np.concatenate([_probe_grid(A, ev), np.abs(ev.imag), np.abs(ev)]))
+    s = sigma(cand)
     k = int(np.argmax(s))
     lb, wpk = float(s[k]), float(cand[k])
     if not np.isfinite(lb):  # a pole on the jω-axis to rounding
@@ -247,22 +269,22 @@ def hinf_norm(sys, rtol: float = 1e-9, max_iter: int = 100):
         lam = np.linalg.eigvals(hamiltonian(sys, lb * (1.0 + 2.0 * rtol)))
         im = np.sort(lam.imag[_on_axis(lam) & (lam.imag >= 0)])
         if im.size == 0:
-            return _refine(sys, lb, wpk)
+            return _refine(sigma, lb, wpk)
         if im.size == 1:
             mids = im
         else:
             mids = 0.5 * (im[:-1] + im[1:])
-        s = _sigma_max(sys, mids)
+        s = sigma(mids)
         k = int(np.argmax(s))
         if s[k] <= lb * (1.0 + rtol):
-            return _refine(sys, lb, wpk)
+            return _refine(sigma, lb, wpk)
         lb, wpk = float(s[k]), float(mids[k])
         if not np.isfinite(lb):
             return float("inf"), wpk
     return float(lb), wpk
 
 
-def _refine(sys, lb, wpk):
+def _refine(sigma, lb, wpk):
     """Polish the peak locally: near a flat or tangent peak the Hamiltonian test can stop early.
 
     σ_max is maximised within ±0.05 in log ω of ``wpk`` (:func:`auvlib.control.peak.maximise`, Brent on
@@ -273,9 +295,7 @@ def _refine(sys, lb, wpk):
     from .peak import maximise
 
     x0 = np.log(max(wpk, 1e-12))
-    x, s = maximise(
-        lambda x: _sigma_max(sys, [np.exp(x)])[0], x0 - 0.05, x0 + 0.05, log=False, xatol=1e-10, normalise=False
-    )
+    x, s = maximise(lambda x: sigma([np.exp(x)])[0], x0 - 0.05, x0 + 0.05, log=False, xatol=1e-10, normalise=False)
     if s > lb:
         return float(s), float(np.exp(x))
     return float(lb), wpk
@@ -440,15 +460,17 @@ def hinf_norm_below(sys, gamma: float, rtol: float = 1e-2) -> bool:
         True when both checks pass.
     """
     A, B, C, D = _abcd(sys)
-    if A.size and not is_stable(sys):
+    ev = np.linalg.eigvals(A) if A.size else None
+    if A.size and not np.max(ev.real) < 0.0:
         return False
     if D.size and np.linalg.norm(D, 2) >= gamma:
         return False
     if A.size == 0:
         return True
     lam = np.linalg.eigvals(hamiltonian(sys, gamma))
+    sigma = _Sigma(A, B, C, D)
     strict = np.abs(lam[_on_axis_strict(lam)].imag)
-    if strict.size and np.max(_sigma_max(sys, strict)) >= gamma * (1.0 - 1e-6):
+    if strict.size and np.max(sigma(strict)) >= gamma * (1.0 - 1e-6):
         return False
-    probe = np.concatenate([np.abs(lam[_on_axis(lam)].imag), _probe_grid(A)])
-    return bool(np.max(_sigma_max(sys, probe)) < gamma * (1.0 + rtol))
+    probe = np.concatenate([np.abs(lam[_on_axis(lam)].imag), _probe_grid(A, ev)])
+    return bool(np.max(sigma(probe)) < gamma * (1.0 + rtol))

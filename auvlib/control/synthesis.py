@@ -10,9 +10,7 @@ unregularised plant by :func:`auvlib.control.verify.verify_design`.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
-from typing import NamedTuple
 
 import control as ct
 import numpy as np
@@ -21,6 +19,7 @@ import slycot
 from ..base.errors import PlantError, WeightError
 from ..base.params import study_defaults
 from ..base.validate import check_backoff, check_shift
+from ._gamma_search import GammaTest, bisect_gamma, closed_loop_arrays, plant_arrays
 from .norms import h2_norm, hinf_norm_below
 from .plant import DEFAULT_SHIFT, check_plant, mixed_sensitivity_plant, regularise, relative_degree
 from .weights import Weights, make_weights
@@ -78,30 +77,12 @@ class InfeasibleError(SynthesisError):
     """
 
 
-def _parts(P: ct.StateSpace):
-    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
-    return P.nstates, B.shape[1], C.shape[0], A, B, C, D
-
-
-class _Realisation(NamedTuple):
-    A: np.ndarray
-    B: np.ndarray
-    C: np.ndarray
-    D: np.ndarray
-
-
 def _closed_loop(P, K):
     """w → z of the loop u = K e (one measurement, one control, D22 = 0); plain arrays, for speed."""
     A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
     if D[-1, -1] != 0.0:
         return P.lft(K, 1, 1)
-    Ak, Bk, Ck, Dk = (np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D))
-    B1, B2, C1, C2 = B[:, :-1], B[:, -1:], C[:-1], C[-1:]
-    D11, D12, D21 = D[:-1, :-1], D[:-1, -1:], D[-1:, :-1]
-    Acl = np.block([[A + B2 @ Dk @ C2, B2 @ Ck], [Bk @ C2, Ak]])
-    Bcl = np.vstack([B1 + B2 @ Dk @ D21, Bk @ D21])
-    Ccl = np.hstack([C1 + D12 @ Dk @ C2, D12 @ Ck])
-    return _Realisation(Acl, Bcl, Ccl, D11 + D12 @ Dk @ D21)
+    return closed_loop_arrays(A, B, C, D, *(np.atleast_2d(np.asarray(M, float)) for M in (K.A, K.B, K.C, K.D)))
 
 
 def central_controller(P: ct.StateSpace, gamma: float):
@@ -137,7 +118,7 @@ def central_controller(P: ct.StateSpace, gamma: float):
     >>> K.nstates, rcond.shape
     (5, (4,))
     """
-    n, m, p, A, B, C, D = _parts(P)
+    n, m, p, A, B, C, D = plant_arrays(P)
     try:
         Ak, Bk, Ck, Dk, rcond = slycot.sb10fd(n, m, p, 1, 1, float(gamma), A, B, C, D)
     except (slycot.exceptions.SlycotError, ValueError, ArithmeticError) as e:
@@ -186,11 +167,7 @@ def hinf_controller(P: ct.StateSpace, gamma: float):
 
 
 def _feasible(P, g):
-    try:
-        hinf_controller(P, g)
-        return True
-    except InfeasibleError:
-        return False
+    return GammaTest(P)(g)
 
 
 #: Relative accuracy of :func:`~auvlib.control.synthesis.hinf_gamma_opt` whatever its ``rtol``: the feasibility
@@ -203,7 +180,7 @@ def _feasible(P, g):
 GAMMA_OPT_ACCURACY = 3e-4
 
 
-def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8) -> float:
+def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8, window: bool = True) -> float:
     """Optimal H∞ level γ_opt of P by bisection on :func:`~auvlib.control.synthesis.hinf_controller`.
 
     Returns the smallest γ found feasible.  ``rtol`` is the width of the bisection's final
@@ -213,7 +190,13 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8)
     It is never below γ* by more than the test's 1 % norm slack allows, since below γ* SLICOT
     finds no controller or the one it returns fails the closed-loop check.
 
-    The search brackets γ_opt by factors of 4 from γ = 1, then bisects geometrically.
+    The search brackets γ_opt by factors of 4 from γ = 1, then bisects geometrically.  With
+    ``window`` (the default) it first estimates γ* from the central controller's pole that
+    runs off to −∞ (a window of ±``GAMMA_OPT_ACCURACY``); bisection points farther than that from the
+    estimate take the outcome the test gives there without being tested, so the search
+    takes the bisection's own path and returns the same γ bit for bit, with a third of the
+    tests.  If either end of the final bracket was not tested (the estimate was wrong), the
+    search is repeated without the window.
 
     Parameters
     ----------
@@ -223,6 +206,8 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8)
         Relative width of the final bracket.
     gamma_max : float, optional
         Largest γ tried before giving up.
+    window : bool, optional
+        Test only the bisection points near the estimated γ* (same result, fewer tests).
 
     Returns
     -------
@@ -237,26 +222,16 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8)
     Examples
     --------
     >>> from auvlib.control import hinf_gamma_opt, prepare
-    >>> hinf_gamma_opt(prepare()[2], rtol=1e-4)
+    >>> P = prepare()[2]
+    >>> round(hinf_gamma_opt(P, rtol=1e-4), 3)
     0.881
+    >>> hinf_gamma_opt(P) == hinf_gamma_opt(P, window=False)  # same bisection, fewer tests
+    True
     """
-    hi = 1.0
-    while not _feasible(P, hi):
-        hi *= 4.0
-        if hi > gamma_max:
-            raise SynthesisError(f"no stabilising H∞ controller found for γ up to {gamma_max:g}")
-    lo = hi / 4.0
-    while _feasible(P, lo):
-        hi, lo = lo, lo / 4.0
-        if lo < 1e-12:
-            return hi
-    while hi / lo - 1.0 > rtol:
-        mid = math.sqrt(lo * hi)
-        if _feasible(P, mid):
-            hi = mid
-        else:
-            lo = mid
-    return hi
+    g = bisect_gamma(P, rtol, gamma_max, GAMMA_OPT_ACCURACY if window else None)
+    if g is None:
+        raise SynthesisError(f"no stabilising H∞ controller found for γ up to {gamma_max:g}")
+    return g
 
 
 @dataclass
@@ -498,7 +473,7 @@ def h2_design(G=None, weights: Weights | None = None, shift: float = DEFAULT_SHI
     2.73
     """
     G, weights, P, P_exact = prepare(G, weights, shift)
-    n, m, p, A, B, C, D = _parts(P)
+    n, m, p, A, B, C, D = plant_arrays(P)
     if np.any(np.abs(D[:-1, :1]) > 0):
         raise WeightError("W1: must be strictly proper for the H2 design (D11 ≠ 0 makes the H2 norm infinite)")
     try:

@@ -1,0 +1,95 @@
+"""The windowed γ search against the plain bisection it shortens (issue: a design in 15 ms).
+
+The window changes which bisection points are tested, never the path: the returned γ_opt
+must equal the plain bisection's bit for bit, on the paper's problem, the textbook problem,
+a plant with sensor noise and points of the design-space sweep.
+"""
+
+import control as ct
+import numpy as np
+import pytest
+
+from auvlib.base.model import depth_plant
+from auvlib.base.params import default_weight_expressions
+from auvlib.control import _gamma_search as search
+from auvlib.control.mixed import textbook_problem
+from auvlib.control.synthesis import GAMMA_OPT_ACCURACY, hinf_gamma_opt, prepare
+from auvlib.control.weights import make_weights
+from auvlib.study.sweep import grid, parse_axis
+
+
+def _noisy_plant():
+    _, _, P, _ = prepare()
+    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
+    B = np.hstack([B[:, :1], np.zeros((A.shape[0], 1)), B[:, 1:]])
+    D = np.hstack([D[:, :1], np.zeros((D.shape[0], 1)), D[:, 1:]])
+    D[-1, 1] = 0.1
+    return ct.ss(A, B, C, D)
+
+
+def _plants():
+    tb = textbook_problem()
+    plants = {
+        "paper": prepare()[2],
+        "textbook": prepare(tb["G"], tb["weights_hinf"])[2],
+        "sensor noise": _noisy_plant(),
+        "speed 2 m/s": prepare(depth_plant(speed=2.0))[2],
+    }
+    base = dict(default_weight_expressions())
+    points = grid(parse_axis("0.25:4:4:log", "W1-scale"), parse_axis("0.0003:0.03:3:log", "W2"))
+    for p in points:
+        W = make_weights(**p.expressions(base), plant_relative_degree=3)
+        plants[f"sweep W1×{p.W1_scale:.3g}, W2 {p.W2:.3g}"] = prepare(depth_plant(speed=p.speed), W)[2]
+    return plants
+
+
+PLANTS = _plants()
+
+
+@pytest.fixture
+def counted(monkeypatch):
+    """Counts the full feasibility tests (SLICOT + closed-loop check) of each search."""
+    calls = []
+    test = search.GammaTest.__call__
+
+    def call(self, g):
+        calls.append(g)
+        return test(self, g)
+
+    monkeypatch.setattr(search.GammaTest, "__call__", call)
+    return calls
+
+
+@pytest.mark.parametrize("name", list(PLANTS))
+def test_window_takes_the_bisection_path(name, counted):
+    P = PLANTS[name]
+    plain = hinf_gamma_opt(P, window=False)
+    n_plain = len(counted)
+    counted.clear()
+    assert hinf_gamma_opt(P) == plain
+    assert len(counted) < n_plain
+
+
+@pytest.mark.parametrize("name", ["paper", "textbook", "sensor noise"])
+def test_estimate_lies_within_the_window_of_gamma_opt(name):
+    P = PLANTS[name]
+    g = hinf_gamma_opt(P, window=False)
+    est = search.estimate_gamma_star(search.GammaTest(P), g / 4.0, 1.0 if g < 1.0 else 4.0 * g)
+    assert est is not None
+    assert abs(est / g - 1.0) < GAMMA_OPT_ACCURACY / 10.0
+
+
+@pytest.mark.parametrize("factor", [0.5, 1.01, 2.0])
+def test_a_wrong_estimate_falls_back_to_the_plain_bisection(monkeypatch, factor):
+    P = PLANTS["paper"]
+    plain = hinf_gamma_opt(P, window=False)
+    monkeypatch.setattr(search, "estimate_gamma_star", lambda test, lo, hi: plain * factor)
+    assert hinf_gamma_opt(P) == plain
+
+
+def test_inverse_pole_changes_sign_at_gamma_opt():
+    P = PLANTS["paper"]
+    g = hinf_gamma_opt(P, window=False)
+    test = search.GammaTest(P)
+    above, below = test.inverse_pole(g * 1.001), test.inverse_pole(g * 0.999)
+    assert above < 0.0 < below
