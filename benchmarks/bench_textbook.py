@@ -1,4 +1,4 @@
-"""Benchmark: one H∞ mixed-sensitivity design of Skogestad & Postlethwaite's Example 2.11, ours against python-control's.
+"""Benchmark: an H∞ mixed-sensitivity design of Skogestad & Postlethwaite's Example 2.11, ours and python-control's.
 
 G = 200/((10s+1)(0.05s+1)²), W1 = (s/1.5 + 10)/(s + 10⁻³), W2 = 1 (no W3), the problem of
 :func:`auvlib.control.mixed.textbook_problem`, where python-control's ``mixsyn`` (augw +
