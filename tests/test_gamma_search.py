@@ -93,3 +93,38 @@ def test_inverse_pole_changes_sign_at_gamma_opt():
     test = search.GammaTest(P)
     above, below = test.inverse_pole(g * 1.001), test.inverse_pole(g * 0.999)
     assert above < 0.0 < below
+
+
+@pytest.mark.parametrize("factor", [0.3, 0.98, 1.0, 1.2, 5.0])
+def test_a_hint_changes_the_tests_not_gamma_opt(factor, counted):
+    """The sweep's continuation: a neighbour's γ_opt, near or far, leaves γ_opt as it is."""
+    P = PLANTS["textbook"]
+    plain = hinf_gamma_opt(P, window=False)
+    assert hinf_gamma_opt(P, gamma_hint=plain * factor) == plain
+
+
+@pytest.mark.parametrize("hint", [0.0, -1.0, float("nan"), float("inf"), "x"])
+def test_a_bad_hint_is_refused_by_name_before_any_sb10fd(monkeypatch, hint):
+    from auvlib.base.errors import ParameterError
+
+    P = PLANTS["paper"]
+
+    def reached(*args, **kwargs):
+        raise AssertionError("a bad gamma_hint reached SLICOT")
+
+    monkeypatch.setattr(search.slycot, "sb10fd", reached)
+    with pytest.raises(ParameterError, match="^gamma_hint: "):
+        hinf_gamma_opt(P, gamma_hint=hint)
+
+
+def test_the_sweep_continuation_gives_the_designs_without_it(monkeypatch):
+    """The same rows, with each design's γ search started from its neighbour's γ_opt or from 1."""
+    from auvlib.study import sweep
+
+    points = grid(parse_axis("0.5:2:3:log", "W1-scale"), parse_axis("0.001:0.01:2:log", "W2"))
+    base = dict(default_weight_expressions())
+    with_hint = sweep.analyse_chunk(points, base)
+    design = sweep._design
+    monkeypatch.setattr(sweep, "_design", lambda point, base, gamma_hint=None: design(point, base, None))
+    without = sweep.analyse_chunk(points, base)
+    assert with_hint == without

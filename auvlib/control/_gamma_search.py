@@ -154,22 +154,22 @@ def estimate_gamma_star(test, lo, hi, xtol: float = 1e-7, max_iter: int = 60, ma
     return 0.5 * (a + b)
 
 
-def bisect_gamma(P, rtol: float, gamma_max: float, half_width: float | None):
-    """The bisection of :func:`~auvlib.control.synthesis.hinf_gamma_opt`; None if no γ ≤ ``gamma_max`` is feasible.
+def _estimate_from(test, start: float, gamma_max: float):
+    """γ* by :func:`estimate_gamma_star` from the first of start, 4·start, … that the test finds feasible.
 
-    With ``half_width``, bisection points farther than that (relative) from the estimated γ*
-    take the outcome the test gives away from γ* without being tested.  If either end of the
-    final bracket was not tested (the estimate was wrong), the bisection is run again
-    without the window.
+    The start must be tested: below γ* SLICOT may still return a controller whose largest
+    pole is negative, and a walk down from there finds a false zero.
     """
-    test = GammaTest(P)
-    span = None
+    g = float(start)
+    while not test(g):
+        g *= 4.0
+        if g > gamma_max:
+            return None
+    return estimate_gamma_star(test, 0.0, g)
 
-    def feasible(g):
-        if span is not None and not span[0] <= g <= span[1]:
-            return g > span[1]
-        return test(g)
 
+def _bisection(feasible, rtol: float, gamma_max: float):
+    """The geometric bisection itself: its final bracket (lo, hi), or None if nothing is feasible."""
     hi = 1.0
     while not feasible(hi):
         hi *= 4.0
@@ -179,17 +179,37 @@ def bisect_gamma(P, rtol: float, gamma_max: float, half_width: float | None):
     while feasible(lo):
         hi, lo = lo, lo / 4.0
         if lo < 1e-12:
-            return hi
-    if half_width:
-        est = estimate_gamma_star(test, lo, hi)
-        if est is not None:
-            span = (est * (1.0 - half_width), est * (1.0 + half_width))
+            return 0.0, hi
     while hi / lo - 1.0 > rtol:
         mid = math.sqrt(lo * hi)
         if feasible(mid):
             hi = mid
         else:
             lo = mid
-    if span is not None and not (hi in test.tested and lo in test.tested):
+    return lo, hi
+
+
+def bisect_gamma(P, rtol: float, gamma_max: float, half_width: float | None, start: float = 1.0):
+    """The bisection of :func:`~auvlib.control.synthesis.hinf_gamma_opt`; None if no γ ≤ ``gamma_max`` is feasible.
+
+    With ``half_width``, γ* is first estimated (:func:`estimate_gamma_star`, from ``start``
+    up: a neighbouring design's γ_opt saves steps), and bisection points farther than
+    ``half_width`` (relative) from the estimate take the outcome the test gives away from γ*
+    without being tested, the bracketing steps included.  If either end of the final
+    bracket was not tested (the estimate was wrong), the bisection is run again without the
+    window.
+    """
+    test = GammaTest(P)
+    est = _estimate_from(test, start, gamma_max) if half_width else None
+    if est is None:
+        found = _bisection(test, rtol, gamma_max)
+        return None if found is None else found[1]
+    lo_w, hi_w = est * (1.0 - half_width), est * (1.0 + half_width)
+
+    def feasible(g):
+        return g > hi_w if not lo_w <= g <= hi_w else test(g)
+
+    found = _bisection(feasible, rtol, gamma_max)
+    if found is None or found[1] not in test.tested or not (found[0] == 0.0 or found[0] in test.tested):
         return bisect_gamma(P, rtol, gamma_max, None)
-    return hi
+    return found[1]

@@ -18,7 +18,7 @@ import slycot
 
 from ..base.errors import PlantError, WeightError
 from ..base.params import study_defaults
-from ..base.validate import check_backoff, check_shift
+from ..base.validate import check_backoff, check_range, check_shift
 from ._gamma_search import GammaTest, bisect_gamma, closed_loop_arrays, plant_arrays
 from .norms import h2_norm, hinf_norm_below
 from .plant import DEFAULT_SHIFT, check_plant, mixed_sensitivity_plant, regularise, relative_degree
@@ -180,7 +180,13 @@ def _feasible(P, g):
 GAMMA_OPT_ACCURACY = 3e-4
 
 
-def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8, window: bool = True) -> float:
+def hinf_gamma_opt(
+    P: ct.StateSpace,
+    rtol: float = 1e-7,
+    gamma_max: float = 1e8,
+    window: bool = True,
+    gamma_hint: float | None = None,
+) -> float:
     """Optimal H∞ level γ_opt of P by bisection on :func:`~auvlib.control.synthesis.hinf_controller`.
 
     Returns the smallest γ found feasible.  ``rtol`` is the width of the bisection's final
@@ -191,12 +197,14 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8,
     finds no controller or the one it returns fails the closed-loop check.
 
     The search brackets γ_opt by factors of 4 from γ = 1, then bisects geometrically.  With
-    ``window`` (the default) it first estimates γ* from the central controller's pole that
-    runs off to −∞ (a window of ±``GAMMA_OPT_ACCURACY``); bisection points farther than that from the
-    estimate take the outcome the test gives there without being tested, so the search
-    takes the bisection's own path and returns the same γ bit for bit, with a third of the
-    tests.  If either end of the final bracket was not tested (the estimate was wrong), the
-    search is repeated without the window.
+    ``window`` (the default) it first estimates γ*, as the zero of the inverse of the
+    central controller's largest pole (which runs off to −∞ as γ ↓ γ*), at a fifth of a
+    test's cost each step; bisection points farther than ``GAMMA_OPT_ACCURACY`` from the
+    estimate take the outcome the test gives there without being tested.  The search so
+    takes the bisection's own path and returns the same γ bit for bit, with 15–17 tests
+    instead of 26–27 (``tests/test_gamma_search.py`` compares the two).  If either end of
+    the final bracket was not tested (the estimate was wrong), the search is repeated
+    without the window.
 
     Parameters
     ----------
@@ -208,6 +216,10 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8,
         Largest γ tried before giving up.
     window : bool, optional
         Test only the bisection points near the estimated γ* (same result, fewer tests).
+    gamma_hint : float, optional
+        Where γ_opt is expected, e.g. a neighbouring design's (the sweep's continuation):
+        the estimate of γ* starts from 1.05 × ``gamma_hint`` instead of γ = 1.  The result
+        does not depend on it.
 
     Returns
     -------
@@ -216,6 +228,8 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8,
 
     Raises
     ------
+    ParameterError
+        If ``gamma_hint`` is not a finite number > 0.
     SynthesisError
         If no γ up to ``gamma_max`` is feasible (no stabilising controller).
 
@@ -228,7 +242,8 @@ def hinf_gamma_opt(P: ct.StateSpace, rtol: float = 1e-7, gamma_max: float = 1e8,
     >>> hinf_gamma_opt(P) == hinf_gamma_opt(P, window=False)  # same bisection, fewer tests
     True
     """
-    g = bisect_gamma(P, rtol, gamma_max, GAMMA_OPT_ACCURACY if window else None)
+    start = 1.0 if gamma_hint is None else 1.05 * check_range(gamma_hint, "gamma_hint", "a γ", 0.0, gamma_max, True)
+    g = bisect_gamma(P, rtol, gamma_max, GAMMA_OPT_ACCURACY if window else None, start)
     if g is None:
         raise SynthesisError(f"no stabilising H∞ controller found for γ up to {gamma_max:g}")
     return g
@@ -376,6 +391,7 @@ def hinf_design(
     shift: float = DEFAULT_SHIFT,
     rtol: float = 1e-7,
     input_disturbance: float = 0.0,
+    gamma_hint: float | None = None,
 ) -> Design:
     """Mixed-sensitivity H∞ design (eq. 16–18).
 
@@ -400,6 +416,9 @@ def hinf_design(
     input_disturbance : float, optional
         Weight of an extra fin-disturbance input (see
         :func:`~auvlib.control.plant.mixed_sensitivity_plant`); 0 is the paper's problem.
+    gamma_hint : float, optional
+        Where γ_opt is expected (:func:`~auvlib.control.synthesis.hinf_gamma_opt`); the
+        design does not depend on it.
 
     Returns
     -------
@@ -426,7 +445,7 @@ def hinf_design(
     """
     backoff = check_backoff(backoff)
     G, weights, P, P_exact = prepare(G, weights, shift, input_disturbance=input_disturbance)
-    g_opt = hinf_gamma_opt(P, rtol=rtol)
+    g_opt = hinf_gamma_opt(P, rtol=rtol, gamma_hint=gamma_hint)
     gamma = g_opt * backoff
     K, rcond = hinf_controller(P, gamma)
     return Design("hinf", G, weights, shift, P, P_exact, K, g_opt, gamma, backoff, rcond)

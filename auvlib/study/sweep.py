@@ -216,8 +216,12 @@ def grid(W1_scale, W2, W3_scale=(1.0,), speed=(1.0,)) -> list[SweepPoint]:
 # ------------------------------------------------------------------ one chunk of designs
 
 
-def _design(point: SweepPoint, base: dict):
-    """Synthesise and verify one design; returns (row, design or None)."""
+def _design(point: SweepPoint, base: dict, gamma_hint: float | None = None):
+    """Synthesise and verify one design; returns (row, design or None).
+
+    ``gamma_hint``: the previous point's γ_opt (the continuation of the sweep: the γ search
+    starts its estimate of γ* there, and returns the same γ_opt as without it).
+    """
     from ..base.errors import AuvlibInputError
     from ..base.model import depth_plant
     from ..control.synthesis import SynthesisError, hinf_design
@@ -234,7 +238,9 @@ def _design(point: SweepPoint, base: dict):
         "error": None,
     }
     try:
-        d = hinf_design(depth_plant(speed=point.speed), make_weights(**W, plant_relative_degree=3))
+        d = hinf_design(
+            depth_plant(speed=point.speed), make_weights(**W, plant_relative_degree=3), gamma_hint=gamma_hint
+        )
         v = verify_design(d)
     except (SynthesisError, AuvlibInputError, np.linalg.LinAlgError, ValueError) as e:
         row.update(gamma_opt=None, gamma=None, verified=False, closed_loop_stable=False)
@@ -349,10 +355,12 @@ def analyse_chunk(points, base: dict) -> list[dict]:
 
 def _analyse_chunk(points, base: dict) -> list[dict]:
     rows, designs = [], []
-    for p in points:
-        row, d = _design(p, base)
+    hint = None
+    for p in points:  # neighbours on the grid: each design's γ_opt is the next one's hint
+        row, d = _design(p, base, hint)
         rows.append(row)
         designs.append(d)
+        hint = d.gamma_opt if d is not None else None
     for key in ("overshoot", "settling_time", "final_value", "peak_fin_deg", "sensitivity_peak"):
         for row in rows:
             row[key] = None
