@@ -68,3 +68,17 @@ def test_format_parse_round_trip(num, den):
     s0 = 0.3 + 0.7j
     direct = np.polyval(num[::-1], s0) / np.polyval(den[::-1], s0)
     np.testing.assert_allclose(np.polyval(G.num[0][0], s0) / np.polyval(G.den[0][0], s0), direct, rtol=1e-9)
+
+
+def test_polymul_is_numpys_value_for_value():
+    """The parser's polynomial product is np.polymul's, leading zeros and all-zero factors included."""
+    import numpy as np
+
+    from auvlib.control.expr import _lead_trim, _polymul
+
+    rng = np.random.default_rng(0)
+    for _ in range(500):
+        a, b = rng.standard_normal(rng.integers(1, 7)), rng.standard_normal(rng.integers(1, 7))
+        a[: rng.integers(0, a.size + 1)] = 0.0
+        assert np.array_equal(_polymul(a, b), np.polymul(a, b))
+        assert np.array_equal(_lead_trim(a), np.trim_zeros(a, "f"))

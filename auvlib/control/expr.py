@@ -39,17 +39,31 @@ MAX_LENGTH = 2000
 MAX_NESTING = 100
 
 
+def _lead_trim(p):
+    """``np.trim_zeros(p, "f")`` of a 1-D array, without its per-call overhead."""
+    nz = np.flatnonzero(p)
+    return p[nz[0] :] if nz.size else p[:0]
+
+
+def _polymul(a, b):
+    """``np.polymul(a, b)`` of two coefficient arrays, value for value.
+
+    numpy's goes through ``poly1d`` (leading zeros trimmed, [0.] for none) and was a quarter
+    of the time of parsing the study's weights; the convolution itself is the same.
+    """
+    a, b = _lead_trim(a), _lead_trim(b)
+    return np.convolve(a if a.size else np.zeros(1, a.dtype), b if b.size else np.zeros(1, b.dtype))
+
+
 class _Rational:
     """Numerator/denominator polynomial pair, highest power first."""
 
     def __init__(self, num, den=(1.0,)):
-        self.num = np.trim_zeros(np.atleast_1d(np.asarray(num, float)), "f") if np.any(num) else np.zeros(1)
-        self.den = np.trim_zeros(np.atleast_1d(np.asarray(den, float)), "f")
+        self.num = _lead_trim(np.atleast_1d(np.asarray(num, float))) if np.any(num) else np.zeros(1)
+        self.den = _lead_trim(np.atleast_1d(np.asarray(den, float)))
 
     def __add__(self, o):
-        return _Rational(
-            np.polyadd(np.polymul(self.num, o.den), np.polymul(o.num, self.den)), np.polymul(self.den, o.den)
-        )
+        return _Rational(np.polyadd(_polymul(self.num, o.den), _polymul(o.num, self.den)), _polymul(self.den, o.den))
 
     def __neg__(self):
         return _Rational(-self.num, self.den)
@@ -58,10 +72,10 @@ class _Rational:
         return self + (-o)
 
     def __mul__(self, o):
-        return _Rational(np.polymul(self.num, o.num), np.polymul(self.den, o.den))
+        return _Rational(_polymul(self.num, o.num), _polymul(self.den, o.den))
 
     def __truediv__(self, o):
-        return _Rational(np.polymul(self.num, o.den), np.polymul(self.den, o.num))
+        return _Rational(_polymul(self.num, o.den), _polymul(self.den, o.num))
 
     def power(self, k):
         r = _Rational([1.0])

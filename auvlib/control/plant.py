@@ -232,6 +232,15 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
     >>> mixed_sensitivity_plant(depth_plant(), make_weights(), minimal=False).nstates
     5
     """
+    return _mixed_sensitivity_plant(G, weights, _weight_realisations(weights), minimal, input_disturbance)
+
+
+def _weight_realisations(weights: Weights):
+    """``(ss(W1), ss(W2))``: computed once by a caller that builds P on two plants (``prepare``)."""
+    return ct.ss(weights.W1), ct.ss(weights.W2)
+
+
+def _mixed_sensitivity_plant(G, weights: Weights, realised, minimal: bool = True, input_disturbance: float = 0.0):
     G = check_plant(G)
     rd = relative_degree(G)
     W3num = np.trim_zeros(np.atleast_1d(weights.W3.num[0][0]), "f")
@@ -245,7 +254,7 @@ def mixed_sensitivity_plant(G, weights: Weights, minimal: bool = True, input_dis
         )
     use_w3 = W3num.size > 0
     Gs = ct.ss(G)
-    W1s, W2s = ct.ss(weights.W1), ct.ss(weights.W2)
+    W1s, W2s = realised
     blocks = [Gs, W1s, W2s]
     if use_w3:
         shared = jomega_axis_poles(G).size > 0

@@ -21,7 +21,14 @@ from ..base.params import study_defaults
 from ..base.validate import check_backoff, check_range, check_shift
 from ._gamma_search import GammaTest, bisect_gamma, closed_loop_arrays, plant_arrays
 from .norms import h2_norm, hinf_norm_below
-from .plant import DEFAULT_SHIFT, check_plant, mixed_sensitivity_plant, regularise, relative_degree
+from .plant import (
+    DEFAULT_SHIFT,
+    _mixed_sensitivity_plant,
+    _weight_realisations,
+    check_plant,
+    regularise,
+    relative_degree,
+)
 from .weights import Weights, make_weights
 
 #: Default back-off factor γ = 1.005 γ_opt (``data/weights.json``).  At γ_opt the central controller
@@ -379,8 +386,9 @@ def prepare(
     if not isinstance(weights, Weights):
         raise WeightError(f"weights: expected an auvlib.control.weights.Weights, got {type(weights).__name__}")
     Greg, _ = regularise(G, shift, warn=warn)
-    P = mixed_sensitivity_plant(Greg, weights, input_disturbance=input_disturbance)
-    P_exact = mixed_sensitivity_plant(G, weights, input_disturbance=input_disturbance)
+    realised = _weight_realisations(weights)
+    P = _mixed_sensitivity_plant(Greg, weights, realised, input_disturbance=input_disturbance)
+    P_exact = _mixed_sensitivity_plant(G, weights, realised, input_disturbance=input_disturbance)
     return G, weights, P, P_exact
 
 
