@@ -209,7 +209,7 @@ def hinf_gamma_opt(
     test's cost each step; bisection points farther than ``GAMMA_OPT_ACCURACY`` from the
     estimate take the outcome the test gives there without being tested.  The search so
     takes the bisection's own path and returns the same γ bit for bit, with 15–17 tests
-    instead of 26–27 (``tests/test_gamma_search.py`` compares the two).  If either end of
+    instead of 26–27 on the paper's and the sweep's problems (the last example).  If either end of
     the final bracket was not tested (the estimate was wrong), the search is repeated
     without the window.
 
