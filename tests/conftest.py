@@ -1,3 +1,4 @@
+import dataclasses
 import json
 import warnings
 from pathlib import Path
@@ -40,6 +41,37 @@ def h2():
     from auvlib.control.synthesis import h2_design
 
     return h2_design()
+
+
+@pytest.fixture(scope="session")
+def nominal_run():
+    """``run_autopilot(kind, speed=speed, step=step)``: a 300-s run on Prestero's REMUS 100, once per worker.
+
+    The same nonlinear runs (0.3-1 s each) are read by the specification tests of
+    tests/test_autopilot.py, by its wind-up comparison and by the one-by-one reference of the
+    batched runs in tests/test_fleet.py. Each call gives a new DepthRun whose arrays are the
+    shared ones made read-only, and a copy of the metrics, so that no test changes what
+    another one reads.
+    """
+    import numpy as np
+
+    from auvlib.vehicle.autopilot import run_autopilot
+
+    done = {}
+
+    def get(kind, speed, step):
+        key = (kind, float(speed), float(step))
+        if key not in done:
+            run, metrics = run_autopilot(kind, speed=speed, step=step)
+            for f in dataclasses.fields(run):
+                value = getattr(run, f.name)
+                if isinstance(value, np.ndarray):
+                    value.flags.writeable = False
+            done[key] = run, metrics
+        run, metrics = done[key]
+        return dataclasses.replace(run), dict(metrics)
+
+    return get
 
 
 @pytest.fixture

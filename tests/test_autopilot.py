@@ -11,18 +11,6 @@ from auvlib.study import autopilot_study
 from auvlib.vehicle import autopilot as ap
 from auvlib.vehicle import cascade, controllers, discrete, pid_design, specification
 
-
-@pytest.fixture(scope="module")
-def runs():
-    """Nonlinear 300-s runs shared by the tests: {(kind, U, step): (DepthRun, metrics)}."""
-    out = {}
-    for kind in ("study", "pid", "paper"):
-        for U in (1.0, 2.5):
-            for st in (1.0, 10.0):
-                out[kind, U, st] = ap.run_autopilot(kind, speed=U, step=st)
-    return out
-
-
 # ----------------------------------------------------------------------------- designs
 
 
@@ -134,15 +122,15 @@ def test_conditional_integration_holds_an_integrator_in_saturation():
     assert raw.x[0] == pytest.approx(50.0, rel=1e-6)
 
 
-def test_no_windup_on_the_nonlinear_vehicle(runs):
+def test_no_windup_on_the_nonlinear_vehicle(nominal_run):
     for U in (1.0, 2.5):
-        res, m = runs["study", U, 10.0]
+        res, m = nominal_run("study", U, 10.0)
         e = np.abs(res.reference - res.depth)
         at_limit = np.abs(res.fin) >= res.fin_limit * (1 - 1e-3)
         # the fin leaves its limit once the error is small, and stays off it
         assert not at_limit[e < 2.0].any()
         assert m["time_at_fin_limit_s"] < 2.0
-        res, m = runs["pid", U, 10.0]
+        res, m = nominal_run("pid", U, 10.0)
         e = np.abs(res.reference - res.depth)
         assert not (np.abs(res.fin) >= res.fin_limit * (1 - 1e-3))[e < 2.0].any()
 
@@ -160,12 +148,12 @@ DESIGN_MARGIN = 0.9
 
 
 @pytest.mark.parametrize("U, step", [(1.0, 10.0), (2.5, 10.0), (1.0, 1.0), (2.5, 1.0)])
-def test_study_meets_the_specification(runs, U, step):
+def test_study_meets_the_specification(nominal_run, U, step):
     # every limit of data/autopilot.json with 10 % margin, and earlier than the PID run of this session
     spec = specification.autopilot_data()["requirements"]
     band = specification.autopilot_data()["verdict_band"]["relative"]
-    _, m = runs["study", U, step]
-    _, mp = runs["pid", U, step]
+    _, m = nominal_run("study", U, step)
+    _, mp = nominal_run("pid", U, step)
     assert not m["diverged"]
     assert 100.0 * m["overshoot"] <= DESIGN_MARGIN * spec["max_overshoot_pct"]
     assert m["max_pitch_deg"] <= DESIGN_MARGIN * spec["max_pitch_deg"]
@@ -179,24 +167,24 @@ def test_study_meets_the_specification(runs, U, step):
 
 
 @pytest.mark.parametrize("U", [1.0, 2.5])
-def test_pid_baseline(runs, U):
-    _, m = runs["pid", U, 10.0]
+def test_pid_baseline(nominal_run, U):
+    _, m = nominal_run("pid", U, 10.0)
     assert m["settling_lower_bound"] < m["settling_time"] < math.inf
     assert m["overshoot"] <= 0.05 and m["max_pitch_deg"] <= 30.0
-    _, m1 = runs["pid", U, 1.0]
+    _, m1 = nominal_run("pid", U, 1.0)
     # the PI depth loop (type 2 with the kinematic integrator) overshoots a small step by 8-11 %
     assert 0.05 < m1["overshoot"] < 0.15
     assert m1["settling_time"] > 60.0
 
 
 @pytest.mark.parametrize("U", [1.0, 2.5])
-def test_paper_controller_fails_on_the_vehicle(runs, U):
+def test_paper_controller_fails_on_the_vehicle(nominal_run, U):
     for st in (1.0, 10.0):
-        _, m = runs["paper", U, st]
+        _, m = nominal_run("paper", U, st)
         # no integral action and a fin five times weaker than its design plant: it stops short
         assert m["settling_time"] == math.inf
         assert abs(m["depth_error_at_end"]) > 0.8 * st
-    _, m = runs["paper", U, 10.0]
+    _, m = nominal_run("paper", U, 10.0)
     assert m["max_fin_deg"] == pytest.approx(15.0, abs=0.01)
 
 
@@ -316,7 +304,7 @@ def test_why_the_paper_controller_fails():
     assert abs(ct.dcgain(K)) < 1e-3
 
 
-def test_the_same_controllers_wind_up_without_anti_windup():
+def test_the_same_controllers_wind_up_without_anti_windup(nominal_run):
     from auvlib.vehicle.depth_run import simulate_depth_change, step_metrics
     from auvlib.vehicle.remus import Remus100
 
@@ -325,8 +313,8 @@ def test_the_same_controllers_wind_up_without_anti_windup():
     assert m["overshoot"] > 0.3 and m["max_pitch_deg"] > 30.0
     a = ap.make_autopilot("study", speed=1.0, anti_windup="observer")
     m = step_metrics(simulate_depth_change(a, vehicle=Remus100(speed=1.0), step=10.0))
-    a = ap.make_autopilot("study", speed=1.0)
-    m0 = step_metrics(simulate_depth_change(a, vehicle=Remus100(speed=1.0), step=10.0))
+    # the default (conditional integration): the same autopilot on the same vehicle and step
+    _, m0 = nominal_run("study", 1.0, 10.0)
     # the observer form drives the integral states the wrong way: with the slow modes held in
     # saturation it no longer overshoots, but its tail settles far later than conditional integration
     assert m["settling_time"] > 1.3 * m0["settling_time"]

@@ -85,14 +85,20 @@ def assert_same(fleet, j, res, m, loose=False):
 @pytest.mark.parametrize("kind", ["study", "pid"])
 @pytest.mark.parametrize("speed", [1.0, 2.5])
 @pytest.mark.parametrize(("step", "duration"), [(10.0, 300.0), (1.0, 120.0)])
-def test_batched_runs_are_the_one_by_one_runs(kind, speed, step, duration):
+def test_batched_runs_are_the_one_by_one_runs(nominal_run, kind, speed, step, duration):
     ap = make_autopilot(kind, speed, DT)
     vs = vehicles(speed)
     fleet = simulate_fleet(ap, vs, step=step, duration=duration, dt=DT, record_every=1)
     loose = kind == "study" and not matches_numpy_products(ap)
     np.testing.assert_array_equal(fleet.t, np.arange(fleet.depth.shape[1]) * DT)
     for j, v in enumerate(vs):
-        res, m = one_by_one(kind, speed, v, step=step, duration=duration)
+        if j == 0 and duration == 300.0:
+            # Prestero's vehicle for 300 s: the one-by-one run is run_autopilot's, which
+            # tests/test_autopilot.py reads as well (the same autopilot, vehicle, step and dt)
+            res, m = nominal_run(kind, speed, step)
+            assert res.vehicle == v and res.dt == DT
+        else:
+            res, m = one_by_one(kind, speed, v, step=step, duration=duration)
         assert not res.diverged
         assert_same(fleet, j, res, m, loose)
 
