@@ -1,5 +1,7 @@
 import dataclasses
 import json
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -13,6 +15,7 @@ settings.register_profile("reproducible", derandomize=True, database=None, deadl
 settings.load_profile("reproducible")
 
 HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
 
 
 @pytest.fixture(scope="session")
@@ -70,6 +73,31 @@ def nominal_run():
             done[key] = run, metrics
         run, metrics = done[key]
         return dataclasses.replace(run), dict(metrics)
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def design_json():
+    """``design_json(*args)``: what ``python -m auvlib design *args --json`` prints, run once per worker.
+
+    tests/test_papermill.py and tests/test_rerun.py compare their re-run chapters with the
+    same variant (``--W2 0.01``); each parses its own copy of the text.
+    """
+    done = {}
+
+    def get(*args):
+        if args not in done:
+            p = subprocess.run(
+                [sys.executable, "-m", "auvlib", "design", *args, "--json"],
+                cwd=ROOT,
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
+            assert p.returncode == 0, p.stderr
+            done[args] = p.stdout
+        return done[args]
 
     return get
 

@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import json
 import re
-import subprocess
-import sys
 from pathlib import Path
 
 import nbformat
@@ -62,16 +60,8 @@ def rerun(tmp_path_factory):
 
 
 @pytest.fixture(scope="module")
-def cli_gamma():
-    res = subprocess.run(
-        [sys.executable, "-m", "auvlib", "design", "--W2", str(W2), "--json"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert res.returncode == 0, res.stderr
-    return json.loads(res.stdout)["gamma"]
+def cli_gamma(design_json):
+    return json.loads(design_json("--W2", str(W2)))["gamma"]
 
 
 def test_parameter_cell_is_tagged():

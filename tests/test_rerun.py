@@ -181,7 +181,7 @@ def test_banners_of_a_partial_rerun():
     assert differs not in full["book/modelling"]
 
 
-def test_rerun_variant(tmp_path):
+def test_rerun_variant(tmp_path, design_json):
     out = tmp_path / "w2"
     p = subprocess.run(
         [*RERUN, "w2", "--W2", "0.01", "--out", str(out), "--chapters", "results"],
@@ -224,13 +224,7 @@ def test_rerun_variant(tmp_path):
     # overshoot of `python -m auvlib design --W2 0.01` (and not the paper's)
     results = nbformat.read(out / "book" / "results.ipynb", as_version=4)
     stdout, stored = _stdout(results), _stdout(nbformat.read(ROOT / "book" / "results.ipynb", as_version=4))
-    cli = subprocess.run(
-        [sys.executable, "-m", "auvlib", "design", "--W2", "0.01", "--json"],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    d = json.loads(cli.stdout)
+    d = json.loads(design_json("--W2", "0.01"))
     opt = re.compile(r"\\gamma_\{\\mathrm\{opt\}\} = ([^$]+)\$")
     gamma_opt = opt.search(stdout).group(1)
     assert gamma_opt == shown(d["gamma_opt"])
