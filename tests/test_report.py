@@ -65,6 +65,8 @@ def test_qualitative_readings_measure_what_they_claim():
     # the only σ(S) hump is near 10 rad/s, not between 30 and 300 rad/s
     assert q["humps"] == []
     assert q["w1s_norm"] < 1 and q["closed_loop_stable"]
+    # computed once, however the arguments are written (claim_measurements passes with_mixed)
+    assert reproduce.qualitative_results(paper_parameters(), True) is q
 
 
 def test_direction_reversals_and_local_maxima():

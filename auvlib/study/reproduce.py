@@ -408,7 +408,6 @@ def closest_mixed_design(study: StudyParameters):
     )
 
 
-@cache
 def qualitative_results(study: StudyParameters, with_mixed: bool = True) -> dict:
     """The measurements behind the qualitative rows (nominal steps, W1 S, fin bias, σ(S), pitch).
 
@@ -418,7 +417,16 @@ def qualitative_results(study: StudyParameters, with_mixed: bool = True) -> dict
     ``reversal_counts[name]`` counts the direction reversals of a step at the reading's
     swing minus, at and plus its margin (``data/claims.json``), so that a swing that
     round-off could count either way shows as two different counts.
+
+    Computed once per parameter set, ``with_mixed`` and process.
     """
+    # functools.cache keys on the arguments as they are written: qualitative_results(s) and
+    # qualitative_results(s, True) were two entries, and the steps were simulated twice
+    return _qualitative_results(study, bool(with_mixed))
+
+
+@cache
+def _qualitative_results(study: StudyParameters, with_mixed: bool) -> dict:
     import control as ct
     import numpy as np
 
