@@ -137,6 +137,31 @@ def no_solver(monkeypatch):
 #: (with --dist worksteal the others are taken over by whichever worker is free).
 SLOW_FIRST = ("test_rerun.py::test_rerun_variant", "test_cli.py::test_reproduce_json", "test_papermill.py::")
 
+#: The tests that need the box designs of auvlib.vehicle.box_design (10-25 s per speed, cached
+#: per process), then those that read the `nominal_run` fixture, open the share of the second
+#: worker. worksteal hands each worker a contiguous share of the order (the first len/n tests to
+#: the first worker) and steals from the end of the longest queue, so these stay on one worker
+#: and each design is made once. In alphabetical order they fell into both halves of `make
+#: unit`'s two workers (the 1.5 m/s design was made on both); placed behind the slow tests they
+#: outlasted the other worker's share and were stolen (the 1 m/s design then was made on both).
+SAME_WORKER = (
+    "test_remus_box.py::",
+    "test_box_vertices.py::",
+    "test_fleet.py::test_robust_zone_release_is_the_one_by_one_run",
+    "test_fleet.py::test_batched_runs_are_the_one_by_one_runs",
+    "test_autopilot.py::",
+)
 
-def pytest_collection_modifyitems(items):
-    items.sort(key=lambda item: not any(s in item.nodeid for s in SLOW_FIRST))
+
+def _same_worker(item):
+    return next((k for k, s in enumerate(SAME_WORKER) if s in item.nodeid), None)
+
+
+def pytest_collection_modifyitems(config, items):
+    slow = [i for i in items if any(s in i.nodeid for s in SLOW_FIRST)]
+    rest = [i for i in items if i not in slow]
+    shared = sorted((i for i in rest if _same_worker(i) is not None), key=_same_worker)
+    rest = [i for i in rest if _same_worker(i) is None]
+    workers = getattr(config, "workerinput", {}).get("workercount", 1)
+    cut = max(len(items) // workers - len(slow), 0)  # with one worker (no xdist) they come last
+    items[:] = slow + rest[:cut] + shared + rest[cut:]
