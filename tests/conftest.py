@@ -1,4 +1,7 @@
+import dataclasses
 import json
+import subprocess
+import sys
 import warnings
 from pathlib import Path
 
@@ -12,6 +15,7 @@ settings.register_profile("reproducible", derandomize=True, database=None, deadl
 settings.load_profile("reproducible")
 
 HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
 
 
 @pytest.fixture(scope="session")
@@ -40,6 +44,62 @@ def h2():
     from auvlib.control.synthesis import h2_design
 
     return h2_design()
+
+
+@pytest.fixture(scope="session")
+def nominal_run():
+    """``run_autopilot(kind, speed=speed, step=step)``: a 300-s run on Prestero's REMUS 100, once per worker.
+
+    The same nonlinear runs (0.3-1 s each) are read by the specification tests of
+    tests/test_autopilot.py, by its wind-up comparison and by the one-by-one reference of the
+    batched runs in tests/test_fleet.py. Each call gives a new DepthRun whose arrays are the
+    shared ones made read-only, and a copy of the metrics, so that no test changes what
+    another one reads.
+    """
+    import numpy as np
+
+    from auvlib.vehicle.autopilot import run_autopilot
+
+    done = {}
+
+    def get(kind, speed, step):
+        key = (kind, float(speed), float(step))
+        if key not in done:
+            run, metrics = run_autopilot(kind, speed=speed, step=step)
+            for f in dataclasses.fields(run):
+                value = getattr(run, f.name)
+                if isinstance(value, np.ndarray):
+                    value.flags.writeable = False
+            done[key] = run, metrics
+        run, metrics = done[key]
+        return dataclasses.replace(run), dict(metrics)
+
+    return get
+
+
+@pytest.fixture(scope="session")
+def design_json():
+    """``design_json(*args)``: what ``python -m auvlib design *args --json`` prints, run once per worker.
+
+    tests/test_papermill.py and tests/test_rerun.py compare their re-run chapters with the
+    same variant (``--W2 0.01``); each parses its own copy of the text.
+    """
+    done = {}
+
+    def get(*args):
+        if args not in done:
+            p = subprocess.run(
+                [sys.executable, "-m", "auvlib", "design", *args, "--json"],
+                cwd=ROOT,
+                capture_output=True,
+                text=True,
+                timeout=120,
+            )
+            assert p.returncode == 0, p.stderr
+            done[args] = p.stdout
+        return done[args]
+
+    return get
 
 
 @pytest.fixture
@@ -77,6 +137,31 @@ def no_solver(monkeypatch):
 #: (with --dist worksteal the others are taken over by whichever worker is free).
 SLOW_FIRST = ("test_rerun.py::test_rerun_variant", "test_cli.py::test_reproduce_json", "test_papermill.py::")
 
+#: The tests that need the box designs of auvlib.vehicle.box_design (10-25 s per speed, cached
+#: per process), then those that read the `nominal_run` fixture, open the share of the second
+#: worker. worksteal hands each worker a contiguous share of the order (the first len/n tests to
+#: the first worker) and steals from the end of the longest queue, so these stay on one worker
+#: and each design is made once. In alphabetical order they fell into both halves of `make
+#: unit`'s two workers (the 1.5 m/s design was made on both); placed behind the slow tests they
+#: outlasted the other worker's share and were stolen (the 1 m/s design then was made on both).
+SAME_WORKER = (
+    "test_remus_box.py::",
+    "test_box_vertices.py::",
+    "test_fleet.py::test_robust_zone_release_is_the_one_by_one_run",
+    "test_fleet.py::test_batched_runs_are_the_one_by_one_runs",
+    "test_autopilot.py::",
+)
 
-def pytest_collection_modifyitems(items):
-    items.sort(key=lambda item: not any(s in item.nodeid for s in SLOW_FIRST))
+
+def _same_worker(item):
+    return next((k for k, s in enumerate(SAME_WORKER) if s in item.nodeid), None)
+
+
+def pytest_collection_modifyitems(config, items):
+    slow = [i for i in items if any(s in i.nodeid for s in SLOW_FIRST)]
+    rest = [i for i in items if i not in slow]
+    shared = sorted((i for i in rest if _same_worker(i) is not None), key=_same_worker)
+    rest = [i for i in rest if _same_worker(i) is None]
+    workers = getattr(config, "workerinput", {}).get("workercount", 1)
+    cut = max(len(items) // workers - len(slow), 0)  # with one worker (no xdist) they come last
+    items[:] = slow + rest[:cut] + shared + rest[cut:]
