@@ -165,3 +165,18 @@ def pytest_collection_modifyitems(config, items):
     workers = getattr(config, "workerinput", {}).get("workercount", 1)
     cut = max(len(items) // workers - len(slow), 0)  # with one worker (no xdist) they come last
     items[:] = slow + rest[:cut] + shared + rest[cut:]
+
+
+def sensor_noise_plant():
+    """The paper's generalised plant with a second exogenous input: sensor noise of 0.1 on e."""
+    import control as ct
+    import numpy as np
+
+    from auvlib.control.synthesis import prepare
+
+    _, _, P, _ = prepare()
+    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
+    B = np.hstack([B[:, :1], np.zeros((A.shape[0], 1)), B[:, 1:]])
+    D = np.hstack([D[:, :1], np.zeros((D.shape[0], 1)), D[:, 1:]])
+    D[-1, 1] = 0.1
+    return ct.ss(A, B, C, D)

@@ -5,9 +5,8 @@ must equal the plain bisection's bit for bit, on the paper's problem, the textbo
 a plant with sensor noise and points of the design-space sweep.
 """
 
-import control as ct
-import numpy as np
 import pytest
+from conftest import sensor_noise_plant
 
 from auvlib.base.model import depth_plant
 from auvlib.base.params import default_weight_expressions
@@ -18,21 +17,12 @@ from auvlib.control.weights import make_weights
 from auvlib.study.sweep import grid, parse_axis
 
 
-def _noisy_plant():
-    _, _, P, _ = prepare()
-    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
-    B = np.hstack([B[:, :1], np.zeros((A.shape[0], 1)), B[:, 1:]])
-    D = np.hstack([D[:, :1], np.zeros((D.shape[0], 1)), D[:, 1:]])
-    D[-1, 1] = 0.1
-    return ct.ss(A, B, C, D)
-
-
 def _plants():
     tb = textbook_problem()
     plants = {
         "paper": prepare()[2],
         "textbook": prepare(tb["G"], tb["weights_hinf"])[2],
-        "sensor noise": _noisy_plant(),
+        "sensor noise": sensor_noise_plant(),
         "speed 2 m/s": prepare(depth_plant(speed=2.0))[2],
     }
     base = dict(default_weight_expressions())

@@ -222,14 +222,11 @@ def test_h2_design_rejects_biproper_W1():
 
 def test_feasibility_is_monotone_on_a_plant_with_sensor_noise():
     """A lightly damped closed-loop pole near the axis must not be taken for a Hamiltonian crossing."""
+    from conftest import sensor_noise_plant
+
     from auvlib.control.synthesis import _feasible
 
-    _, _, P, _ = prepare()
-    A, B, C, D = (np.asarray(M, float) for M in (P.A, P.B, P.C, P.D))
-    B = np.hstack([B[:, :1], np.zeros((A.shape[0], 1)), B[:, 1:]])
-    D = np.hstack([D[:, :1], np.zeros((D.shape[0], 1)), D[:, 1:]])
-    D[-1, 1] = 0.1
-    Pn = ct.ss(A, B, C, D)
+    Pn = sensor_noise_plant()
     g = hinf_gamma_opt(Pn)
     # (sb10ad's own iteration stops at a worse γ on this plant; the LMI of tests/test_mixed.py agrees)
     assert not _feasible(Pn, g * 0.999)

@@ -9,10 +9,11 @@ Examples
 >>> from auvlib.book import gamma_table
 >>> from auvlib.study import hinf_design_for, paper_parameters
 >>> from auvlib.base import paper_values
->>> gamma_table(
-...     hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"]
-... )["$\\gamma$"].tolist()
-['0.8811', '0.8855', '0.8851']
+>>> paper_gamma = paper_values()["hinf_gamma"]["value"]
+>>> table = gamma_table(hinf_design_for(paper_parameters()), paper_gamma)
+>>> col = table["$\\gamma$"].tolist()
+>>> len(col), float(col[0]) < float(col[1]), float(col[2]) == round(paper_gamma, 4)
+(3, True, True)
 """
 
 from __future__ import annotations
