@@ -126,7 +126,13 @@ book: $(VENV_STAMP) $(MATHJAX_STAMP) book-cache-check
 # they exist they must run and pass. Each step is timed ("== step: N s").
 timed = @t0=$$(date +%s); $(MAKE) --no-print-directory $(1); echo "== $(1): $$(( $$(date +%s) - t0 )) s"
 
+# The results some processes of one run would compute again (the mixed H2/H∞ search) are
+# kept in RESULT_CACHE for that run only (auvlib/base/result_cache.py): emptied when the run
+# starts, keyed by inputs, code, package versions and the OpenBLAS kernel.
+RESULT_CACHE := $(abspath $(BUILD_DIR))/result-cache
+test: export AUVLIB_RESULT_CACHE := $(RESULT_CACHE)/test
 test: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
+	@rm -rf $(RESULT_CACHE)/test
 	$(call timed,lint-check)
 	$(call timed,nbval)
 	$(call timed,book)
@@ -136,6 +142,7 @@ test: sysdeps-test $(VENV_STAMP) $(MATHJAX_STAMP)
 	t0=$$(date +%s); urc=0; $(MAKE) --no-print-directory unit || urc=$$?; \
 	echo "== unit: $$(( $$(date +%s) - t0 )) s"; \
 	brc=0; wait $$bpid || brc=$$?; cat $$log; \
+	echo "== result cache: results kept for this run: $$(ls $(RESULT_CACHE)/test/*.pickle 2>/dev/null | wc -l)"; \
 	if [ $$urc -ne 0 ] || [ $$brc -ne 0 ]; then echo "test: unit exit $$urc, browser exit $$brc"; exit 1; fi
 
 lint-check: $(VENV_STAMP)
@@ -183,6 +190,7 @@ test-portable: $(VENV_STAMP)
 	  used=$$("$${env[@]}" $(BIN)/python tools/openblas_kernel.py); \
 	  case " $$seen " in *" $$used "*) echo "== $$k: skipped, it is $$used, already run"; continue;; esac; \
 	  seen="$$seen $$used"; \
+	  rm -rf $(RESULT_CACHE)/$$k; env+=(AUVLIB_RESULT_CACHE=$(RESULT_CACHE)/$$k); \
 	  echo "== OPENBLAS_CORETYPE=$$k, kernel in use: $$used"; \
 	  if [ "$(PORTABLE_UNIT)" = yes ]; then \
 	    "$${env[@]}" $(TEST_ENV) $(BIN)/pytest -p no:cacheprovider -q -n $(JOBS) --dist worksteal \

@@ -11,6 +11,7 @@ Modules:
 - :mod:`auvlib.base.errors`
 - :mod:`auvlib.base.model`
 - :mod:`auvlib.base.params`
+- :mod:`auvlib.base.result_cache`
 - :mod:`auvlib.base.validate`
 - :mod:`auvlib.base.verdicts`
 
@@ -58,6 +59,9 @@ _API = {
     "study_defaults": "params",
     "table1_params": "params",
     "table1_rows": "params",
+    "CACHE_ENV": "result_cache",
+    "cached_result": "result_cache",
+    "fingerprint": "result_cache",
     "CHANNELS": "design_checks",
     "check_autopilot_speed": "validate",
     "check_backoff": "validate",

@@ -17,6 +17,7 @@ import numpy as np
 
 from ..base.design_checks import CHANNELS, _check_positive_or_none, check_mixed_arguments
 from ..base.errors import WeightError
+from ..base.result_cache import cached_result
 from ..control.lmi import (
     closed_loop_norms,
 )
@@ -111,7 +112,8 @@ def paper_mixed_search(
     * ``"min_h2"``: the :data:`MATLAB_PARTITIONS` over ``gamma_grid``.
 
     Infeasible candidates or H2 channels with an infinite norm are skipped.
-    About 110 designs, 10–20 s.
+    About 110 designs, 10–20 s. Within one ``make test`` it is computed once per input
+    and the other processes read it (:func:`~auvlib.base.result_cache.cached_result`).
 
     Parameters
     ----------
@@ -186,6 +188,11 @@ def paper_mixed_search(
     >>> s["n_step_near_paper"]
     0
     """
+    inputs = (G, weights, alphas_betas, gamma_grid, pairs, partitions)
+    return cached_result("paper_mixed_search", inputs, lambda: _paper_mixed_search(*inputs))
+
+
+def _paper_mixed_search(G, weights, alphas_betas, gamma_grid, pairs, partitions):
     import pandas as pd
 
     h2p, hip, _ = _paper_point()
