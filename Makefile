@@ -181,7 +181,7 @@ PORTABLE_KERNELS ?= native Haswell Prescott Sandybridge
 # PORTABLE_UNIT=no leaves out the unit tests (that is nbval-portable).
 PORTABLE_UNIT ?= yes
 .PHONY: test-portable
-test-portable: $(VENV_STAMP)
+test-portable: sysdeps-test $(VENV_STAMP)
 	@seen=; for k in $(PORTABLE_KERNELS); do \
 	  if [ "$$k" = native ]; then env=(env -u OPENBLAS_CORETYPE -u OPENBLAS_L2_SIZE); \
 	  else env=(env -u OPENBLAS_L2_SIZE OPENBLAS_CORETYPE=$$k); fi; \
