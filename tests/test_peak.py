@@ -77,3 +77,38 @@ def test_bad_arguments():
         maximise(abs, 0.0, 1.0, method="newton")
     with pytest.raises(ParameterError, match="^lo: "):
         maximise(abs, 0.0, 1.0, log=True)
+
+
+def test_the_parabolic_finish_reaches_round_off_and_never_loses():
+    """16 golden + 2 parabolic steps find a smooth peak as 60 golden steps do; on a function
+    rising to an end of its interval the finish is refused and the golden point stands."""
+
+    def f(w):
+        return w / (1.0 + w * w)
+
+    lo, hi = np.array([0.1, 0.5, 1e-3, 0.7]), np.array([10.0, 1.5, 4.0, 1.3])
+    x16, v16 = maximise(f, lo, hi, method="golden", iters=16)
+    xp, vp = maximise(f, lo, hi, method="golden", iters=16, parabolic=2)
+    _, v60 = maximise(f, lo, hi, method="golden", iters=60)
+    assert np.all(vp >= v16)
+    assert np.max(np.abs(vp - v60) / v60) < 1e-15 < np.max(np.abs(v16 - v60) / v60)
+    # monotone on [2, 5] (maximum at the left end) and on [0.01, 0.5] (at the right end)
+    lo, hi = np.array([2.0, 0.01]), np.array([5.0, 0.5])
+    xg, vg = maximise(f, lo, hi, method="golden", iters=16)
+    xq, vq = maximise(f, lo, hi, method="golden", iters=16, parabolic=2)
+    assert np.array_equal(xq, xg) and np.array_equal(vq, vg)
+
+
+def test_the_monte_carlo_peaks_are_those_of_a_long_golden_search(hinf, Km, monkeypatch):
+    """The sensitivity peaks (GOLDEN_STEPS + PARABOLIC_STEPS) of 500 samples and the vertices
+    lie within 1e-11 (relative) of a 64-step golden section, and the frequencies within 1e-5."""
+    from auvlib.uncertain.uncertainty import vertex_factors
+
+    f = np.vstack([sample_factors(500, seed=5), vertex_factors()])
+    batch = closed_loop_batch(Km, f)
+    ours = peaks.sensitivity_peaks(Km, batch, check=False)
+    monkeypatch.setattr(peaks, "GOLDEN_STEPS", 64)
+    monkeypatch.setattr(peaks, "PARABOLIC_STEPS", 0)
+    long = peaks.sensitivity_peaks(Km, batch, check=False)
+    for key, tol in (("S_peak", 1e-11), ("T_peak", 1e-11), ("S_freq", 1e-5), ("T_freq", 1e-5)):
+        assert np.max(np.abs(ours[key] - long[key]) / long[key]) < tol, key

@@ -62,7 +62,7 @@ def _brent(fun, lo, hi, log, xatol, normalise):
     return at(float(r.x)), -float(r.fun)
 
 
-def _golden(fun, lo, hi, log, iters):
+def _golden(fun, lo, hi, log, iters, parabolic=0):
     a = np.log(lo) if log else np.array(lo, float)
     b = np.log(hi) if log else np.array(hi, float)
 
@@ -72,8 +72,12 @@ def _golden(fun, lo, hi, log, iters):
     c = b - _GOLD * (b - a)
     d = a + _GOLD * (b - a)
     fc, fd = f(c), f(d)
+    # the values at the bracket's ends, once an end is a point that was evaluated
+    fa = np.full(np.shape(fc), -np.inf)
+    fb = fa.copy()
     for _ in range(iters):
         left = fc >= fd  # maximum in [a, d]: d <- c; else in [c, b]: c <- d
+        fa, fb = np.where(left, fa, fc), np.where(left, fd, fb)
         a = np.where(left, a, c)
         b = np.where(left, d, b)
         xnew = np.where(left, b - _GOLD * (b - a), a + _GOLD * (b - a))
@@ -84,9 +88,39 @@ def _golden(fun, lo, hi, log, iters):
             np.where(left, fnew, fd),
             np.where(left, fc, fnew),
         )
+    if parabolic:
+        return _parabolic_finish(f, np.stack([a, c, d, b], -1), np.stack([fa, fc, fd, fb], -1), parabolic, log)
     better = fc >= fd
     x = np.where(better, c, d)
     return (np.exp(x) if log else x), np.where(better, fc, fd)
+
+
+def _parabolic_finish(f, xs, fs, steps, log):
+    """Safeguarded parabolic steps through the best point and its two neighbours.
+
+    ``xs`` (..., 4) are the bracket ends and the two interior points of the golden section
+    in increasing order, ``fs`` their values (−∞ where an end was never evaluated). Each step
+    evaluates the vertex of the parabola through the best point and its neighbours when
+    it lies strictly between them (a smooth peak), and the answer is the best point
+    evaluated: never worse than the golden section's.
+    """
+    for _ in range(steps):
+        j = np.clip(np.argmax(fs, axis=-1), 1, xs.shape[-1] - 2)[..., None]
+        x1, x2, x3 = (np.take_along_axis(xs, j + k, -1)[..., 0] for k in (-1, 0, 1))
+        f1, f2, f3 = (np.take_along_axis(fs, j + k, -1)[..., 0] for k in (-1, 0, 1))
+        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+            p, q = (x2 - x1) * (f2 - f3), (x2 - x3) * (f2 - f1)
+            xv = x2 - 0.5 * ((x2 - x1) * p - (x2 - x3) * q) / (p - q)
+        ok = np.isfinite(xv) & np.isfinite(f1) & np.isfinite(f3) & (xv > x1) & (xv < x3) & (xv != x2)
+        xv = np.where(ok, xv, x2)
+        fv = np.where(ok, f(xv), -np.inf)
+        xs = np.concatenate([xs, xv[..., None]], -1)
+        fs = np.concatenate([fs, fv[..., None]], -1)
+        order = np.argsort(xs, axis=-1, kind="stable")
+        xs, fs = np.take_along_axis(xs, order, -1), np.take_along_axis(fs, order, -1)
+    k = np.argmax(fs, axis=-1)[..., None]
+    x, fx = np.take_along_axis(xs, k, -1)[..., 0], np.take_along_axis(fs, k, -1)[..., 0]
+    return (np.exp(x) if log else x), fx
 
 
 def maximise(
@@ -99,6 +133,7 @@ def maximise(
     xatol: float = 1e-12,
     normalise: bool = True,
     iters: int = 32,
+    parabolic: int = 0,
 ):
     """Maximise ``fun`` on ``[lo, hi]``; a minimum is the maximum of ``−fun``.
 
@@ -127,6 +162,13 @@ def maximise(
     iters : int
         ``"golden"``: number of shrinking steps; each divides the interval by 1.618 (32 steps:
         by 5e6), for ``iters + 2`` evaluations of ``fun``.
+    parabolic : int
+        ``"golden"``: safeguarded parabolic-interpolation steps after the golden ones, one
+        evaluation each, through the best point and its two neighbours; the result is the
+        best point evaluated, so never worse than the golden section alone. On a smooth
+        peak the error of the golden section (quadratic in the last interval) drops to
+        round-off in one or two steps: 16 golden plus 2 parabolic steps find the sensitivity
+        peaks of the Monte Carlo as 32 golden steps do, in 20 evaluations instead of 34.
 
     Returns
     -------
@@ -163,7 +205,7 @@ def maximise(
         raise ParameterError("lo: a search in log x needs lo > 0")
     if method == "brent":
         return _brent(fun, lo, hi, log, xatol, normalise)
-    return _golden(fun, lo, hi, log, int(iters))
+    return _golden(fun, lo, hi, log, int(iters), int(parabolic))
 
 
 __all__ = ["METHODS", "maximise"]

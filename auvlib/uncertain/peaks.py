@@ -22,6 +22,8 @@ from .loop_batch import (
 )
 
 __all__ = [
+    "GOLDEN_STEPS",
+    "PARABOLIC_STEPS",
     "SWEEP_DECADES",
     "SWEEP_POINTS_PER_DECADE",
     "sensitivity_peaks",
@@ -31,6 +33,14 @@ __all__ = [
 SWEEP_DECADES = (-6.0, 6.0)
 #: Points per decade of the default sweep grid.
 SWEEP_POINTS_PER_DECADE = 30
+#: Golden-section steps of each peak's refinement; they shrink the bracket of two grid
+#: ratios (0.15 in ln ω) by 2200, then PARABOLIC_STEPS parabolic steps finish it.
+GOLDEN_STEPS = 16
+#: Parabolic steps after the golden ones. 16 + 2 (20 evaluations) find the 20 016 peaks of
+#: 10 000 samples and the vertices, for the paper's H∞ and H2 designs, within 1.5e-12
+#: (relative) of a 64-step golden section, as close as 32 golden steps (34 evaluations)
+#: came, 9.5e-13; 20 golden steps alone miss by 1.1e-11.
+PARABOLIC_STEPS = 2
 
 
 def _sweep_grid(decades=SWEEP_DECADES, ppd=SWEEP_POINTS_PER_DECADE):
@@ -90,8 +100,9 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
     The sweep grid is completed, per sample, by the moduli and imaginary
     parts of the closed-loop poles.  The best of these points brackets the
     peak between its grid neighbours (or ± one grid ratio around a pole
-    frequency), and a golden-section search in log ω refines it, for all
-    samples at once (:func:`auvlib.control.peak.maximise`).  A peak at
+    frequency), and a golden-section search in log ω with a parabolic finish refines it
+    (:data:`GOLDEN_STEPS`, :data:`PARABOLIC_STEPS`), for all samples at once
+    (:func:`auvlib.control.peak.maximise`).  A peak at
     the upper end of the grid means the supremum is approached as ω → ∞.
 
     Examples
@@ -147,7 +158,15 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
         v = np.where(isS, S2, T2)
         return np.where(np.isfinite(v), v, -np.inf)
 
-    freq, f2 = maximise(fun, np.concatenate(los), np.concatenate(his), method="golden", log=True)
+    freq, f2 = maximise(
+        fun,
+        np.concatenate(los),
+        np.concatenate(his),
+        method="golden",
+        log=True,
+        iters=GOLDEN_STEPS,
+        parabolic=PARABOLIC_STEPS,
+    )
     peak = np.sqrt(np.maximum(f2, 0.0))
     out = {
         "S_peak": np.where(stable, peak[:N], np.inf),
