@@ -7,6 +7,7 @@ defaults:
   numbered: true
 parts:
   - chapters:
+      - file: book/reproduction
       - file: book/notation
       - file: book/modelling
       - file: book/uncertainty
@@ -17,7 +18,7 @@ parts:
       - file: book/robustness
       - file: book/beyond
       - file: book/robust_vehicle
-      - file: book/reproduction
+      - file: book/reproduce
       - file: book/references
   # The appendix comes last and is not numbered (nor are its pages), so that the chapter
   # numbers, and the figure numbers "Fig. N.M" derived from them, stay as they are.

@@ -20,6 +20,7 @@ Modules:
 - :mod:`auvlib.book.mixed_tables`
 - :mod:`auvlib.book.mu_figures`
 - :mod:`auvlib.book.report_tables`
+- :mod:`auvlib.book.reproduce_tables`
 - :mod:`auvlib.book.robustness_tables`
 - :mod:`auvlib.book.tables`
 - :mod:`auvlib.book.theory_figures`
@@ -129,6 +130,8 @@ _API = {
     "math_html": "tables",
     "styled": "tables",
     "styled_report": "tables",
+    "PARAMETER_ROUTES": "reproduce_tables",
+    "parameter_table": "reproduce_tables",
     "sigma_level_sets": "theory_figures",
     "singular_value_plot": "theory_figures",
     "box_histograms": "vehicle_figures",

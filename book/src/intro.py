@@ -58,5 +58,5 @@ Markdown(headline_findings(paper_parameters()))
 #
 # See the {doc}`reproduction report <reproduction>` for the number-by-number comparison and the
 # errata, the {doc}`notation` page for the symbols (the paper's $C$ is the book's $K$; depth is
-# positive down), and the {doc}`mixed-sensitivity chapter <mixed_sensitivity>` for the
-# `parameters` with which every design chapter can be re-run.
+# positive down), and {doc}`reproduce` for how to rebuild and check the book and re-run it, one
+# chapter or all of them, with other weights, speed or fin travel.
