@@ -100,6 +100,7 @@ sphinx:
   local_extensions:
     offline_assets: _ext
     api_reference: _ext
+    bibliography_style: _ext
   config:
     # Served from _build/html/_static/mathjax/ (relative paths are resolved against _static/).
     mathjax_path: mathjax/tex-chtml.js
@@ -112,6 +113,8 @@ sphinx:
     nb_render_markdown_format: myst
     numfig: true
     bibtex_reference_style: author_year
+    # _ext/bibliography_style.py: the list's labels read as the citations do ("Fossen, 2011")
+    bibtex_default_style: study
     # --- API reference (book/api/)
     templates_path: ["_ext/templates"]
     autosummary_generate: true
