@@ -28,7 +28,11 @@ def test_mdelta_table_reads_the_evidence():
 
     e = mdelta_evidence()
     t = vehicle_tables.mdelta_table(e)
-    assert t.loc[0, "Value"] == shown(e["Mdelta_table1"]) and t.loc[1, "Value"] == shown(e["Mdelta_eq7"])
+    # Table 1's value as the paper prints it; the computed one with the digits the verdict uses too
+    assert t.loc[0, "Value"] == f"{e['Mdelta_table1']:g}" and t.loc[1, "Value"] == shown(e["Mdelta_eq7"])
+    assert f"the {shown(e['Mdelta_eq7'])} that eq. 7 needs" in e["verdict"]
+    assert f"B = {shown(e['B_remus_1ms_coupled'])} 1/s²" in e["verdict"]
+    assert t.loc[3, "Value"] == shown(e["B_remus_1ms_coupled"])
     assert abs(e["Mdelta_eq7"] / e["Mdelta_table1"] - 10) < 0.1  # the factor of ten of the erratum
 
 

@@ -30,10 +30,19 @@ text snippet). :func:`content_problems` runs them all on the same page load.
 * :func:`check_links` -- every same-origin ``<a href>`` resolves (HTTP 200, not a
   directory listing) and its ``#fragment``, if any, is an ``id`` (or ``<a name>``) of the
   target page. Links to other hosts are not followed.
+* :func:`check_prose` -- the prose (paragraphs, lists, table cells, headings, captions and
+  Markdown outputs; not code cells' input, code blocks, math or the API reference's pages)
+  names no ``auvlib.`` object, no ``tests/`` path and no code identifier with an underscore
+  (``fin_limit_deg``), except those :data:`ALLOWED_IDENTIFIERS` allows on a page: a reader meets the quantities,
+  not the code that computes them.
+* :func:`check_citations` -- every citation written in words ("Prestero 2001", "Hall &
+  Anstee 2011", "Doyle et al. (1989)") names an entry of the bibliography
+  (``book/references.html``, or a bibliography on the page itself), by surname and year.
 """
 
 from __future__ import annotations
 
+import html
 import os
 import re
 import subprocess
@@ -43,7 +52,7 @@ import urllib.request
 from contextlib import contextmanager
 from html.parser import HTMLParser
 from pathlib import Path
-from urllib.parse import unquote, urldefrag, urlsplit
+from urllib.parse import unquote, urldefrag, urljoin, urlsplit
 
 CHROMIUM = os.environ.get("CHROMIUM", "/usr/bin/chromium")
 CHROMIUM_ARGS = [
@@ -264,6 +273,36 @@ JS_TEXT = (
 }"""
 )
 
+# The article's prose (paragraphs, list items, table cells, captions, headings, Markdown
+# outputs) grouped by block, without code: code cells' input, code blocks, math, and the
+# documentation of Python objects. Also the bibliography's labels on this page.
+JS_PROSE = (
+    "() => {"
+    + JS_DESCRIBE
+    + r"""
+  const root = articleRoot();
+  const skip = 'script, style, noscript, template, mjx-container, .headerlink, button.copybtn, '
+    + 'div.cell_input, div.highlight, pre, dl.py, table.autosummary, div.citation, span.label';
+  const block = 'p, li, dt, dd, td, th, h1, h2, h3, h4, h5, h6, figcaption, caption, summary, div';
+  const blocks = new Map();
+  const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
+  while (walker.nextNode()) {
+    const t = walker.currentNode;
+    const p = t.parentElement;
+    if (!p || p.closest(skip)) continue;
+    const b = p.closest(block) || root;
+    blocks.set(b, (blocks.get(b) || '') + t.data);
+  }
+  const labels = [...document.querySelectorAll('div.citation span.label, div[role="doc-biblioentry"] span.label')]
+    .map(l => l.textContent.replace(/[\[\]]/g, '').trim());
+  const rootUrl = new URL(document.documentElement.dataset.content_root || './', location.href).href;
+  return {
+    blocks: [...blocks].map(([b, text]) => ({text: text.replace(/\s+/g, ' '), where: describe(b) + where(b)})),
+    labels, rootUrl,
+  };
+}"""
+)
+
 JS_LINKS = (
     "() => {"
     + JS_DESCRIBE
@@ -360,11 +399,83 @@ def check_links(page) -> list[str]:
     return _clean([m if n == 1 else f"{m} [{n} links]" for m, n in problems.items()])
 
 
+# Names of the code in the prose: the reader of a chapter should meet the quantities, not the
+# functions, files and tests that compute them.
+CODE_IN_PROSE = [
+    ("a name of auvlib", re.compile(r"\bauvlib\.[A-Za-z_]")),
+    ("a path in tests/", re.compile(r"\btests/")),
+    ("a code identifier", re.compile(r"(?<![\w./-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w/-])")),
+]
+#: Identifiers with an underscore that the prose of a page may show: the page Reproduce this
+#: study names the chapters' parameters as papermill takes them.
+ALLOWED_IDENTIFIERS: dict[str, frozenset[str]] = {"book/reproduce.html": frozenset({"fin_limit_deg"})}
+# "Surname 2011", "Surname & Other 2011", "Surname et al. (2011)": a citation in words
+CITATION = re.compile(r"\b([A-Z][a-z]+)(?:\s+(?:&|and)\s+[A-Z][a-z]+|\s+et\s+al\.)?,?\s+\(?((?:19|20)\d\d)[a-z]?\b")
+LABEL = re.compile(r"^([A-Z][a-z]+)\b.*?((?:19|20)\d\d)[a-z]?$")
+_BIBLIOGRAPHY = "book/references.html"
+_LABELS: dict[str, set[tuple[str, str]]] = {}  # references page URL -> (surname, year) labels
+
+
+def _context(text: str, m) -> str:
+    return text[max(0, m.start() - 40) : m.end() + 40].strip()
+
+
+def _prose(page) -> dict:
+    return page.evaluate(JS_PROSE)
+
+
+def check_prose(page) -> list[str]:
+    if "/book/api/" in page.url:  # the API reference is about the code's names
+        return []
+    path = urlsplit(page.url).path
+    allowed = set().union(*(names for suffix, names in ALLOWED_IDENTIFIERS.items() if path.endswith(suffix)))
+    problems = []
+    for b in _prose(page)["blocks"]:
+        for label, pattern in CODE_IN_PROSE:
+            for m in pattern.finditer(b["text"]):
+                if m.group(0) in allowed:
+                    continue
+                problems.append(f"{label} in prose {m.group(0)!r} in {b['where']}: ...{_context(b['text'], m)}...")
+    return _clean(problems)
+
+
+def _bibliography_labels(url: str) -> set[tuple[str, str]]:
+    if url not in _LABELS:
+        labels: set[tuple[str, str]] = set()
+        try:
+            with urllib.request.urlopen(url, timeout=30) as resp:
+                text = resp.read().decode("utf-8", errors="replace")
+        except (urllib.error.URLError, OSError):
+            text = ""
+        for raw in re.findall(r'<span class="label"><span class="fn-bracket">\[</span>(.*?)<span', text):
+            m = LABEL.match(html.unescape(re.sub(r"<[^>]+>", "", raw)).strip())
+            if m:
+                labels.add(m.groups())
+        _LABELS[url] = labels
+    return _LABELS[url]
+
+
+def check_citations(page) -> list[str]:
+    prose = _prose(page)
+    labels = {m.groups() for m in map(LABEL.match, prose["labels"]) if m}
+    labels |= _bibliography_labels(urljoin(prose["rootUrl"], _BIBLIOGRAPHY))
+    problems = []
+    for b in prose["blocks"]:
+        for m in CITATION.finditer(b["text"]):
+            if m.groups() not in labels:
+                problems.append(
+                    f"citation {m.group(0)!r} not in the bibliography in {b['where']}: ...{_context(b['text'], m)}..."
+                )
+    return _clean(problems)
+
+
 CHECKS = {
     "horizontal scroll": check_horizontal_scroll,
     "figures": check_figures,
     "text": check_text,
     "links": check_links,
+    "prose": check_prose,
+    "citations": check_citations,
 }
 
 

@@ -102,7 +102,7 @@ def test_cell_output_scrolls(load):
         "horizontal scroll",
         [
             r"^cell output \w+ horizontally: div \(output of cell 1/1 starting \"table\", section #wide-table\) "
-            r"scrollWidth \d+ > clientWidth \d+.*worst_case_sensitivity_sample_1"
+            r"scrollWidth \d+ > clientWidth \d+.*worst-case-sensitivity-sample-1"
         ],
     )
 
@@ -229,4 +229,31 @@ def test_link_to_missing_fragment(load):
             r"^broken link '#the-loop' \"loop\" in a.reference.internal \(section #broken-fragment\): "
             r"no element with id 'the-loop' on /link_fragment.html$",
         ],
+    )
+
+
+def test_code_names_in_prose(load):
+    # the same names in the code cell, the hyphenated words and the file name pass
+    assert_fails(
+        load,
+        "prose_code.html",
+        "prose",
+        [
+            r"^a code identifier in prose 'fin_limit_deg' in p \(section #code-in-prose\): "
+            r"\.\.\.The limit is set by fin_limit_deg in the design",
+            r"^a name of auvlib in prose 'auvlib\.c' in p \(section #code-in-prose\): "
+            r"\.\.\.The design comes from auvlib\.control\.hinf_design",
+            r"^a path in tests/ in prose 'tests/' in p \(section #code-in-prose\): "
+            r"\.\.\.Its runs are checked in tests/test_autopilot\.py",
+        ],
+    )
+
+
+def test_citation_missing_from_the_bibliography(load):
+    # Prestero 2001 and Fossen (2011) are in the page's bibliography
+    assert_fails(
+        load,
+        "citation_missing.html",
+        "citations",
+        [r"^citation 'Smith & Jones 1999' not in the bibliography in p \(section #citations\): .*of Smith"],
     )

@@ -179,11 +179,39 @@ def weighted_closed_loop(cl, gamma: float, levels: dict | None = None, omega=Non
     ax.loglog(omega, np.linalg.svd(F, compute_uv=False)[:, 0], "k", lw=1.8, label=r"$\sigma_{\max}$ of the stack")
     ax.axhline(gamma, color="C3", ls="--", lw=1.1, label=f"γ = {gamma:.4g}")
     for j, (lab, g) in enumerate((levels or {}).items()):
-        ax.axhline(g, color=f"C{4 + j}", ls=":", lw=1.1, label=f"{lab} = {g:.4g}")
+        ax.axhline(g, **_LEVEL_STYLES[j % len(_LEVEL_STYLES)], lw=1.1, label=f"{lab} = {g:.4g}")
     ax.set(xlabel="frequency ω (rad/s)", ylabel="gain", title=title, xlim=(omega[0], omega[-1]))
     ax.set_ylim(bottom=1e-3)
+    if levels:
+        _zoom_on_levels(ax, omega, np.linalg.svd(F, compute_uv=False)[:, 0], gamma, levels)
     _legend_below(fig, ax)
     return fig
+
+
+# the levels other than γ (red, dashed): γ_opt, the paper's γ, ...
+_LEVEL_STYLES = ({"color": "C4", "ls": ":"}, {"color": "0.3", "ls": "-."}, {"color": "C8", "ls": ":"})
+
+
+def _zoom_on_levels(ax, omega, smax, gamma, levels):
+    """An inset, on a linear gain axis, where σ_max comes within a per cent of the levels.
+
+    γ_opt, γ and the paper's γ differ by half a per cent: on the log axis their lines are one.
+    """
+    values = [gamma, *levels.values()]
+    lo, hi = min(values), max(values)
+    pad = 0.6 * (hi - lo) if hi > lo else 0.01 * hi
+    near = np.nonzero(smax >= lo - 4 * pad)[0]
+    if near.size == 0:
+        return
+    sel = slice(max(near[0] - 1, 0), min(near[-1] + 2, omega.size))
+    inset = ax.inset_axes([0.1, 0.06, 0.4, 0.3])
+    inset.semilogx(omega[sel], smax[sel], "k", lw=1.6)
+    inset.axhline(gamma, color="C3", ls="--", lw=1.1)
+    for j, g in enumerate(levels.values()):
+        inset.axhline(g, **_LEVEL_STYLES[j % len(_LEVEL_STYLES)], lw=1.3)
+    inset.set_ylim(lo - pad, hi + pad)
+    inset.tick_params(labelsize=7)
+    inset.set_title(r"$\sigma_{\max}$ near γ, linear gain axis", fontsize=7)
 
 
 def reduced_controller_figure(K, reduced: dict, closed_loops: dict, gamma: float, omega=None, title: str = ""):

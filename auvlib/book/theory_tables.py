@@ -302,7 +302,7 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        Columns ``$\gamma/\gamma_\mathrm{opt}$``, ``Accepted by hinf_controller``,
+        Columns ``$\gamma/\gamma_\mathrm{opt}$``, ``Passes the synthesis check``,
         ``Fastest pole of $K$ (rad/s)``, ``Loop stable``, ``$\|CL\|_\infty/\gamma$`` (∞ for an
         unstable loop).
 
@@ -318,7 +318,7 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
     >>> from auvlib.book import gamma_level_table
     >>> from auvlib.study import hinf_design_for, paper_parameters
     >>> t = gamma_level_table(hinf_design_for(paper_parameters()), (0.99, 1.05))
-    >>> t[["Accepted by hinf_controller", "Loop stable"]].to_numpy().tolist()
+    >>> t[["Passes the synthesis check", "Loop stable"]].to_numpy().tolist()
     [['no', 'no'], ['yes', 'yes']]
     """
     import dataclasses
@@ -352,7 +352,7 @@ def gamma_level_table(design, ratios) -> pd.DataFrame:
         rows,
         columns=[
             r"$\gamma/\gamma_\mathrm{opt}$",
-            "Accepted by hinf_controller",
+            "Passes the synthesis check",
             "Fastest pole of $K$ (rad/s)",
             "Loop stable",
             r"$\|CL\|_\infty/\gamma$",

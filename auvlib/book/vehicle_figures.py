@@ -75,6 +75,12 @@ def disturbance_figure(responses: dict, fin_bias_deg: float = 1.0):
     return fig
 
 
+def _power_of_ten(v: float) -> str:
+    """``$10^{3}$`` for a power of ten, else the value with three digits."""
+    k = np.log10(v)
+    return f"$10^{{{int(round(k))}}}$" if abs(k - round(k)) < 1e-9 else f"{v:.3g}"
+
+
 def design_space_figure(df, mark=None, mark_label: str = "this design", title: str = ""):
     """Contour maps of γ_opt, step overshoot and peak fin angle over a sweep's (W1 scale, W2) grid.
 
@@ -143,8 +149,11 @@ def design_space_figure(df, mark=None, mark_label: str = "this design", title: s
         else:
             cs = ax.contourf(a, b, Z, levels=12, cmap="viridis")
         cb = fig.colorbar(cs, ax=ax, location="bottom", label=cbar_label, shrink=0.95, format="%.3g", aspect=15)
-        if scale == "log":  # three labelled levels: the thirteen would overlap
-            cb.set_ticks(levels[::6], labels=[f"{v:.3g}" for v in levels[::6]])
+        if scale == "log":  # the decades inside the range, as powers of ten (not 3.08e+03)
+            decades = 10.0 ** np.arange(np.ceil(np.log10(levels[0])), np.floor(np.log10(levels[-1])) + 1)
+            if decades.size == 0:
+                decades = levels[[0, -1]]
+            cb.set_ticks(decades, labels=[_power_of_ten(v) for v in decades])
             cb.ax.xaxis.set_minor_locator(NullLocator())
         if col == "gamma_opt" and np.nanmin(Z) < 1.0 < np.nanmax(Z):
             ax.contour(a, b, Z, levels=[1.0], colors="w", linewidths=1.6)
@@ -167,6 +176,45 @@ def design_space_figure(df, mark=None, mark_label: str = "this design", title: s
     if title:
         fig.suptitle(title)
     return fig
+
+
+#: Each autopilot's colour in every figure of the book, so that a run keeps its colour
+#: from one figure to the next (other labels take the colours after these).
+AUTOPILOT_COLOURS = {"paper": "C0", "study": "C1", "pid": "C2", "robust": "C3"}
+#: The autopilots' names in the legends.
+AUTOPILOT_NAMES = {
+    "paper": "paper's H∞ controller",
+    "study": "study H∞ autopilot",
+    "pid": "PID baseline",
+    "robust": "design for the box",
+}
+
+
+def run_colours(labels) -> dict:
+    """``{label: colour}``: ``AUTOPILOT_COLOURS`` for the autopilots, the next colours for others.
+
+    Parameters
+    ----------
+    labels : iterable of str
+        The labels of the runs, in legend order.
+
+    Returns
+    -------
+    dict
+        A matplotlib colour per label.
+
+    Examples
+    --------
+    >>> from auvlib.book.vehicle_figures import run_colours
+    >>> run_colours(["study", "pid"]), run_colours(["pid", "study"])["study"]
+    ({'study': 'C1', 'pid': 'C2'}, 'C1')
+    >>> run_colours(["with anti-windup", "without anti-windup"])
+    {'with anti-windup': 'C4', 'without anti-windup': 'C5'}
+    """
+    out, spare = {}, (f"C{k}" for k in range(len(AUTOPILOT_COLOURS), 10))
+    for label in labels:
+        out[label] = AUTOPILOT_COLOURS.get(label) or next(spare)
+    return out
 
 
 def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None):
@@ -201,13 +249,15 @@ def vehicle_runs_figure(runs: dict, title: str = "", t_max: float | None = None)
     """
     fig, axes = _figure(4, 1, height=6.4, sharex=True)
     first = next(iter(runs.values()))
+    colours = run_colours(runs)
     for label, r in runs.items():
         t = np.asarray(r.t)
-        (line,) = axes[0].plot(t, r.depth, label=label)
-        axes[1].plot(t, np.degrees(r.pitch), color=line.get_color())
-        axes[2].plot(t, np.degrees(r.fin), color=line.get_color())
+        colour = colours[label]
+        axes[0].plot(t, r.depth, color=colour, label=AUTOPILOT_NAMES.get(label, label))
+        axes[1].plot(t, np.degrees(r.pitch), color=colour)
+        axes[2].plot(t, np.degrees(r.fin), color=colour)
         rate = np.gradient(np.degrees(np.asarray(r.fin)), t)
-        axes[3].plot(t, rate, color=line.get_color(), lw=0.8)
+        axes[3].plot(t, rate, color=colour, lw=0.8)
     axes[0].plot(first.t, first.reference, "k--", lw=0.8, label="reference")
     axes[0].invert_yaxis()  # depth is positive down: deeper is lower on the page
     lim = math.degrees(first.fin_limit)
@@ -352,13 +402,19 @@ def box_histograms(outcomes, metric: str, xlabel: str, limit=None, title: str = 
             vals = {k: np.asarray(g[g["kind"] == k][metric], float) for k in kinds}
             finite = np.concatenate([v[np.isfinite(v)] for v in vals.values()] or [np.zeros(1)])
             edges = np.histogram_bin_edges(finite if finite.size else np.zeros(1), bins=bins)
-            colors = {"study": "C0", "robust": "C2", "pid": "C1"}
             for k in kinds:
                 v = vals[k]
-                ax.hist(np.clip(v, edges[0], edges[-1]), bins=edges, histtype="step", lw=1.4, color=colors[k], label=k)
+                ax.hist(
+                    np.clip(v, edges[0], edges[-1]),
+                    bins=edges,
+                    histtype="step",
+                    lw=1.4,
+                    color=AUTOPILOT_COLOURS[k],
+                    label=AUTOPILOT_NAMES[k],
+                )
             if limit is not None:
                 lim = float(g[limit].min()) if isinstance(limit, str) else float(limit)
-                ax.axvline(lim, color="C3", ls="--", lw=1.2, label="limit")
+                ax.axvline(lim, color="k", ls="--", lw=1.2, label="limit")
             ax.set_title(f"{step:g} m at {U:g} m/s", fontsize=9)
             if i == len(steps) - 1:
                 ax.set_xlabel(xlabel)

@@ -227,11 +227,11 @@ def mdelta_table(evidence: dict):
     >>> from auvlib.study import mdelta_evidence
     >>> table = mdelta_table(mdelta_evidence())
     >>> table["Value"].tolist()[:2]  # Table 1's value, and the one eq. 7's B needs
-    ['-3.460', '-34.65']
+    ['-3.46', '-34.65']
     """
     e = evidence
     rows = [
-        ("Table 1's $M_{\\delta_s}$", shown(e["Mdelta_table1"]), "N m/rad"),
+        ("Table 1's $M_{\\delta_s}$", f"{e['Mdelta_table1']:g}", "N m/rad"),  # as printed
         ("$M_{\\delta_s}$ that eq. 7's $B$ needs", shown(e["Mdelta_eq7"]), "N m/rad"),
         ("REMUS 100 $M_{uu\\delta_s} U^2$ at 1 m/s", shown(e["Mdelta_remus_1ms"]), "N m/rad"),
         ("REMUS $B$ at 1 m/s (with heave coupling)", shown(e["B_remus_1ms_coupled"]), "1/s²"),

@@ -118,7 +118,11 @@ def _input_disturbance(core: dict, q: dict, c: dict, mixed_reproduced: bool | No
         + _slow_mode(core, bias["horizon_s"]),
         None: f"The depth error left by the bias, {shown(q['bias_error'])} m, is within round-off of the "
         f"{bias['tolerance_m']:g} m of the reading: undecided.",
-    }[holds]
+    }[holds] + (
+        " The row “met the requirements of disturbance rejection” reads another claim: the design's "
+        "requirement |W1 S| < 1, which bounds disturbances acting at the plant's output. A disturbance "
+        "entering with the fin passes through the plant first, and that requirement says nothing about it."
+    )
     return _claim_row(
         "input_disturbance",
         q["bias_error"],

@@ -262,11 +262,16 @@ def _mixed_norms_hold(mix) -> tuple[bool | None, bool | None]:
     )
 
 
+# The objectives of the mixed search, as the mixed H2/H∞ chapter writes them.
+_OBJECTIVE_WORDS = {"min_h2": "min ν subject to γ ≤ γ_p", "weighted": "min α·γ² + β·ν²"}
+
+
 def _mixed_rows(mix):
     """Rows of the mixed H2/H∞ design (Section 6, Fig. 10)."""
     c = mix["closest"]
     pv = paper_values()
-    chans = f"H∞ channel {c['hinf_channels']}, H2 channel {c['h2_channels']}, objective {c['objective']}"
+    objective = _OBJECTIVE_WORDS.get(c["objective"], c["objective"])
+    chans = f"H∞ channel {c['hinf_channels']}, H2 channel {c['h2_channels']}, {objective}"
     h2_holds, hinf_holds = _mixed_norms_hold(mix)
 
     def verdict(key, holds, measured):

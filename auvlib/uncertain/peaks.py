@@ -101,7 +101,7 @@ def sensitivity_peaks(K, batch: ClosedLoopBatch, poles=None, grid=None, check=Tr
     parts of the closed-loop poles.  The best of these points brackets the
     peak between its grid neighbours (or ± one grid ratio around a pole
     frequency), and a golden-section search in log ω with a parabolic finish refines it
-    (:data:`GOLDEN_STEPS`, :data:`PARABOLIC_STEPS`), for all samples at once
+    (``GOLDEN_STEPS``, ``PARABOLIC_STEPS``), for all samples at once
     (:func:`auvlib.control.peak.maximise`).  A peak at
     the upper end of the grid means the supremum is approached as ω → ∞.
 

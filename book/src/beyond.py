@@ -90,13 +90,13 @@ step = closed_loop_step(hinf.K, plant)
 #
 # (sec-fin-limits)=
 # ### Fin limits
-# A stern plane saturates at about ±25° (the parameter `fin_limit_deg`). The paper's H∞ controller
-# with the fin limited, on the paper's plant, is {numref}`fig-fin-limited`.
+# A real stern plane saturates. The paper's H∞ controller with the fin limited to the fin travel of
+# the study's parameters ({doc}`reproduce`), on the paper's plant, is {numref}`fig-fin-limited`.
 
 # %%
 #| name: fig-fin-limited
 #| caption: Unit depth step of the paper's H∞ controller on the paper's plant, with the stern
-#|   plane limited to ±`fin_limit_deg`.
+#|   plane limited to the fin travel of the parameters (drawn dashed).
 sat = simulate_loop(hinf.K, fin_limit=limit, plant_ss=plant)
 fig = closed_loop_step_figure(
     {"H∞, fin limited": sat},
@@ -241,7 +241,7 @@ Markdown(
 #
 # The paper's Table 1 ($I_{yy} = 3.45$ kg m², $M_{\dot q} = -4.88$ kg m²) matches the REMUS 100 of
 # Prestero {cite}`prestero_2001`, the vehicle Fossen's handbook {cite}`fossen_2011` also describes.
-# `auvlib.vehicle.remus` models its depth plane at a constant forward speed $U$: heave velocity $w$, pitch rate
+# The study's model of the vehicle has its depth plane at a constant forward speed $U$: heave velocity $w$, pitch rate
 # $q$, depth $z$ (positive down) and pitch $\theta$ (positive nose up), with the origin at the centre of
 # buoyancy and $x_G = 0$:
 #
@@ -320,12 +320,17 @@ styled(roots)
 #
 # (sec-mdelta-revisited)=
 # ### The $M_{\delta_s}$ erratum, revisited
-#
-# Table 1 prints $M_{\delta_s} = -3.46$; eq. 7's $B = -4.16$ needs $-34.6$ (the {ref}`errata
-# <sec-errata>` of the reproduction report). Which one is the slip? The REMUS 100 gives evidence:
+
+# %% tags=hide-input
+evidence = mdelta_evidence()
+Markdown(
+    f"Table 1 prints $M_{{\\delta_s}} = {evidence['Mdelta_table1']:g}$; eq. 7's "
+    f"$B = {evidence['B_eq7']:g}$ needs ${shown(evidence['Mdelta_eq7'])}$ (the "
+    "{ref}`errata <sec-errata>` of the reproduction report). Which one is the slip? "
+    "The REMUS 100 gives evidence:"
+)
 
 # %%
-evidence = mdelta_evidence()
 styled(mdelta_table(evidence))
 
 # %% tags=hide-input
@@ -335,7 +340,7 @@ Markdown(evidence["verdict"])
 # (sec-autopilots)=
 # ## Depth autopilots for the vehicle
 #
-# `auvlib.vehicle.autopilot` gives every controller one small interface, so that any simulator can drive
+# The library gives every controller one small interface, so that any simulator can drive
 # it step by step (pure numpy, no global state):
 #
 # ```python
@@ -393,11 +398,23 @@ paper_K = paper_controller()
 loop_1 = depth_error_loop_check(paper_K, speed=1.0)
 loop_25 = depth_error_loop_check(paper_K, speed=2.5)
 fin_per_m = shown(loop_1["peak_fin_per_m_rad"], "fast")
+paper_run = runs_1["paper"]
+# still more than half the step away from the reference when the run ends
+step_size = abs(paper_run.reference[-1] - paper_run.depth[0])
+stays_far = abs(paper_run.depth[-1] - paper_run.reference[-1]) > 0.5 * step_size
+ending = (
+    "the depth stays far from the reference"
+    if stays_far
+    else "the depth creeps towards the reference"
+)
 Markdown(
     f"The paper's controller asks for {fin_per_m} rad of fin per metre of depth "
-    "error within the first seconds of a step: on a ±15° fin it runs saturated "
-    "from the first millimetre, and a saturated loop has almost no gain left. Its "
-    "small-signal loop on the vehicle is "
+    "error in the first instants of a step (the peak of its fin command per metre, "
+    "a time-domain figure; the frequency-domain peak of $KS$ is in the "
+    "{doc}`mixed-sensitivity chapter <mixed_sensitivity>`). So the fin hits its "
+    "limits in the first seconds (the time at the fin limit in the table above), "
+    "and then the controller, whose gain at low frequency is small, commands "
+    f"almost no fin: {ending}. Its small-signal loop on the vehicle is "
     f"{'stable' if loop_1['stable'] else 'unstable'} at 1 m/s and "
     f"{'stable' if loop_25['stable'] else 'unstable'} at 2.5 m/s (largest "
     f"closed-loop real part {shown(loop_25['spectral_abscissa'], 'fast')} 1/s)."
@@ -488,12 +505,12 @@ styled(run_table(pd.concat([between, outside])))
 # seconds. The design keeps its responses away from that edge (overshoots well below the 2 %
 # band, see `data/autopilot.json`), but the printed digits of these tables still differ in the
 # last place between kernels, so nbval does not compare them, nor the two run tables above;
-# `tests/test_autopilot.py` asserts the requirements on the same runs. The model, the evidence,
+# the test suite asserts the requirements on the same runs. The model, the evidence,
 # the sampling and the linear robustness tables do not switch and are compared.
 #
 # The requirements on the study autopilot (`data/autopilot.json`), checked on these runs and on
 # the disturbance runs below, for the study autopilot and the PID. A verdict is decided with a
-# stated band (`verdict_band` in `data/autopilot.json`): ✔ when the value clears its limit by
+# stated band (the verdict band of `data/autopilot.json`): ✔ when the value clears its limit by
 # more than the band, ✘ when it exceeds it by more, "undecided" in between, so no verdict depends
 # on round-off. The verdicts (compared by nbval):
 
@@ -536,7 +553,7 @@ fig = vehicle_runs_figure(runs_25, "10 m depth change at U = 2.5 m/s")
 #
 # The hard-over bound here is far below the "about 80 s" one might expect from Table 1: on the REMUS
 # the Munk moment adds to the fin's, so a 15° fin holds about 34° of pitch at 1 m/s instead of
-# Table 1's 9° ({ref}`sec-mdelta-revisited`). Neither autopilot comes near the bound: both limit the
+# Table 1's 9° ({ref}`the fin-moment erratum, revisited <sec-mdelta-revisited>`). Neither autopilot comes near the bound: both limit the
 # pitch to stay within 30°, which a hard-over fin does not.
 #
 # (sec-disturbance-noise-robust)=
@@ -567,7 +584,7 @@ Markdown(
 # %% [markdown]
 # Robust stability of the study autopilot over the uncertainty box of the {doc}`robustness` chapter
 # ($M_{\delta_s}$ ±20 %, $M_{\dot q}$ ±25 %, $M_\theta$ ±25 %), on the REMUS linearisation at the
-# nominal point and the 8 vertices, from 1 m/s to the paper's 4 m/s (the autopilot designed for each
+# nominal point and the 8 vertices, from 1 to 4 m/s (the autopilot designed for each
 # speed):
 
 # %%

@@ -75,8 +75,8 @@ fig = lft_diagram()
 #   $\|G_0\|_\infty = 1/(2\zeta\sqrt{1-\zeta^2})$ at
 #   $\omega = \omega_n\sqrt{1-2\zeta^2}$ and $\|G_0\|_2 = \sqrt{\omega_n/(4\zeta)}$.
 # * **The paper's nominal closed loop** $G_{zw} = [W_1 S;\ W_2 KS;\ W_3 T]$ (eq. 17)
-#   with the eq. 18 weights and the H∞ controller of `auvlib.control.synthesis.hinf_design`
-#   with the paper's parameters, closed around the *exact* depth plant (with its
+#   with the eq. 18 weights and the study's H∞ controller for the paper's parameters (the
+#   {doc}`mixed-sensitivity chapter <mixed_sensitivity>` designs it), closed around the *exact* depth plant (with its
 #   integrator). It has one input (the depth reference $r$) and three outputs.
 
 # %%
@@ -96,9 +96,8 @@ Markdown(
 #
 # For a stable system the supremum in eq. 12 equals the peak over frequency of the
 # largest singular value, $\|G\|_\infty = \sup_\omega \sigma_{\max}(G(j\omega))$.
-# `auvlib.control.norms.hinf_norm` finds it with the Hamiltonian level-set iteration
-# (Boyd–Balakrishnan / Bruinsma–Steinbuch, next section) and
-# `auvlib.control.norms.hinf_norm_sweep` by evaluating $\sigma_{\max}$ on 24 001 log-spaced
+# The study finds it two ways: by the Hamiltonian level-set iteration
+# (Boyd–Balakrishnan / Bruinsma–Steinbuch, next section), and by evaluating $\sigma_{\max}$ on 24 001 log-spaced
 # frequencies from $10^{-6}$ to $10^{6}$ rad/s. The sweep can only under-estimate the
 # norm.
 
@@ -148,7 +147,7 @@ Markdown(
 # of eq. 14 met?" without any frequency grid. The norm itself follows by iterating on
 # $\gamma$ (the midpoints between crossings give a better lower bound each step). In
 # {numref}`fig-level-sets` the circles are the imaginary eigenvalues of $H(\gamma)$
-# computed by `auvlib.control.theory.imaginary_axis_crossings`; they land on the points where
+# computed from the eigenvalues of the Hamiltonian; they land on the points where
 # the $\sigma_{\max}$ curve crosses the level.
 
 # %%
@@ -212,7 +211,7 @@ styled(hamiltonian_test_table(CL, n_cl, ratios))
 # $[0, T]$ the output/input energy ratio can never exceed $\|G\|_\infty$ (the truncated
 # sinusoid is an $L_2$ signal), and it tends to $\|G\|_\infty$ as $T$ grows because the
 # start-up transient becomes negligible against the steady state.
-# `auvlib.control.theory.worst_case_input_gain` computes the ratio by exact propagation of the
+# The ratio is computed by exact propagation of the
 # system driven by a sinusoid generator (matrix exponentials and Van Loan integrals: no
 # ODE solver and no frequency response are involved), over horizons of whole periods.
 
@@ -293,8 +292,8 @@ Markdown(
 # norm of a system is the energy of its impulse response,
 # $\|G\|_2^2 = \int_0^\infty \mathrm{tr}\,g(t)^Tg(t)\,dt$ with $g(t) = Ce^{At}B$, and
 # equals $\mathrm{tr}(CW_cC^T)$ with the controllability Gramian from
-# $AW_c + W_cA^T + BB^T = 0$ (`auvlib.control.norms.h2_norm`). The impulse-response energy is
-# computed by `auvlib.control.norms.h2_norm_impulse`, which samples $g$ exactly and doubles its
+# $AW_c + W_cA^T + BB^T = 0$. The impulse-response energy is
+# computed by sampling $g$ exactly, doubling the
 # step as the fast modes die out: the closed loop has poles from about $10^{-4}$ to
 # $10^{3}$ rad/s, which no single uniform grid of reasonable size resolves.
 
@@ -325,7 +324,7 @@ styled(channel_table(CL, np.abs(u) ** 2))
 # Synthesis asks eq. 14's question for the closed loop as a function of $K$: for which
 # $\gamma$ does a stabilising controller with $\|\mathcal F_l(P, K)\|_\infty < \gamma$
 # exist? SLICOT's `sb10fd` returns the *central* controller for a given $\gamma$;
-# `auvlib.control.synthesis.hinf_gamma_opt` bisects on $\gamma$, checking each returned
+# the study bisects on $\gamma$, checking each returned
 # controller (closed loop stable and below $\gamma$, by the Hamiltonian test), because
 # the raw routine also returns controllers for some $\gamma$ below the optimum. The
 # table closes the raw central controller around the *exact* plant for levels around
@@ -371,11 +370,10 @@ plants = {"exact": design.P_exact, "regularised (ε = 1e-4)": design.P}
 styled(output_injection_table(plants))
 
 # %% [markdown]
-# `auvlib.control.plant.regularise` therefore moves the integrator to $s = -\varepsilon$ for
+# The study therefore moves the integrator to $s = -\varepsilon$ for
 # synthesis, and every controller is verified on the exact plant
 # ({ref}`sec-verification` in the mixed-sensitivity chapter). The shift must not
-# matter; $\gamma_\mathrm{opt}$ as a function of $\varepsilon$
-# (`auvlib.control.synthesis.gamma_versus_shift`):
+# matter; $\gamma_\mathrm{opt}$ as a function of $\varepsilon$:
 
 # %%
 shifts = (1.0, 1e-1, 1e-2, 1e-3, 1e-4, 1e-5)
@@ -407,5 +405,5 @@ Markdown(
 # millions of rad/s, its digits are not reproducible, and such a controller is unusable
 # in a sampled implementation. Half a percent above the optimum the fastest pole is
 # three to four decades slower and the loop is well conditioned; this is the study's
-# default back-off (`auvlib.control.synthesis.DEFAULT_BACKOFF`). The mixed-sensitivity chapter
+# default back-off, $\gamma = $ back-off $\cdot\,\gamma_\mathrm{opt}$. The mixed-sensitivity chapter
 # uses it and compares the resulting $\gamma$ with the paper's ({ref}`sec-gamma`).

@@ -8,7 +8,7 @@
 # weighted closed loop $[W_1 S;\ W_2 KS;\ W_3 T]$ (eq. 17) enter the H2 and which the H∞ criterion, nor what
 # was minimised.
 #
-# This chapter builds a mixed H2/H∞ synthesis with those choices explicit (`auvlib.control.mixed`), checks it against
+# This chapter builds a mixed H2/H∞ synthesis with those choices explicit, checks it against
 # the Riccati solutions where the answer is known, searches the plausible readings of the paper's design for
 # the one closest to its numbers, and draws Fig. 10 with that controller. The result, argued at the end: the
 # paper's norms are not a Pareto-optimal pair for any reading, and its 1.5 m settling value is impossible for
@@ -87,7 +87,7 @@ Markdown(
 # ## The multi-objective problem
 #
 # The generalised plant of the {doc}`mixed-sensitivity chapter <mixed_sensitivity>` has the depth
-# reference as its exogenous input $w = r$, the weighted errors
+# reference $r$ as its exogenous input, the weighted errors
 # $z = [z_1;\ z_2;\ z_3] = [W_1 e;\ W_2 u;\ W_3 y]$ as outputs and the tracking error
 # $y = e = r - G u$ as measurement (symbols as in {doc}`notation`):
 #
@@ -166,8 +166,8 @@ val = lmi_validation()
 styled(plain_lmi_table(val))
 
 # %% [markdown]
-# Two properties of this plant cause the stall, and each has a remedy (details in the docstring of
-# `auvlib.control.mixed`):
+# Two properties of this plant cause the stall, and each has a remedy (details in the
+# {doc}`API reference <api/control>`):
 #
 # 1. **Disturbance feedforward.** The measurement is $y = r - Gu$: $D_{yw} = 1$ is invertible and
 #    $A - B_w D_{yw}^{-1} C_y$ has the (stable) poles of the regularised plant and of $W_1$. This is the
@@ -193,7 +193,7 @@ styled(plain_lmi_table(val))
 #
 # In addition the control input is rescaled to a unit control weight and the state coordinates are re-centred
 # after each solve (at most a few solves). Every controller is accepted only after its closed-loop norms are
-# recomputed independently (`auvlib.control.norms`) and found within the LMI bounds with a stable loop.
+# recomputed independently of the LMIs and found within the LMI bounds with a stable loop.
 
 # %%
 Markdown(f"The pole disk has the radius $\\rho = {DEFAULT_POLE_BOUND:g}$ rad/s.")
@@ -201,7 +201,7 @@ Markdown(f"The pole disk has the radius $\\rho = {DEFAULT_POLE_BOUND:g}$ rad/s."
 # %% [markdown]
 # ## Validation against the Riccati solutions
 #
-# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs through `mixed_design`, against
+# Pure H∞ (empty H2 channel) and pure H2 (empty H∞ channel) designs by the LMI synthesis, against
 # the SLICOT Riccati routines (`sb10fd` bisection for $\gamma_\mathrm{opt}$, `sb10hd` for the H2
 # optimum), on the paper's plant with the eq. 18 weights and on the textbook S/KS problem of Skogestad &
 # Postlethwaite ({cite}`skogestad_postlethwaite_2005`, Example 2.11; its $W_P$ is biproper, so for the
@@ -237,7 +237,7 @@ Markdown(
 # (sec-search)=
 # ## Which mixed design did the paper compute? A systematic search
 #
-# `paper_mixed_search` tries the readings that the paper leaves open, on the paper's plant and weights:
+# The search tries the readings that the paper leaves open, on the paper's plant and weights:
 # every H∞ channel and H2 channel that are non-empty subsets of $\{z_1, z_2, z_3\}$ (with $z_1 = W_1 S r$ in at
 # least one of them; otherwise nothing asks for tracking and the optimum is $K = 0$), each with the weighted
 # objective $\gamma^2 + \nu^2$ and with "min $\nu$ subject to $\gamma \le \gamma_p$" (the point of its Pareto
@@ -371,7 +371,7 @@ styled(step_metrics_table(designs, steps))
 #
 # ## Pareto fronts
 #
-# min $\nu$ subject to $\gamma$ for a few channel choices (`pareto_front`): the three `h2hinfsyn`
+# min $\nu$ subject to $\gamma$ for a few channel choices: the three `h2hinfsyn`
 # partitions, the plain reading "all | all" and the pair of the closest design
 # ({numref}`fig-mixed-pareto`). Each solid curve is the LMI bound; the open circles are the recomputed
 # norms of the same controllers, always on or below it. The dotted lines mark each channel's pure-H∞

@@ -50,6 +50,7 @@ from auvlib.study import (
     grid,
     hinf_design_for,
     parse_axis,
+    rows_for,
     run_sweep,
 )
 
@@ -81,7 +82,7 @@ fig = one_dof_loop_diagram()
 #
 # i.e. $|S(j\omega)| < \gamma/|W_1(j\omega)|$, $|KS(j\omega)| < \gamma/|W_2(j\omega)|$ and
 # $|T(j\omega)| < \gamma/|W_3(j\omega)|$ at every frequency, jointly. In the linear-fractional form of Fig. 1
-# the exogenous input is $w = r$, the weighted errors are $z = [W_1 e;\ W_2 u;\ W_3 y]$ and the controller
+# the exogenous input is the reference $r$, the weighted errors are $z = [W_1 e;\ W_2 u;\ W_3 y]$ and the controller
 # sees $e$.
 #
 # (sec-parameters)=
@@ -118,7 +119,7 @@ styled(weights_table(weights, G, study.speed))
 # $W_1$ is a second-order low-pass filter on $S$ (large weight, i.e. small allowed $|S|$, at low frequency),
 # $W_3$ an improper second-order high-pass on $T$, and $W_2$ a small constant on $KS$ (Section 5: it keeps
 # $D_{12}$ of full rank, "to make the augmented plant full order"). None of the weights has a pole on the
-# $j\omega$-axis (`make_weights` rejects one). $W_3$ is improper by two, so $W_3T$ is proper only because the
+# $j\omega$-axis (the weights' check rejects one). $W_3$ is improper by two, so $W_3T$ is proper only because the
 # plant has relative degree three; the generalised plant forms $W_3G$ as one block.
 #
 # ## The generalised plant
@@ -163,7 +164,7 @@ styled(condition_table(design))
 # $\gamma_\mathrm{opt}$ (see the H∞ theory chapter).
 #
 # On the condition numbers: the two transformations are perfectly conditioned (reciprocal condition 1). The
-# Y (filter) Riccati estimate is printed as a decade bound or 0. Here the disturbance $w = r$ reaches the loop only
+# Y (filter) Riccati estimate is printed as a decade bound or 0. Here the exogenous input $r$ reaches the loop only
 # through the measurement ($D_{21} = 1$), so the filter Riccati equation is solved by $Y = 0$, and that is its
 # stabilising solution when all eigenvalues of $A - B_1 D_{21}^{-1} C_2$ (printed above) are in the left half
 # plane; a zero solution has no meaningful condition number. The X (control) Riccati estimate is small; its
@@ -172,7 +173,7 @@ styled(condition_table(design))
 # (sec-verification)=
 # ## Verification on the exact plant
 #
-# `auvlib.control.verify.verify_design` closes the controller around the *exact* plant (integrator at $s = 0$),
+# The verification closes the controller around the *exact* plant (integrator at $s = 0$),
 # checks internal stability through $S$, $T$, $KS$ and $GS$, and recomputes the weighted norm with the
 # Hamiltonian method — nothing from the synthesis is reused.
 
@@ -180,6 +181,10 @@ styled(condition_table(design))
 v = verify_design(design)
 loops = loop_functions(design.plant, K)
 styled(verification_table(design, v, loops))
+
+# %% tags=hide-input
+# the paper's disturbance-rejection requirement, as the reproduction report judges it
+Markdown(rows_for(study, ["disturbance_rejection"])["disturbance_rejection"]["explanation"])
 
 # %% [markdown]
 # The slowest closed-loop pole is the exact plant's integrator, moved only slightly into the left half plane
@@ -234,7 +239,7 @@ Markdown(
 )
 
 # %% [markdown]
-# Each method in `auvlib.control.analysis.REDUCTION_METHODS` reduces $K$ to that order; the reduced controller is then
+# Each method of the table (balanced truncation, balanced and modal residualisation) reduces $K$ to that order; the reduced controller is then
 # closed around the exact plant and the weighted norm of eq. 17 recomputed.
 
 # %%
@@ -276,8 +281,8 @@ styled(table[["Method", "$D_K$ (rad/m)", "Zeros (rad/s)"]], wrap=("Zeros (rad/s)
 # ## The design space: trading W1 against W2
 #
 # The same design, verified on the exact plant, for a grid of weights around this chapter's: $W_1$ multiplied
-# by a factor from 1/4 to 4 and the constant $W_2$ from a tenth to ten times its value (`auvlib.study.sweep`, also on
-# the command line as `python -m auvlib sweep`). The steps, $\|S\|_\infty$ and robust margins of all the
+# by a factor from 1/4 to 4 and the constant $W_2$ from a tenth to ten times its value (also on
+# the command line, {doc}`reproduce`). The steps, $\|S\|_\infty$ and robust margins of all the
 # designs are analysed together.
 
 # %%

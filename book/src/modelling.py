@@ -131,7 +131,7 @@ fig = bode_magnitude(
 # %% [markdown]
 # The speed enters only through the kinematic gain $U$ of eq. 10 (the paper keeps the
 # hydrodynamic coefficients fixed), so the magnitude shifts by $20\log_{10}U$ dB.
-# `auvlib.base.model.depth_plant(speed=U)` and `python -m auvlib design --speed U` take any
+# The model, and the command line's `design --speed U` ({doc}`reproduce`), take any
 # $0 < U \le 20$ m/s (above that the model, and the numbers, mean nothing for an AUV);
 # the study uses $U = 1$ m/s as the paper does (the speed is one of the parameters of
 # {ref}`sec-parameters`).
@@ -157,7 +157,8 @@ Markdown(
 )
 
 # %% [markdown]
-# The ratio is ten to three digits: Table 1 lost a factor of ten (−34.6 is meant).
+# The ratio is ten to three digits: Table 1 lost a factor of ten, and ten times its value is what
+# the study uses.
 # Only eq. 7/9 enter the paper's design, so the design is unaffected; models built from
 # Table 1 use the corrected value.
 #

@@ -96,7 +96,8 @@ styled(step_table({"H∞": step}))
 # 30 s: the optimal controller has a zero at $s \approx -\varepsilon$ that cancels the (shifted)
 # integrator, so the loop behaves like a type-0 loop whose residual error decays with the time constant
 # $1/\varepsilon$. The fin command peaks at tens of thousands of degrees: with $W_2 = 0.001$ the design puts
-# essentially no price on control, which a real stern plane (±15–25°) cannot deliver.
+# essentially no price on control, which a real stern plane, limited to a few tens of degrees (the
+# dashed lines of the fin panels: the fin travel of the parameters), cannot deliver.
 #
 # (sec-fig5)=
 # ## Fig. 5 — uncertain closed loop with the H∞ controller
@@ -269,7 +270,7 @@ Markdown(
 # The vehicle pitches nose-down to start the dive and back. An excursion of several hundred degrees
 # is more than a full turn: that is the linear model's answer, not a vehicle's. Eq. 5 holds only for
 # small angles ($\sin\theta \approx \theta$, $\cos\theta \approx 1$), and behind the excursion is a fin
-# command of tens of thousands of degrees ({numref}`fig-hinf-step`). A real stern plane saturates at 15–25°,
+# command of tens of thousands of degrees ({numref}`fig-hinf-step`). A real stern plane saturates at a few tens of degrees,
 # and the hydrostatic restoring moment (in $\sin\theta$) then keeps the pitch within tens of degrees.
 # A 1 m depth change needs far less: at 1 m/s, 10° of pitch held for about 6 s ($1/\sin 10°$). The
 # chapter {doc}`beyond` runs the same controller on a nonlinear model of a real vehicle with a bounded

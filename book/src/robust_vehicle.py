@@ -62,8 +62,7 @@ held = {
 Markdown(
     "The Munk moment alone changes what the fin can do: at 1 m/s a held 15° fin "
     f"holds {held['with']:.0f}° of pitch with it and {held['without']:.0f}° "
-    "without it "
-    "(`auvlib.vehicle.steady_pitch`, the nonlinear steady state)."
+    "without it (the nonlinear steady state with the fin held)."
 )
 
 # %% [markdown]
@@ -188,9 +187,9 @@ styled(design_table())
 # `samples` random samples and the 512 corners of the box, flown by the study autopilot (tuned on
 # Prestero's vehicle), the `robust` autopilot (the design for the box above) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
 # ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
-# moment. The runs are batched: the vehicles of a batch run together in one compiled loop
-# (`auvlib.vehicle.fleet`), checked against the one-by-one simulation of `auvlib.vehicle.remus` in
-# `tests/test_fleet.py`. The same runs are on the command line:
+# moment. The runs are batched: the vehicles of a batch run together in one compiled loop, and the
+# test suite checks that each of its runs is the one-by-one simulation of that vehicle. The same runs
+# are on the command line:
 # `python -m auvlib simulate --samples 1000 --json` (with `--workers N` or `--scheduler ADDRESS`).
 # Two cells per speed (the depth changes, then the disturbed change):
 
@@ -238,7 +237,7 @@ summary = box_summary(outcomes)
 # within the cap of the case or 1.5 × that sample's hard-over bound where that is larger, and no
 # later than the PID on the same sample. A run that has not settled by its end against a limit
 # beyond its end is undecided. The caps: 110 s for 10 m at 1 m/s and 25 s at 2.5 m/s (log-linear in $U$ between),
-# 40 s for 1 m at every speed (`settling_cap` of the vehicle package). Each verdict has the 1 % band of the
+# 40 s for 1 m at every speed. Each verdict has the 1 % band of the
 # chapter {doc}`beyond`. The share of the controllable random samples that meet each requirement
 # (measured: these digits come from nonlinear runs and may differ in the last place between
 # machines):

@@ -4,11 +4,13 @@
 # The paper checks robustness with twenty random parameter sets (Figs 5–7, in the
 # {doc}`results chapter <results>`). This chapter goes further for the three controllers
 # of the study — the paper's H∞ design, the H2 (LQG) design and a mixed H2/H∞
-# design:
+# design (the plain reading "all | all" of the {doc}`mixed H2/H∞ chapter <mixed_h2hinf>`, both
+# objectives on all three outputs with equal weights; not the design of that chapter that comes
+# closest to the paper's numbers):
 #
 # * **exact vertices** of the uncertainty box and **Monte Carlo** over 2000 samples
 #   (batched: every sample's closed loop, step response and sensitivity peak computed
-#   together, `auvlib.uncertain.montecarlo`);
+#   together);
 # * the **worst case by optimisation** over the box, not only by sampling;
 # * a **guaranteed robust-stability margin** from the structured singular value: the
 #   uncertain loop is written as an LFT $M$–$\Delta$ with
