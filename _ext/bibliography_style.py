@@ -22,7 +22,7 @@ def _surname(person) -> str:
 
 
 def author_year_label(entry) -> str:
-    """"Surname, year" as the author_year citations print it."""
+    """ "Surname, year" as the author_year citations print it."""
     persons = entry.persons.get("author") or entry.persons.get("editor") or []
     names = [_surname(p) for p in persons]
     if not names:
