@@ -11,6 +11,7 @@ Modules:
 - :mod:`auvlib.book.theory_tables`
 - :mod:`auvlib.book.requirement_tables`
 - :mod:`auvlib.book.design_figures`
+- :mod:`auvlib.book.autopilot_tables`
 - :mod:`auvlib.book.box_tables`
 - :mod:`auvlib.book.chapter_tables`
 - :mod:`auvlib.book.design_tables`
@@ -88,6 +89,7 @@ _API = {
     "weights_table": "design_tables",
     "lft_diagram": "diagrams",
     "one_dof_loop_diagram": "diagrams",
+    "autopilot_structure_diagram": "diagrams",
     "bode_magnitude": "figures",
     "closed_loop_step_figure": "figures",
     "open_loop_responses": "figures",
@@ -130,6 +132,9 @@ _API = {
     "math_html": "tables",
     "styled": "tables",
     "styled_report": "tables",
+    "pid_gain_table": "autopilot_tables",
+    "study_autopilot_table": "autopilot_tables",
+    "tf_math": "autopilot_tables",
     "PARAMETER_ROUTES": "reproduce_tables",
     "parameter_table": "reproduce_tables",
     "sigma_level_sets": "theory_figures",

@@ -6,6 +6,9 @@
 * :func:`one_dof_loop_diagram` — Fig. 2, the one-degree-of-freedom loop with
   input and output disturbances d_i, d_o, measurement noise n_o, reference r,
   controller C and plant G, with the signals e, u, y used in eq. 15.
+* :func:`autopilot_structure_diagram` — the study's autopilot for the REMUS 100 (chapter
+  Beyond the paper): reference filter, depth loop, pitch-reference limit, pitch loop,
+  pitch-rate damper, servo and vehicle, with the anti-windup.
 
 The paper's figures are not reproduced pixel for pixel (they are not in the
 text we have); these are drawn from the description in Sections 3 and 5.
@@ -189,4 +192,94 @@ def one_dof_loop_diagram(figsize=(7.0, 2.9)):
     return fig
 
 
-__all__ = ["lft_diagram", "one_dof_loop_diagram"]
+def autopilot_structure_diagram(fin_limit_deg: float | None = None, figsize=(9.6, 3.9)):
+    """The study autopilot: a cascade of two H∞ loops on a pitch-rate damper.
+
+    The depth reference passes a first-order filter that is first brought to within an
+    offset of the reference; the depth loop K_z turns the depth error into a pitch
+    reference, which is limited; the pitch loop K_θ turns the pitch error into a fin
+    command, to which the rate damper adds k_q q; the servo lags, rate-limits and limits
+    the fin. While the fin (or the pitch reference) is limited and would be pushed further,
+    the slow modes of K_θ (or K_z) are held: the anti-windup.
+
+    Parameters
+    ----------
+    fin_limit_deg : float, optional
+        The stern plane's travel written on the servo (default ``fin_limit_deg`` of
+        ``data/autopilot.json``).
+    figsize : (float, float)
+        Figure size in inches.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        One axes without frame, with equal aspect.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from auvlib.book import autopilot_structure_diagram
+    >>> fig = autopilot_structure_diagram()
+    >>> fig.axes[0].get_title()
+    'The study autopilot: two H∞ loops in cascade on a pitch-rate damper'
+    >>> plt.close(fig)
+    """
+    if fin_limit_deg is None:
+        from ..vehicle.specification import autopilot_data
+
+        fin_limit_deg = float(autopilot_data()["fin_limit_deg"])
+    fig, ax = _new(figsize, (-0.2, 17.4), (-3.2, 2.3))
+    r = 0.18
+    j1, j2, j3 = (3.1, 0.0), (8.1, 0.0), (11.4, 0.0)
+    for j in (j1, j2, j3):
+        _junction(ax, *j)
+    _block(ax, 1.45, 0.0, 1.9, 1.0, "$F(s)$", "reference filter", color="#f5f5f5")
+    _block(ax, 4.75, 0.0, 2.0, 1.0, "$K_z(s)$", "depth loop, H∞", color="#dff0d8")
+    _block(ax, 6.7, 0.0, 1.2, 1.0, "limit", "$\\theta_\\mathrm{ref}$", color="#f5f5f5")
+    _block(ax, 9.75, 0.0, 2.0, 1.0, "$K_\\theta(s)$", "pitch loop, H∞", color="#dff0d8")
+    _block(ax, 13.05, 0.0, 2.0, 1.0, "servo", f"lag, rate, ±{fin_limit_deg:g}°", color="#f5f5f5")
+    _block(ax, 15.65, 0.0, 2.0, 1.0, "vehicle", "REMUS 100")
+    _block(ax, 11.4, -1.45, 1.0, 0.7, "$k_q$", color="#dff0d8")
+    _path(ax, [(-0.1, 0.0), (0.5, 0.0)])
+    _label(ax, 0.15, 0.08, "$r$")
+    _path(ax, [(2.4, 0.0), (j1[0] - r, 0.0)])
+    _label(ax, 2.7, 0.08, "$r_f$")
+    _path(ax, [(j1[0] + r, 0.0), (3.75, 0.0)])
+    _path(ax, [(5.75, 0.0), (6.1, 0.0)])
+    _path(ax, [(7.3, 0.0), (j2[0] - r, 0.0)])
+    _path(ax, [(j2[0] + r, 0.0), (8.75, 0.0)])
+    _path(ax, [(10.75, 0.0), (j3[0] - r, 0.0)])
+    _path(ax, [(j3[0] + r, 0.0), (12.05, 0.0)])
+    _label(ax, 11.8, 0.08, "$\\delta_c$")
+    _path(ax, [(14.05, 0.0), (14.65, 0.0)])
+    _label(ax, 14.35, 0.08, "$\\delta_s$")
+    # the measurements fed back: q to the rate damper, θ to the pitch loop, z to the depth loop
+    out = 16.65
+    for y, name in ((-1.45, "q"), (-2.15, "\\theta"), (-2.85, "z")):
+        ax.plot([out, 17.1, 17.1], [0.0, 0.0, y] if y == -1.45 else [y, y, y], "k-", lw=_LW)
+    ax.plot([out, 17.1], [0.0, 0.0], "k-", lw=_LW)
+    ax.plot([17.1, 17.1], [0.0, -2.85], "k-", lw=_LW)
+    _label(ax, 16.75, 0.62, "$z, \\theta, q$", ha="left")
+    _path(ax, [(17.1, -1.45), (11.9, -1.45)])
+    _path(ax, [(11.4, -1.1), (j3[0], -r)])
+    _label(ax, 14.5, -1.4, "$q$")
+    _path(ax, [(17.1, -2.15), (j2[0], -2.15), (j2[0], -r)])
+    _label(ax, 14.5, -2.1, "$\\theta$")
+    _path(ax, [(17.1, -2.85), (j1[0], -2.85), (j1[0], -r)])
+    _label(ax, 14.5, -2.8, "$z$")
+    for j in (j1, j2):
+        _label(ax, j[0] - 0.3, -0.62, "−", fs=_FS + 1)
+    _label(ax, j3[0] + 0.22, -0.55, "+", fs=_FS - 1)
+    # anti-windup: the limits hold the slow modes of the loops upstream
+    ax.plot([13.05, 13.05, 4.75], [0.5, 1.55, 1.55], color="0.35", ls="--", lw=1.1)
+    ax.plot([6.7, 6.7], [0.5, 1.55], color="0.35", ls="--", lw=1.1)
+    for x in (4.75, 9.75):
+        ax.add_patch(
+            FancyArrowPatch((x, 1.55), (x, 0.52), arrowstyle="-|>", mutation_scale=10, lw=1.1, color="0.35", ls="--")
+        )
+    _label(ax, 8.9, 1.65, "anti-windup: slow modes held while a limit is active", fs=_FS - 2)
+    ax.set_title("The study autopilot: two H∞ loops in cascade on a pitch-rate damper", fontsize=_FS)
+    return fig
+
+
+__all__ = ["autopilot_structure_diagram", "lft_diagram", "one_dof_loop_diagram"]

@@ -15,12 +15,14 @@ from IPython.display import Markdown
 from auvlib.base import shown
 from auvlib.book import (
     actuator_table,
+    autopilot_structure_diagram,
     closed_loop_step_figure,
     coefficient_table,
     disturbance_display,
     disturbance_figure,
     mdelta_table,
     noise_display,
+    pid_gain_table,
     plant_comparison_tables,
     requirement_verdicts,
     requirements_measured,
@@ -31,6 +33,7 @@ from auvlib.book import (
     run_table,
     runs_table,
     sample_time_display,
+    study_autopilot_table,
     styled,
     vehicle_runs_figure,
 )
@@ -370,9 +373,35 @@ Markdown(evidence["verdict"])
 #   filter kept within 2 m of the target keeps a large step from being slowed; an integrator zone
 #   keeps the integral action of the double-integrating depth loop out of a manoeuvre (so a small
 #   step does not overshoot), but not out of a standing offset. Anti-windup holds the controllers'
-#   slow modes while their output is limited and pushed further in. Weights, tuning and the reason
-#   for each value are in `data/autopilot.json`.
+#   slow modes while their output is limited and pushed further in. The reason for each value is
+#   in `data/autopilot.json`; the structure, the weights and gains follow.
 #
+# (sec-autopilot-structure)=
+# ### The two autopilots, drawn and tabulated
+#
+# {numref}`fig-autopilot-structure` is the study autopilot. The weights of its two loops are
+# mixed-sensitivity weights of the kind of eq. 18, with near-integral action in $W_1$, a fin (or
+# pitch-reference) price in $W_2$ that stiffens above the loop's bandwidth, and a roll-off in $W_3$,
+# all scaled with the speed; the table gives them as the design uses them at two speeds.
+
+# %%
+#| name: fig-autopilot-structure
+#| caption: The study autopilot for the REMUS 100: reference filter, depth loop, limited pitch
+#|   reference, pitch loop, pitch-rate damper and servo, with the anti-windup that holds the loops'
+#|   slow modes while a limit is active.
+fig = autopilot_structure_diagram()
+
+# %%
+styled(study_autopilot_table(speeds=(1.0, 2.5)), wrap=("Part", "Quantity"))
+
+# %% [markdown]
+# The PID baseline's gains at the same speeds, from its successive loop closure (the law of each
+# gain is in its row):
+
+# %%
+styled(pid_gain_table(speeds=(1.0, 2.5)))
+
+# %% [markdown]
 # (sec-paper-on-vehicle)=
 # ### The paper's controller on the vehicle
 #
