@@ -110,3 +110,54 @@ def test_verdict_band():
 
     assert verdict(38.0, 40.0, 0.01) == "✔" and verdict(42.0, 40.0, 0.01) == "✘"
     assert verdict(40.3, 40.0, 0.01) == "undecided" and verdict(float("inf"), 40.0, 0.01) == "✘"
+
+
+def test_specification_table_sets_each_cap_beside_its_hard_over_bound():
+    from auvlib.base.digits import shown
+    from auvlib.book import requirements, specification_table
+    from auvlib.vehicle.depth_run import hard_over_bound
+
+    t = specification_table()
+    caps = requirements()["settling_limits_s"]
+    rows = t[t["Requirement"].str.startswith("settling 2 %")]
+    assert len(rows) == len(caps)
+    for (_, row), cap in zip(rows.iterrows(), caps, strict=True):
+        bound = hard_over_bound(cap["speed_m_s"], cap["step_m"], fin_limit_deg=15.0)
+        assert row["Limit"] == f"≤ {cap['limit_s']:g} s"
+        assert f"bound of this run is {shown(bound, 'fast')} s" in row["Why"]
+        assert f"the cap {shown(cap['limit_s'] / bound, 'fast')} times" in row["Why"]
+    assert t["Why"].str.len().min() > 20  # every requirement has its reason
+
+
+def test_the_summary_reads_either_verdict_column():
+    import pandas as pd
+
+    from auvlib.book import requirements_summary
+
+    v = pd.DataFrame(
+        {
+            "requirement": ["overshoot", "settling no later than pid"],
+            "run": ["1 m at 1 m/s"] * 2,
+            "study verdict": ["✔", "✔"],
+            "baseline verdict": ["✘", "—"],
+        }
+    )
+    assert requirements_summary(v).startswith("The study design meets its specification")
+    pid = requirements_summary(v, kind="PID", column="baseline verdict")
+    assert pid == "The PID design does not meet its specification: overshoot on 1 m at 1 m/s (✘)."
+
+
+def test_the_autopilot_tables_read_the_designs():
+    from auvlib.base.digits import shown
+    from auvlib.book import pid_gain_table, study_autopilot_table
+    from auvlib.vehicle import pid_gains
+    from auvlib.vehicle.hinf_autopilot import study_design
+
+    t = study_autopilot_table(speeds=(1.0, 2.5))
+    kq = t.loc[t["Quantity"].str.startswith("$k_q$")].iloc[0]
+    assert [kq["U = 1 m/s"], kq["U = 2.5 m/s"]] == [shown(study_design(U).kq) for U in (1.0, 2.5)]
+    assert (t["Quantity"] == "$W_1$").sum() == 2 and t.loc[t["Quantity"] == "$W_1$", "U = 1 m/s"].str.contains(
+        "frac"
+    ).all()
+    p = pid_gain_table(speeds=(2.0,))
+    assert p.loc[0, "U = 2 m/s"] == shown(pid_gains(2.0).kp)

@@ -132,6 +132,7 @@ _API = {
     "math_html": "tables",
     "styled": "tables",
     "styled_report": "tables",
+    "specification_table": "requirement_tables",
     "pid_gain_table": "autopilot_tables",
     "study_autopilot_table": "autopilot_tables",
     "tf_math": "autopilot_tables",

@@ -255,8 +255,6 @@ def autopilot_structure_diagram(fin_limit_deg: float | None = None, figsize=(9.6
     _label(ax, 14.35, 0.08, "$\\delta_s$")
     # the measurements fed back: q to the rate damper, θ to the pitch loop, z to the depth loop
     out = 16.65
-    for y, name in ((-1.45, "q"), (-2.15, "\\theta"), (-2.85, "z")):
-        ax.plot([out, 17.1, 17.1], [0.0, 0.0, y] if y == -1.45 else [y, y, y], "k-", lw=_LW)
     ax.plot([out, 17.1], [0.0, 0.0], "k-", lw=_LW)
     ax.plot([17.1, 17.1], [0.0, -2.85], "k-", lw=_LW)
     _label(ax, 16.75, 0.62, "$z, \\theta, q$", ha="left")

@@ -30,7 +30,8 @@ def requirements() -> dict:
     dict
         ``max_overshoot_pct``, ``max_pitch_deg``, ``settling_limits_s`` (a list of
         ``{"step_m", "speed_m_s", "limit_s"}``), ``max_disturbance_error_cm``,
-        ``max_fin_limit_after_arrival_s`` and their ``_comment`` entries.
+        ``max_fin_limit_after_arrival_s``, ``reasons`` (why each requirement) and their
+        ``_comment`` entries.
 
     Examples
     --------
@@ -137,6 +138,66 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
             run = f"10 m at {U:g} m/s, M_d = {md:g} N m"
             add("|steady-state error|", run, lim, "cm", abs(r["steady-state error (cm)"]), vb)
     return pd.DataFrame(rows)
+
+
+def specification_table(fin_limit_deg: float | None = None) -> pd.DataFrame:
+    """The specification itself: each requirement, its limit and why, before any run.
+
+    The settling caps are set beside the hard-over bound of their run on Prestero's vehicle
+    (:func:`~auvlib.vehicle.depth_run.hard_over_bound`: fin hard over from the start, the
+    fastest any autopilot with this fin can reach the band), so the reader sees how much
+    slack each cap leaves.
+
+    Parameters
+    ----------
+    fin_limit_deg : float, optional
+        Fin travel of the hard-over runs (default ``fin_limit_deg`` of ``data/autopilot.json``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Requirement``, ``Limit`` and ``Why``: overshoot, max |θ|, one settling row per
+        capped run (with its hard-over bound and the cap's multiple of it), settling against
+        the PID, and the steady error under the disturbance moment.
+
+    Examples
+    --------
+    >>> from auvlib.book import specification_table
+    >>> t = specification_table()
+    >>> t["Requirement"].tolist()[:3]
+    ['overshoot', 'max |θ|', 'settling 2 %, 10 m at 1 m/s']
+    >>> t.loc[2, "Limit"]
+    '≤ 110 s'
+    """
+    from ..vehicle.depth_run import hard_over_bound
+    from ..vehicle.specification import autopilot_data
+
+    spec = requirements()
+    why = spec["reasons"]
+    lim = float(autopilot_data()["fin_limit_deg"]) if fin_limit_deg is None else float(fin_limit_deg)
+    rows = [
+        ("overshoot", f"≤ {spec['max_overshoot_pct']:g} %", why["overshoot"]),
+        ("max |θ|", f"≤ {spec['max_pitch_deg']:g}°", why["max |θ|"]),
+    ]
+    for x in spec["settling_limits_s"]:
+        bound = hard_over_bound(float(x["speed_m_s"]), float(x["step_m"]), fin_limit_deg=lim)
+        rows.append(
+            (
+                f"settling 2 %, {x['step_m']:g} m at {x['speed_m_s']:g} m/s",
+                f"≤ {x['limit_s']:g} s",
+                f"{why['settling 2 %']}: the hard-over bound of this run is {shown(bound, 'fast')} s, "
+                f"the cap {shown(float(x['limit_s']) / bound, 'fast')} times that",
+            )
+        )
+    rows += [
+        ("settling no later than the PID", "≤ the PID's, same run", why["settling no later than"]),
+        (
+            "|steady-state error| under the moment",
+            f"≤ {spec['max_disturbance_error_cm']:g} cm",
+            why["|steady-state error|"],
+        ),
+    ]
+    return pd.DataFrame(rows, columns=["Requirement", "Limit", "Why"])
 
 
 def _limit_text(r) -> str:
@@ -253,7 +314,7 @@ def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
     )
 
 
-def requirements_summary(verdicts, kind: str = "study") -> str:
+def requirements_summary(verdicts, kind: str = "study", column: str = "study verdict") -> str:
     """One sentence from the verdicts: whether ``kind`` meets its specification, and what fails if not.
 
     Parameters
@@ -262,6 +323,9 @@ def requirements_summary(verdicts, kind: str = "study") -> str:
         :func:`requirement_verdicts` (``requirement``, ``run`` and ``study verdict`` are used).
     kind : str
         The autopilot, for the sentence.
+    column : str
+        The verdict column read: ``"study verdict"`` or ``"baseline verdict"`` (the rows
+        marked "—", requirements that are not the baseline's, are left out).
 
     Returns
     -------
@@ -281,11 +345,12 @@ def requirements_summary(verdicts, kind: str = "study") -> str:
     The study design does not meet its specification: max |θ| on 10 m at 1 m/s
     (undecided).
     """
-    bad = verdicts[verdicts["study verdict"] != "✔"]
+    rows = verdicts[verdicts[column] != "—"]
+    bad = rows[rows[column] != "✔"]
     if bad.empty:
         return (
             f"The {kind} design meets its specification: every requirement holds on every run with "
             f"more than the stated band of {100 * verdict_band():g} % of its limit."
         )
-    items = [f"{r['requirement']} on {r['run']} ({r['study verdict']})" for r in bad.to_dict("records")]
+    items = [f"{r['requirement']} on {r['run']} ({r[column]})" for r in bad.to_dict("records")]
     return f"The {kind} design does not meet its specification: " + "; ".join(items) + "."

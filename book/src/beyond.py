@@ -33,6 +33,7 @@ from auvlib.book import (
     run_table,
     runs_table,
     sample_time_display,
+    specification_table,
     study_autopilot_table,
     styled,
     vehicle_runs_figure,
@@ -537,11 +538,17 @@ styled(run_table(pd.concat([between, outside])))
 # the test suite asserts the requirements on the same runs. The model, the evidence,
 # the sampling and the linear robustness tables do not switch and are compared.
 #
-# The requirements on the study autopilot (`data/autopilot.json`), checked on these runs and on
-# the disturbance runs below, for the study autopilot and the PID. A verdict is decided with a
-# stated band (the verdict band of `data/autopilot.json`): ✔ when the value clears its limit by
-# more than the band, ✘ when it exceeds it by more, "undecided" in between, so no verdict depends
-# on round-off. The verdicts (compared by nbval):
+# The specification the study autopilot must meet (`data/autopilot.json`), set before any run,
+# with the reason for each limit:
+
+# %%
+styled(specification_table(), wrap=("Requirement", "Why"))
+
+# %% [markdown]
+# It is checked on these runs and on the disturbance runs below, for the study autopilot and for
+# the PID. A verdict is decided with a stated band (the verdict band of `data/autopilot.json`): ✔
+# when the value clears its limit by more than the band, ✘ when it exceeds it by more,
+# "undecided" in between, so no verdict depends on round-off. The verdicts (compared by nbval):
 
 # %%
 disturbed = disturbance_table(moments=(0.5, 1.0))
@@ -560,7 +567,10 @@ styled(requirements_measured(verdicts))
 speed_lo, speed_hi = specified_speed_range()
 Markdown(
     requirements_summary(verdicts)
-    + f" The speed range in which it does so on the nonlinear model is {speed_lo:g} to "
+    + " "
+    + requirements_summary(verdicts, kind="PID", column="baseline verdict")
+    + f" The speed range in which the study design meets its specification on the nonlinear "
+    f"model is {speed_lo:g} to "
     f"{speed_hi:g} m/s (`data/autopilot.json`, from the runs above); outside it, at "
     + " and ".join(f"{u:g}" for u in outside["speed U (m/s)"].unique())
     + " m/s, the study design is not called verified, although its linear checks pass."

@@ -40,6 +40,7 @@ from auvlib.book import (
     output_injection_table,
     sigma_level_sets,
     styled,
+    tf_math,
     worst_case_gain_table,
     worst_case_input_figure,
 )
@@ -85,8 +86,15 @@ design = hinf_design_for(paper_parameters())
 CL = design.P_exact.lft(design.K, 1, 1)
 osc, loop = "oscillator $G_0$", r"closed loop $[W_1 S;\ W_2 KS;\ W_3 T]$"
 systems = {osc: G0, loop: CL}
+weights = design.weights
+w_math = ", ".join(
+    f"$W_{i} = {tf_math(getattr(weights, f'W{i}'))[1:-1]}$" for i in (1, 2, 3)
+)
 Markdown(
-    f"The closed loop has {CL.nstates} states, {CL.ninputs} input "
+    f"The weights of eq. 18 are {w_math}. The controller is the central H∞ controller "
+    "for these weights at a level $\\gamma$ just above the optimum $\\gamma_\\mathrm{opt}$ "
+    "(the last section of this chapter and the next chapter find both; here the loop is only "
+    f"an example of a system to measure). The closed loop has {CL.nstates} states, {CL.ninputs} input "
     f"and {CL.noutputs} outputs."
 )
 

@@ -45,10 +45,10 @@ Markdown(headline_findings(paper_parameters()))
 #   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
 # * On a nonlinear model of the REMUS 100 (the vehicle Table 1 appears to come from: heave dynamics,
 #   fin lift $\propto U^2$, a ±15° stern plane with servo lag and rate limit, 200 Hz control), the
-#   paper's controller does not complete a depth change at all. The hull is unstable in pitch, and
-#   the study's own H∞ autopilot, a cascade on a pitch-rate damper, meets an overshoot, settling,
-#   pitch, disturbance and robustness specification from 1 to 2.5 m/s, against a PID baseline; the
-#   chapter {doc}`beyond` says where it loses.
+#   paper's controller does not complete a depth change at all. The hull is unstable in pitch; the
+#   study's own H∞ autopilot, a cascade on a pitch-rate damper, is held to an overshoot, settling,
+#   pitch and disturbance specification over its speed range, beside a PID baseline; the chapter
+#   {doc}`beyond` gives the verdicts, requirement by requirement, for both.
 # * Those runs fly Prestero's coefficients. Over a box as wide as published REMUS 100 models
 #   disagree (fin effectiveness 0.5–1.2×, the Munk moment in or out, damping and added mass ±30 %,
 #   servo lag, speed), the chapter {doc}`robust_vehicle` flies more than a thousand vehicles per case
