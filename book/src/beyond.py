@@ -530,13 +530,14 @@ styled(run_table(pd.concat([between, outside])))
 # %% [markdown]
 # These runs are sensitive to the last bits of the arithmetic: the loop saturates, its servo is
 # rate limited and its anti-windup switches, so a difference in the 16th digit of a controller
-# matrix (LAPACK computes them a little differently under each OpenBLAS kernel) changes a
-# switching instant, and where a response grazes the 2 % band its settling time moves by
+# matrix (linear algebra libraries round a little differently on different processors) changes
+# a switching instant, and where a response grazes the 2 % band its settling time moves by
 # seconds. The design keeps its responses away from that edge (overshoots well below the 2 %
-# band, see `data/autopilot.json`), but the printed digits of these tables still differ in the
-# last place between kernels, so nbval does not compare them, nor the two run tables above;
-# the test suite asserts the requirements on the same runs. The model, the evidence,
-# the sampling and the linear robustness tables do not switch and are compared.
+# band, see `data/autopilot.json`), but the printed digits of these tables may differ in the
+# last place from one machine to another. The book's checks therefore do not compare these
+# digits, nor those of the two run tables above; they assert the requirements on the same runs.
+# The model, the evidence, the sampling and the linear robustness tables do not switch, and their
+# digits are compared on every machine.
 #
 # The specification the study autopilot must meet (`data/autopilot.json`), set before any run,
 # with the reason for each limit:
@@ -548,7 +549,8 @@ styled(specification_table(), wrap=("Requirement", "Why"))
 # It is checked on these runs and on the disturbance runs below, for the study autopilot and for
 # the PID. A verdict is decided with a stated band (the verdict band of `data/autopilot.json`): ✔
 # when the value clears its limit by more than the band, ✘ when it exceeds it by more,
-# "undecided" in between, so no verdict depends on round-off. The verdicts (compared by nbval):
+# "undecided" in between, so no verdict depends on round-off. The verdicts (the same on every
+# machine):
 
 # %%
 disturbed = disturbance_table(moments=(0.5, 1.0))

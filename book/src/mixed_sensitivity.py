@@ -8,9 +8,9 @@
 # plant, $\gamma_\mathrm{opt}$ and the level actually used, the controller and its numerical condition, an
 # independent check on the exact plant, and the reduction to the fourth-order controller the paper reports.
 #
-# The weights, the forward speed and the back-off are the parameters of this chapter (the cell tagged
-# `parameters` below); every number that follows is computed from them. To rerun the chapter with other
-# weights: `papermill book/mixed_sensitivity.ipynb out.ipynb -p W2 0.01`.
+# The weights, the forward speed and the back-off are the parameters of this chapter
+# ({ref}`sec-parameters` below); every number that follows is computed from them. To re-run the
+# chapter, or the whole book, with other values, see {doc}`reproduce`.
 #
 # ## The loop (Fig. 2) and the three sensitivities (eq. 15)
 #
