@@ -50,14 +50,14 @@ def tf_math(tf) -> str:
     Returns
     -------
     str
-        ``$\frac{num}{den}$`` (``$num$`` for a denominator 1).
+        ``$\dfrac{num}{den}$`` (``$num$`` for a denominator 1).
 
     Examples
     --------
     >>> import control as ct
     >>> from auvlib.book import tf_math
     >>> tf_math(ct.tf([0.5, 0.3], [1, 3e-4]))
-    '$\\frac{0.5s + 0.3}{s + 0.0003}$'
+    '$\\dfrac{0.5s + 0.3}{s + 0.0003}$'
     >>> tf_math(ct.tf([2.0], [1.0]))
     '$2$'
     """
@@ -66,7 +66,7 @@ def tf_math(tf) -> str:
     num, den = num / scale, den / scale
     if den.size == 1 or np.all(den[:-1] == 0):
         return f"${_poly_math(num / den[-1])}$"
-    return f"$\\frac{{{_poly_math(num)}}}{{{_poly_math(den)}}}$"
+    return f"$\\dfrac{{{_poly_math(num)}}}{{{_poly_math(den)}}}$"
 
 
 def study_autopilot_table(speeds=(1.0, 2.5)) -> pd.DataFrame:

@@ -156,7 +156,7 @@ def specification_table(fin_limit_deg: float | None = None) -> pd.DataFrame:
     Returns
     -------
     pandas.DataFrame
-        ``Requirement``, ``Limit`` and ``Why``: overshoot, max |θ|, one settling row per
+        ``Requirement``, ``Limit`` and ``Why``: overshoot, largest pitch, one settling row per
         capped run (with its hard-over bound and the cap's multiple of it), settling against
         the PID, and the steady error under the disturbance moment.
 
