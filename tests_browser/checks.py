@@ -31,7 +31,8 @@ text snippet). :func:`content_problems` runs them all on the same page load.
   directory listing) and its ``#fragment``, if any, is an ``id`` (or ``<a name>``) of the
   target page. Links to other hosts are not followed.
 * :func:`check_prose` -- the prose (paragraphs, lists, table cells, headings, captions and
-  Markdown outputs; not code cells' input, code blocks, math or the API reference's pages)
+  Markdown outputs; not code cells' input, code blocks, math, the API reference's pages or
+  the index pages)
   names no ``auvlib.`` object, no ``tests/`` path and no code identifier with an underscore
   (``fin_limit_deg``), except those :data:`ALLOWED_IDENTIFIERS` allows on a page: a reader meets the quantities,
   not the code that computes them.
@@ -282,7 +283,8 @@ JS_PROSE = (
     + r"""
   const root = articleRoot();
   const skip = 'script, style, noscript, template, mjx-container, .headerlink, button.copybtn, '
-    + 'div.cell_input, div.highlight, pre, dl.py, table.autosummary, div.citation, span.label';
+    + 'div.cell_input, div.highlight, pre, dl.py, table.autosummary, div.citation, span.label, '
+    + 'footer, nav, header';
   const block = 'p, li, dt, dd, td, th, h1, h2, h3, h4, h5, h6, figcaption, caption, summary, div';
   const blocks = new Map();
   const walker = document.createTreeWalker(root, NodeFilter.SHOW_TEXT);
@@ -409,8 +411,17 @@ CODE_IN_PROSE = [
 #: Identifiers with an underscore that the prose of a page may show: the page Reproduce this
 #: study names the chapters' parameters as papermill takes them.
 ALLOWED_IDENTIFIERS: dict[str, frozenset[str]] = {"book/reproduce.html": frozenset({"fin_limit_deg"})}
-# "Surname 2011", "Surname & Other 2011", "Surname et al. (2011)": a citation in words
-CITATION = re.compile(r"\b([A-Z][a-z]+)(?:\s+(?:&|and)\s+[A-Z][a-z]+|\s+et\s+al\.)?,?\s+\(?((?:19|20)\d\d)[a-z]?\b")
+# "Surname 2011", "Surname & Other 2011", "A, B & C (1997)", "Surname et al. (2011)": a citation
+# in words, keyed by its first surname and its year
+CITATION = re.compile(
+    r"\b([A-Z][a-z]+)(?:,\s+[A-Z][a-z]+)*(?:,?\s+(?:&|and)\s+[A-Z][a-z]+|\s+et\s+al\.)?,?\s+\(?"
+    r"((?:19|20)\d\d)[a-z]?\b"
+)
+# capitalised words before a year that are not authors ("In 2013", "Table 2011")
+NOT_AUTHORS = frozenset({"In", "Since", "By", "From", "Until", "Before", "After", "Table", "Section", "Copyright"})
+# Pages that are not prose: the API reference (about the code's names, the appendix) and the
+# index pages Sphinx generates from it
+NOT_PROSE = re.compile(r"/api/|/(genindex|py-modindex|search)\.html$")
 LABEL = re.compile(r"^([A-Z][a-z]+)\b.*?((?:19|20)\d\d)[a-z]?$")
 _BIBLIOGRAPHY = "book/references.html"
 _LABELS: dict[str, set[tuple[str, str]]] = {}  # references page URL -> (surname, year) labels
@@ -425,7 +436,7 @@ def _prose(page) -> dict:
 
 
 def check_prose(page) -> list[str]:
-    if "/book/api/" in page.url:  # the API reference is about the code's names
+    if NOT_PROSE.search(urlsplit(page.url).path):
         return []
     path = urlsplit(page.url).path
     allowed = set().union(*(names for suffix, names in ALLOWED_IDENTIFIERS.items() if path.endswith(suffix)))
@@ -456,13 +467,15 @@ def _bibliography_labels(url: str) -> set[tuple[str, str]]:
 
 
 def check_citations(page) -> list[str]:
+    if NOT_PROSE.search(urlsplit(page.url).path):
+        return []
     prose = _prose(page)
     labels = {m.groups() for m in map(LABEL.match, prose["labels"]) if m}
     labels |= _bibliography_labels(urljoin(prose["rootUrl"], _BIBLIOGRAPHY))
     problems = []
     for b in prose["blocks"]:
         for m in CITATION.finditer(b["text"]):
-            if m.groups() not in labels:
+            if m.group(1) not in NOT_AUTHORS and m.groups() not in labels:
                 problems.append(
                     f"citation {m.group(0)!r} not in the bibliography in {b['where']}: ...{_context(b['text'], m)}..."
                 )

@@ -250,7 +250,8 @@ def test_code_names_in_prose(load):
 
 
 def test_citation_missing_from_the_bibliography(load):
-    # Prestero 2001 and Fossen (2011) are in the page's bibliography
+    # Prestero 2001, Fossen (2011) and Scherer, Gahinet & Chilali (1997) are in the page's
+    # bibliography; "In 2013" is not a citation
     assert_fails(
         load,
         "citation_missing.html",

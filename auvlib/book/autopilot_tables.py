@@ -3,7 +3,7 @@
 The study autopilot's weights, levels, gains and limits come from its design at each speed
 (:func:`auvlib.vehicle.hinf_autopilot.study_design`, built from ``data/autopilot.json``); the
 PID baseline's gains from :func:`auvlib.vehicle.pid_design.pid_gains`. Weights are typeset as
-transfer functions in $s$, with the coefficients the design uses at that speed.
+transfer functions in s, with the coefficients the design uses at that speed.
 """
 
 from __future__ import annotations

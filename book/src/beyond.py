@@ -571,8 +571,8 @@ Markdown(
     requirements_summary(verdicts)
     + " "
     + requirements_summary(verdicts, kind="PID", column="baseline verdict")
-    + f" The speed range in which the study design meets its specification on the nonlinear "
-    f"model is {speed_lo:g} to "
+    + " The speed range in which the study design meets its specification on the "
+    f"nonlinear model is {speed_lo:g} to "
     f"{speed_hi:g} m/s (`data/autopilot.json`, from the runs above); outside it, at "
     + " and ".join(f"{u:g}" for u in outside["speed U (m/s)"].unique())
     + " m/s, the study design is not called verified, although its linear checks pass."

@@ -91,11 +91,11 @@ w_math = ", ".join(
     f"$W_{i} = {tf_math(getattr(weights, f'W{i}'))[1:-1]}$" for i in (1, 2, 3)
 )
 Markdown(
-    f"The weights of eq. 18 are {w_math}. The controller is the central H∞ controller "
-    "for these weights at a level $\\gamma$ just above the optimum $\\gamma_\\mathrm{opt}$ "
-    "(the last section of this chapter and the next chapter find both; here the loop is only "
-    f"an example of a system to measure). The closed loop has {CL.nstates} states, {CL.ninputs} input "
-    f"and {CL.noutputs} outputs."
+    f"The weights of eq. 18 are {w_math}. The controller is the central H∞ "
+    "controller for these weights at a level $\\gamma$ just above the optimum "
+    "$\\gamma_\\mathrm{opt}$ (the last section of this chapter and the next chapter "
+    "find both; here the loop is only an example of a system to measure). The closed "
+    f"loop has {CL.nstates} states, {CL.ninputs} input and {CL.noutputs} outputs."
 )
 
 # %% [markdown]

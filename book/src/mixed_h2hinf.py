@@ -166,8 +166,8 @@ val = lmi_validation()
 styled(plain_lmi_table(val))
 
 # %% [markdown]
-# Two properties of this plant cause the stall, and each has a remedy (details in the
-# {doc}`API reference <api/control>`):
+# Two properties of this plant cause the stall, and each has a remedy (details in the API
+# reference of the appendix, the LMI synthesis):
 #
 # 1. **Disturbance feedforward.** The measurement is $y = r - Gu$: $D_{yw} = 1$ is invertible and
 #    $A - B_w D_{yw}^{-1} C_y$ has the (stable) poles of the regularised plant and of $W_1$. This is the

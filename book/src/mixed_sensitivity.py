@@ -183,8 +183,9 @@ loops = loop_functions(design.plant, K)
 styled(verification_table(design, v, loops))
 
 # %% tags=hide-input
-# the paper's disturbance-rejection requirement, as the reproduction report judges it
-Markdown(rows_for(study, ["disturbance_rejection"])["disturbance_rejection"]["explanation"])
+# the paper's disturbance requirement, as the reproduction report judges it
+requirement = rows_for(study, ["disturbance_rejection"])["disturbance_rejection"]
+Markdown(requirement["explanation"])
 
 # %% [markdown]
 # The slowest closed-loop pole is the exact plant's integrator, moved only slightly into the left half plane

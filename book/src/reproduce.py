@@ -63,10 +63,10 @@ styled(parameter_table(), wrap=("Meaning",))
 # ## One design from the command line
 #
 # ```sh
-# .venv/bin/python -m auvlib design --json                      # the paper's H∞ design, verified
-# .venv/bin/python -m auvlib design --W2 0.01 --speed 2 --json  # another design
-# .venv/bin/python -m auvlib design --method h2 --json          # the LQG (H2) design
-# .venv/bin/python -m auvlib design --export K.json             # the controller as {A, B, C, D}
+# .venv/bin/python -m auvlib design --json             # the paper's H∞ design, verified
+# .venv/bin/python -m auvlib design --W2 0.01 --speed 2 --json      # another design
+# .venv/bin/python -m auvlib design --method h2 --json # the LQG (H2) design
+# .venv/bin/python -m auvlib design --export K.json    # the controller as {A, B, C, D}
 # ```
 #
 # Each of these returns in about a second; the JSON has $\gamma_\mathrm{opt}$, $\gamma$, the closed-loop
@@ -74,14 +74,15 @@ styled(parameter_table(), wrap=("Meaning",))
 # (`--help` lists their options):
 #
 # ```sh
-# .venv/bin/python -m auvlib reproduce                       # the reproduction table, seconds
-# .venv/bin/python -m auvlib robust --samples 2000 --json    # the Section 6 box, seconds
-# .venv/bin/python -m auvlib sweep --W1-scale 0.25:4:40:log --W2 0.0003:0.03:25:log --out space.csv
-#                                                            # 1000 verified designs, tens of seconds
+# # the reproduction table, and the Section 6 box: seconds each
+# .venv/bin/python -m auvlib reproduce
+# .venv/bin/python -m auvlib robust --samples 2000 --json
+# # 1000 verified designs over a grid of weights: tens of seconds
+# .venv/bin/python -m auvlib sweep --W1-scale 0.25:4:40:log --W2 0.0003:0.03:25:log \
+#     --out space.csv
+# # one depth change on the nonlinear REMUS 100, and the Monte Carlo over its box
 # .venv/bin/python -m auvlib simulate --autopilot study --speed 1 --step 10 --json
-#                                                            # one depth change on the REMUS 100
 # .venv/bin/python -m auvlib simulate --samples 1000 --workers 2 --json
-#                                                            # the Monte Carlo over the REMUS box
 # ```
 #
 # ## One chapter for other parameters (papermill)
@@ -96,8 +97,8 @@ styled(parameter_table(), wrap=("Meaning",))
 # ## The whole book for other parameters
 #
 # ```sh
-# make rerun NAME=w2 W2=0.01                  # also W1=… W3=… SPEED=… BACKOFF=… FIN_LIMIT=…
-# make rerun NAME=mine PARAMS=mine.json       # a JSON object with some of the six parameters
+# make rerun NAME=w2 W2=0.01             # also W1=… W3=… SPEED=… BACKOFF=… FIN_LIMIT=…
+# make rerun NAME=mine PARAMS=mine.json  # a JSON object with some of the six parameters
 # ```
 #
 # The parameters are checked first, with the command line's messages. The design chapters, and a
