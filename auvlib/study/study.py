@@ -579,5 +579,5 @@ COMPARISON_ROWS = (
     ("sensitivity_peak_frequency", "frequency of ‖S‖∞", "rad/s", "controller"),
     ("sampled_worst_sensitivity_peak", "worst ‖S‖∞, 2000 samples", "—", "robust"),
     ("optimised_worst_sensitivity_peak", "worst ‖S‖∞, optimised over the box", "—", "robust"),
-    ("robust_margin", "µ margin k_m (box scaling)", "—", "controller"),
+    ("robust_margin", "µ margin $k_m$ (box scaling)", "—", "controller"),
 )
