@@ -100,7 +100,12 @@ def test_explanations_are_prose_with_links():
 def test_errata_in_one_form():
     t = errata.errata_table()
     assert list(t.columns) == ["No.", "Where", "Printed", "Should read", "Evidence"]
-    assert list(t["No."]) == list(range(1, len(t) + 1)) and len(t) == 9
+    assert list(t["No."]) == list(range(1, len(t) + 1)) and len(t) == 10
+    # the slips the modelling chapter lists are rows, read the same way
+    modelling = (BOOK / "src" / "modelling.py").read_text(encoding="utf-8")
+    eq13 = t[t["Where"] == "Eq. 13"].iloc[0]
+    assert "z^T z" in eq13["Should read"] and "z^Tz" in modelling.replace(" ", "")
+    assert t["Printed"].str.contains("In equation (4)", regex=False).any() and "equation (4)" in modelling
     fin = errata.erratum_fin_moment()
     assert f"{fin['Mdelta_printed']:g}" in t.loc[0, "Printed"]
     assert t.notna().all().all()

@@ -129,7 +129,7 @@ def errata_table():
     >>> from auvlib.study import errata_table
     >>> t = errata_table()
     >>> t.shape
-    (9, 5)
+    (10, 5)
     >>> t["Where"].tolist()[:4]
     ['Table 1', 'Eq. 7', 'Table 1', 'Eq. 7, first row']
     >>> t.loc[0, "Should read"]
@@ -177,9 +177,17 @@ def errata_table():
         ),
         (
             "Eq. 13",
-            "$e^T e$ inside the integral",
-            "$\\mathrm{tr}\\, g(t)^T g(t)$ of the impulse response",
-            "Eq. 13 defines the H2 norm of a system, not of a signal.",
+            "$e^T e$ inside the integral, over the whole real line",
+            "$z^T z$, over $t \\ge 0$",
+            "Eq. 13 defines the 2-norm of the output signal $z$ of eq. 12; $e$ is not that signal, "
+            "and the output of a causal system starting at rest is zero before $t = 0$.",
+        ),
+        (
+            "Section 2, after eq. 5",
+            "“In equation (4) $I_{yy}$ is …”",
+            "equation (5)",
+            "$M_\\theta$, $M_q$ and $M_{\\dot q}$, which the sentence explains, appear in eq. 5; eq. 4 is "
+            "the six-degree-of-freedom model, which has none of them.",
         ),
         (
             "Section 4",
