@@ -407,7 +407,8 @@ styled(pid_gain_table(speeds=(1.0, 2.5)))
 # ### The paper's controller on the vehicle
 #
 # {numref}`fig-vehicle-10m` runs the three autopilots for a 10 m depth change at 1 m/s on the
-# nonlinear vehicle with the ±15° stern plane, its 20°/s rate limit and 0.1 s lag, at 200 Hz.
+# nonlinear vehicle with the stern plane's angle limit, rate limit and lag of the actuator table
+# above, at 200 Hz.
 
 # %%
 #| name: fig-vehicle-10m

@@ -44,7 +44,7 @@ Markdown(headline_findings(paper_parameters()))
 # * With $W_2 = 0.001$ the paper's controller commands fin angles far beyond any stern plane, and
 #   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
 # * On a nonlinear model of the REMUS 100 (the vehicle Table 1 appears to come from: heave dynamics,
-#   fin lift $\propto U^2$, a ±15° stern plane with servo lag and rate limit, 200 Hz control), the
+#   fin lift $\propto U^2$, a stern plane with angle and rate limits and servo lag, 200 Hz control), the
 #   paper's controller does not complete a depth change at all. The hull is unstable in pitch; the
 #   study's own H∞ autopilot, a cascade on a pitch-rate damper, is held to an overshoot, settling,
 #   pitch and disturbance specification over its speed range, beside a PID baseline; the chapter
