@@ -183,7 +183,7 @@ def errata_table():
             "and the output of a causal system starting at rest is zero before $t = 0$.",
         ),
         (
-            "Section 2, after eq. 5",
+            "Section 2",
             "“In equation (4) $I_{yy}$ is …”",
             "equation (5)",
             "$M_\\theta$, $M_q$ and $M_{\\dot q}$, which the sentence explains, appear in eq. 5; eq. 4 is "
