@@ -161,3 +161,72 @@ def test_the_autopilot_tables_read_the_designs():
     ).all()
     p = pid_gain_table(speeds=(2.0,))
     assert p.loc[0, "U = 2 m/s"] == shown(pid_gains(2.0).kp)
+
+
+def test_the_box_rows_check_the_worst_vertex_of_both_autopilots():
+    import math
+
+    import pandas as pd
+
+    from auvlib.book import requirement_verdicts, requirements, requirements_summary
+
+    spec = requirements()
+    cap = next(x for x in spec["settling_limits_s"] if x["step_m"] == 10.0 and x["speed_m_s"] == 1.0)
+    runs = pd.DataFrame(
+        {
+            "autopilot": ["study", "pid"],
+            "speed U (m/s)": [1.0, 1.0],
+            "step (m)": [10.0, 10.0],
+            "overshoot (%)": [0.0, 0.0],
+            "max |θ| (deg)": [20.0, 20.0],
+            "settling 2 % (s)": [30.0, 30.0],
+        }
+    )
+
+    def box(study_overshoot, pid_settling):
+        return pd.DataFrame(
+            {
+                "autopilot": ["study", "pid", "study", "pid"],
+                "speed U (m/s)": [1.0, 1.0, 4.0, 4.0],  # 4 m/s has no run of its own: not checked
+                "step (m)": [10.0] * 4,
+                "worst overshoot (%)": [study_overshoot, 0.0, 50.0, 50.0],
+                "worst max |θ| (deg)": [20.0, 20.0, 40.0, 40.0],
+                "worst settling 2 % (s)": [30.0, pid_settling, math.inf, math.inf],
+            }
+        )
+
+    v = requirement_verdicts(runs, box=box(0.0, 30.0))
+    rows = v[v["requirement"].str.endswith("over the box")]
+    assert list(rows["requirement"]) == ["overshoot over the box", "max |θ| over the box", "settling 2 % over the box"]
+    assert set(rows["run"]) == {"10 m at 1 m/s, nominal and 8 vertices"}
+    assert list(rows["limit"]) == [spec["max_overshoot_pct"], spec["max_pitch_deg"], cap["limit_s"]]
+    assert set(rows["study verdict"]) == set(rows["baseline verdict"]) == {"✔"}
+    # one vertex beyond a limit fails that autopilot, and the summary names the box row
+    bad = requirement_verdicts(runs, box=box(2 * spec["max_overshoot_pct"], math.inf))
+    failed = bad.set_index("requirement")
+    assert failed.loc["overshoot over the box", "study verdict"] == "✘"
+    assert failed.loc["settling 2 % over the box", "baseline verdict"] == "✘"
+    assert "overshoot over the box" in requirements_summary(bad)
+    assert "settling 2 % over the box" in requirements_summary(bad, kind="PID", column="baseline verdict")
+
+
+def test_the_better_design_table_reads_both_designs():
+    from auvlib.base.digits import shown
+    from auvlib.book import better_design_table, tf_math
+    from auvlib.study import better_design, disturbance_design
+    from auvlib.study.better import disturbance_settings
+
+    designs = {"fin-aware": better_design(), "with disturbance channel": disturbance_design()}
+    t = better_design_table(designs).set_index("Quantity")
+    extra = disturbance_settings()
+    for name, d in designs.items():
+        col = t[name]
+        assert col["$W_1$"] == tf_math(d.weights.W1) and col["$W_3$"] == tf_math(d.weights.W3)
+        assert col["$\\gamma_\\mathrm{opt}$, $\\gamma$"] == f"{shown(d.gamma_opt)}, {shown(d.gamma)}"
+        assert col["controller order"] == str(d.K.nstates)
+        # the |S| bound is what W1 gives far above every corner frequency
+        w1_far = abs(d.weights.W1(1e9j))
+        assert col["$\\lvert S\\rvert$ bound at high frequency"] == shown(1.0 / w1_far, "fast")
+    assert t.loc["fin-disturbance weight", "fin-aware"] == "—"
+    assert t.loc["fin-disturbance weight", "with disturbance channel"] == shown(extra["input_disturbance"], "fast")
+    assert shown(extra["prefilter_time_constant"], "fast") in t.loc["reference prefilter", "with disturbance channel"]

@@ -133,6 +133,7 @@ _API = {
     "styled": "tables",
     "styled_report": "tables",
     "specification_table": "requirement_tables",
+    "better_design_table": "autopilot_tables",
     "pid_gain_table": "autopilot_tables",
     "study_autopilot_table": "autopilot_tables",
     "tf_math": "autopilot_tables",

@@ -15,7 +15,7 @@ import pandas as pd
 
 from ..base.digits import shown
 
-__all__ = ["pid_gain_table", "study_autopilot_table", "tf_math"]
+__all__ = ["better_design_table", "pid_gain_table", "study_autopilot_table", "tf_math"]
 
 
 def _poly_math(c) -> str:
@@ -67,6 +67,68 @@ def tf_math(tf) -> str:
     if den.size == 1 or np.all(den[:-1] == 0):
         return f"${_poly_math(num / den[-1])}$"
     return f"$\\dfrac{{{_poly_math(num)}}}{{{_poly_math(den)}}}$"
+
+
+def better_design_table(designs: dict) -> pd.DataFrame:
+    """The study's designs on the paper's plant side by side: weights, extra channel, level, order.
+
+    Parameters
+    ----------
+    designs : dict
+        ``{name: Design}``, e.g. :func:`auvlib.study.better.better_design` and
+        :func:`auvlib.study.better.disturbance_design`. A design with a fin-disturbance
+        channel (an input ``d`` of ``P``) gets that channel's weight and the
+        reference prefilter of ``data/better_weights.json``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``Quantity`` and one column per design: W1, W2, W3 (typeset), the bound on ``|S|`` at high
+        frequency (``1/|W1(j∞)|``), the fin-disturbance weight and the prefilter (— without the
+        channel), γ_opt, γ and the controller order.
+
+    Examples
+    --------
+    >>> from auvlib.book import better_design_table
+    >>> from auvlib.study import better_design
+    >>> t = better_design_table({"fin-aware": better_design()})
+    >>> t["Quantity"].tolist()[:3]
+    ['$W_1$', '$W_2$', '$W_3$']
+    >>> t.loc[t["Quantity"] == "reference prefilter", "fin-aware"].tolist()
+    ['—']
+    """
+    from ..study.better import disturbance_settings
+
+    extra = disturbance_settings()
+    cols = {}
+    for name, d in designs.items():
+        W1 = d.weights.W1
+        num, den = np.asarray(W1.num[0][0], float), np.asarray(W1.den[0][0], float)
+        # W1 is biproper here, so its high-frequency gain is the ratio of leading coefficients
+        hf = num[0] / den[0] if num.size == den.size else math.inf
+        channel = "d" in d.P.input_labels
+        tau = extra["prefilter_time_constant"]
+        cols[name] = [
+            tf_math(d.weights.W1),
+            tf_math(d.weights.W2),
+            tf_math(d.weights.W3),
+            shown(1.0 / abs(hf), "fast") if math.isfinite(hf) and hf != 0 else "none",
+            shown(extra["input_disturbance"], "fast") if channel else "—",
+            f"$\\dfrac{{1}}{{{shown(tau, 'fast')}s + 1}}$" if channel else "—",
+            f"{shown(d.gamma_opt)}, {shown(d.gamma)}",
+            str(d.K.nstates),
+        ]
+    quantities = [
+        "$W_1$",
+        "$W_2$",
+        "$W_3$",
+        "$\\lvert S\\rvert$ bound at high frequency",
+        "fin-disturbance weight",
+        "reference prefilter",
+        "$\\gamma_\\mathrm{opt}$, $\\gamma$",
+        "controller order",
+    ]
+    return pd.DataFrame({"Quantity": quantities, **cols})
 
 
 def study_autopilot_table(speeds=(1.0, 2.5)) -> pd.DataFrame:

@@ -98,12 +98,15 @@ def gamma_table(design, paper_gamma: float):
     --------
     >>> from auvlib.book import gamma_table
     >>> from auvlib.study import hinf_design_for, paper_parameters
-    >>> from auvlib.base import paper_values
-    >>> t = gamma_table(
-    ...     hinf_design_for(paper_parameters()), paper_values()["hinf_gamma"]["value"]
-    ... )
-    >>> t["$\\gamma$"].tolist()
-    ['0.8811', '0.8855', '0.8851']
+    >>> from auvlib.base import paper_values, shown
+    >>> design = hinf_design_for(paper_parameters())
+    >>> paper = paper_values()["hinf_gamma"]["value"]
+    >>> t = gamma_table(design, paper)
+    >>> levels = [design.gamma_opt, design.gamma, paper]
+    >>> t["$\\gamma$"].tolist() == [shown(g) for g in levels]
+    True
+    >>> t["Against the paper's $\\gamma$"].iloc[-1]
+    '—'
     """
     rows = [
         ("$\\gamma_{\\mathrm{opt}}$ (bisection on SLICOT sb10fd)", design.gamma_opt),

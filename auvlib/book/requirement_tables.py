@@ -45,7 +45,7 @@ def requirements() -> dict:
     return autopilot_data()["requirements"]
 
 
-def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid"):
+def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str = "pid", box=None):
     """Every requirement on ``kind``, measured on its runs and on ``baseline``'s, with verdicts.
 
     Parameters
@@ -55,6 +55,11 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
     disturbed : pandas.DataFrame, optional
         :func:`auvlib.study.autopilot_study.disturbance_table` output (rows of the disturbance
         requirement).
+    box : pandas.DataFrame, optional
+        :func:`auvlib.study.autopilot_study.robust_nonlinear_table` output with runs of both
+        autopilots (rows of the robustness requirement: the worst overshoot, pitch and, where
+        the run is capped, settling time over the nominal vehicle and the 8 vertices of the
+        Section 6 box). Only its speeds among the study runs of ``df`` are checked.
     kind, baseline : str
         The autopilot under test and the one it must settle no later than.
 
@@ -137,6 +142,21 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
             vb = abs(dis[key]) if key in dis.index else None
             run = f"10 m at {U:g} m/s, M_d = {md:g} N m"
             add("|steady-state error|", run, lim, "cm", abs(r["steady-state error (cm)"]), vb)
+    if box is not None:
+        speeds = set(runs["speed U (m/s)"])
+        worst = box.set_index(["autopilot", "speed U (m/s)", "step (m)"])
+        for r in box[(box["autopilot"] == kind) & box["speed U (m/s)"].isin(speeds)].to_dict("records"):
+            U, step = r["speed U (m/s)"], r["step (m)"]
+            key = (baseline, U, step)
+            b = worst.loc[key] if key in worst.index else None
+            run = f"{step:g} m at {U:g} m/s, nominal and 8 vertices"
+            for req, col, limit, unit in (
+                ("overshoot over the box", "worst overshoot (%)", over, "%"),
+                ("max |θ| over the box", "worst max |θ| (deg)", pitch, "°"),
+                ("settling 2 % over the box", "worst settling 2 % (s)", limits.get((step, U)), "s"),
+            ):
+                if limit is not None:
+                    add(req, run, limit, unit, r[col], None if b is None else b[col])
     return pd.DataFrame(rows)
 
 
@@ -158,7 +178,8 @@ def specification_table(fin_limit_deg: float | None = None) -> pd.DataFrame:
     pandas.DataFrame
         ``Requirement``, ``Limit`` and ``Why``: overshoot, largest pitch, one settling row per
         capped run (with its hard-over bound and the cap's multiple of it), settling against
-        the PID, and the steady error under the disturbance moment.
+        the PID, the steady error under the disturbance moment, and the same overshoot, pitch
+        and settling limits at every vertex of the Section 6 box.
 
     Examples
     --------
@@ -195,6 +216,11 @@ def specification_table(fin_limit_deg: float | None = None) -> pd.DataFrame:
             "|steady-state error| under the moment",
             f"≤ {spec['max_disturbance_error_cm']:g} cm",
             why["|steady-state error|"],
+        ),
+        (
+            "overshoot, max |θ| and settling 2 % over the box",
+            "the limits above, at the nominal vehicle and each of the 8 vertices",
+            why["over the box"],
         ),
     ]
     return pd.DataFrame(rows, columns=["Requirement", "Limit", "Why"])

@@ -464,7 +464,6 @@ def robust_nonlinear_table(speeds=(1.0, 2.5), step=10.0, kinds=("study",)):
     for U in speeds:
         for k in kinds:
             ms = [run_autopilot(k, speed=U, step=step, factors=f)[1] for f in [None, *box_vertices()]]
-            ms = [m for m in ms]
             rows.append(
                 {
                     "autopilot": k,

@@ -39,6 +39,25 @@ def better_weight_expressions() -> dict:
     return {k: d[k] for k in ("W1", "W2", "W3")}
 
 
+def disturbance_settings() -> dict:
+    """The two-degree-of-freedom settings of :func:`disturbance_design` (``data/better_weights.json``).
+
+    Returns
+    -------
+    dict
+        ``input_disturbance`` (the weight of the fin disturbance d, rad of fin per unit of d)
+        and ``prefilter_time_constant`` (τ of the reference prefilter 1/(τs + 1), s).
+
+    Examples
+    --------
+    >>> from auvlib.study.better import disturbance_settings
+    >>> sorted(disturbance_settings())
+    ['input_disturbance', 'prefilter_time_constant']
+    """
+    d = _data()
+    return {k: float(d[k]) for k in ("input_disturbance", "prefilter_time_constant")}
+
+
 def better_design(speed=None) -> Design:
     """H∞ design with the study's weights (1-DOF, no disturbance channel).
 

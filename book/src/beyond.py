@@ -16,6 +16,7 @@ from auvlib.base import shown
 from auvlib.book import (
     actuator_table,
     autopilot_structure_diagram,
+    better_design_table,
     closed_loop_step_figure,
     coefficient_table,
     disturbance_display,
@@ -138,13 +139,25 @@ Markdown(
 # (sec-better-design)=
 # ### A better design
 # Weights chosen by the study (`data/better_weights.json`): $W_1$ with near-integral action and a
-# 1.5 bound on $|S|$, $W_2 = 2$ to price fin motion ({numref}`fig-better-design`).
+# bound on $|S|$ at high frequency, a constant $W_2$ large enough to price fin motion, and eq. 18's
+# $W_3$. The table gives them with this design's level and order, beside those of the design of
+# {ref}`the next section <sec-disturbance-design>`, which adds a fin-disturbance channel and a
+# reference prefilter:
+
+# %%
+bd = better_design(speed=study.speed)
+dd = disturbance_design(speed=study.speed)
+styled(
+    better_design_table({"fin-aware": bd, "with disturbance channel": dd})
+)
+
+# %% [markdown]
+# Its unit step, on the paper's plant with the fin limit ({numref}`fig-better-design`):
 
 # %%
 #| name: fig-better-design
 #| caption: Unit depth step of the study's fin-aware H∞ design against the paper's, on the paper's
 #|   plant, with the fin limit drawn.
-bd = better_design(speed=study.speed)
 vb = verify_design(bd)
 sb = closed_loop_step(bd.K, plant)
 satb = simulate_loop(bd.K, fin_limit=limit, plant_ss=plant)
@@ -184,14 +197,13 @@ Markdown(
 # $u$ but is not weighted by $W_2$) puts $GS$ into the H∞ objective, so cancelling the integrator is
 # no longer optimal. Tracking and disturbance rejection then pull one loop in two directions; a
 # first-order reference prefilter $1/(\tau s + 1)$ (a two-degree-of-freedom loop) keeps the step
-# smooth ({numref}`fig-disturbance-design`). Weights, disturbance scaling and $\tau$ are in
-# `data/better_weights.json`.
+# smooth ({numref}`fig-disturbance-design`). The disturbance's weight and $\tau$ are in the
+# table of {ref}`sec-better-design`.
 
 # %%
 #| name: fig-disturbance-design
 #| caption: Prefiltered unit depth step of the design with a disturbance channel, against the
 #|   fin-aware design, on the paper's plant.
-dd = disturbance_design(speed=study.speed)
 vd = verify_design(dd)
 ramp = prefiltered_step()
 sd = simulate_loop(dd.K, reference=ramp, dt=1e-3, plant_ss=plant)
@@ -547,16 +559,18 @@ styled(run_table(pd.concat([between, outside])))
 styled(specification_table(), wrap=("Requirement", "Why"))
 
 # %% [markdown]
-# It is checked on these runs and on the disturbance runs below, for the study autopilot and for
-# the PID. A verdict is decided with a stated band (the verdict band of `data/autopilot.json`): ✔
+# It is checked on these runs, on the disturbance runs below and on runs at the nominal vehicle
+# and the 8 vertices of the Section 6 box (the table of
+# {ref}`sec-disturbance-noise-robust`), for the study autopilot and for the PID. A verdict is decided with a stated band (the verdict band of `data/autopilot.json`): ✔
 # when the value clears its limit by more than the band, ✘ when it exceeds it by more,
 # "undecided" in between, so no verdict depends on round-off. The verdicts (the same on every
 # machine):
 
 # %%
 disturbed = disturbance_table(moments=(0.5, 1.0))
+box = robust_nonlinear_table(speeds=(1.0, 2.5, 4.0), kinds=("study", "pid"))
 verdicts = requirement_verdicts(
-    pd.concat([compared, between]), disturbed=disturbed
+    pd.concat([compared, between]), disturbed=disturbed, box=box
 )
 styled(requirements_table(verdicts))
 
@@ -632,12 +646,13 @@ Markdown(
 # %%
 styled(robust_display(robust_stability_table()))
 
+# %% [markdown]
+# The same coefficients, on the nonlinear vehicle: a 10 m change at the nominal point and at
+# the 8 vertices, the worst of the 9 runs for each autopilot (the rows "over the box" of the
+# requirements table):
+
 # %% tags=nbval-ignore-output
-styled(
-    robust_nonlinear_display(
-        robust_nonlinear_table(speeds=(1.0, 2.5, 4.0))
-    )
-)
+styled(robust_nonlinear_display(box))
 
 # %% [markdown]
 # Where the H∞ design loses, honestly:

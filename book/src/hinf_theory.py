@@ -93,9 +93,11 @@ w_math = ", ".join(
 Markdown(
     f"The weights of eq. 18 are {w_math}. The controller is the central H∞ "
     "controller for these weights at a level $\\gamma$ just above the optimum "
-    "$\\gamma_\\mathrm{opt}$ (the last section of this chapter and the next chapter "
-    "find both; here the loop is only an example of a system to measure). The closed "
-    f"loop has {CL.nstates} states, {CL.ninputs} input and {CL.noutputs} outputs."
+    "$\\gamma_\\mathrm{opt}$, the smallest level for which some stabilising controller "
+    "keeps the norm of this closed loop below it ({ref}`sec-gamma-bound` below "
+    "defines and finds both; here the loop is only an example of a system to "
+    f"measure). The closed loop has {CL.nstates} states, {CL.ninputs} input and "
+    f"{CL.noutputs} outputs."
 )
 
 # %% [markdown]

@@ -28,34 +28,52 @@ styled_report(headline_table(paper_parameters()))
 
 # %% [markdown]
 # ## What the study finds, in short
-#
-# * The H∞ design is on the fin-to-depth plant $G(s) = 4.16\,U/(s(s^2+0.82s+0.69))$ at
-#   $U = 1$ m/s with the weights of eq. 18. Its integrator sits on the $j\omega$-axis, which the
-#   Riccati solvers reject; the study shifts it to $-\varepsilon$ for synthesis and verifies every
-#   controller on the exact plant.
 
 # %% tags=hide-input
 from IPython.display import Markdown
 
+from auvlib.base.model import depth_plant
+from auvlib.book import tf_math
+from auvlib.study import hinf_design_for, montecarlo_config
+from auvlib.vehicle.coefficient_box import remus_box
 
-Markdown(headline_findings(paper_parameters()))
+study = paper_parameters()
+W2 = tf_math(hinf_design_for(study).weights.W2)
+Markdown(
+    "* The H∞ design is on the fin-to-depth plant "
+    f"$G(s) = {tf_math(depth_plant(study.speed))[1:-1]}$ at $U = {study.speed:g}$ m/s "
+    "with the weights of eq. 18. Its integrator sits on the $j\\omega$-axis, which the "
+    "Riccati solvers reject; the study shifts it to $-\\varepsilon$ for synthesis and "
+    "verifies every controller on the exact plant.\n"
+    + headline_findings(study)
+    + f"\n* With $W_2 = {W2[1:-1]}$ the paper's controller commands fin angles far "
+    "beyond any stern plane, and with a realistic fin limit it no longer tracks; the "
+    "study adds a fin-aware design."
+)
 
 # %% [markdown]
-# * With $W_2 = 0.001$ the paper's controller commands fin angles far beyond any stern plane, and
-#   with a realistic fin limit it no longer tracks; the study adds a fin-aware design.
 # * On a nonlinear model of the REMUS 100 (the vehicle Table 1 appears to come from: heave dynamics,
 #   fin lift $\propto U^2$, a stern plane with angle and rate limits and servo lag, 200 Hz control), the
 #   paper's controller does not complete a depth change at all. The hull is unstable in pitch; the
 #   study's own H∞ autopilot, a cascade on a pitch-rate damper, is held to an overshoot, settling,
-#   pitch and disturbance specification over its speed range, beside a PID baseline; the chapter
-#   {doc}`beyond` gives the verdicts, requirement by requirement, for both.
-# * Those runs fly Prestero's coefficients. Over a box as wide as published REMUS 100 models
-#   disagree (fin effectiveness 0.5–1.2×, the Munk moment in or out, damping and added mass ±30 %,
-#   servo lag, speed), the chapter {doc}`robust_vehicle` flies more than a thousand vehicles per case
-#   and says, requirement by requirement and case by case, whether each autopilot meets the
-#   specification and what binds; some of the box's vehicles reverse the stern plane's effect at low
-#   speed, which no autopilot with integral action can serve together with the nominal vehicle.
-#
+#   pitch, disturbance and coefficient-box specification over its speed range, beside a PID
+#   baseline; the chapter {doc}`beyond` gives the verdicts, requirement by requirement, for both.
+
+# %% tags=hide-input
+drawn, corners = montecarlo_config()["samples"], len(remus_box().vertices())
+Markdown(
+    "* Those runs fly Prestero's coefficients. Over a box as wide as published "
+    "REMUS 100 models disagree (fin effectiveness, the Munk moment in or out, "
+    "damping, added mass, servo lag, speed: {doc}`robust_vehicle` gives each range "
+    f"and its source), that chapter flies {drawn + corners} vehicles per case "
+    f"({drawn} random ones and the {corners} corners) and says, requirement by "
+    "requirement and case by case, whether each autopilot meets the specification "
+    "and what binds; some of the box's vehicles reverse the stern plane's effect at "
+    "low speed, which no autopilot with integral action can serve together with the "
+    "nominal vehicle."
+)
+
+# %% [markdown]
 # See the {doc}`reproduction report <reproduction>` for the number-by-number comparison and the
 # errata, the {doc}`notation` page for the symbols (the paper's $C$ is the book's $K$; depth is
 # positive down), and {doc}`reproduce` for how to rebuild and check the book and re-run it, one

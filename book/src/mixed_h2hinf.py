@@ -87,24 +87,26 @@ Markdown(
 # ## The multi-objective problem
 #
 # The generalised plant of the {doc}`mixed-sensitivity chapter <mixed_sensitivity>` has the depth
-# reference $r$ as its exogenous input, the weighted errors
-# $z = [z_1;\ z_2;\ z_3] = [W_1 e;\ W_2 u;\ W_3 y]$ as outputs and the tracking error
-# $y = e = r - G u$ as measurement (symbols as in {doc}`notation`):
+# reference $r$ as its exogenous input ($w = r$ in the general equations below), the weighted
+# errors $z = [z_1;\ z_2;\ z_3] = [W_1 e;\ W_2 u;\ W_3 G u]$ as outputs ($Gu$ is the depth) and the
+# tracking error $y = e = r - G u$ as measurement (symbols as in {doc}`notation`; in this section and
+# the next $z$ is the weighted error, in the last sections the depth again):
 #
 # $$
 # \dot x = A x + B_w w + B_u u, \qquad z = C_z x + D_{zw} w + D_{zu} u, \qquad y = C_y x + D_{yw} w .
 # $$
 #
 # A mixed design picks two sub-vectors of $z$: the **H∞ channel** $z_\infty$ (rows $C_\infty$, …) and the
-# **H2 channel** $z_2$ (rows $C_2$, …); they may overlap. With the controller
+# **H2 channel** $z_{\mathrm{H2}}$ (rows $C_{\mathrm{H2}}$, …; not to be confused with $z_2 = W_2 u$);
+# they may overlap. With the controller
 # $\dot x_K = A_K x_K + B_K y$, $u = C_K x_K + D_K y$ the closed loop from $w$ is
-# $(\mathbf A, \mathbf B, \mathbf C_\infty, \mathbf D_\infty)$ and $(\mathbf A, \mathbf B, \mathbf C_2,
-# \mathbf D_2)$. The mixed problem is
+# $(\mathbf A, \mathbf B, \mathbf C_\infty, \mathbf D_\infty)$ and $(\mathbf A, \mathbf B, \mathbf C_{\mathrm{H2}},
+# \mathbf D_{\mathrm{H2}})$. The mixed problem is
 #
 # $$
-# \min_K\ \alpha\, \|T_{z_\infty w}\|_\infty^2 + \beta\, \|T_{z_2 w}\|_2^2
+# \min_K\ \alpha\, \|T_{z_\infty w}\|_\infty^2 + \beta\, \|T_{z_{\mathrm{H2}} w}\|_2^2
 # \quad\text{or}\quad
-# \min_K\ \|T_{z_2 w}\|_2 \ \text{ subject to }\ \|T_{z_\infty w}\|_\infty \le \gamma .
+# \min_K\ \|T_{z_{\mathrm{H2}} w}\|_2 \ \text{ subject to }\ \|T_{z_\infty w}\|_\infty \le \gamma .
 # $$
 #
 # The first is what MATLAB's `h2hinfsyn` (formerly `hinfmix`) minimises; the second traces the
@@ -140,9 +142,9 @@ Markdown(
 # \text{H2:}\ &
 # \begin{bmatrix} \mathcal A + \mathcal A^T & \mathcal B \\ \mathcal B^T & -I \end{bmatrix}
 # \preceq 0, \quad
-# \begin{bmatrix} \mathcal X & \mathcal C_2^T \\ \mathcal C_2 & Q \end{bmatrix} \succeq 0, \\
-# & \operatorname{tr} Q = q, \quad \mathcal D_2 = 0
-# \ \Rightarrow\ \|T_{z_2 w}\|_2 \le \nu .
+# \begin{bmatrix} \mathcal X & \mathcal C_{\mathrm{H2}}^T \\ \mathcal C_{\mathrm{H2}} & Q \end{bmatrix} \succeq 0, \\
+# & \operatorname{tr} Q = q, \quad \mathcal D_{\mathrm{H2}} = 0
+# \ \Rightarrow\ \|T_{z_{\mathrm{H2}} w}\|_2 \le \nu .
 # \end{aligned}
 # $$
 #
@@ -150,7 +152,7 @@ Markdown(
 # cvxpy and Clarabel); the controller is recovered from $(X, Y, \hat K, \hat L, \hat M, N)$. For a single
 # channel the LMIs are exact (their optimum is the Riccati optimum); for two channels the common Lyapunov
 # matrix makes the front an **upper bound** on the true trade-off, and every controller's actual norms lie on
-# or below its LMI bounds. The H2 condition $\mathcal D_2 = 0$ is an equality on $N = D_K$: when $z_2$ (which
+# or below its LMI bounds. The H2 condition $\mathcal D_{\mathrm{H2}} = 0$ is an equality on $N = D_K$: when $z_2$ (which
 # has the feedthrough $W_2$) is in the H2 channel it forces a strictly proper controller, $D_K = 0$.
 #
 # ## What the implementation does differently, and why
@@ -428,7 +430,7 @@ styled(pareto_verdict_table(search, pairs, nu_p))
 #
 # ## Why no stable loop settles at 1.5 m
 #
-# The loop is one-degree-of-freedom with unity feedback (Fig. 2): $u = K(r - z)$, so the step settles at
+# From here on $z$ is the depth, as in {doc}`notation`. The loop is one-degree-of-freedom with unity feedback (Fig. 2): $u = K(r - z)$, so the step settles at
 # $z(\infty) = T(0)$ with $T = L/(1 + L)$, $L = GK$. Write $L = N/D$ with $D = D_G D_K$ the product of the
 # monic denominators, so that the closed-loop characteristic polynomial is $\varphi = D + N$ and
 # $T(0) = N(0)/(D(0) + N(0))$.

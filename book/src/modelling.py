@@ -56,6 +56,7 @@ from auvlib.book import (
     state_space_comparison,
     styled,
     table1,
+    tf_math,
 )
 from auvlib.study import erratum_fin_moment, erratum_speed
 
@@ -81,11 +82,8 @@ styled(state_space_comparison(ss_table1, ss_eq7))
 # ## Transfer functions (eq. 8–11)
 #
 # The pitch transfer function (eq. 9) and the depth kinematics (eq. 11) multiply to the
-# fin-to-depth plant that the paper designs its controllers on:
-#
-# $$
-# G(s) = \frac{z(s)}{\delta_s(s)} = -\frac{U}{s}\cdot\frac{-4.16}{s^2+0.82s+0.69}.
-# $$
+# fin-to-depth plant that the paper designs its controllers on, here with Table 1's
+# coefficients:
 
 # %%
 G_pitch = pitch_tf()
@@ -93,7 +91,11 @@ G = depth_plant()
 poles = np.roots(G_pitch.den[0][0])
 wn = float(np.abs(poles[0]))
 zeta = float(-poles[0].real / wn)
+pitch_per_fin = float(G_pitch.dcgain())
+pitch_math = tf_math(G_pitch)[1:-1].replace("\\dfrac", "\\frac")
 Markdown(
+    "$$\nG(s) = \\frac{z(s)}{\\delta_s(s)} = -\\frac{U}{s}\\cdot "
+    f"{pitch_math}.\n$$\n\n"
     f"The pitch poles are ${shown(poles[0].real)} \\pm {shown(abs(poles[0].imag))}j$: "
     f"natural frequency {shown(wn)} rad/s, damping ratio {shown(zeta)}."
 )
@@ -106,9 +108,13 @@ Markdown(
 #
 # ## Open-loop responses
 #
-# A 1° fin step gives a steady nose-down pitch of $-4.16/0.69 \approx -6$ degrees per
-# degree of fin, reached after one overshoot, and a depth that grows without bound at
-# $-U\theta$ ({numref}`fig-open-loop`).
+# %% tags=hide-input
+Markdown(
+    "A 1° fin step gives a steady nose-down pitch of "
+    f"{shown(pitch_per_fin, 'fast')} degrees per degree of fin (the static gain of "
+    "eq. 9), reached after one overshoot, and a depth that grows without bound at "
+    "$-U\\theta$ ({numref}`fig-open-loop`)."
+)
 
 # %%
 #| name: fig-open-loop
