@@ -41,7 +41,7 @@ CASES = [
     ("beyond.ipynb", "For a 0.01° fin step at 1 m/s the depth and pitch of the two models differ by at most "),
     # beyond: the REMUS against the paper's plant (fin effectiveness by speed, the M_δs verdict)
     ("beyond.ipynb", ("dive rate REMUS (m/s per °)", 'class="data row0 col1"')),
-    ("beyond.ipynb", "At 1 m/s a REMUS 100 has M_δs = "),
+    ("beyond.ipynb", "At 1 m/s a REMUS 100 has $M_{\\delta_s}$ = "),
     # beyond: the sample time (fastest controller pole), and the linear robustness over the factor box
     ("beyond.ipynb", ("Sample time needed (ms)", 'class="data row0 col2"')),
     ("beyond.ipynb", ("Worst real part", 'class="data row0 col4"')),

@@ -82,12 +82,12 @@ def test_run_tables_and_requirements_read_the_runs():
     v = requirement_tables.requirement_verdicts(df)
     assert set(v["run"]) == {"10 m at 1 m/s"}
     req = requirement_tables.requirements_table(v)
-    assert list(req.columns) == ["Requirement", "Run", "Limit", "study", "pid"]
+    assert list(req.columns) == ["Requirement", "Run", "Limit", "study", "PID"]
     met = dict(zip(req["Requirement"], req["study"], strict=True))
     assert met["overshoot"] == "✔" and met["settling 2 %"] == "✔"
-    assert met["settling no later than pid"] == "✔"  # the PID never settles
-    pid = dict(zip(req["Requirement"], req["pid"], strict=True))
-    assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than pid"] == "—"
+    assert met["settling no later than the PID"] == "✔"  # the PID never settles
+    pid = dict(zip(req["Requirement"], req["PID"], strict=True))
+    assert pid["max |θ|"] == "✘" and pid["settling 2 %"] == "✘" and pid["settling no later than the PID"] == "—"
     assert "meets its specification" in requirement_tables.requirements_summary(v)
     # within the band of its limit a verdict is undecided, beyond it ✘; the summary names what fails
     band = specification.verdict_band()

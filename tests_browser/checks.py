@@ -282,7 +282,7 @@ JS_PROSE = (
     + JS_DESCRIBE
     + r"""
   const root = articleRoot();
-  const skip = 'script, style, noscript, template, mjx-container, .headerlink, button.copybtn, '
+  const skip = 'script, style, noscript, template, mjx-container, span.math, div.math, .headerlink, button.copybtn, '
     + 'div.cell_input, div.highlight, pre, dl.py, table.autosummary, div.citation, span.label, '
     + 'footer, nav, header';
   const block = 'p, li, dt, dd, td, th, h1, h2, h3, h4, h5, h6, figcaption, caption, summary, div';
@@ -407,6 +407,8 @@ CODE_IN_PROSE = [
     ("a name of auvlib", re.compile(r"\bauvlib\.[A-Za-z_]")),
     ("a path in tests/", re.compile(r"\btests/")),
     ("a code identifier", re.compile(r"(?<![\w./-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w/-])")),
+    # "M_q", "z_G", "M_{\delta_s}": a symbol whose subscript was typed, not typeset
+    ("a raw subscript", re.compile(r"(?<![\w\\./-])[A-Za-z]{1,2}_(?:\{|[A-Za-z0-9])")),
 ]
 #: Identifiers with an underscore that the prose of a page may show: the page Reproduce this
 #: study names the chapters' parameters as papermill takes them.

@@ -233,7 +233,7 @@ def test_link_to_missing_fragment(load):
 
 
 def test_code_names_in_prose(load):
-    # the same names in the code cell, the hyphenated words and the file name pass
+    # the same names in the code cell, typeset math, the hyphenated words and the file name pass
     assert_fails(
         load,
         "prose_code.html",
@@ -245,6 +245,7 @@ def test_code_names_in_prose(load):
             r"\.\.\.The design comes from auvlib\.control\.hinf_design",
             r"^a path in tests/ in prose 'tests/' in p \(section #code-in-prose\): "
             r"\.\.\.Its runs are checked in tests/test_autopilot\.py",
+            r"^a raw subscript in prose 'M_d' in p \(section #code-in-prose\): \.\.\.The trim moment M_d acts",
         ],
     )
 

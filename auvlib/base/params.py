@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import csv
 import json
+import re
 from dataclasses import dataclass, replace
 from functools import cache
 from pathlib import Path
@@ -53,6 +54,41 @@ def table1_rows() -> tuple[dict, ...]:
     """
     with open(DATA_DIR / "table1.csv", encoding="utf-8", newline="") as f:
         return tuple(csv.DictReader(f))
+
+
+#: The code names of ``data/table1.csv`` and ``data/model.json`` with the symbol each means,
+#: longest first (so that ``M_qdot`` is not read as ``M_q`` followed by "dot").
+SYMBOL_MATH = (
+    ("M_delta_s", r"$M_{\delta_s}$"),
+    ("M_qdot", r"$M_{\dot q}$"),
+    ("M_theta", r"$M_\theta$"),
+    ("M_q", r"$M_q$"),
+    ("Iyy", r"$I_{yy}$"),
+)
+
+
+def symbols_as_math(text: str) -> str:
+    r"""``text`` with the data's code names (``M_qdot``, ``M_q``, …) written as inline math.
+
+    Parameters
+    ----------
+    text : str
+        A description or note of the data files.
+
+    Returns
+    -------
+    str
+        The same text, each name of :data:`SYMBOL_MATH` replaced by its symbol.
+
+    Examples
+    --------
+    >>> from auvlib.base.params import symbols_as_math
+    >>> symbols_as_math("Added-mass term M_qdot; damping term M_q")
+    'Added-mass term $M_{\\dot q}$; damping term $M_q$'
+    """
+    for name, math in SYMBOL_MATH:
+        text = re.sub(rf"(?<![\w$]){re.escape(name)}(?![\w])", lambda _m, s=math: s, text)
+    return text
 
 
 @cache

@@ -79,6 +79,7 @@ _API = {
     "state_space_comparison": "chapter_tables",
     "table1": "chapter_tables",
     "uncertainty_table": "chapter_tables",
+    "prose": "chapter_tables",
     "units": "chapter_tables",
     "worst_case_gain_table": "theory_tables",
     "condition_table": "design_tables",

@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from ..base.digits import shown
+from .vehicle_tables import _prose
 
 __all__ = [
     "box_parameter_table",
@@ -63,7 +64,8 @@ def box_parameter_table():
         One row per parameter of :func:`auvlib.vehicle.coefficient_box.remus_box`, columns
         ``Parameter`` (label), ``Range`` (factors as "0.5× – 1.2×", the Munk fraction and the
         speed in %, :math:`z_G` in cm), ``Prestero`` (the nominal value in the same form) and
-        ``Reason`` (why the range, from the data file).
+        ``Reason`` (why the range, from the data file); the data file's code names of the
+        coefficients (``M_uuds``) are written as symbols.
 
     Examples
     --------
@@ -78,7 +80,7 @@ def box_parameter_table():
 
     return pd.DataFrame(
         [
-            {"Parameter": p.label, "Range": _range(p), "Prestero": _nominal(p), "Reason": p.reason}
+            {"Parameter": _prose(p.label), "Range": _range(p), "Prestero": _nominal(p), "Reason": _prose(p.reason)}
             for p in remus_box().parameters
         ]
     )

@@ -26,6 +26,7 @@ import pandas as pd
 
 from ..base.digits import shown
 from ..base.errors import ParameterError
+from ..base.params import symbols_as_math
 
 #: Table 1 symbol (``data/table1.csv``) -> the symbol as the paper means it.
 SYMBOLS = {
@@ -40,13 +41,6 @@ SYMBOLS = {
 _PRINTED_LABELS = {"Iyy": r"$I_{yy}$", "M_q": r"$M_q$", "M_theta": r"$M_\theta$", "M_delta_s": r"$M_{\delta_s}$"}
 
 #: Code names in the notes of ``data/table1.csv`` -> math (longest first).
-_PROSE = (
-    ("M_delta_s", r"$M_{\delta_s}$"),
-    ("M_qdot", r"$M_{\dot q}$"),
-    ("M_theta", r"$M_\theta$"),
-    ("M_q", r"$M_q$"),
-    ("Iyy", r"$I_{yy}$"),
-)
 
 
 def _yes(flag) -> str:
@@ -84,7 +78,7 @@ def _minus(text: str) -> str:
 def prose(text: str) -> str:
     r"""A note of ``data/table1.csv`` with the code names written as the paper's symbols.
 
-    Quotes become typographic, code names such as ``M_qdot`` become math, ``B = `` the
+    Quotes become typographic, code names such as ``M_qdot`` become math, "B =" becomes the
     :math:`B_1` of eq. 6, and minus signs before numbers typographic minus signs.
 
     Parameters
@@ -105,8 +99,7 @@ def prose(text: str) -> str:
     """
     text = re.sub(r"\s*\(see corrected_value\)", "", text)
     text = re.sub(r'"([^"]*)"', r"“\1”", text)
-    for name, math in _PROSE:
-        text = re.sub(rf"(?<![\w$]){re.escape(name)}(?![\w])", lambda _m, s=math: s, text)
+    text = symbols_as_math(text)
     text = re.sub(r"\bB = ", "$B_1$ = ", text)
     return _minus(units(text))
 

@@ -17,6 +17,19 @@ from .vehicle_tables import (
     _small,
 )
 
+#: The autopilots as the tables name them (the kinds are code names: "pid").
+_READER_NAMES = {"pid": "PID", "study": "study"}
+
+
+def _reader(kind: str) -> str:
+    return _READER_NAMES.get(kind, kind)
+
+
+def _requirement_text(requirement: str) -> str:
+    # "settling no later than pid" -> "settling no later than the PID"
+    head, sep, other = requirement.partition(" no later than ")
+    return f"{head}{sep}the {_reader(other)}" if sep else requirement
+
 
 def requirements() -> dict:
     """The specification of the study autopilot (``data/autopilot.json``, key ``requirements``).
@@ -140,7 +153,7 @@ def requirement_verdicts(df, disturbed=None, kind: str = "study", baseline: str 
             U, md = r["speed U (m/s)"], r["moment M_d (N m)"]
             key = (baseline, U, md)
             vb = abs(dis[key]) if key in dis.index else None
-            run = f"10 m at {U:g} m/s, M_d = {md:g} N m"
+            run = f"10 m at {U:g} m/s, $M_d$ = {md:g} N m"
             add("|steady-state error|", run, lim, "cm", abs(r["steady-state error (cm)"]), vb)
     if box is not None:
         speeds = set(runs["speed U (m/s)"])
@@ -218,8 +231,8 @@ def specification_table(fin_limit_deg: float | None = None) -> pd.DataFrame:
             why["|steady-state error|"],
         ),
         (
-            "overshoot, max |θ| and settling 2 % over the box",
-            "the limits above, at the nominal vehicle and each of the 8 vertices",
+            "overshoot, max |θ| and settling 2 % over the box: the nominal vehicle and each of the 8 vertices",
+            "the limits above",
             why["over the box"],
         ),
     ]
@@ -249,7 +262,7 @@ def requirements_table(verdicts, kind: str = "study", baseline: str = "pid"):
     -------
     pandas.DataFrame
         ``Requirement``, ``Run``, ``Limit``, and ``kind`` and ``baseline`` verdicts (✔, ✘,
-        undecided, or — where the requirement is not the baseline's).
+        undecided, or — where the requirement is not the baseline's); the PID is headed "PID".
 
     Examples
     --------
@@ -270,18 +283,18 @@ def requirements_table(verdicts, kind: str = "study", baseline: str = "pid"):
     >>> for row in requirements_table(verdicts).to_numpy().tolist():
     ...     print(row)
     ['overshoot', '10 m at 1 m/s', '≤ 5 %', '✔', '✘']
-    ['settling no later than pid', '10 m at 1 m/s', "≤ pid's", '✔', '—']
+    ['settling no later than the PID', '10 m at 1 m/s', "≤ the PID's", '✔', '—']
     """
     return pd.DataFrame(
         {
-            "Requirement": verdicts["requirement"],
+            "Requirement": [_requirement_text(r) for r in verdicts["requirement"]],
             "Run": verdicts["run"],
             "Limit": [
-                f"≤ {baseline}'s" if r["requirement"].startswith("settling no later") else _limit_text(r)
+                f"≤ the {_reader(baseline)}'s" if r["requirement"].startswith("settling no later") else _limit_text(r)
                 for r in verdicts.to_dict("records")
             ],
-            kind: verdicts["study verdict"],
-            baseline: verdicts["baseline verdict"],
+            _reader(kind): verdicts["study verdict"],
+            _reader(baseline): verdicts["baseline verdict"],
         }
     )
 
@@ -331,11 +344,11 @@ def requirements_measured(verdicts, kind: str = "study", baseline: str = "pid"):
     """
     return pd.DataFrame(
         {
-            "Requirement": verdicts["requirement"],
+            "Requirement": [_requirement_text(r) for r in verdicts["requirement"]],
             "Run": verdicts["run"],
             "Limit": [_limit_text(r) for r in verdicts.to_dict("records")],
-            f"{kind} measured": [_measured(r["study"], r["unit"]) for r in verdicts.to_dict("records")],
-            f"{baseline} measured": [_measured(r["baseline"], r["unit"]) for r in verdicts.to_dict("records")],
+            f"{_reader(kind)} measured": [_measured(r["study"], r["unit"]) for r in verdicts.to_dict("records")],
+            f"{_reader(baseline)} measured": [_measured(r["baseline"], r["unit"]) for r in verdicts.to_dict("records")],
         }
     )
 
@@ -378,5 +391,5 @@ def requirements_summary(verdicts, kind: str = "study", column: str = "study ver
             f"The {kind} design meets its specification: every requirement holds on every run with "
             f"more than the stated band of {100 * verdict_band():g} % of its limit."
         )
-    items = [f"{r['requirement']} on {r['run']} ({r[column]})" for r in bad.to_dict("records")]
+    items = [f"{_requirement_text(r['requirement'])} on {r['run']} ({r[column]})" for r in bad.to_dict("records")]
     return f"The {kind} design does not meet its specification: " + "; ".join(items) + "."

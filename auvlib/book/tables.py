@@ -21,6 +21,14 @@ import re
 from ..base.verdicts import BADGE_COLOURS
 
 _INLINE_MATH = re.compile(r"\$([^$]+)\$")
+# a one-letter symbol with a one-letter subscript typed as in code ("M_d", "z_G")
+_RAW_SYMBOL = re.compile(r"(?<![\w\\./-])([A-Za-z])_([A-Za-z0-9])(?![\w/-])")
+
+
+def _symbols(text: str) -> str:
+    # outside $...$ only: the odd pieces of the split are already math
+    pieces = re.split(r"(\$[^$]+\$)", text)
+    return "".join(p if k % 2 else _RAW_SYMBOL.sub(r"$\1_\2$", p) for k, p in enumerate(pieces))
 
 
 def math_html(text):
@@ -39,18 +47,22 @@ def math_html(text):
     -------
     str or object
         ``text`` with every ``$x$`` replaced by
-        ``<span class="math notranslate nohighlight">\(x\)</span>``.
+        ``<span class="math notranslate nohighlight">\(x\)</span>``; a one-letter symbol
+        with a one-letter subscript typed as in code (``M_d``, ``z_G``) is made math first.
 
     Examples
     --------
     >>> from auvlib.book import math_html
     >>> math_html(r"$\gamma$ used")
     '<span class="math notranslate nohighlight">\\(\\gamma\\)</span> used'
+    >>> math_html("steady error under M_d")
+    'steady error under <span class="math notranslate nohighlight">\\(M_d\\)</span>'
     >>> math_html(0.885)
     0.885
     """
     if not isinstance(text, str):
         return text
+    text = _symbols(text)
     return _INLINE_MATH.sub(lambda m: f'<span class="math notranslate nohighlight">\\({m.group(1)}\\)</span>', text)
 
 

@@ -74,6 +74,7 @@ _API = {
     "specification_verdicts": "box_verdicts",
     "weight_coverage": "box_weights",
     "errata_table": "errata",
+    "erratum_duplicate_labels": "errata",
     "erratum_fin_moment": "errata",
     "erratum_speed": "errata",
     "MATLAB_PARTITIONS": "mixed_search",

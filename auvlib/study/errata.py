@@ -8,7 +8,7 @@ eq. 7's B (:func:`erratum_fin_moment`) and eq. 7's A(2,3) against eq. 11's speed
 
 from __future__ import annotations
 
-from ..base.params import design_speed, model_data, table1_params, table1_rows
+from ..base.params import design_speed, model_data, symbols_as_math, table1_params, table1_rows
 
 
 def erratum_fin_moment() -> dict:
@@ -159,9 +159,9 @@ def errata_table():
         ),
         (
             "Table 1",
-            f"two rows labelled “{dup['duplicated_labels'][0]}”",
+            f"two rows labelled “{symbols_as_math(dup['duplicated_labels'][0])}”",
             "$M_{\\dot q}$ (added inertia) and $M_q$ (damping)",
-            "; ".join(f"{r[3]}: {r[1]} {r[2].replace('^2', '²')}" for r in dup["rows"]) + ".",
+            "; ".join(f"{symbols_as_math(r[3])}: {r[1]} {r[2].replace('^2', '²')}" for r in dup["rows"]) + ".",
         ),
         (
             "Eq. 7, first row",

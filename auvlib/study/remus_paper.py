@@ -186,7 +186,7 @@ def mdelta_evidence(fin_limit_deg: float = 15.0) -> dict:
     (-3.46, -4.16, -6.15)
     >>> round(e["ratio_eq7_to_remus"], 1), round(e["U_for_eq7"], 2)
     (5.6, 2.37)
-    >>> e["verdict"].startswith("At 1 m/s a REMUS 100 has M_δs = -6.150 N m/rad")
+    >>> e["verdict"].startswith("At 1 m/s a REMUS 100 has $M_{")
     True
     """
     import control as ct
@@ -238,14 +238,15 @@ def mdelta_evidence(fin_limit_deg: float = 15.0) -> dict:
     }
     # the numbers the chapter's table also shows are printed with the table's digits (shown)
     out["verdict"] = (
-        f"At 1 m/s a REMUS 100 has M_δs = {shown(md1)} N m/rad "
+        f"At 1 m/s a REMUS 100 has $M_{{\\delta_s}}$ = {shown(md1)} N m/rad "
         f"(B = {shown(out['B_remus_1ms_coupled'])} 1/s² with the heave coupling), "
         f"{out['ratio_remus_to_table1']:.2g}× Table 1's {out['Mdelta_table1']:g} and "
         f"1/{shown(out['ratio_eq7_to_remus'])} of the {shown(out['Mdelta_eq7'])} that eq. 7 needs: neither is "
         f"the REMUS value. Table 1 and eq. 7 differ by a factor {out['Mdelta_eq7'] / out['Mdelta_table1']:.4g}, "
         f"so one is a decimal slip of the other. Of the two magnitudes only {shown(abs(out['Mdelta_eq7']))} "
-        f"coincides with numbers of Prestero's (M_uuδs·U⁴ at eq. 7's U = {u_eq7:g} m/s is {shown(md_u4)}; the "
-        f"Munk coefficient M_uwa is {shown(p.Muwa)}), and eq. 7 and eq. 9 agree with each other, so the likelier "
+        "coincides with numbers of Prestero's "
+        f"($M_{{uu\\delta_s}} U^4$ at eq. 7's U = {u_eq7:g} m/s is {shown(md_u4)}; the "
+        f"Munk coefficient $M_{{uwa}}$ is {shown(p.Muwa)}), and eq. 7 and eq. 9 agree with each other, so the likelier "
         f"slip is Table 1's (the study's erratum stands). Either way the paper's fin is "
         f"{shown(out['ratio_eq7_to_remus'])}× a REMUS 100's at 1 m/s, and Table 1's printed values give "
         f"{shown(th_t1)}° of steady pitch with a {fin_limit_deg:g}° fin where the REMUS holds "

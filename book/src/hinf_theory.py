@@ -63,8 +63,9 @@ from auvlib.study import hinf_design_for, paper_parameters
 
 # %%
 #| name: fig-lft-interconnection
-#| caption: The standard linear fractional model (the paper's Fig. 1). With Δ = 0 the
-#|   map from w to z is the closed loop F_l(P, K) whose norm eq. 12 measures.
+#| caption: The standard linear fractional model (the paper's Fig. 1). With $\Delta = 0$
+#|   the map from $w$ to $z$ is the closed loop $\mathcal F_l(P, K)$ whose norm eq. 12
+#|   measures.
 fig = lft_diagram()
 
 # %% [markdown]

@@ -53,12 +53,13 @@ from auvlib.base import (
 from auvlib.book import (
     bode_magnitude,
     open_loop_responses,
+    prose,
     state_space_comparison,
     styled,
     table1,
     tf_math,
 )
-from auvlib.study import erratum_fin_moment, erratum_speed
+from auvlib.study import erratum_duplicate_labels, erratum_fin_moment, erratum_speed
 
 styled(table1())
 
@@ -183,12 +184,18 @@ Markdown(
 # that reproduces the paper's γ, see {ref}`sec-gamma` in the mixed-sensitivity chapter)
 # and shows $U = 1.54$ m/s where it matters.
 #
-# ### Two rows called "M_q"
-#
-# Table 1 prints the label $M_q$ twice (the column "Printed as" above): for −4.88 kg
-# m² and for −6.87 kg m²/s. The first is the added inertia $M_{\dot q}$ (its units
-# are those of an inertia), as eq. 5 requires; the second is the damping $M_q$.
-#
+# ### Two rows called $M_q$
+
+# %% tags=hide-input
+inertia, damping = erratum_duplicate_labels()["rows"]
+Markdown(
+    "Table 1 prints the label $M_q$ twice (the column \"Printed as\" above): for "
+    f"{prose(' '.join(inertia[1:3]))} and for {prose(' '.join(damping[1:3]))}. "
+    "The first is the added inertia $M_{\\dot q}$ (its units are those of an "
+    "inertia), as eq. 5 requires; the second is the damping $M_q$."
+)
+
+# %% [markdown]
 # ### Smaller slips
 # * Section 2 writes the body velocities as $[u\,v\,w\,\dot p\,\dot q\,\dot r]$; the
 #   angular velocities are $p, q, r$, not their derivatives.
