@@ -102,7 +102,7 @@ def test_pid_comparison_pairs_the_same_sample(outcomes):
         assert study.loc[key, "pid settling (s)"] == pid.loc[key, "settling_time"] or (
             math.isinf(study.loc[key, "pid settling (s)"]) and math.isinf(pid.loc[key, "settling_time"])
         )
-    assert set(pid["settling no later than pid"]) == {"—"}
+    assert set(pid["settling no later than the PID"]) == {"—"}
 
 
 def test_summary_fractions_are_the_counts(outcomes):

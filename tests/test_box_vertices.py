@@ -24,7 +24,7 @@ def corners_1m_at_1p5():
     return o[(o["set"] == "vertex") & ~o["reversed"]]
 
 
-@pytest.mark.parametrize("requirement", ["no windup", "max |θ|", "settling no later than pid"])
+@pytest.mark.parametrize("requirement", ["no windup", "max |θ|", "settling no later than the PID"])
 def test_robust_autopilot_meets_at_every_controllable_corner(corners_1m_at_1p5, requirement):
     """1 m at 1.5 m/s: every controllable corner meets the requirement with the band to spare."""
     g = corners_1m_at_1p5[corners_1m_at_1p5["kind"] == "robust"]

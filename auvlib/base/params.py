@@ -64,6 +64,10 @@ SYMBOL_MATH = (
     ("M_theta", r"$M_\theta$"),
     ("M_q", r"$M_q$"),
     ("Iyy", r"$I_{yy}$"),
+    # the names of the uncertain parameters (data/model.json, "uncertainty")
+    ("Mdelta", r"$M_{\delta_s}$"),
+    ("Mqdot", r"$M_{\dot q}$"),
+    ("Mtheta", r"$M_\theta$"),
 )
 
 

@@ -343,6 +343,17 @@ def status_legend() -> str:
     )
 
 
+#: A tolerance's key in ``data/paper_values.json`` as the table words it.
+_TOLERANCE_WORDS = {
+    "rtol": "relative",
+    "atol": "absolute",
+    "near_factor": "within a factor",
+    "printed_half_unit": "half a printed unit",
+    "band_above_rel": "band above it, relative",
+    "order_band": "states more, at most",
+}
+
+
 def tolerance_table():
     """The rules of the report, one row per claim: tolerance or margin, and the reason kept with it.
 
@@ -368,13 +379,18 @@ def tolerance_table():
         if key in paper_values():
             t = paper_values()[key]["tolerance"]
             label = paper_values()[key]["label"]
-            values = ", ".join(f"{k.replace('_', ' ')} = {v:g}" for k, v in t.items() if isinstance(v, (int, float)))
+            values = ", ".join(
+                f"{_TOLERANCE_WORDS.get(k, k.replace('_', ' '))} {v:g}"
+                for k, v in t.items()
+                if isinstance(v, (int, float))
+            )
         else:
             t = claims()[key]["margin"]
             label = f"“{claims()[key]['quote']}”"
             values = f"margin = {t['value']:g} {t['unit']}"
         rows.append({"Claim": label[0].upper() + label[1:], "Tolerance": values or "—", "Reason": t["reason"]})
     for name, r in _read_json("paper_values.json")["_round_off"].items():
-        claim = f"round-off margin: {name.replace('_', ' ')}"
-        rows.append({"Claim": claim, "Tolerance": f"{r['value']:g}", "Reason": r["reason"]})
+        claim = r.get("label", f"round-off margin: {name.replace('_', ' ')}")
+        value = f"{r['value']:g}" + (f" {r['unit']}" if r.get("unit") else "")
+        rows.append({"Claim": claim[0].upper() + claim[1:], "Tolerance": value, "Reason": r["reason"]})
     return pd.DataFrame(rows)

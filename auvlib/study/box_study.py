@@ -59,7 +59,7 @@ REQUIREMENTS = (
     "max |θ|",
     "steady error under M_d",
     "settling",
-    "settling no later than pid",
+    "settling no later than the PID",
 )
 
 
@@ -449,7 +449,7 @@ def requirement_outcomes(runs):
     rows["settling"] = settling
     tp = [pid.get((r.speed, r.step, r.set, r.index), math.nan) for r in rows.itertuples(index=False)]
     rows["pid settling (s)"] = tp
-    rows["settling no later than pid"] = [
+    rows["settling no later than the PID"] = [
         "—" if k == "pid" or math.isnan(t) else verdict(float(ts), float(t), band)
         for k, ts, t in zip(rows["kind"], rows["settling_time"], tp, strict=True)
     ]

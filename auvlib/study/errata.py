@@ -84,6 +84,13 @@ def erratum_duplicate_labels() -> dict:
     dict
         ``duplicated_labels`` (the labels printed more than once) and ``rows`` (symbol,
         value, units, description of each row carrying one of them).
+
+    Examples
+    --------
+    >>> from auvlib.study import erratum_duplicate_labels
+    >>> dup = erratum_duplicate_labels()
+    >>> dup["duplicated_labels"], [r[0] for r in dup["rows"]]
+    (['M_q'], ['Mqdot', 'Mq'])
     """
     labels = [r["paper_label"] for r in table1_rows()]
     dups = sorted({x for x in labels if labels.count(x) > 1})
@@ -161,7 +168,10 @@ def errata_table():
             "Table 1",
             f"two rows labelled “{symbols_as_math(dup['duplicated_labels'][0])}”",
             "$M_{\\dot q}$ (added inertia) and $M_q$ (damping)",
-            "; ".join(f"{symbols_as_math(r[3])}: {r[1]} {r[2].replace('^2', '²')}" for r in dup["rows"]) + ".",
+            "; ".join(
+                f"{symbols_as_math(r[3])}: {r[1].replace('-', '−')} {r[2].replace('^2', '²')}" for r in dup["rows"]
+            )
+            + ".",
         ),
         (
             "Eq. 7, first row",

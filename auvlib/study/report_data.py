@@ -16,7 +16,7 @@ from __future__ import annotations
 import math
 
 from ..base.digits import shown
-from ..base.params import paper_values
+from ..base.params import paper_values, symbols_as_math
 from ..base.verdicts import Status, below, both, relative_difference, status_of
 from .claim_rows import claim_rows
 from .reproduce import (
@@ -229,7 +229,7 @@ def _robust_rows(rob, core):
             f" at {shown(w, 'controller')} rad/s (largest of {rob['samples']} samples: "
             f"{shown(rob['sample_worst_peak'])} at "
             f"{shown(rob['sample_worst_frequency'], 'controller')} rad/s), reached at factors "
-            + ", ".join(f"{k} × {v:.3g}" for k, v in rob["worst_factors"].items())
+            + ", ".join(f"{symbols_as_math(k)} × {v:.3g}" for k, v in rob["worst_factors"].items())
             + ". "
         )
         nominal = core["sensitivity_peak_frequency"]

@@ -184,10 +184,12 @@ styled(design_table())
 # (sec-box-montecarlo)=
 # ## Monte Carlo over the box
 #
-# `samples` random samples and the 512 corners of the box, flown by the study autopilot (tuned on
-# Prestero's vehicle), the `robust` autopilot (the design for the box above) and the PID at 1, 1.5, 2 and 2.5 m/s (each autopilot scheduled at that speed, the vehicle's own speed within
-# ±10 % of it), for a 10 m and a 1 m change, and for a 10 m change under a constant 1 N m pitch
-# moment. The runs are batched: the vehicles of a batch run together in one compiled loop, and the
+# The random samples of the box (as many as the chapter's parameter `samples`) and all its corners,
+# flown by the study autopilot (tuned on Prestero's vehicle), the design for the box above
+# (“robust” in the tables) and the PID at each scheduled speed of `data/remus_box.json` (each
+# autopilot scheduled at that speed, the vehicle's own speed within the box's speed range of it),
+# for each depth change of the cases below, and for a 10 m change under a constant pitch moment
+# (the same moment as in {ref}`the trim table <sec-hold-trim>`). The runs are batched: the vehicles of a batch run together in one compiled loop, and the
 # test suite checks that each of its runs is the one-by-one simulation of that vehicle. The same runs
 # are on the command line:
 # `python -m auvlib simulate --samples 1000 --json` (with `--workers N` or `--scheduler ADDRESS`).
@@ -262,7 +264,7 @@ styled(verdicts)
 Markdown(binding_text(verdicts, summary))
 
 # %% [markdown]
-# The same for the `robust` autopilot, the design for the box:
+# The same for the design for the box (“robust” in the tables):
 
 # %%
 robust_verdicts = specification_verdicts(outcomes, "robust")
