@@ -187,7 +187,7 @@ styled(design_table())
 # The random samples of the box (as many as the chapter's parameter `samples`) and all its corners,
 # flown by the study autopilot (tuned on Prestero's vehicle), the design for the box above
 # (“robust” in the tables) and the PID at each scheduled speed of `data/remus_box.json` (each
-# autopilot scheduled at that speed, the vehicle's own speed within the box's speed range of it),
+# autopilot scheduled at that speed, the vehicle's own speed off it by up to the box's speed range),
 # for each depth change of the cases below, and for a 10 m change under a constant pitch moment
 # (the same moment as in {ref}`the trim table <sec-hold-trim>`). The runs are batched: the vehicles of a batch run together in one compiled loop, and the
 # test suite checks that each of its runs is the one-by-one simulation of that vehicle. The same runs
