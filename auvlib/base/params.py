@@ -180,8 +180,8 @@ def paper_values() -> dict:
     Examples
     --------
     >>> from auvlib.base import paper_values
-    >>> paper_values()["hinf_gamma"]["value"]
-    0.8851
+    >>> sorted(paper_values()["hinf_gamma"])
+    ['label', 'quantity', 'tolerance', 'unit', 'value', 'where']
     """
     return {k: v for k, v in _read_json("paper_values.json").items() if not k.startswith("_")}
 

@@ -1,7 +1,8 @@
 """The search for the paper's mixed H2/H∞ design (Section 6, Fig. 10).
 
-The paper reports the two norm and the infinity norm of its mixed design (1.5356 and
-1.8244) and a step that settles at 1.5 m, but names neither the channels of the two
+The paper reports the two norm and the infinity norm of its mixed design and the value at
+which its step settles (``mixed_h2_norm``, ``mixed_hinf_norm`` and
+``mixed_step_final_value`` of ``data/paper_values.json``), but names neither the channels of the two
 objectives nor the objective. :func:`paper_mixed_search` designs every plausible reading
 (:func:`~auvlib.control.mixed.mixed_design`, LMI synthesis),
 :func:`summarise_paper_search` condenses it into the facts the book states, and
@@ -180,9 +181,15 @@ def paper_mixed_search(
     >>> df = paper_mixed_search(pairs=[(("z1",), ("z2", "z3"))], partitions=[])
     >>> sorted(df["kind"].unique())
     ['min_h2@paper', 'pure_h2', 'pure_hinf', 'weighted']
+    >>> from auvlib.base import paper_values
     >>> s = summarise_paper_search(df)
-    >>> s["paper"]
-    {'h2': 1.5356, 'hinf': 1.8244, 'step': 1.5}
+    >>> pv = paper_values()
+    >>> s["paper"] == {
+    ...     "h2": pv["mixed_h2_norm"]["value"],
+    ...     "hinf": pv["mixed_hinf_norm"]["value"],
+    ...     "step": pv["mixed_step_final_value"]["value"],
+    ... }
+    True
     >>> s["unreachable_h2_channels"], s["front_below_paper"]
     (['z1+z2', 'z1+z2+z3', 'z1+z3'], ['z1 | z2+z3'])
     >>> s["n_step_near_paper"]

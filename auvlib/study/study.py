@@ -494,7 +494,7 @@ def h2_design_for(p: StudyParameters):
 
     :func:`~auvlib.control.synthesis.h2_design` with the plant and weights of ``p``;
     computed once per parameter set and process. The paper reports its closed-loop two
-    norm as 2.7298.
+    norm (``h2_norm`` of ``data/paper_values.json``).
 
     Parameters
     ----------

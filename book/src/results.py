@@ -214,8 +214,12 @@ Markdown(
 # %% [markdown]
 # (sec-fig9)=
 # ## Fig. 9 — the LQG (H2) controller
-# *Paper:* the two norm is 2.7298; the H2 design overshoots more and oscillates slightly before
-# settling ({numref}`fig-h2-step`).
+
+# %% tags=hide-input
+Markdown(
+    f"*Paper:* the two norm is {paper['h2_norm']:g}; the H2 design overshoots more and "
+    "oscillates slightly before settling ({numref}`fig-h2-step`)."
+)
 
 # %%
 #| name: fig-h2-step
